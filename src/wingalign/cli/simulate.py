@@ -1,0 +1,77 @@
+"""``wingalign simulate``: plan the cell's move and write the inverse pipeline's results."""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Optional
+
+import numpy as np
+import typer
+from rich.table import Table
+
+from .common import CellArg, app, console, fail, handles_input_errors, load_cell_arg
+
+__all__ = ["simulate_cmd", "print_peaks"]
+
+
+def print_peaks(run) -> None:
+    """A rich table of peaks per axis (stroke, speed, force, torque)."""
+    tab = Table(title=f"{run.cell.name}: peaks per axis ({run.distribution} distribution)")
+    for col in ("axis", "stroke used (mm)", "final S (mm)", "peak speed (mm/s)", "peak accel (mm/s²)", "peak force (N)", "peak torque (N mm)"):
+        tab.add_column(col, justify="right")
+    used = run.joint.max(0) - run.joint.min(0)
+    for i, name in enumerate(run.cell.names):
+        for k, ax in enumerate("xyz"):
+            tab.add_row(
+                f"{name}.{ax}",
+                f"{used[i, k] * 1e3:.3f}",
+                f"{run.displacement[-1, i, k] * 1e3:.3f}",
+                f"{np.abs(run.velocity[:, i, k]).max() * 1e3:.4f}",
+                f"{np.abs(run.acceleration[:, i, k]).max() * 1e3:.4f}",
+                f"{np.abs(run.force[:, i, k]).max():.2f}",
+                f"{np.abs(run.torque[:, i, k]).max() * 1e3:.3f}",
+            )
+    console.print(tab)
+    console.print(f"peak internal force: {run.internal_force.max():.3g} N")
+
+
+@app.command("simulate")
+@handles_input_errors
+def simulate_cmd(
+    cell: Optional[Path] = CellArg,
+    out: Path = typer.Option(Path("out/simulate"), "--out", "-o", help="Results folder (written atomically)."),
+    rate: Optional[float] = typer.Option(None, help="Samples per second (Hz); default the cell's move.rate."),
+    duration: Optional[float] = typer.Option(None, help="Move duration (s); default the cell's move.duration."),
+    path: Optional[str] = typer.Option(None, help="Orientation path: euler313 (the paper) or geodesic."),
+    distribution: str = typer.Option("min-norm", help="Force distribution: min-norm (the paper) or optimal."),
+    figures: bool = typer.Option(True, help="Write displacement.png and torque.png."),
+):
+    """Plan the move, solve inverse kinematics and dynamics at every sample, write the results."""
+    from ..results import write_run
+    from ..simulate import simulate
+
+    c = load_cell_arg(cell)
+    c = apply_move_options(c, rate=rate, duration=duration, path=path)
+    if distribution not in ("min-norm", "optimal"):
+        fail(f"--distribution = {distribution!r}: must be 'min-norm' or 'optimal'")
+    run = simulate(c, distribution=distribution)
+    write_run(run, out, figures=figures)
+    print_peaks(run)
+    console.print(f"wrote {out}/ (trajectory.csv, summary.json{', displacement.png, torque.png' if figures else ''})")
+
+
+def apply_move_options(c, *, rate=None, duration=None, path=None):
+    """Override the cell's move from command-line options, checking each (exit 2)."""
+    changes = {}
+    if rate is not None:
+        if not np.isfinite(rate) or rate <= 0:
+            fail(f"--rate = {rate!r}: must be a positive number of Hz")
+        changes["rate"] = float(rate)
+    if duration is not None:
+        if not np.isfinite(duration) or duration <= 0:
+            fail(f"--duration = {duration!r}: must be a positive number of seconds")
+        changes["duration"] = float(duration)
+    if path is not None:
+        if path not in ("euler313", "geodesic"):
+            fail(f"--path = {path!r}: must be 'euler313' or 'geodesic'")
+        changes["path"] = path
+    return c.with_move(**changes) if changes else c

@@ -1,0 +1,240 @@
+"""Rotations: Euler-313 angles, rotation matrices, quaternions, skew matrices.
+
+Our default is:
+
+* a rotation matrix ``R`` maps wing-frame {M} components to cell-frame {F}
+  components: ``v_F = R @ v_M``;
+* Euler-313 angles are ``(phi, theta, psi)`` with ``R = Rz(psi) @ Rx(theta) @ Rz(phi)``
+  (SPEC.md), i.e. scipy's intrinsic ``"ZXZ"`` sequence with angles ``(psi, theta, phi)``;
+* quaternions are scalar-last ``(x, y, z, w)``, as in scipy.
+
+Euler angles are an input/output format only: they are singular at ``theta = 0``
+(the paper's target), where only ``phi + psi`` is defined. Everything inside the
+package works on rotation matrices.
+
+All functions broadcast over leading batch dimensions: an argument of shape
+``(..., 3)`` gives a result of shape ``(..., 3, 3)`` and so on.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = [
+    "euler313_to_matrix",
+    "matrix_to_euler313",
+    "euler313_rates_to_body_omega",
+    "euler313_body_omega_dot",
+    "euler313_rate_matrix",
+    "skew",
+    "matrix_to_quaternion",
+    "quaternion_to_matrix",
+    "rotvec_to_matrix",
+    "matrix_to_rotvec",
+    "rz",
+]
+
+
+def rz(gamma):
+    """Rotation about the vertical z axis.
+
+    gamma: (...,) rad.  Returns (..., 3, 3), dimensionless.
+    """
+    g = np.asarray(gamma, dtype=float)
+    c, s = np.cos(g), np.sin(g)
+    o, z = np.ones_like(g), np.zeros_like(g)
+    return np.stack([np.stack([c, -s, z], -1), np.stack([s, c, z], -1), np.stack([z, z, o], -1)], -2)
+
+
+def euler313_to_matrix(angles):
+    """Rotation matrix of Euler-313 angles.
+
+    angles: (..., 3) rad, ``(phi, theta, psi)``.
+    Returns R: (..., 3, 3), maps {M} components to {F}; ``R = Rz(psi) Rx(theta) Rz(phi)``.
+    """
+    a = np.asarray(angles, dtype=float)
+    if a.shape[-1:] != (3,):
+        raise ValueError(f"euler313_to_matrix: angles must have shape (..., 3), got {a.shape}")
+    cf, sf = np.cos(a[..., 0]), np.sin(a[..., 0])
+    ct, st = np.cos(a[..., 1]), np.sin(a[..., 1])
+    cp, sp = np.cos(a[..., 2]), np.sin(a[..., 2])
+    R = np.empty(a.shape[:-1] + (3, 3))
+    R[..., 0, 0] = cp * cf - sp * ct * sf
+    R[..., 0, 1] = -cp * sf - sp * ct * cf
+    R[..., 0, 2] = sp * st
+    R[..., 1, 0] = sp * cf + cp * ct * sf
+    R[..., 1, 1] = -sp * sf + cp * ct * cf
+    R[..., 1, 2] = -cp * st
+    R[..., 2, 0] = st * sf
+    R[..., 2, 1] = st * cf
+    R[..., 2, 2] = ct
+    return R
+
+
+def matrix_to_euler313(R, *, reference=None):
+    """Euler-313 angles of a rotation matrix, robust at and near ``theta = 0``.
+
+    R: (..., 3, 3) rotation matrices.
+    reference: optional (..., 3) rad; where the angles are (nearly) singular, phi is
+      taken from ``reference`` and psi carries the rest of ``phi + psi`` (this keeps a
+      sampled path continuous). Without it, phi = 0 at an exact singularity.
+    Returns (..., 3) rad ``(phi, theta, psi)`` with theta in [0, pi] ... or, when a
+    reference is given, the branch (theta sign) closest to the reference.
+
+    theta = arccos(R22) is ill-conditioned near 0, so it is computed as
+    ``atan2(sqrt(R02^2 + R12^2), R22)``, which is accurate to machine precision there.
+    """
+    R = np.asarray(R, dtype=float)
+    st = np.hypot(R[..., 0, 2], R[..., 1, 2])
+    theta = np.arctan2(st, R[..., 2, 2])
+    phi = np.arctan2(R[..., 2, 0], R[..., 2, 1])
+    psi = np.arctan2(R[..., 0, 2], -R[..., 1, 2])
+    # phi + psi from the upper-left block, defined even at theta = 0 (when theta < pi/2):
+    # R00 + R11 = (1 + ct) cos(phi+psi), R10 - R01 = (1 + ct) sin(phi+psi)
+    total = np.arctan2(R[..., 1, 0] - R[..., 0, 1], R[..., 0, 0] + R[..., 1, 1])
+    if reference is not None:
+        ref = np.broadcast_to(np.asarray(reference, dtype=float), theta.shape + (3,))
+        # choose the branch of theta's sign closest to the reference
+        neg = ref[..., 1] < 0
+        theta = np.where(neg, -theta, theta)
+        phi = np.where(neg, phi + np.pi, phi)
+        psi = np.where(neg, psi + np.pi, psi)
+    singular = st < 1e-6
+    if reference is not None:
+        phi = np.where(singular, ref[..., 0], phi)
+    else:
+        phi = np.where(singular, 0.0, phi)
+    # psi from the well-defined sum everywhere it is more accurate (small theta)
+    psi_from_total = total - phi
+    psi = np.where(st < 1e-2, psi_from_total, psi)
+    phi = _wrap(phi)
+    psi = _wrap(psi)
+    if reference is not None:
+        phi = ref[..., 0] + _wrap(phi - ref[..., 0])
+        psi = ref[..., 2] + _wrap(psi - ref[..., 2])
+    return np.stack([phi, theta, psi], -1)
+
+
+def _wrap(a):
+    return (a + np.pi) % (2 * np.pi) - np.pi
+
+
+def euler313_rate_matrix(angles):
+    """Matrix E with body angular velocity ``omega = E @ [phi', theta', psi']`` (Eq. 19).
+
+    angles: (..., 3) rad. Returns E: (..., 3, 3), omega in {M}, rad/s per rad/s.
+    """
+    a = np.asarray(angles, dtype=float)
+    cf, sf = np.cos(a[..., 0]), np.sin(a[..., 0])
+    ct, st = np.cos(a[..., 1]), np.sin(a[..., 1])
+    E = np.zeros(a.shape[:-1] + (3, 3))
+    E[..., 0, 1] = cf
+    E[..., 0, 2] = st * sf
+    E[..., 1, 1] = -sf
+    E[..., 1, 2] = st * cf
+    E[..., 2, 0] = 1.0
+    E[..., 2, 2] = ct
+    return E
+
+
+def euler313_rates_to_body_omega(angles, rates):
+    """Body angular velocity of Euler-313 rates (the paper's Eq. 19).
+
+    angles: (..., 3) rad; rates: (..., 3) rad/s. Returns omega: (..., 3) rad/s in {M}.
+    """
+    a = np.asarray(angles, dtype=float)
+    d = np.asarray(rates, dtype=float)
+    cf, sf = np.cos(a[..., 0]), np.sin(a[..., 0])
+    ct, st = np.cos(a[..., 1]), np.sin(a[..., 1])
+    return np.stack(
+        [
+            d[..., 2] * st * sf + d[..., 1] * cf,
+            d[..., 2] * st * cf - d[..., 1] * sf,
+            d[..., 2] * ct + d[..., 0],
+        ],
+        -1,
+    )
+
+
+def euler313_body_omega_dot(angles, rates, accels):
+    """Time derivative of the body angular velocity (the paper's Eq. 20).
+
+    angles (..., 3) rad, rates (..., 3) rad/s, accels (..., 3) rad/s^2.
+    Returns omega' (..., 3) rad/s^2 in {M}.
+    """
+    a = np.asarray(angles, dtype=float)
+    d = np.asarray(rates, dtype=float)
+    dd = np.asarray(accels, dtype=float)
+    cf, sf = np.cos(a[..., 0]), np.sin(a[..., 0])
+    ct, st = np.cos(a[..., 1]), np.sin(a[..., 1])
+    fd, td, pd = d[..., 0], d[..., 1], d[..., 2]
+    return np.stack(
+        [
+            dd[..., 2] * st * sf + pd * (td * ct * sf + fd * st * cf) + dd[..., 1] * cf - td * fd * sf,
+            dd[..., 2] * st * cf + pd * (td * ct * cf - fd * st * sf) - dd[..., 1] * sf - td * fd * cf,
+            dd[..., 2] * ct - pd * td * st + dd[..., 0],
+        ],
+        -1,
+    )
+
+
+def skew(v):
+    """Cross-product matrix: ``skew(a) @ b == cross(a, b)``.
+
+    v: (..., 3). Returns (..., 3, 3).
+    """
+    v = np.asarray(v, dtype=float)
+    S = np.zeros(v.shape[:-1] + (3, 3))
+    S[..., 0, 1], S[..., 0, 2] = -v[..., 2], v[..., 1]
+    S[..., 1, 0], S[..., 1, 2] = v[..., 2], -v[..., 0]
+    S[..., 2, 0], S[..., 2, 1] = -v[..., 1], v[..., 0]
+    return S
+
+
+def matrix_to_quaternion(R):
+    """Unit quaternion (x, y, z, w) of rotation matrices, w >= 0.
+
+    R: (..., 3, 3). Returns (..., 4).
+    """
+    from scipy.spatial.transform import Rotation
+
+    R = np.asarray(R, dtype=float)
+    q = Rotation.from_matrix(R.reshape(-1, 3, 3)).as_quat()
+    q = np.where(q[:, 3:4] < 0, -q, q)
+    return q.reshape(R.shape[:-2] + (4,))
+
+
+def quaternion_to_matrix(q):
+    """Rotation matrices of quaternions (x, y, z, w); normalised first.
+
+    q: (..., 4). Returns (..., 3, 3).
+    """
+    from scipy.spatial.transform import Rotation
+
+    q = np.asarray(q, dtype=float)
+    return Rotation.from_quat(q.reshape(-1, 4)).as_matrix().reshape(q.shape[:-1] + (3, 3))
+
+
+def rotvec_to_matrix(v):
+    """Rotation of a rotation vector (axis * angle), Rodrigues' formula.
+
+    v: (..., 3) rad. Returns (..., 3, 3).
+    """
+    v = np.asarray(v, dtype=float)
+    th = np.linalg.norm(v, axis=-1)[..., None, None]
+    K = skew(v)
+    small = th < 1e-8
+    ths = np.where(small, 1.0, th)
+    a = np.where(small, 1.0 - th**2 / 6, np.sin(ths) / ths)
+    b = np.where(small, 0.5 - th**2 / 24, (1 - np.cos(ths)) / ths**2)
+    return np.eye(3) + a * K + b * (K @ K)
+
+
+def matrix_to_rotvec(R):
+    """Rotation vector (axis * angle, angle in [0, pi]) of rotation matrices.
+
+    R: (..., 3, 3). Returns (..., 3) rad.
+    """
+    from scipy.spatial.transform import Rotation
+
+    R = np.asarray(R, dtype=float)
+    return Rotation.from_matrix(R.reshape(-1, 3, 3)).as_rotvec().reshape(R.shape[:-2] + (3,))
