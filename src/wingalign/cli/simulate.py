@@ -46,17 +46,30 @@ def simulate_cmd(
     figures: bool = typer.Option(True, help="Write displacement.png and torque.png."),
 ):
     """Plan the move, solve inverse kinematics and dynamics at every sample, write the results."""
+    c = load_cell_arg(cell)
+    c = apply_move_options(c, rate=rate, duration=duration, path=path)
+    run_and_write(c, out, distribution=distribution, figures=figures)
+
+
+def run_and_write(c, out: Path, *, distribution: str = "min-norm", figures: bool = True, extra_files=None, extra_summary=None):
+    """Simulate cell ``c`` and write its results folder atomically; print the peaks.
+
+    Shared by ``simulate`` and ``plan``. extra_files: callable(tmp_folder) that writes
+    more files into the same atomic folder. extra_summary: dict merged into summary.json.
+    Returns the :class:`~wingalign.simulate.Run`.
+    """
     from ..results import write_run
     from ..simulate import simulate
 
-    c = load_cell_arg(cell)
-    c = apply_move_options(c, rate=rate, duration=duration, path=path)
     if distribution not in ("min-norm", "optimal"):
         fail(f"--distribution = {distribution!r}: must be 'min-norm' or 'optimal'")
     run = simulate(c, distribution=distribution)
-    write_run(run, out, figures=figures)
+    if extra_summary:
+        run.extra.setdefault("summary", {}).update(extra_summary)
+    write_run(run, out, figures=figures, extra_files=extra_files)
     print_peaks(run)
-    console.print(f"wrote {out}/ (trajectory.csv, summary.json{', displacement.png, torque.png' if figures else ''})")
+    console.print(f"wrote {out}/")
+    return run
 
 
 def apply_move_options(c, *, rate=None, duration=None, path=None):
