@@ -3,7 +3,10 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: venv run test bench clean
+.PHONY: venv run test bench clean browser
+
+# Debian's chromium for the report's browser tests (tests/test_report.py); skipped when present
+CHROMIUM := /usr/bin/chromium
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -14,9 +17,21 @@ $(STAMP): pyproject.toml
 venv: $(STAMP)
 
 run: $(STAMP)
-	$(BIN)/wingalign simulate --out out/paper-2009
+	$(BIN)/wingalign simulate --out out/paper-2009 --report
 
-test: $(STAMP)
+browser:
+	@if [ -x $(CHROMIUM) ]; then :; \
+	elif [ "$$(id -u)" != 0 ] || ! command -v apt-get >/dev/null 2>&1; then \
+	  echo "note: $(CHROMIUM) is missing and cannot be installed here (needs root and apt-get): the browser tests skip (they fail when CI is set)"; \
+	else \
+	  echo "installing Debian's chromium for the browser tests"; \
+	  for i in 1 2 3; do \
+	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null && break; \
+	    echo "apt-get failed (try $$i of 3)"; sleep 10; \
+	  done; \
+	fi
+
+test: $(STAMP) browser
 	$(BIN)/python -m pytest
 
 bench: $(STAMP)

@@ -91,6 +91,7 @@ class _Wing(_Strict):
     ]
     center_of_mass: tuple[Length, Length, Length] = (0.0, 0.0, 0.0)
     mesh: str | None = None  # optional STL/OBJ path (relative to the cell file), for reports
+    mesh_unit: Length = 1.0  # metres per mesh-file unit: "mm" for a mesh drawn in mm
 
 
 class _Base(_Strict):
@@ -100,17 +101,18 @@ class _Base(_Strict):
 
 class _Contact(_Strict):
     normal: tuple[Plain, Plain, Plain] = (0.0, 0.0, 1.0)
-    static_friction: Plain | None = None
-    vacuum_hold: Force | None = None
-    min_press: Force | None = None
-    safety_factor: Plain = 1.0
+    static_friction: Plain | None = None  # missing: no-slip unchecked
+    vacuum_hold: Force = 0.0  # missing: a pad without suction (it can only push)
+    min_press: Force | None = None  # missing: no least compression required
+    safety_factor: Plain = 2.0  # on the cup's hold and friction (vendor practice: >= 2)
 
 
 class _PositionerServo(_Strict):
     kp: tuple[Plain, Plain, Plain] | None = None  # position loop gain, 1/s (P of cascade)
     kv: tuple[Plain, Plain, Plain] | None = None  # velocity loop gain, N*s/m
-    ki: tuple[Plain, Plain, Plain] | None = None  # velocity loop integral, N/m
+    ki: tuple[Plain, Plain, Plain] | None = None  # velocity loop integral, N/m (0: no integral)
     viscous: tuple[Damping, Damping, Damping] = (0.0, 0.0, 0.0)
+    # missing: a motor encoder of 2^20 counts per motor turn, lead * reduction / 2^20
     encoder_resolution: tuple[Length, Length, Length] | None = None
 
 
@@ -152,7 +154,7 @@ class _Servo(_Strict):
     period: Time = 1e-3
     contact_stiffness: Stiffness = 5e7
     contact_damping: Damping = 2e4
-    bandwidth: Frequency = 20.0
+    bandwidth: Frequency = 10.0  # of the tuned axes (wingalign.servo.tune_gains)
     feedforward: bool = True
     max_following_error: Length = 1e-3
     max_internal_force: Force = 5000.0
@@ -227,9 +229,11 @@ class Contact:
     """End-effector cups, (N,) or (N, 3); NaN where the cell sets nothing.
 
     normal: (N, 3) unit skin normal at the cup in {M}, pointing into the wing.
-    static_friction: (N,) coefficient. vacuum_hold: (N,) N, pull force of the cup.
-    min_press: (N,) N, least compression wanted. safety_factor: (N,).
-    present: (N,) bool, whether the positioner has a contact table.
+    static_friction: (N,) coefficient (NaN: no-slip unchecked). vacuum_hold: (N,) N,
+    pull force of the cup (0 when the table omits it: a pad that only pushes).
+    min_press: (N,) N, least compression wanted (NaN: none). safety_factor: (N,), >= 1,
+    default 2. present: (N,) bool, whether the positioner has a contact table (all NaN
+    where it has none: the cup is unchecked).
     """
 
     normal: np.ndarray
@@ -242,7 +246,16 @@ class Contact:
 
 @dataclass(frozen=True)
 class ServoSettings:
-    """Servo-simulation settings of the cell (SI). Per-axis gains (N, 3), NaN = auto-tune."""
+    """Servo-simulation settings of the cell (SI), used by :mod:`wingalign.servo`.
+
+    period: servo period, s. contact_stiffness N/m, contact_damping N s/m: the 3D
+    spring-damper joining each end-effector to the wing. bandwidth: Hz, of the gains
+    tuned by ``wingalign.servo.tune_gains``. feedforward: velocity and torque
+    feed-forward on. max_following_error m, max_internal_force N: supervisor limits.
+    stop_time: s, duration of the supervisor's controlled stop.
+    kp (1/s), kv (N s/m), ki (N/m): (N, 3) drive gains, NaN = tuned. viscous: (N, 3)
+    N s/m. encoder_resolution: (N, 3) m (default lead * reduction / 2^20).
+    """
 
     period: float
     contact_stiffness: float
@@ -296,6 +309,7 @@ class Cell:
     move: Move
     servo: ServoSettings
     mesh: str | None = None
+    mesh_unit: float = 1.0
     source: str | None = None
     sha256: str | None = None
     raw: dict = field(default_factory=dict, repr=False, compare=False)
@@ -411,7 +425,8 @@ def _build(f: _CellFile, data: dict, source: str) -> Cell:
     if not np.allclose(I, I.T, rtol=1e-9, atol=1e-12 * max(1.0, np.abs(I).max())):
         raise _err(source, "wing.inertia", data["wing"]["inertia"], "inertia must be symmetric")
     ev = np.linalg.eigvalsh(I)
-    if ev.min() <= 0:
+    # relative: a zero principal moment in turned axes comes out of eigvalsh as +-1e-14
+    if ev.min() <= 1e-9 * np.abs(ev).max():
         raise _err(source, "wing.inertia", data["wing"]["inertia"], f"inertia must be positive definite (eigenvalues {ev.tolist()})")
     if ev[0] + ev[1] < ev[2] * (1 - 1e-9):
         raise _err(source, "wing.inertia", data["wing"]["inertia"], f"principal moments {ev.tolist()} break the triangle inequality: no rigid body has them")
@@ -476,6 +491,7 @@ def _build(f: _CellFile, data: dict, source: str) -> Cell:
         move=move,
         servo=servo,
         mesh=f.wing.mesh,
+        mesh_unit=f.wing.mesh_unit,
         source=source,
         raw=data,
     )
@@ -539,12 +555,14 @@ def _contact(P, data, source, names) -> Contact:
         normal[i] = nv / np.linalg.norm(nv)
         if c.static_friction is not None and not c.static_friction >= 0:
             raise _err(source, key + ".static_friction", raw["static_friction"], "must be >= 0")
-        if c.vacuum_hold is not None and not c.vacuum_hold >= 0:
-            raise _err(source, key + ".vacuum_hold", raw["vacuum_hold"], "must be >= 0")
-        if not c.safety_factor > 0:
-            raise _err(source, key + ".safety_factor", raw["safety_factor"], "must be positive")
+        if not c.vacuum_hold >= 0:
+            raise _err(source, key + ".vacuum_hold", raw["vacuum_hold"], "must be >= 0 (the force the cup can pull with)")
+        if c.min_press is not None and not c.min_press >= 0:
+            raise _err(source, key + ".min_press", raw["min_press"], "must be >= 0 (the least compression wanted)")
+        if not c.safety_factor >= 1:
+            raise _err(source, key + ".safety_factor", raw["safety_factor"], "must be >= 1 (below 1 credits the cup with more than it holds)")
         mu[i] = np.nan if c.static_friction is None else c.static_friction
-        hold[i] = np.nan if c.vacuum_hold is None else c.vacuum_hold
+        hold[i] = c.vacuum_hold
         press[i] = np.nan if c.min_press is None else c.min_press
         sf[i] = c.safety_factor
     return Contact(normal=_ro(normal), static_friction=_ro(mu), vacuum_hold=_ro(hold), min_press=_ro(press), safety_factor=_ro(sf), present=_ro(present).astype(bool))
@@ -560,14 +578,14 @@ def _servo(f, P, data, source, names) -> ServoSettings:
         raise _err(source, "servo.contact_damping", data["servo"]["contact_damping"], "must be >= 0")
     N = len(P)
 
-    def gains(attr):
+    def gains(attr, zero_ok=False):
         a = np.full((N, 3), np.nan)
         for i, p in enumerate(P):
             v = getattr(p.servo, attr)
             if v is not None:
                 for k in range(3):
-                    if not v[k] > 0:
-                        raise _err(source, f"positioner[{i}] ({names[i]}).servo.{attr}[{k}]", data["positioner"][i]["servo"][attr][k], "must be positive")
+                    if not (v[k] >= 0 if zero_ok else v[k] > 0):
+                        raise _err(source, f"positioner[{i}] ({names[i]}).servo.{attr}[{k}]", data["positioner"][i]["servo"][attr][k], "must be >= 0" if zero_ok else "must be positive")
                 a[i] = v
         return _ro(a)
 
@@ -575,7 +593,12 @@ def _servo(f, P, data, source, names) -> ServoSettings:
     if (visc < 0).any():
         i, k = np.argwhere(visc < 0)[0]
         raise _err(source, f"positioner[{i}] ({names[i]}).servo.viscous[{k}]", data["positioner"][i]["servo"]["viscous"][k], "must be >= 0")
-    enc = np.array([p.servo.encoder_resolution if p.servo.encoder_resolution is not None else (1e-6,) * 3 for p in P], dtype=float)
+    enc = np.array(
+        [p.servo.encoder_resolution if p.servo.encoder_resolution is not None else tuple(np.multiply(p.lead, p.reduction) / 2**20) for p in P], dtype=float
+    )
+    if not (enc > 0).all():
+        i, k = np.argwhere(~(enc > 0))[0]
+        raise _err(source, f"positioner[{i}] ({names[i]}).servo.encoder_resolution[{k}]", data["positioner"][i]["servo"]["encoder_resolution"][k], "must be positive")
     return ServoSettings(
         period=s.period,
         contact_stiffness=s.contact_stiffness,
@@ -587,7 +610,7 @@ def _servo(f, P, data, source, names) -> ServoSettings:
         stop_time=s.stop_time,
         kp=gains("kp"),
         kv=gains("kv"),
-        ki=gains("ki"),
+        ki=gains("ki", zero_ok=True),
         viscous=_ro(visc),
         encoder_resolution=_ro(enc),
     )

@@ -98,14 +98,19 @@ def matrix_to_euler313(R, *, reference=None):
         theta = np.where(neg, -theta, theta)
         phi = np.where(neg, phi + np.pi, phi)
         psi = np.where(neg, psi + np.pi, psi)
-    singular = st < 1e-6
+    # phi = atan2(R20, R21) is as good as R's entries allow (error ~ |dR| / sin(theta)),
+    # and any phi reproduces R to ~sin(theta): so only for sin(theta) < 1e-12 is phi
+    # taken from the reference (or 0), keeping the angles exact for R to ~1e-12
+    singular = st < 1e-12
     if reference is not None:
         phi = np.where(singular, ref[..., 0], phi)
     else:
         phi = np.where(singular, 0.0, phi)
-    # psi from the well-defined sum everywhere it is more accurate (small theta)
-    psi_from_total = total - phi
-    psi = np.where(st < 1e-2, psi_from_total, psi)
+    # near theta = 0 only phi + psi is well conditioned, near theta = pi only psi - phi:
+    # R00 - R11 = (1 - ct) cos(psi - phi), R10 + R01 = (1 - ct) sin(psi - phi)
+    diff = np.arctan2(R[..., 1, 0] + R[..., 0, 1], R[..., 0, 0] - R[..., 1, 1])
+    near = st < 1e-2
+    psi = np.where(near & (R[..., 2, 2] > 0), total - phi, np.where(near, phi + diff, psi))
     phi = _wrap(phi)
     psi = _wrap(psi)
     if reference is not None:

@@ -107,7 +107,7 @@ def run_from_forces(cell, motion, jm, P, F_wing, *, distribution_name="min-norm"
         wrench=P,
         distribution=distribution_name,
         motion=motion,
-        extra=extra or {},
+        extra={"friction": bool(friction), **(extra or {})},  # checks re-evaluate with the same model
     )
 
 
@@ -121,14 +121,22 @@ def simulate_numpy(cell, rate: float | None = None, *, friction: bool = True) ->
     return run_from_forces(cell, motion, jm, P, F_wing, W=W, friction=friction)
 
 
-def simulate(cell, rate: float | None = None, *, distribution: str = "min-norm", friction: bool = True) -> Run:
+def simulate(cell, rate: float | None = None, *, distribution: str = "min-norm", friction: bool = True, engine: str = "numba") -> Run:
     """Plan the cell's move and solve inverse kinematics and dynamics at every sample.
 
     cell: a :class:`~wingalign.cell.Cell`. rate: samples per second, Hz (default the
     cell's ``move.rate``). distribution: "min-norm" (the paper, F = W+ P) or "optimal"
     (torque-minimising QP with cup limits, see :mod:`wingalign.optimal`).
+    engine: for "min-norm", "numba" (the fused compiled kernel, :mod:`wingalign.kernel`)
+    or "numpy" (the reference pipeline :func:`simulate_numpy`); equal to roundoff.
     """
+    if engine not in ("numba", "numpy"):
+        raise ValueError(f"simulate: engine must be 'numba' or 'numpy', got {engine!r}")
     if distribution == "min-norm":
+        if engine == "numba":
+            from .kernel import run_kernel
+
+            return run_kernel(cell, rate, friction=friction)
         return simulate_numpy(cell, rate, friction=friction)
     if distribution == "optimal":
         from .optimal import simulate_optimal

@@ -32,6 +32,7 @@ __all__ = [
     "sample_times",
     "plan_move",
     "plan",
+    "continuous_euler313",
     "QUINTIC_PEAK_SPEED",
     "QUINTIC_PEAK_ACCEL",
     "QUINTIC_PEAK_ACCEL_S",
@@ -134,14 +135,45 @@ def plan(start, target, duration: float, t, *, path: str = "euler313") -> WingMo
 def _euler_along(R, first):
     """Euler angles along a sampled rotation path, continuous in time.
 
-    R: (T, 3, 3); first: (3,) rad, the start's angles (they choose the branch of theta's
-    sign and phi at a singular sample). Returns (T, 3) rad.
+    R: (T, 3, 3); first: (3,) rad, the start's angles (they choose the first sample's
+    branch of theta's sign and phi at a singular sample). Returns (T, 3) rad, see
+    :func:`continuous_euler313`.
     """
     ref = np.broadcast_to(np.asarray(first, dtype=float), (len(R), 3))
-    ang = matrix_to_euler313(R, reference=ref)
-    ang[:, 0] = np.unwrap(ang[:, 0])
-    ang[:, 2] = np.unwrap(ang[:, 2])
-    return ang
+    return continuous_euler313(matrix_to_euler313(R, reference=ref))
+
+
+def continuous_euler313(angles):
+    """The representation of a sampled Euler-313 path that is continuous in time.
+
+    angles: (T, 3) rad, (phi, theta, psi) of each sample on any branch. Every rotation
+    has two Euler-313 branches, (phi, theta, psi) and (phi + pi, -theta, psi + pi), plus
+    2 pi turns of phi and psi. Between consecutive samples the branch is switched where
+    that brings them closer (this happens where the path crosses theta = 0, where the
+    branches meet: without it phi and psi would jump by pi there), then phi and psi are
+    unwrapped. The first sample keeps its branch. Returns (T, 3) rad.
+    """
+    a = np.array(angles, dtype=float)
+    if len(a) > 1:
+        d_same = _branch_gap(a[:-1], a[1:])
+        flipped = a[1:] + np.array([np.pi, 0.0, np.pi])
+        flipped[:, 1] = -a[1:, 1]
+        d_flip = _branch_gap(a[:-1], flipped)
+        # the gap between i and i+1 does not depend on whether both are flipped, so the
+        # switches are independent: a sample is flipped after an odd number of them
+        odd = (np.cumsum(d_flip < d_same) % 2).astype(bool)
+        a[1:][odd] = flipped[odd]
+    a[:, 0] = np.unwrap(a[:, 0])
+    a[:, 2] = np.unwrap(a[:, 2])
+    return a
+
+
+def _branch_gap(a, b):
+    """Squared distance of Euler angles (..., 3) with phi, psi differences wrapped."""
+    d = b - a
+    d[..., 0] = (d[..., 0] + np.pi) % (2 * np.pi) - np.pi
+    d[..., 2] = (d[..., 2] + np.pi) % (2 * np.pi) - np.pi
+    return (d**2).sum(-1)
 
 
 def plan_move(move, rate: float | None = None) -> WingMotion:

@@ -51,6 +51,10 @@ def _parse(text: str, kind: str) -> float:
     except Exception as exc:  # pint raises several exception types
         raise UnitError(f"cannot read {text!r} as a quantity ({exc})") from None
     target = KINDS[kind]
+    if kind in ("angular_speed", "angle") and isinstance(q, pint.Quantity) and _angle_free(q):
+        # pint counts the radian as dimensionless: "50 Hz" would silently become 50 rad/s
+        # (not 2 pi x 50) and "3 1/s" 3 rad/s. Demand an explicit angle unit.
+        raise UnitError(f"{text!r} has no angle unit: write an {kind.replace('_', ' ')} with rad, deg, rev or rpm (e.g. {_EXAMPLE[kind]})")
     if not isinstance(q, pint.Quantity):
         value = float(q)
     else:
@@ -58,8 +62,21 @@ def _parse(text: str, kind: str) -> float:
             value = float(q.to(target).magnitude) if target else float(q.to("").magnitude)
         except pint.DimensionalityError:
             want = target or "a plain number"
-            raise UnitError(f"{text!r} is not a {kind.replace('_', ' ')} (expected a unit convertible to {want})") from None
+            word = kind.replace("_", " ")
+            raise UnitError(f"{text!r} is not {'an' if word[0] in 'aeiou' else 'a'} {word} (expected a unit convertible to {want})") from None
     return value
+
+
+_EXAMPLE = {"angular_speed": "'3000 rpm', '314 rad/s'", "angle": "'0.5 deg', '0.01 rad'"}
+_ANGLE_UNITS = ("radian", "degree", "revolution", "turn", "arcminute", "arcsecond", "gradian", "revolutions_per_minute", "revolutions_per_second", "cycle")
+
+
+def _angle_free(q) -> bool:
+    """True when a quantity's units carry a time or other dimension but name no angle."""
+    names = [str(u) for u in q.unit_items()] if hasattr(q, "unit_items") else [str(u) for u in q._units]
+    if not names:
+        return False  # plain number: SI, rad or rad/s
+    return not any(any(a in n for a in _ANGLE_UNITS) for n in names)
 
 
 def to_si(value, kind: str) -> float:

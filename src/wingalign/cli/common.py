@@ -8,6 +8,7 @@ from typing import Optional
 
 import typer
 from rich.console import Console
+from rich.markup import escape
 
 from ..errors import InputError
 
@@ -28,7 +29,9 @@ CellArg = typer.Argument(None, help="Cell file (TOML). Default: the built-in pap
 
 def fail(message: str, code: int = 2):
     """Print ``message`` on stderr and exit with ``code`` (2: bad input)."""
-    err_console.print(f"[bold red]error:[/] {message}", highlight=False, soft_wrap=True)
+    # escape: a message quotes user values such as "[inf, 1.0]" or a path "cells/[draft]/",
+    # which rich would otherwise take for markup tags and silently drop
+    err_console.print(f"[bold red]error:[/] {escape(message)}", highlight=False, soft_wrap=True)
     raise typer.Exit(code)
 
 

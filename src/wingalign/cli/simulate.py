@@ -44,18 +44,21 @@ def simulate_cmd(
     path: Optional[str] = typer.Option(None, help="Orientation path: euler313 (the paper) or geodesic."),
     distribution: str = typer.Option("min-norm", help="Force distribution: min-norm (the paper) or optimal."),
     figures: bool = typer.Option(True, help="Write displacement.png and torque.png."),
+    report: bool = typer.Option(False, "--report", help="Also write report.html (plots, 3D animation, summary)."),
 ):
     """Plan the move, solve inverse kinematics and dynamics at every sample, write the results."""
     c = load_cell_arg(cell)
     c = apply_move_options(c, rate=rate, duration=duration, path=path)
-    run_and_write(c, out, distribution=distribution, figures=figures)
+    run_and_write(c, out, distribution=distribution, figures=figures, report=report)
 
 
-def run_and_write(c, out: Path, *, distribution: str = "min-norm", figures: bool = True, extra_files=None, extra_summary=None):
+def run_and_write(c, out: Path, *, distribution: str = "min-norm", figures: bool = True, extra_files=None, extra_summary=None, report=False, report_options=None):
     """Simulate cell ``c`` and write its results folder atomically; print the peaks.
 
     Shared by ``simulate`` and ``plan``. extra_files: callable(tmp_folder) that writes
     more files into the same atomic folder. extra_summary: dict merged into summary.json.
+    report: also write report.html (after extra_files, so it shows what they wrote);
+    report_options: keyword options of :func:`wingalign.report.build_report`.
     Returns the :class:`~wingalign.simulate.Run`.
     """
     from ..results import write_run
@@ -66,6 +69,10 @@ def run_and_write(c, out: Path, *, distribution: str = "min-norm", figures: bool
     run = simulate(c, distribution=distribution)
     if extra_summary:
         run.extra.setdefault("summary", {}).update(extra_summary)
+    if report:
+        from .report import report_files
+
+        extra_files = report_files(run, out, extra_files, **(report_options or {}))
     write_run(run, out, figures=figures, extra_files=extra_files)
     print_peaks(run)
     console.print(f"wrote {out}/")

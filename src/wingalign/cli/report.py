@@ -1,0 +1,70 @@
+"""``wingalign report``: simulate the cell's move and write DIR/report.html with the results.
+
+The page is written in the same atomic folder write as ``simulate``'s files (via
+:func:`~wingalign.cli.simulate.run_and_write`); ``simulate --report`` and ``plan --report``
+do the same through :func:`report_files`.
+"""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Optional
+
+import typer
+from rich.progress import BarColumn, Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
+
+from .common import CellArg, app, console, fail, handles_input_errors, load_cell_arg
+
+__all__ = ["report_cmd", "report_files"]
+
+_STEPS = 6  # the progress callbacks of wingalign.report.write_report
+
+
+def report_files(run, out, extra_files=None, **options):
+    """A callable(tmp_folder) for :func:`~wingalign.results.write_run`: runs ``extra_files`` first
+    (e.g. the plan's measurement.json), then writes report.html with a rich progress bar.
+
+    options: keyword options of :func:`wingalign.report.build_report` (frames, exaggerate...).
+    """
+
+    def write(tmp: Path) -> None:
+        from ..report import write_report
+
+        if extra_files is not None:
+            extra_files(tmp)
+        with Progress(SpinnerColumn(), TextColumn("report: {task.description}"), BarColumn(), TimeElapsedColumn(), console=console, transient=False) as prog:
+            task = prog.add_task("starting", total=_STEPS)
+
+            def step(description: str) -> None:
+                prog.update(task, description=description, advance=1)
+
+            write_report(run, tmp, out=out, progress=step, **options)
+            prog.update(task, description="done", completed=_STEPS)
+
+    return write
+
+
+@app.command("report")
+@handles_input_errors
+def report_cmd(
+    cell: Optional[Path] = CellArg,
+    out: Path = typer.Option(Path("out/report"), "--out", "-o", help="Results folder (written atomically); gets report.html and simulate's files."),
+    rate: Optional[float] = typer.Option(None, help="Samples per second (Hz); default the cell's move.rate."),
+    duration: Optional[float] = typer.Option(None, help="Move duration (s); default the cell's move.duration."),
+    path: Optional[str] = typer.Option(None, help="Orientation path: euler313 (the paper) or geodesic."),
+    distribution: str = typer.Option("min-norm", help="Force distribution: min-norm (the paper) or optimal."),
+    figures: bool = typer.Option(True, help="Write displacement.png and torque.png too."),
+    frames: int = typer.Option(100, help="Frames of the 3D animation (the samples are subsampled evenly)."),
+    exaggerate: float = typer.Option(1.0, help="Display factor on the wing's motion in the 3D view (1 = true motion)."),
+):
+    """Simulate the move and write report.html: 3D animation, per-axis plots with limits, summary, provenance."""
+    if frames < 2:
+        fail(f"--frames = {frames!r}: need at least 2 frames")
+    if not (math.isfinite(exaggerate) and exaggerate > 0):
+        fail(f"--exaggerate = {exaggerate!r}: must be a positive factor")
+    from .simulate import apply_move_options, run_and_write
+
+    c = load_cell_arg(cell)
+    c = apply_move_options(c, rate=rate, duration=duration, path=path)
+    run_and_write(c, out, distribution=distribution, figures=figures, report=True, report_options={"frames": frames, "exaggerate": exaggerate})
+    console.print(f"report: {out / 'report.html'}")
