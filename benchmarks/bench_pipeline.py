@@ -7,7 +7,8 @@ load, warm-up) excluded. The machine's cores may be shared: the minimum is print
 Measures, for the paper's case at 1 kHz (20,001 samples):
   * the numpy pipeline (simulate_numpy) and the kernel (serial / threaded / simulate());
   * the kernel's per-sample rate, and its compute with the outputs already allocated;
-  * for scale, the cost of writing all the outputs once (allocate + fill);
+  * for scale, the cost of writing all the outputs once (allocate + fill; into reused
+    heap memory, as in repeated calls, and into fresh pages);
   * the geodesic path;
   * 10,000 different moves of 201 samples (simulate_many);
   * peak memory (tracemalloc) at 10k and 100k samples: linear in samples;
@@ -16,6 +17,7 @@ Measures, for the paper's case at 1 kHz (20,001 samples):
 """
 from __future__ import annotations
 
+import mmap
 import os
 import subprocess
 import sys
@@ -74,19 +76,19 @@ def peak_memory(f):
     return peak
 
 
-def first_call_cost(cache_dir: str | None) -> tuple[float, float]:
-    """(import s, first kernel calls s) in a fresh process; cache_dir: NUMBA_CACHE_DIR
+def first_call_cost(code: str, cache_dir: str | None) -> float:
+    """Seconds of `code` (after the imports) in a fresh process; cache_dir: NUMBA_CACHE_DIR
     (an empty folder = cold compile) or None (the package's __pycache__)."""
-    code = (
-        "import time; t0 = time.perf_counter(); import wingalign.kernel as k; t1 = time.perf_counter();"
-        "w = k.warm_up(); print(t1 - t0, w)"
+    prog = (
+        "import time, wingalign, wingalign.kernel as k\n"
+        "cell = wingalign.load_cell(None)\n"
+        f"t0 = time.perf_counter()\n{code}\nprint(time.perf_counter() - t0)"
     )
     env = dict(os.environ)
     if cache_dir is not None:
         env["NUMBA_CACHE_DIR"] = cache_dir
-    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True).stdout
-    a, b = out.split()
-    return float(a), float(b)
+    out = subprocess.run([sys.executable, "-c", prog], env=env, capture_output=True, text=True, check=True).stdout
+    return float(out.split()[-1])
 
 
 def main() -> None:
@@ -97,6 +99,7 @@ def main() -> None:
     threads = numba.get_num_threads()
     print(f"wingalign inverse pipeline, paper case, {T} samples (1 kHz x 20 s), N = {N}; "
           f"numba {numba.__version__} ({threads} threads), numpy {np.__version__}")
+    print(f"  load average at start: {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores (other processes skew the medians)")
     kernel.warm_up()
     print(f"  {'':<52s} {'median ms':>10s} {'min ms':>10s}")
 
@@ -109,7 +112,7 @@ def main() -> None:
         res[par] = med
         row(label, med, mn, f"{T / med / 1e6:.2f} M samples/s, {med / T * 1e9:.0f} ns/sample")
     med, mn = timeit(lambda: simulate(cell, rate), 200)
-    row("simulate(cell, 1000) (default engine)", med, mn, f"{numpy_med / med:.0f}x the numpy path")
+    row("simulate(cell, 1000) (default: kernel, serial)", med, mn, f"{numpy_med / med:.0f}x faster than the numpy path")
 
     args = prealloc_args(cell, rate)
     med, mn = timeit(lambda: kernel._samples(0, T, *args), 200)
@@ -125,17 +128,17 @@ def main() -> None:
         return b
 
     med, mn = timeit(write_block, 200)
-    row(f"for scale: allocate + write all outputs once, 1 block", med, mn, f"{nbytes / 1e6:.1f} MB")
-    shapes = [(T,)] + [(T, 6)] * 4 + [(T, 3, 3), (T, 3), (T, 3), (T,)] + [(T, N, 3)] * 8
+    row("for scale: allocate + write all outputs once (1 block)", med, mn, f"{nbytes / 1e6:.1f} MB, heap memory reused")
 
-    def write_separate():
-        arrs = [np.empty(s) for s in shapes]
-        for a in arrs:
-            a.fill(1.0)
-        return arrs
+    def write_fresh():
+        mm = mmap.mmap(-1, nbytes)  # new anonymous pages: every page faults on first write
+        b = np.frombuffer(mm, dtype=float)
+        b.fill(1.0)
+        del b
+        mm.close()
 
-    med, mn = timeit(write_separate, 50)
-    row("for scale: the same as 17 separate arrays", med, mn, "(fresh pages: why the kernel uses one block)")
+    med, mn = timeit(write_fresh, 50)
+    row("for scale: the same into fresh pages (mmap)", med, mn, "(the first call's situation)")
 
     geo = cell.with_move(path="geodesic")
     med, mn = timeit(lambda: simulate_numpy(geo, rate), 15)
@@ -171,11 +174,15 @@ def main() -> None:
     print(f"    kernel peak ratio 100k / 10k samples: {ratio:.2f} (linear: 10.0)")
 
     # first-call cost
-    with tempfile.TemporaryDirectory() as d:
-        imp, cold = first_call_cost(d)
-    imp2, warm = first_call_cost(None)
-    print(f"  first calls of every kernel signature (fresh process): compile with an empty cache {cold:.1f} s; "
-          f"load from the disk cache {warm:.2f} s (import of wingalign.kernel {imp2:.2f} s)")
+    first = {}
+    for label, code in (("simulate(cell)", "wingalign.simulate(cell)"), ("every kernel signature (warm_up)", "k.warm_up()")):
+        with tempfile.TemporaryDirectory() as d:
+            cold = first_call_cost(code, d)
+        warm = first_call_cost(code, None)
+        first[label] = (cold, warm)
+        print(f"  first call of {label} in a fresh process: {cold:.2f} s with an empty cache (JIT compile), "
+              f"{warm:.2f} s from the disk cache")
+    print(f"  load average at end: {os.getloadavg()[0]:.2f}")
     print(f"  target: <= 4 ms for {T} samples -> serial {res[False] * 1e3:.2f} ms, threaded {res[True] * 1e3:.2f} ms")
 
 

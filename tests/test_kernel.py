@@ -40,32 +40,35 @@ def _friction_unambiguous(run):
     return np.all((np.abs(v) > 1e-9) | (v == 0.0), axis=(1, 2))
 
 
-def _well_conditioned_euler(ref, margin=2):
-    """Samples of a geodesic path whose Euler output is well conditioned: |sin theta| >
-    1e-4 here and at the `margin` neighbours each side (Ud, Udd are central differences
-    of differences). Near theta = 0 only phi + psi is defined, and the individual angles
-    of two R equal to 1e-16 may differ by 1e-16 / |sin theta|."""
-    good = np.abs(np.sin(ref.U[:, 4])) > 1e-4
-    out = good.copy()
+def _euler_roundoff_bound(ref, margin=2):
+    """(T,) rad: how far the Euler angles of two rotation matrices equal to roundoff may
+    lie apart. Near theta = 0 only phi + psi is defined: an error of ~1e-16 in R moves phi
+    and psi by ~1e-16 / |sin theta|. Bounded with a margin (1e-14 / |sin theta|) and taken
+    as the worst over `margin` neighbours each side (Ud, Udd are central differences of
+    differences)."""
+    d = 1e-14 / np.maximum(np.abs(np.sin(ref.U[:, 4])), 1e-300)
+    out = d.copy()
     for s in range(1, margin + 1):
-        out[s:] &= good[:-s]
-        out[:-s] &= good[s:]
+        out[s:] = np.maximum(out[s:], d[:-s])
+        out[:-s] = np.maximum(out[:-s], d[s:])
     return out
 
 
 def _assert_geodesic_euler_agree(k, ref, rtol):
     """The Euler output of a geodesic path: it names the same rotation everywhere and
-    equals the reference wherever it is well conditioned."""
+    equals the reference up to the angles' own conditioning (numerical derivatives for
+    Ud, Udd: divided by dt and dt^2)."""
     # as well as the reference's own angles do (at an exact singularity, st < 1e-12, the
     # angles reproduce R only to ~1e-12 whatever the engine)
     own = np.abs(euler313_to_matrix(ref.U[:, 3:]) - ref.motion.R).max()
     assert np.abs(euler313_to_matrix(k.U[:, 3:]) - ref.motion.R).max() <= own + 1e-13
-    good = _well_conditioned_euler(ref)
-    for name in ("U", "Ud", "Udd"):
+    delta = _euler_roundoff_bound(ref)[:, None]
+    dt = ref.t[1] - ref.t[0] if len(ref.t) > 1 else 1.0
+    for name, amp in (("U", 1.0), ("Ud", 2.0 / dt), ("Udd", 4.0 / dt**2)):
         a, b = getattr(k.motion, name), getattr(ref.motion, name)
         assert _rel_err(a[:, :3], b[:, :3]) <= rtol, name
-        if good.any():
-            assert _rel_err(a[good, 3:], b[good, 3:], np.abs(b[:, 3:]).max()) <= 1e-10, ("euler " + name, _rel_err(a[good, 3:], b[good, 3:]))
+        tol = rtol * np.abs(b[:, 3:]).max() + amp * delta
+        assert np.all(np.abs(a[:, 3:] - b[:, 3:]) <= tol), ("euler " + name, (np.abs(a[:, 3:] - b[:, 3:]) / tol).max())
     assert k.U is k.motion.U
 
 
@@ -194,7 +197,7 @@ def random_cells(draw):
     return make_cell(d), draw(st.booleans())
 
 
-@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=int(__import__("os").environ.get("KW_EXAMPLES", 40)), deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(random_cells())
 def test_random_cells_match_numpy(case):
     cell, friction = case

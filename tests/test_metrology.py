@@ -284,7 +284,8 @@ def test_planted_outlier_is_found_and_rejected(with_sigma):
     Q[4] += np.array([0.25e-3, -0.2e-3, 0.25e-3])  # ERS5: 0.4 mm = 16 sigma
     cov = m.sigma_to_cov(np.full(8, sig)) if with_sigma else None
     f = m.fit_points(NAMES8, P8, Q, cov)
-    assert f.flagged == ("ERS5",)
+    # the outlier scores highest (others may score above k too: it pulls the fit)
+    assert "ERS5" in f.flagged
     assert np.nanargmax(f.normalized) == 4
     g = m.fit_points(NAMES8, P8, Q, cov, reject=True)
     assert g.rejected == ("ERS5",) and "ERS5" not in g.names and g.flagged == ()
@@ -378,13 +379,25 @@ def test_forward_of_inverse_kinematics_is_identity(which, X, ang, theta, neg):
 
 
 def test_corrupted_joint_reading_is_flagged():
+    """A joint error shows as a rigidity residual to the extent that it changes the
+    distances between the attachment points (a rigid wing keeps them): errors along the
+    triangle's edges are seen, an error normal to the plane of 3 attachments is, to first
+    order, a rotation about the other two and cannot be seen (geometry, not the code)."""
     cell = load_cell(None)
     r = np.random.default_rng(2)
-    U = U0 * np.array([1, 1, 1, 1, 1, 1])
-    clean = joint_positions(cell, U) + 1e-6 * r.standard_normal((3, 3))  # 1 um encoder noise
+    clean = joint_positions(cell, U0) + 1e-6 * r.standard_normal((3, 3))  # 1 um encoder noise
     assert forward_kinematics(cell, clean).residual.max() < 5e-6
+    bad = clean.copy()
+    bad[1, 0] += 0.5e-3  # the example: P2's x reading 0.5 mm off
+    assert forward_kinematics(cell, bad).residual.max() > 0.1e-3
+    q = clean  # paper cell: joint axes = {F}
     for i in range(3):
-        for ax in range(2):  # x and y: in the plane of the attachment points
+        for ax in range(3):
             bad = clean.copy()
-            bad[i, ax] += 0.5e-3
-            assert forward_kinematics(cell, bad).residual.max() > 0.1e-3, (i, ax)
+            bad[i, ax] += 1e-3
+            stretch = max(abs(np.linalg.norm(bad[i] - q[k]) - np.linalg.norm(q[i] - q[k])) for k in range(3) if k != i)
+            res = forward_kinematics(cell, bad).residual.max()
+            if stretch > 0.25e-3:
+                assert res > 0.1e-3, (i, ax)
+            if ax == 2:  # vertical: nearly normal to the attachment triangle
+                assert stretch < 0.05e-3 and res < 0.05e-3

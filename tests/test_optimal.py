@@ -14,10 +14,11 @@
 from __future__ import annotations
 
 import math
+import tomllib
 
 import numpy as np
 import pytest
-from cells import make_cell, paper_dict, square_cell_dict
+from cells import paper_dict, square_cell_dict
 
 from wingalign import actuators, distribution, dynamics, kinematics, trajectory
 from wingalign.cell import load_cell, parse_cell
@@ -99,12 +100,15 @@ def test_equality_kkt_and_limits_on_the_tight_cell(tight_run):
     assert ("P3", "contact", "no_slip") in {(v["positioner"], v["axis"], v["quantity"]) for v in mn.violations}
 
 
-def test_kkt_with_active_cup_limits():
-    import tomllib
-
+def active_cell():
+    """The tight cell with P3's pad at mu = 0.01 (11 N sideways): the QP must unload it."""
     d = tomllib.loads(TIGHT.read_text())
-    d["positioner"][2]["contact"]["static_friction"] = 0.01  # P3's pad can take 11 N sideways: it must be unloaded
-    c = parse_cell(d)
+    d["positioner"][2]["contact"]["static_friction"] = 0.01
+    return parse_cell(d)
+
+
+def test_kkt_with_active_cup_limits():
+    c = active_cell()
     run = simulate_optimal(c, 20.0)
     sol = run.extra["optimal"]
     assert sol.ok
@@ -135,11 +139,11 @@ def test_agrees_with_clarabel_on_random_instances():
     assert np.isnan(s1.F[~ok]).all()
 
 
-def test_no_feasible_step_lowers_the_actuator_objective():
+def test_no_admissible_step_lowers_the_actuator_objective():
     rng = np.random.default_rng(2)
     c = random_cell(rng)
     R, v, a, P = random_samples(rng, c, 60)
-    sol = distribute_optimal(c, R, v, a, P)
+    sol = distribute_optimal(c, R, v, a, P, cone="exact", solver="clarabel")  # the exact cone, checked below as such
     B = distribution.null_space(dynamics.wrench_matrix(c))
 
     def objective(F, t):
@@ -153,15 +157,15 @@ def test_no_feasible_step_lowers_the_actuator_objective():
         ct = c.contact
         fn = (F * ct.normal).sum(1)
         ft = np.linalg.norm(F - fn[:, None] * ct.normal, axis=1)
-        cap = ct.static_friction / ct.safety_factor * (fn + ct.vacuum_hold) * math.cos(math.pi / 16)  # the pyramid's incircle
+        cap = ct.static_friction / ct.safety_factor * (fn + ct.vacuum_hold)
         return (np.all(fn >= -ct.vacuum_hold / ct.safety_factor) and np.all(ft <= cap) and np.all(np.abs(Fa) <= c.limits.max_force)
                 and np.all(np.abs(tau) <= c.limits.max_torque))
 
     tried = 0
     for t in np.flatnonzero(sol.status == QPStatus.SOLVED):
         J0 = objective(sol.F[t], t)[0]
-        for _ in range(20):
-            step = (B @ rng.normal(size=B.shape[1])).reshape(-1, 3) * 10 ** rng.uniform(-3, 1)
+        for _ in range(40):
+            step = (B @ rng.normal(size=B.shape[1])).reshape(-1, 3) * 10 ** rng.uniform(-4, 0.5)
             F = sol.F[t] + step
             if admissible(F, t):
                 tried += 1
@@ -193,7 +197,8 @@ def test_exact_reduction_with_carriages():
     # c = [m123 a_x, m23 a_y, m3 (a_z + g0)] + J a / k^2, g_i = -A_i^T c_i
     c = _free_cell()
     k = actuators.screw_ratio(c)
-    c = c.replace(torque_weight=1 / k**2)
+    masses = np.array([[110.0, 250.0, 35.0], [60.0, 120.0, 90.0], [200.0, 300.0, 10.0]])  # unequal rods: unequal static loads
+    c = c.replace(torque_weight=1 / k**2, masses=masses)
     run = simulate_optimal(c)
     m = c.masses
     a = run.acceleration
@@ -204,7 +209,7 @@ def test_exact_reduction_with_carriages():
     Wp = distribution.pseudoinverse(W)
     expect = run.wrench @ Wp.T + g - (g @ W.T) @ Wp.T
     np.testing.assert_allclose(run.contact_force_wing.reshape(len(run.t), -1), expect, atol=1e-9 * np.abs(expect).max())
-    assert run.internal_force.max() > 1.0  # the carriages' loads do shift the optimum away from min-norm
+    assert run.internal_force.min() > 10.0  # the carriages' loads do shift the optimum away from min-norm
 
 
 def test_impossible_wrench_is_named_infeasible():
@@ -218,9 +223,10 @@ def test_impossible_wrench_is_named_infeasible():
     assert sol.status_names() == ["INFEASIBLE"] and np.isnan(sol.F).all()
     conf = sol.conflicts[0]
     assert {(d["positioner"], d["quantity"]) for d in conf} == {("P1", "no_slip"), ("P2", "no_slip"), ("P3", "no_slip")}
-    # the least-violating forces are short by 400 N - 0.05 * 4905 N of side capacity, spread over the cups
-    short = 400.0 - 0.05 * c.mass * c.gravity
-    assert sum(d["excess"] for d in conf) == pytest.approx(short, rel=0.02)
+    # the least-violating forces are short by 400 N less the side capacity of the 16-face pyramids,
+    # cos(pi/16) 0.1/2 x 4905 N, spread over the three cups
+    short = 400.0 - math.cos(math.pi / 16) * 0.05 * c.mass * c.gravity
+    assert sum(d["excess"] for d in conf) == pytest.approx(short, rel=0.01)
     np.testing.assert_allclose(sol.relaxed[0].reshape(-1) @ dynamics.wrench_matrix(c).T, P, atol=1e-9 * np.abs(P).max())
     # a feasible one next to it
     ok = distribute_optimal(c, R, v, a, P * np.array([0.1, 1, 1, 1, 1, 1]))
@@ -242,22 +248,24 @@ def test_simulate_optimal_raises_naming_time_and_limits():
     assert {v["quantity"] for v in res.violations} == {"no_slip"}
 
 
-def test_rod_friction_is_relinearised():
+def test_rod_friction_limits_hold_exactly():
+    # mu_z |h_xy| is not affine: the z limits bound it by a 16-gon, so the exact forces hold
     d = paper_dict()
     for p in d["positioner"]:
         p["friction"] = [0.02, 0.02, 0.2]
-        p["max_force"] = ["3000 N", "3000 N", "2400 N"]
+        p["max_force"] = ["3000 N", "3000 N", "2636 N"]  # the min-norm P3 z force peaks at 2637.8 N
     c = parse_cell(d)
+    assert np.abs(simulate_numpy(c).force[..., 2]).max() > 2637
     run = simulate_optimal(c)
     sol = run.extra["optimal"]
-    assert sol.passes > 1
+    assert sol.ok and sol.passes > 1 and (sol.lam > 1e-12).any(axis=1).sum() > 50
     # the run's axial forces come from actuators.py with the exact |h_xy|: the limit holds on them
-    assert np.abs(run.force[..., 2]).max() <= 2400 * (1 + 1e-9)
+    assert np.abs(run.force[..., 2]).max() <= 2636 * (1 + 1e-12)
     assert check_run(run, refine=False).feasible
 
 
 def test_pyramid_tends_to_the_exact_cone():
-    c = load_cell(TIGHT)
+    c = active_cell()
     motion = trajectory.plan_move(c.move, 2.0)  # 41 samples
     jm = kinematics.inverse_kinematics(c, motion)
     P = dynamics.required_wrench(c, motion)
@@ -270,19 +278,62 @@ def test_pyramid_tends_to_the_exact_cone():
     Jx = s.qp.objective(s.z)
     assert s.ok
     # inscribed pyramids are inside the cone: their optimum costs more, less so with more faces
-    assert np.all(J[8] >= J[16] * (1 - 1e-9)) and np.all(J[16] >= J[64] * (1 - 1e-9)) and np.all(J[64] >= Jx * (1 - 1e-7))
-    assert np.max((J[64] - Jx) / Jx) < 0.2 * np.max((J[8] - Jx) / Jx)
+    # (pyramids of different face counts are not nested, so only the gap to the cone shrinks)
+    for f in (8, 16, 64):
+        assert np.all(J[f] >= Jx * (1 - 1e-7))
+    gap = {f: np.max((J[f] - Jx) / Jx) for f in J}
+    assert gap[8] > 1e-5 and gap[16] < 0.7 * gap[8] and gap[64] < 0.2 * gap[16]
     with pytest.raises(ValueError, match="at least 8 faces"):
         distribute_optimal(*args, faces=4)
     with pytest.raises(ValueError, match="exact friction cone needs solver='clarabel'"):
         distribute_optimal(*args, cone="exact")
 
 
-def test_build_qp_scales_rows_to_newtons():
+def test_qp_rows_are_the_physical_quantities():
+    # each row, scaled back (x rownorm, + its bound), is the quantity of actuators.py / the cup
     c = load_cell(LIMITS)
     motion = trajectory.plan_move(c.move, 1.0)
     jm = kinematics.inverse_kinematics(c, motion)
     qp = build_qp(c, motion.R, jm.velocity, jm.acceleration, dynamics.required_wrench(c, motion))
-    # every row's gradient in F has unit norm; in z too (B orthonormal)
-    np.testing.assert_allclose(np.linalg.norm(qp.A, axis=-1), 1.0, rtol=1e-12)
     assert qp.A.shape[1] == 3 * (1 + 16 + 2 * 3 + 2 * 3)
+    z = np.random.default_rng(4).normal(size=(len(motion.t), qp.A.shape[2])) * 200
+    F = qp.forces(z)
+    h = kinematics.to_joint(c, np.einsum("tij,tnj->tni", motion.R, F), vector=True)
+    Fa = actuators.axis_forces(c, h, jm.velocity, jm.acceleration)
+    tau = actuators.motor_torques(c, Fa, jm.acceleration)
+    rows = qp.program.rows
+    lhs = (np.einsum("tra,ta->tr", qp.A, z) - qp.b) * qp.rownorm  # quantity - bound, in its unit
+    fn = np.einsum("tnj,nj->tn", F, c.contact.normal)
+    for r in range(len(rows.positioner)):
+        i, ax, q, L = rows.positioner[r], rows.axis[r], rows.quantity[r], rows.limit[r]
+        if q in ("force", "torque"):
+            x = (Fa if q == "force" else tau)[:, i, "xyz".index(ax)]
+            tol = dict(rtol=1e-9, atol=1e-9 * max(1.0, L))
+            assert np.allclose(lhs[:, r] + L, x, **tol) or np.allclose(lhs[:, r] + L, -x, **tol)  # the + and - rows
+        elif q == "min_press":
+            np.testing.assert_allclose(lhs[:, r] - L, -fn[:, i], rtol=1e-12, atol=1e-9)
+    # F = F0 + B z keeps the wrench
+    W = dynamics.wrench_matrix(c)
+    np.testing.assert_allclose(F.reshape(len(motion.t), -1) @ W.T, dynamics.required_wrench(c, motion), atol=1e-9)
+
+
+def test_four_positioners_yawed_bases():
+    # N = 4: six internal-force directions; yawed, offset bases; cups tilted
+    d = square_cell_dict(duration=4.0, rate=5.0)
+    for p, n in zip(d["positioner"], ([0, 0, 1], [0.1, 0, 1], [0, -0.1, 1], [0.05, 0.05, 1])):
+        p["contact"] = {"normal": n, "static_friction": 0.1, "vacuum_hold": "200 N"}
+        p["max_force"] = ["800 N", "800 N", "4000 N"]
+    c = parse_cell(d)
+    run = simulate_optimal(c)
+    sol = run.extra["optimal"]
+    assert sol.ok and sol.z.shape[1] == 6
+    W = dynamics.wrench_matrix(c)
+    np.testing.assert_allclose(run.contact_force_wing.reshape(len(run.t), -1) @ W.T, run.wrench, atol=1e-9 * np.abs(run.wrench).max())
+    jm = kinematics.inverse_kinematics(c, run.motion)
+    ref = distribute_optimal(c, run.motion.R, jm.velocity, jm.acceleration, run.wrench, solver="clarabel")
+    # the objective is flat along internal forces that load the z axes (k_z is 1/50 of k_x): the
+    # interior-point answer wanders there by ~1 mN at equal cost, so compare the cost, and loosely F
+    J, Jref = sol.qp.objective(sol.z), sol.qp.objective(ref.z)
+    np.testing.assert_allclose(J, Jref, rtol=1e-9)
+    assert np.all(J <= Jref * (1 + 1e-12)) and np.abs(ref.F - sol.F).max() < 1e-2
+    assert check_run(run).feasible

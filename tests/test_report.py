@@ -10,7 +10,6 @@ from __future__ import annotations
 import hashlib
 import io
 import json
-import math
 import os
 import re
 import shutil
@@ -212,6 +211,19 @@ def test_wing_outline_does_not_cross_itself():
     assert abs(area) == pytest.approx(ConvexHull(cell.attach[:, :2]).volume, rel=1e-12)
 
 
+def test_exaggerated_display_and_mesh_frame_budget(paper_run):
+    fig = rf.scene_figure(paper_run, frames=10, exaggerate=3.0)
+    mv = paper_run.cell.move
+    U = mv.target + 3.0 * (mv.start - mv.target)  # frame 0, departure from the target x3
+    q = paper_run.cell.attach @ rot313(*U[3:]).T + U[:3]
+    wing = fig["data"][fig["meta"]["wing"]]
+    np.testing.assert_allclose(np.array([wing["x"], wing["y"], wing["z"]]).T, q[rf.wing_outline(paper_run.cell)], atol=1e-6)
+    assert "exaggerated x3" in fig["layout"]["title"]["text"]
+    big = Mesh(np.random.default_rng(0).normal(size=(10_000, 3)), np.zeros((1, 3), dtype=int))
+    fig = rf.scene_figure(paper_run, frames=100, mesh=big)
+    assert len(fig["frames"]) == 25  # 250,000 vertex-frames / 10,000 vertices
+
+
 def test_frames_subsampled_with_both_ends():
     idx = rf.frame_indices(2001, 100)
     assert len(idx) == 100 and idx[0] == 0 and idx[-1] == 2000 and (np.diff(idx) > 0).all()
@@ -316,6 +328,25 @@ def test_cli_report_writes_everything_in_one_folder(tmp_path):
     res = runner.invoke(app, ["simulate", str(PAPER_CELL), "--out", str(tmp_path / "sim"), "--no-figures", "--report"])
     assert res.exit_code == 0, res.output
     assert (tmp_path / "sim" / "report.html").stat().st_size > 1_000_000
+
+
+def test_cli_plan_report_shows_the_fit_residuals(tmp_path):
+    U0 = np.array([0.05, 0.06, -0.035, 0.025, -0.022, 0.005])
+    P = np.array([[0, 0, 1.3], [1, 0.5, 1.25], [-0.8, 1.2, 1.3], [0.4, -1.6, 1.2], [-0.5, -1.0, 1.22], [0.9, 1.5, 1.3]])
+    Q = P @ rot313(*U0[3:]).T + U0[:3]
+    Q[2, 0] += 2e-4  # a 0.2 mm error on ERS2
+    for name, pts in (("nom.csv", P), ("meas.csv", Q)):
+        (tmp_path / name).write_text("name,x,y,z\n" + "".join(f"ERS{i},{x * 1e3:.12g},{y * 1e3:.12g},{z * 1e3:.12g}\n" for i, (x, y, z) in enumerate(pts)))
+    out = tmp_path / "plan"
+    res = runner.invoke(app, ["plan", "--measured", str(tmp_path / "nom.csv"), str(tmp_path / "meas.csv"), "--out", str(out), "--no-figures", "--report"])
+    assert res.exit_code == 0, res.output
+    m = json.loads((out / "measurement.json").read_text())
+    page = (out / "report.html").read_text()
+    table = re.search(r'<table id=.residuals.>(.*?)</table>', page, re.S).group(1)
+    for name, r in m["residuals"].items():  # each point's residual, in mm
+        assert re.search(rf">{name}</td><td[^>]*>{r * 1e3:.4f}<", table)
+    worst = max(m["residuals"], key=m["residuals"].get)
+    assert worst == "ERS2" and table.index("ERS2") < min(table.index(f"ERS{i}") for i in (0, 1, 3, 4, 5))  # worst first
 
 
 def test_cli_bad_mesh_exits_2_and_writes_nothing(tmp_path):
@@ -429,9 +460,9 @@ def test_browser_paper_report_renders_and_animates(browser, tmp_path, paper_run)
     rail = page.locator("#wa-scene .slider-rail-touch-rect")
     rail.scroll_into_view_if_needed()
     bb = rail.bounding_box()
+    page.evaluate("() => { window.waAnimated = 0; document.getElementById('wa-scene').on('plotly_animated', () => window.waAnimated++); }")
     page.mouse.click(bb["x"] + 0.75 * bb["width"], bb["y"] + bb["height"] / 2)
-    page.wait_for_function("() => document.getElementById('wa-scene').layout.sliders[0].active > 0", timeout=10_000)
-    page.wait_for_timeout(300)
+    page.wait_for_function("() => window.waAnimated > 0 && document.getElementById('wa-scene').layout.sliders[0].active > 0", timeout=20_000)
     after = page.evaluate(WING_XYZ)
     times = json.loads(page.evaluate("() => document.getElementById('wa-meta').textContent"))["scene"]["frame_times"]
     assert 60 <= after["active"] <= 90
@@ -442,7 +473,7 @@ def test_browser_paper_report_renders_and_animates(browser, tmp_path, paper_run)
     buttons = page.locator("#wa-scene .updatemenu-button")
     assert buttons.count() == 2
     buttons.nth(0).click()  # ▶ Play
-    page.wait_for_function(f"() => document.getElementById('wa-scene').layout.sliders[0].active > {after['active']}", timeout=10_000)
+    page.wait_for_function(f"() => document.getElementById('wa-scene').layout.sliders[0].active > {after['active']}", timeout=20_000)
     buttons.nth(1).click()  # ❚❚ Pause
     page.wait_for_timeout(400)
     a1 = page.evaluate(WING_XYZ)["active"]

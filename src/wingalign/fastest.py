@@ -190,7 +190,6 @@ def fastest_duration(cell, *, distribution: str = "min-norm", friction: bool = T
     per = per_limit_durations(cell, ref, friction=friction)
     if distribution != "min-norm":  # the force-dependent estimates are the minimum-norm forces'
         per = [d for d in per if d["quantity"] not in checks.FORCE_QUANTITIES]
-    kin = [d["duration_s"] for d in per if d["quantity"] in ("speed", "accel", "motor_speed")]
     est = max([d["duration_s"] for d in per if math.isfinite(d["duration_s"])], default=0.0)
     T_hi = est * (1 + 1e-9) if est > 0 else T0
     m_hi = margin(T_hi)
@@ -199,8 +198,7 @@ def fastest_duration(cell, *, distribution: str = "min-norm", friction: bool = T
         m_hi = margin(T_hi)
         if T_hi > T0 * 1e6:  # cannot happen when standstill is admissible; guard anyway
             return FastestResult("NO_DURATION", None, None, rest.tightest, broken_at_rest=rest.violations, evaluations=count[0], distribution=distribution)
-    floor = max(kin, default=0.0)
-    T_lo = max(T_hi * (1 - 1e-3), floor * (1 - 1e-9)) if T_hi * (1 - 1e-3) > floor else T_hi / 2
+    T_lo = T_hi * (1 - 1e-3)  # the estimate is close: bracket tightly, widen while still admissible
     m_lo = margin(T_lo)
     while m_lo >= 0:
         T_lo /= 2.0

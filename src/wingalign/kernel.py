@@ -37,13 +37,10 @@ from .actuators import SPEED_DEADBAND
 from .errors import InputError
 from .rotations import euler313_to_matrix, matrix_to_rotvec
 
-__all__ = ["run_kernel", "simulate_many", "MoveBatch", "BATCH_OUTPUTS", "warm_up", "PARALLEL_MIN_SAMPLES"]
+__all__ = ["run_kernel", "simulate_many", "MoveBatch", "BATCH_OUTPUTS", "warm_up"]
 
 #: quantities :func:`simulate_many` can return, each (M, T, N, 3)
 BATCH_OUTPUTS = ("joint", "displacement", "velocity", "acceleration", "force", "torque", "contact_force")
-
-#: below this many samples the serial driver is used (threads cost more than they save)
-PARALLEL_MIN_SAMPLES = 4096
 
 _DB = SPEED_DEADBAND
 
@@ -53,7 +50,7 @@ _MV_LEN = 25
 # Layout of the body row ``body``: 0: m_B, 1: g0, 2..4: c (com in {M}), 5..13: I_B row-major
 _BODY_LEN = 14
 # Layout of the per-positioner rows ``pos`` (N, 20):
-#   0..2 r_i - 0 (attach in {M}), 3..5 b_i, 6 cos(gamma), 7 sin(gamma), 8 m1+m2+m3, 9 m2+m3,
+#   0..2 r_i (attach in {M}), 3..5 b_i, 6 cos(gamma), 7 sin(gamma), 8 m1+m2+m3, 9 m2+m3,
 #   10 m3, 11..13 mu, 14..16 k = l eta / 2 pi, 17..19 J / k
 _POS_LEN = 20
 
@@ -393,19 +390,11 @@ def _move_rows(starts, targets, durations, geodesic: bool) -> np.ndarray:
 
 
 def _cell_constants(cell):
-    """W+ (3N, 6), null-space basis B (3N, 3N-6), body row, positioner rows, W."""
+    """(W (6, 3N), W+ (3N, 6), null-space basis B (3N, 3N-6), body row, positioner rows)."""
     W = dynamics.wrench_matrix(cell)
     Wp = np.ascontiguousarray(distribution.pseudoinverse(W))
     B = np.ascontiguousarray(distribution.null_space(W))
-    if B.shape[1] == 0:  # N = 2 cannot occur (a cell has N >= 3); keep a valid 2-D array
-        B = np.zeros((3 * cell.n, 0))
     return W, Wp, B, _body_row(cell), _pos_rows(cell)
-
-
-def _use_parallel(parallel, work: int) -> bool:
-    if parallel is None:
-        return numba.get_num_threads() > 1 and work >= PARALLEL_MIN_SAMPLES
-    return bool(parallel)
 
 
 # ---------------------------------------------------------------------------
@@ -413,22 +402,24 @@ def _use_parallel(parallel, work: int) -> bool:
 # ---------------------------------------------------------------------------
 
 
-def run_kernel(cell, rate: float | None = None, *, friction: bool = True, parallel: bool | None = None):
+def run_kernel(cell, rate: float | None = None, *, friction: bool = True, parallel: bool = False):
     """The min-norm inverse pipeline of ``cell``'s move through the compiled kernel.
 
     cell: a :class:`~wingalign.cell.Cell`. rate: samples per second, Hz (default the
     cell's move.rate). friction: include Coulomb friction (keyword only).
-    parallel: True/False to force the threaded/serial driver; None (default) threads when
-    numba has more than one thread and there are at least PARALLEL_MIN_SAMPLES samples.
+    parallel: split the samples over numba's threads (keyword only; default False: on an
+    idle 2-core machine it halves the time, but when another process holds a core the
+    threaded run waits for it and is several times slower than the serial one, see
+    docs/sections/performance.md).
     Returns a :class:`~wingalign.simulate.Run` equal (to roundoff) to
     :func:`~wingalign.simulate.simulate_numpy`; every array is a view into one block.
     """
-    from .simulate import Run  # late: simulate imports this module
+    from .simulate import Run  # late: simulate.py imports this module (lazily, for now)
 
     move = cell.move
     r = move.rate if rate is None else float(rate)
     if not r > 0:
-        raise ValueError(f"plan_move: rate must be positive, got {rate!r}")
+        raise ValueError(f"run_kernel: rate must be positive (Hz), got {rate!r}")
     if move.path not in ("euler313", "geodesic"):
         raise ValueError(f"plan: path must be 'euler313' or 'geodesic', got {move.path!r}")
     geodesic = move.path == "geodesic"
@@ -455,7 +446,7 @@ def run_kernel(cell, rate: float | None = None, *, friction: bool = True, parall
     args = (t, mv, body, pos, Wp, B, geodesic, bool(friction),
             v["U"], v["Ud"], v["Udd"], v["R"], v["om"], v["omd"], v["P"],
             v["joint"], v["disp"], v["vel"], v["acc"], v["force"], v["torque"], v["hF"], v["fM"], internal)
-    if _use_parallel(parallel, T):
+    if parallel and T > 1:
         _drive_parallel(numba.get_num_threads(), *args)
     else:
         _samples(0, T, *args)
@@ -527,7 +518,7 @@ class MoveBatch:
 
 
 def simulate_many(cell, starts, targets, durations, samples: int, *, path: str | None = None, friction: bool = True,
-                  outputs=("joint", "force", "torque"), parallel: bool | None = None) -> MoveBatch:
+                  outputs=("joint", "force", "torque"), parallel: bool = False) -> MoveBatch:
     """The min-norm inverse pipeline for M different moves of one cell, vectorised across moves.
 
     starts, targets: (M, 6) postures [px, py, pz (m), phi, theta, psi (rad)], Euler 313.
@@ -572,7 +563,7 @@ def simulate_many(cell, starts, targets, durations, samples: int, *, path: str |
     dummy = np.empty((0, T, N, 3))
     arrays = [np.empty((M, T, N, 3)) if w else dummy for w in want]
     if M:
-        if _use_parallel(parallel, M * T):
+        if parallel:
             nchunks = min(M, 8 * numba.get_num_threads())
             _batch_parallel(nchunks, T, mvs, body, pos, Wp, B, path == "geodesic", bool(friction), want, *arrays)
         else:

@@ -55,6 +55,7 @@ __all__ = [
     "perturbation",
     "fit_points",
     "register",
+    "registered_fit",
     "closest_euler313",
     "small_euler313",
     "euler313_covariance",
@@ -288,6 +289,16 @@ def _whitener(W):
     return np.swapaxes(np.linalg.cholesky(W), -1, -2)
 
 
+def _diagonal(W):
+    """Per-axis weights (K, 3) if W (K, 3, 3) is shared and diagonal, else None."""
+    if W.ndim != 3:
+        return None
+    d = np.einsum("kii->ki", W)
+    if np.array_equal(W, np.einsum("ki,ij->kij", d, np.eye(3))):
+        return d
+    return None
+
+
 def _normal(P, Q, L, R, X):
     """Gauss-Newton normal equations in delta coordinates, from whitened residuals.
 
@@ -313,6 +324,65 @@ def _cost(P, Q, L, R, X):
     e = Q - np.einsum("sij,kj->ski", R, P) - X[:, None, :]
     we = np.einsum("...kij,skj->ski", L, e)
     return np.einsum("ski,ski->s", we, we)
+
+
+_EPS = np.zeros((3, 3, 3))
+_EPS[0, 1, 2] = _EPS[1, 2, 0] = _EPS[2, 0, 1] = 1.0
+_EPS[0, 2, 1] = _EPS[2, 1, 0] = _EPS[1, 0, 2] = -1.0
+
+
+def _gn_batch(P, Q, w, model: _Model, R, X, prot, *, max_iter: int = 20):
+    """Gauss-Newton for a large batch with shared per-axis weights, O(S) per iteration.
+
+    P (K, 3); Q (S, K, 3); w (K, 3) per-axis weights; start R (S, 3, 3), X (S, 3), prot.
+    The normal equations depend on the data only through moments that are computed once
+    (u_k = R p_k, so sum_k w_kj u_k u_k^T = R (sum_k w_kj p_k p_k^T) R^T, and so on);
+    each iteration then costs O(S), whatever K. For Monte Carlo batches near a known
+    solution; returns R, X, prot, converged (S,) bool (non-converged samples are refit by
+    the caller with :func:`_lm`).
+    """
+    free = model.free
+    nf = int(free.sum())
+    S_ = Q.shape[0]
+    if nf == 0:
+        return R, X, prot, np.ones(S_, dtype=bool)
+    Wsum = w.sum(0)  # (3,)
+    m = np.einsum("kj,kb->jb", w, P)  # m_j = sum_k w_kj p_k
+    M = np.einsum("kj,kb,kd->jbd", w, P, P)  # M_j = sum_k w_kj p_k p_k^T
+    c = np.einsum("kj,skj->sj", w, Q)  # sum_k w_kj q_kj
+    N = np.einsum("kd,kc,skc->sdc", P, w, Q)  # N_dc = sum_k p_kd w_kc q_kc
+    done = np.zeros(S_, dtype=bool)
+    for _ in range(max_iter):
+        Rm = np.einsum("sab,jb->sja", R, m)  # sum_k w_kj (R p_k)_a
+        G = np.einsum("sbe,jef,sdf->sjbd", R, M, R)  # R M_j R^T
+        Gd = np.einsum("sjjd->sjd", G)  # Gd[s, c, b] = (R M_c R^T)[c, b]
+        We = c - np.einsum("sjj->sj", Rm) - Wsum * X  # sum_k W_k e_k
+        RN = np.einsum("sbd,sdc->sbc", R, N)
+        B = RN - np.swapaxes(Gd, -1, -2) - np.einsum("scb,sc->sbc", Rm, X)
+        H = np.zeros((S_, 6, 6))
+        H[:, :3, :3] = np.diag(Wsum)
+        H[:, :3, 3:] = -np.einsum("jbl,sjb->sjl", _EPS, Rm)
+        H[:, 3:, :3] = np.swapaxes(H[:, :3, 3:], -1, -2)
+        H[:, 3:, 3:] = np.einsum("jbi,jdl,sjbd->sil", _EPS, _EPS, G)
+        g = np.empty((S_, 6))
+        g[:, :3] = -We
+        g[:, 3:] = -np.einsum("abc,sbc->sa", _EPS, B)
+        T = model.tangent(prot, R)
+        Hf = (np.swapaxes(T, -1, -2) @ H @ T)[:, free][:, :, free]
+        gf = np.einsum("sji,sj->si", T, g)[:, free]
+        step_f = -np.linalg.solve(Hf, gf[..., None])[..., 0]
+        step = np.zeros((S_, 6))
+        step[:, free] = np.where(done[:, None], 0.0, step_f)
+        X = X + step[:, :3]
+        if model.kind == "local":
+            R = rotvec_to_matrix(step[:, 3:]) @ R
+        else:
+            prot = prot + step[:, 3:]
+            R = model.rotation(prot)
+        done |= np.abs(step_f).max(-1) < 1e-13
+        if done.all():
+            break
+    return R, X, prot, done
 
 
 def _lm(P, Q, W, model: _Model, R, X, prot, *, max_iter: int = 100):
@@ -395,7 +465,14 @@ def solve_rigid(P, Q, weights=None, *, lock=None, start=None, reference=None):
     prot = None
     if model.kind != "local" or model.fixed.any() or _isotropic(W) is None:
         model, R, X, prot = _constrain(model, R, X, reference)
-        R, X, prot, _ = _lm(P, Qb, W, model, R, X, prot)
+        w = _diagonal(W)
+        if Qb.shape[0] >= 64 and w is not None:  # a large batch: moment-based Gauss-Newton
+            R, X, prot, ok = _gn_batch(P, Qb, w, model, R, X, prot)
+            if not ok.all():
+                bad = ~ok
+                R[bad], X[bad], prot[bad], _ = _lm(P, Qb[bad], W, model, R[bad], X[bad], prot[bad])
+        else:
+            R, X, prot, _ = _lm(P, Qb, W, model, R, X, prot)
         _check_euler(model, prot)
     if single:
         return R[0], X[0]
@@ -558,7 +635,8 @@ class Fit:
       when sigma_source is "residuals"). dof: 3K - free parameters.
     normalized: (K,) each point's residual as a sigma-equivalent score (two-sided normal
       quantile of its Mahalanobis distance; NaN where it cannot be tested).
-    flagged: names with normalized > k. rejected: names dropped by rejection, in order.
+    flagged: names with normalized > k. rejected: names dropped by rejection, in order;
+      rejected_at: {name: (distance m, score)} of each in the fit that dropped it.
     lock: {dof: value}. condition: condition number of the nominal points.
     notes: messages for the user (e.g. why rejection stopped).
     """
@@ -585,6 +663,7 @@ class Fit:
     point_cov: np.ndarray | None = field(default=None, repr=False)
     notes: tuple = ()
     angles: np.ndarray | None = None
+    rejected_at: dict = field(default_factory=dict)
 
     @property
     def free(self) -> int:
@@ -627,7 +706,7 @@ def fit_points(names, P, Q, cov=None, *, nominal_cov=None, lock=None, k: float =
     if not k > 0:
         raise InputError(f"k = {k!r}: the outlier threshold must be a positive number of sigmas")
     keep = np.ones(len(names), dtype=bool)
-    rejected, notes = [], []
+    rejected, notes, at_rejection = [], [], {}
     while True:
         fit = _fit_once([n for n, m in zip(names, keep) if m], P[keep], Q[keep],
                         None if cov is None else np.asarray(cov)[keep],
@@ -647,8 +726,9 @@ def fit_points(names, P, Q, cov=None, *, nominal_cov=None, lock=None, k: float =
             notes.append(f"not rejecting {names[idx]!r}: the remaining points would be nearly collinear (condition number {cn:.3g})")
             break
         rejected.append(names[idx])
+        at_rejection[names[idx]] = (float(fit.distance[worst]), float(fit.normalized[worst]))
         keep = trial
-    return _replace(fit, rejected=tuple(rejected), notes=tuple(notes))
+    return _replace(fit, rejected=tuple(rejected), notes=tuple(notes), rejected_at=at_rejection)
 
 
 def _replace(fit, **kw):
@@ -729,31 +809,24 @@ def _scores(e, W, Jf, Cf, ssr, dof, *, relative):
     t^2 / (r s_(k)^2) ~ F(r, dof - r). The score is the normal quantile with the same
     two-sided tail probability (a "3 sigma" score is as unlikely as a 3-sigma deviation).
     """
-    K = e.shape[0]
-    z = np.full(K, np.nan)
     Ck = np.linalg.inv(W) - np.einsum("kia,ab,kjb->kij", Jf, Cf, Jf)
-    ev, V = np.linalg.eigh(Ck)
-    for i in range(K):
-        top = max(ev[i].max(), 1e-300)
-        good = ev[i] > 1e-9 * top
-        r = int(good.sum())
-        if r == 0:
-            continue
-        proj = V[i][:, good].T @ e[i]
-        t2 = float((proj**2 / ev[i][good]).sum())
+    ev, V = np.linalg.eigh(Ck)  # (K, 3), (K, 3, 3)
+    good = ev > 1e-9 * np.maximum(ev.max(-1, keepdims=True), 1e-300)
+    r = good.sum(-1)
+    proj = np.einsum("kji,kj->ki", V, e)  # residual in the eigenbasis of C_k
+    t2 = np.where(good, proj**2 / np.where(good, ev, 1.0), 0.0).sum(-1)
+    with np.errstate(divide="ignore", invalid="ignore"):
         if not relative:
             p = special.chdtrc(r, t2)
         else:
             d2 = dof - r
-            if d2 <= 0:
-                continue
             rest = (ssr - t2) / d2
-            if rest <= 1e-30 * max(ssr, 1e-300):
-                p = 1.0 if t2 <= 1e-30 else 0.0
-            else:
-                p = special.fdtrc(r, d2, (t2 / r) / rest)
-        z[i] = -special.ndtri(max(p / 2.0, 1e-300)) if p < 1.0 else 0.0
-    return z
+            F = (t2 / np.maximum(r, 1)) / rest
+            p = np.where(rest > 1e-30 * max(ssr, 1e-300), special.fdtrc(r, np.maximum(d2, 1), F),
+                         np.where(t2 <= 1e-30, 1.0, 0.0))
+            p = np.where(d2 > 0, p, np.nan)
+    z = np.where(p < 1.0, -special.ndtri(np.maximum(p / 2.0, 1e-300)), 0.0)
+    return np.where((r > 0) & np.isfinite(p), z, np.nan)
 
 
 # ---------------------------------------------------------------------------

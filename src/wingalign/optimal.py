@@ -23,10 +23,13 @@ tau_i = K_i F_axis,i + (J_i / k_i) a_i with K_i = diag(k_i), k = l eta / 2 pi. S
     tau_i = G_i f_i + d_i,   G_i = K_i E_i A_i,   d_i = K_i e_i + (J_i / k_i) a_i.
 
 G_i is invertible (E_i unit-triangular when mu_z = 0, A_i orthonormal, k > 0), so the
-objective is strictly convex. The rod friction mu_z |h_xy| is not affine: it is linearised
-as mu_z s_z u . h_xy (exact when h_xy is along u; |h| is 1-homogeneous) and u is updated
-from the solution until it stops changing (a few passes; none when mu_z s_z = 0, as in
-the paper). The equality is eliminated once: F = W+ P + B z with B an orthonormal basis
+objective is strictly convex. The rod friction mu_z |h_xy| is not affine. In the
+objective it is linearised as mu_z s_z u . h_xy (exact when h_xy is along u; |h| is
+1-homogeneous) and u is updated from the solution (a few passes; none when
+mu_z s_z = 0, as in the paper). In the limits of a z axis it is bounded instead, so that
+they hold exactly: |h_xy| <= max_k (u_k . h_xy) / cos(pi/K) over K = 16 directions, so
+the K rows lin + mu_z s_z (u_k . h_xy) / cos(pi/K) <= L imply lin + mu_z s_z |h_xy| <= L;
+on the side where the term lowers the load it is dropped (conservative). The equality is eliminated once: F = W+ P + B z with B an orthonormal basis
 of null(W) (constant while the wing is held), leaving 3N - 6 variables z per sample
 (3 for N = 3). The friction cone is an inscribed pyramid of ``faces`` planes (its
 incircle radius is cos(pi/faces) times the cone's: any pyramid force holds in the
@@ -74,6 +77,8 @@ __all__ = [
 SOLVERS = ("daqp", "clarabel")
 #: a solved row may exceed its bound by this much (N, rows scaled to unit gradient)
 ROW_TOL = 1e-7
+#: polygon of the rod side load |h_xy| in the z-axis limits (with rod friction)
+ROD_FACES = 16
 _INF = 1e30
 
 
@@ -149,6 +154,8 @@ class ForceProgram:
     faces: int
     cone: str
     rows: RowInfo
+    rod: np.ndarray
+    friction: bool
 
 
 def _tangents(n):
@@ -159,8 +166,12 @@ def _tangents(n):
     return t1, np.cross(n, t1)
 
 
-def force_program(cell, *, faces: int = 16, cone: str = "pyramid") -> ForceProgram:
-    """The constant structure of the program for ``cell`` (null space, contact rows)."""
+def force_program(cell, *, faces: int = 16, cone: str = "pyramid", friction: bool = True) -> ForceProgram:
+    """The constant structure of the program for ``cell`` (null space, contact rows).
+
+    friction: whether the Coulomb terms are modelled; with rod friction (mu_z > 0) each
+    limit on a z axis takes ROD_FACES rows (see :func:`build_qp`).
+    """
     if cone not in ("pyramid", "exact"):
         raise ValueError(f"force_program: cone must be 'pyramid' or 'exact', got {cone!r}")
     if int(faces) < 8:
@@ -203,10 +214,12 @@ def force_program(cell, *, faces: int = 16, cone: str = "pyramid") -> ForceProgr
     rows_axis = ["contact"] * len(pos)
     rows_q = list(label)
     rows_lim = list(lim)
+    rod = np.asarray(cell.friction[:, 2] > 0) & bool(friction)
     for ik, lims, q in ((force_ik, L.max_force, "force"), (torque_ik, L.max_torque, "torque")):
         for _sign in (1, -1):
             for i, k in ik:
-                rows_pos.append(int(i)), rows_axis.append("xyz"[k]), rows_q.append(q), rows_lim.append(lims[i, k])
+                for _ in range(ROD_FACES if (k == 2 and rod[i]) else 1):
+                    rows_pos.append(int(i)), rows_axis.append("xyz"[k]), rows_q.append(q), rows_lim.append(lims[i, k])
     rows = RowInfo(positioner=np.array(rows_pos, dtype=int), axis=tuple(rows_axis), quantity=tuple(rows_q), limit=np.array(rows_lim, dtype=float))
     return ForceProgram(
         W=W, F0map=F0map, B=B, Bi=Bi,
@@ -214,7 +227,7 @@ def force_program(cell, *, faces: int = 16, cone: str = "pyramid") -> ForceProgr
         contact_bound=np.array(bound, dtype=float), contact_label=tuple(label), contact_limit=np.array(lim, dtype=float),
         force_ik=force_ik, force_lim=L.max_force[tuple(force_ik.T)] if len(force_ik) else np.zeros(0),
         torque_ik=torque_ik, torque_lim=L.max_torque[tuple(torque_ik.T)] if len(torque_ik) else np.zeros(0),
-        socs=tuple(socs), faces=faces, cone=cone, rows=rows,
+        socs=tuple(socs), faces=faces, cone=cone, rows=rows, rod=rod, friction=bool(friction),
     )
 
 
@@ -302,7 +315,7 @@ def build_qp(cell, R, velocity, acceleration, P, *, friction: bool = True, faces
     R: (T, 3, 3). velocity, acceleration: (T, N, 3) planned joint motion. P: (T, 6) required
     wrench in {M}. side: (T, N, 2) rod side-load directions (None: none).
     """
-    prog = force_program(cell, faces=faces, cone=cone) if program is None else program
+    prog = force_program(cell, faces=faces, cone=cone, friction=friction) if program is None else program
     P = np.asarray(P, float)
     T, N = P.shape[0], cell.n
     M, e, G, d = torque_map(cell, R, velocity, acceleration, friction=friction, side=side)
@@ -320,7 +333,7 @@ def build_qp(cell, R, velocity, acceleration, P, *, friction: bool = True, faces
     H = Hz / scale[:, None, None]
     f = fz / scale[:, None]
     mc = len(prog.contact_pos)
-    m = mc + 2 * len(prog.force_ik) + 2 * len(prog.torque_ik)
+    m = len(prog.rows.positioner)
     A = np.empty((T, m, nz))
     b = np.empty((T, m))
     rn = np.ones((T, m))
@@ -328,20 +341,36 @@ def build_qp(cell, R, velocity, acceleration, P, *, friction: bool = True, faces
         A[:, :mc] = np.einsum("rj,rja->ra", prog.contact_coef, Bi[prog.contact_pos])  # constant rows
         b[:, :mc] = prog.contact_bound[None] - np.einsum("rj,trj->tr", prog.contact_coef, F0[:, prog.contact_pos])
     r0 = mc
-    for ik, lim, Mx, ex in ((prog.force_ik, prog.force_lim, M, e), (prog.torque_ik, prog.torque_lim, G, d)):
-        if not len(ik):
-            continue
-        i, k = ik[:, 0], ik[:, 1]
-        nr = len(ik)
-        g = Mx[:, i, k, :]  # (T, r, 3) gradient on f_i
-        nrm = np.linalg.norm(g, axis=-1)
-        gz = (g[:, :, None, :] @ Bi[i][None])[:, :, 0, :] / nrm[..., None]
-        val0 = np.einsum("trj,trj->tr", g, F0[:, i]) + ex[:, i, k]  # the quantity at z = 0
+    Mc, ec, Gc, dc = M, e, G, d
+    if prog.rod.any():  # the limit rows take no linearised rod term: it enters as a polygon below
+        Mc, ec, Gc, dc = torque_map(cell, R, velocity, acceleration, friction=friction, side=None)
+        Ai = np.einsum("nji,tjk->tnik", rz(cell.base_yaw), np.asarray(R, float))
+        rho = cell.friction[:, 2] * _sign(np.asarray(velocity, float)[..., 2])  # (T, N) mu_z sign(v_z)
+        th = 2 * np.pi * np.arange(ROD_FACES) / ROD_FACES
+        U = np.stack([np.cos(th), np.sin(th)], axis=1) / np.cos(np.pi / ROD_FACES)  # |x| <= max_k U_k . x
+    for ik, lim, Mx, ex, q in ((prog.force_ik, prog.force_lim, Mc, ec, "force"), (prog.torque_ik, prog.torque_lim, Gc, dc, "torque")):
         for sgn in (1.0, -1.0):
-            A[:, r0:r0 + nr] = sgn * gz
-            b[:, r0:r0 + nr] = (lim[None] - sgn * val0) / nrm
-            rn[:, r0:r0 + nr] = nrm
-            r0 += nr
+            for (i, k), L in zip(ik, lim):
+                g = Mx[:, i, k, :]  # (T, 3) gradient on f_i
+                val0 = np.einsum("tj,tj->t", g, F0[:, i]) + ex[:, i, k]  # the quantity at z = 0
+                if k == 2 and prog.rod[i]:
+                    # sgn x = sgn (lin + rho |h_xy|) <= L is implied by the ROD_FACES rows
+                    # sgn lin + max(sgn rho, 0) U_k . h_xy <= L (the other sign drops the term: conservative)
+                    c = np.maximum(sgn * rho[:, i], 0.0) * (1.0 if q == "force" else actuators.screw_ratio(cell)[i, 2])
+                    rg = np.einsum("kc,tcj->tkj", U, Ai[:, i, :2, :]) * c[:, None, None]  # (T, K, 3)
+                    grad = sgn * g[:, None, :] + rg
+                    val = sgn * val0[:, None] + np.einsum("tkj,tj->tk", rg, F0[:, i])
+                    bound = L - val
+                    bound[:, 1:] = np.where(c[:, None] > 0, bound[:, 1:], _INF)  # identical rows when no term
+                    nr = ROD_FACES
+                else:
+                    grad, bound, nr = (sgn * g)[:, None, :], (L - sgn * val0)[:, None], 1
+                nrm = np.linalg.norm(grad, axis=-1)
+                A[:, r0:r0 + nr] = (grad[:, :, None, :] @ Bi[i])[:, :, 0, :] / nrm[..., None]
+                b[:, r0:r0 + nr] = np.where(bound >= _INF, _INF, bound / nrm)
+                rn[:, r0:r0 + nr] = nrm
+                r0 += nr
+    assert r0 == m, (r0, m)
     ns = len(prog.socs)
     soc_C = np.zeros((ns, 3, nz))
     soc_c = np.zeros((T, ns, 3))
@@ -409,7 +438,7 @@ def _row_violation(qp, z):
     return v
 
 
-def _solve_daqp(qp, warm=True):
+def _solve_daqp(qp, warm=False):
     import daqp
 
     T, m, nz = qp.A.shape
@@ -443,10 +472,16 @@ def _solve_clarabel(qp):
 
     T, m, nz = qp.A.shape
     ns = qp.soc_C.shape[0]
-    settings = clarabel.DefaultSettings()
-    settings.verbose = False
-    settings.tol_gap_abs = settings.tol_gap_rel = 1e-10  # tighter stalls (InsufficientProgress) on some samples
-    settings.tol_feas = 1e-10
+
+    def settings(tol):
+        st_ = clarabel.DefaultSettings()
+        st_.verbose = False
+        st_.tol_gap_abs = st_.tol_gap_rel = st_.tol_feas = tol
+        st_.tol_ktratio = 1e-8
+        return st_
+
+    # tight first; a few samples stall (InsufficientProgress) at 1e-12: retry looser
+    ladder = [settings(tol) for tol in (1e-12, 1e-11, 1e-10)]
     z = np.zeros((T, nz))
     lam = np.zeros((T, m))
     st = np.empty(T, dtype=np.int8)
@@ -454,10 +489,13 @@ def _solve_clarabel(qp):
     cones = ([clarabel.NonnegativeConeT(m)] if m else []) + [clarabel.SecondOrderConeT(3)] * ns
     S = clarabel.SolverStatus
     for t in range(T):
-        Acl = np.vstack([qp.A[t]] + ([-qp.soc_C.reshape(-1, nz)] if ns else []))
+        Acl = sparse.csc_matrix(np.vstack([qp.A[t]] + ([-qp.soc_C.reshape(-1, nz)] if ns else [])))
         bcl = np.concatenate([qp.b[t]] + ([qp.soc_c[t].reshape(-1)] if ns else []))
-        solver = clarabel.DefaultSolver(sparse.csc_matrix(np.triu(qp.H[t])), qp.f[t], sparse.csc_matrix(Acl), bcl, cones, settings)
-        sol = solver.solve()
+        Pcl = sparse.csc_matrix(np.triu(qp.H[t]))
+        for sett in ladder:
+            sol = clarabel.DefaultSolver(Pcl, qp.f[t], Acl, bcl, cones, sett).solve()
+            if sol.status not in (S.InsufficientProgress, S.NumericalError, S.AlmostSolved):
+                break
         if sol.status in (S.Solved, S.AlmostSolved):
             z[t] = np.asarray(sol.x)
             lam[t] = np.asarray(sol.z)[:m]
@@ -516,8 +554,12 @@ def _conflicts(qp, t, names):
     return listed, relaxed
 
 
-def solve_qp(qp: QPBatch, *, solver: str = "daqp", names=None, warm: bool = True) -> OptimalForces:
-    """Solve the T programs of ``qp``; re-check every row; diagnose infeasible samples."""
+def solve_qp(qp: QPBatch, *, solver: str = "daqp", names=None, warm: bool = False) -> OptimalForces:
+    """Solve the T programs of ``qp``; re-check every row; diagnose infeasible samples.
+
+    warm: start DAQP from the previous sample's solution (slower than cold on these
+    3-variable programs: see benchmarks/bench_optimal.py).
+    """
     if solver not in SOLVERS:
         raise ValueError(f"solve_qp: solver must be one of {SOLVERS}, got {solver!r}")
     if qp.soc_C.shape[0] and solver == "daqp":
@@ -545,7 +587,7 @@ def _side_direction(cell, R, F):
 
 
 def distribute_optimal(cell, R, velocity, acceleration, P, *, friction: bool = True, faces: int = 16, cone: str = "pyramid",
-                       solver: str = "daqp", max_passes: int = 8) -> OptimalForces:
+                       solver: str = "daqp", max_passes: int = 4) -> OptimalForces:
     """Torque-optimal contact forces for T samples (or one: unbatched inputs).
 
     R: (T, 3, 3) {M} -> {F}. velocity, acceleration: (T, N, 3) planned joint speeds (m/s)
@@ -558,7 +600,7 @@ def distribute_optimal(cell, R, velocity, acceleration, P, *, friction: bool = T
         sol = distribute_optimal(cell, R[None], np.asarray(velocity)[None], np.asarray(acceleration)[None], np.asarray(P)[None],
                                  friction=friction, faces=faces, cone=cone, solver=solver, max_passes=max_passes)
         return sol
-    prog = force_program(cell, faces=faces, cone=cone)
+    prog = force_program(cell, faces=faces, cone=cone, friction=friction)
     rod = friction and bool(np.any(cell.friction[:, 2] > 0)) and bool(np.any(_sign(velocity[..., 2]) != 0))
     side = None
     if rod:
@@ -571,7 +613,7 @@ def distribute_optimal(cell, R, velocity, acceleration, P, *, friction: bool = T
         if not rod or passes >= max_passes:
             break
         new = _side_direction(cell, R, np.where(np.isnan(sol.F), qp.F0, sol.F))
-        if np.abs(new - side).max() < 1e-12:
+        if np.abs(new - side).max() < 1e-9:  # the axial force errs by ~ mu_z |h_xy| delta^2
             break
         side = new
     return dataclasses.replace(sol, passes=passes)

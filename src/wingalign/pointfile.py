@@ -208,7 +208,7 @@ def pair_points(nominal: PointSet, measured: PointSet, *, allow_missing: bool = 
         if meas_only:
             parts.append(f"in {measured.source} only: {', '.join(meas_only)}")
         raise PointFileError(
-            f"points present in one file only ({'; '.join(parts)}); points are paired by name: "
+            f"{nominal.source} vs {measured.source}: points present in one file only ({'; '.join(parts)}); points are paired by name: "
             f"fix the names or pass --allow-missing to fit the {len(common)} common points"
         )
     if len(common) < 3:

@@ -123,24 +123,29 @@ def read_servo(folders) -> dict | None:
 
 
 def _read_servo_csv(path: Path) -> dict:
+    """servo.csv as {column: (T,) array}, SI; the text column ``state`` is skipped."""
     try:
         with open(path, newline="") as fh:
-            rows = list(csv.reader(fh))
+            head = next(csv.reader(fh), [])
     except (OSError, UnicodeDecodeError) as exc:
         raise ReportError(f"{path}: cannot read ({exc})") from None
-    if len(rows) < 2 or "t" not in rows[0]:
-        raise ReportError(f"{path}: expected a header with a 't' column and at least one row")
-    head = rows[0]
-    table = {}
-    for c, name in enumerate(head):
-        if name == "state":
-            continue
-        try:
-            table[name] = np.array([float(r[c]) for r in rows[1:]])
-        except (ValueError, IndexError):
-            bad = next(n for n, r in enumerate(rows[1:], 2) if c >= len(r) or not _isfloat(r[c]))
-            raise ReportError(f"{path}: line {bad}, column {name!r}: not a number") from None
-    return table
+    if "t" not in head:
+        raise ReportError(f"{path}: expected a header with a 't' column, got {head[:5]!r}")
+    cols = [c for c, name in enumerate(head) if name != "state"]
+    try:
+        data = np.loadtxt(path, delimiter=",", skiprows=1, usecols=cols, ndmin=2)
+    except ValueError:
+        with open(path, newline="") as fh:
+            for lineno, row in enumerate(csv.reader(fh), 1):
+                if lineno == 1:
+                    continue
+                for c in cols:
+                    if c >= len(row) or not _isfloat(row[c]):
+                        raise ReportError(f"{path}: line {lineno}, column {head[c]!r}: {row[c] if c < len(row) else 'missing'!r} is not a number") from None
+        raise ReportError(f"{path}: cannot read the numbers") from None
+    if len(data) == 0:
+        raise ReportError(f"{path}: no rows under the header")
+    return {head[c]: data[:, n] for n, c in enumerate(cols)}
 
 
 def _isfloat(s) -> bool:
@@ -390,8 +395,10 @@ def _check_html(check) -> str:
                                  _si(d.get("limit"), d.get("unit")), (_num(m) + " %", cls), _num(d.get("time"))]))
     if flat:
         flat.sort(key=lambda x: x[0])
-        parts.append("<details open><summary>all checked limits, tightest first</summary>"
-                     + _table(["positioner", "axis", "quantity", "worst value", "limit", "margin", "at t (s)"], [r for _, r in flat], cls="margins", left=3) + "</details>")
+        head = ["positioner", "axis", "quantity", "worst value", "limit", "margin", "at t (s)"]
+        parts.append(f"<p>The {min(len(flat), 8)} tightest of {len(flat)} checked limits:</p>" + _table(head, [r for _, r in flat[:8]], cls="margins", left=3))
+        if len(flat) > 8:
+            parts.append("<details><summary>all checked limits, tightest first</summary>" + _table(head, [r for _, r in flat], cls="margins-all", left=3) + "</details>")
     unchecked = getattr(check, "unchecked", None) or []
     if unchecked:
         by_q = {}
@@ -422,35 +429,60 @@ def _measurement_html(m) -> str:
     if m is None:
         return "<p class=muted>No measurement in the folder (measurement.json): the move was not planned from laser-tracker points.</p>"
     res = sorted(m.get("residuals", {}).items(), key=lambda kv: -abs(kv[1]))
-    rej = set(m.get("rejected") or [])
-    rows = [[(_e(n), "l"), (f"{v * 1e3:.4f}", "broken" if n in rej else ""), "rejected" if n in rej else ""] for n, v in res]
+    rej = [str(n) for n in (m.get("rejected") or [])]
+    flagged = set(map(str, m.get("flagged") or []))
+    z = m.get("normalized") or {}
+    rows = []
+    for n, v in res:
+        st = "rejected" if n in rej else ("flagged" if n in flagged else "")
+        zn = z.get(n) if isinstance(z, dict) else None
+        rows.append([(_e(n), "l"), (f"{v * 1e3:.4f}", "broken" if st else ""), _num(zn, 3), (st, "broken" if st else "")])
+    rows += [[(_e(n), "l"), "–", "–", ("rejected", "broken")] for n in rej if n not in dict(res)]
     head = f"<p>From <code>{_e(m['_path'])}</code> (written {_e(m['_mtime'])}). RMS {_num(_mm(m.get('rms')))} mm, max {_num(_mm(m.get('max')))} mm"
-    head += f"; rejected: {_e(', '.join(sorted(rej)))}.</p>" if rej else ".</p>"
-    return head + _table(["point", "residual (mm)", ""], rows, cls="residuals")
+    head += f"; rejected: {_e(', '.join(rej))}.</p>" if rej else ".</p>"
+    pos, ang = m.get("position"), m.get("euler313")
+    if isinstance(pos, list) and isinstance(ang, list) and len(pos) == 3 and len(ang) == 3:
+        head += (f"<p>Measured posture: X = [{', '.join(_num(_mm(v), 6) for v in pos)}] mm, Euler 313 = [{', '.join(_num(v, 6) for v in ang)}] rad"
+                 + (f" (1-sigma {', '.join(_num(v, 2) for v in m['std'])}, SI)" if isinstance(m.get("std"), list) else "") + ".</p>")
+    reg = m.get("registration")
+    if isinstance(reg, dict):
+        head += f"<p>Tracker registered to the floor monuments: RMS {_num(_mm(reg.get('rms')))} mm, max {_num(_mm(reg.get('max')))} mm.</p>"
+    return head + _table(["point", "residual (mm)", "normalised (sigma)", ""], rows, cls="residuals")
 
 
 def _mm(v):
     return None if not isinstance(v, (int, float)) else 1e3 * v
 
 
-_SERVO_KEYS = (("max_following_error", "max following error", "mm", 1e3), ("max_internal_force", "max internal force", "N", 1.0),
-               ("fault_at", "fault at", "s", 1.0), ("detected_at", "detected at", "s", 1.0), ("stopped_at", "stopped at", "s", 1.0),
-               ("cup_limit_broken", "cup limit broken", "", None))
+_SERVO_KEYS = (("max_following_error", "max following error", "mm", 1e3), ("max_following_error_axis", "  on axis", "", None),
+               ("max_internal_force", "max internal force", "N", 1.0), ("max_pose_error", "max wing position error", "mm", 1e3),
+               ("max_contact_force_deviation_N", "max contact-force deviation from the plan", "N", 1.0),
+               ("fault_at", "fault at", "s", 1.0), ("detected_at", "detected at", "s", 1.0), ("detection_reason", "  by", "", None),
+               ("detection_target", "  on", "", None), ("stopped_at", "stopped at", "s", 1.0), ("final_state", "final state", "", None),
+               ("cup_limit_broken", "cup limit broken", "", bool))
 
 
 def _servo_html(sv, cell) -> str:
     if sv is None:
         return "<p class=muted>No servo simulation in the folder (servo.json / servo.csv).</p>"
-    out = [f"<p>From <code>{_e(', '.join(sv['_paths']))}</code>.</p>"]
+    out = [f"<p>From <code>{_e(', '.join(sv['_paths']))}</code>" + (f" (written {_e(sv['_mtime'])})" if sv.get("_mtime") else "") + ".</p>"]
     s = sv.get("summary")
     if s is not None:
+        if s.get("cell") not in (None, cell.name):
+            out.append(f"<p class=broken>servo.json is of the cell {_e(s.get('cell'))}, not of {_e(cell.name)}: it was not run for this plan.</p>")
+        faults = [f.get("spec") for f in s.get("faults") or [] if isinstance(f, dict)]
+        out.append(f"<p>Faults injected: {_e(', '.join(map(str, faults))) if faults else 'none'}.</p>")
         rows = []
         for key, label, unit, f in _SERVO_KEYS:
-            v = s.get(key)
-            if f is None:
-                rows.append([(label, "l"), (_num(bool(v)) if v is not None else "–", "broken" if v else "ok")])
+            if key not in s:
+                continue
+            v = s[key]
+            if f is bool:
+                rows.append([(label, "l"), ("yes" if v else "no", "broken" if v else "ok")])
+            elif f is None or not isinstance(v, (int, float)) or isinstance(v, bool):
+                rows.append([(label, "l"), "–" if v is None else _e(v)])
             else:
-                rows.append([(label, "l"), "–" if v is None else f"{_num(v * f if isinstance(v, (int, float)) else v)} {unit}"])
+                rows.append([(label, "l"), f"{_num(v * f)} {unit}"])
         out.append(_table(["quantity", "value"], rows, cls="servo"))
     return "".join(out)
 
@@ -498,13 +530,15 @@ def _clean(o):
     return o
 
 
-def build_report(run, *, folders=(), frames: int = 100, exaggerate: float = 1.0, check="auto", progress=None, title=None) -> str:
+def build_report(run, *, folders=(), frames: int = 100, exaggerate: float = 1.0, check="auto", mesh="cell", progress=None, title=None) -> str:
     """The report page of ``run`` as one HTML string (self-contained, offline).
 
     folders: where to look for measurement.json, servo.json, servo.csv (first match).
     frames: animation frames of the 3D view. exaggerate: display factor on the motion
     (1 = true). check: "auto" (use wingalign.checks when installed), None (do not
-    check) or a CheckResult. progress: optional callable(step: str) told of each step.
+    check) or a CheckResult. mesh: "cell" (read the cell's wing.mesh), None (draw no mesh)
+    or a :class:`~wingalign.mesh.Mesh` in {M}, m. progress: optional callable(step: str)
+    told of each step.
     """
     from plotly.offline import get_plotlyjs
 
@@ -513,7 +547,7 @@ def build_report(run, *, folders=(), frames: int = 100, exaggerate: float = 1.0,
     step = progress or (lambda _s: None)
     cell = run.cell
     step("reading the mesh and the folder's results")
-    mesh = load_cell_mesh(cell)
+    mesh = load_cell_mesh(cell) if isinstance(mesh, str) and mesh == "cell" else mesh
     measurement = read_measurement(folders)
     servo = read_servo(folders)
     step("checking limits")

@@ -351,6 +351,14 @@ def _decimate(t, y, max_points: int):
     return np.unique(keep)
 
 
+def _time_axis(t, keep) -> dict:
+    """x of a time series: x0/dx when the kept samples are evenly spaced (half the bytes), else the times."""
+    tk = t[keep]
+    if len(tk) > 2 and np.allclose(np.diff(tk), (tk[-1] - tk[0]) / (len(tk) - 1), rtol=1e-9, atol=1e-12 * max(1.0, abs(tk[-1]))):
+        return {"x0": float(tk[0]), "dx": float((tk[-1] - tk[0]) / (len(tk) - 1))}
+    return {"x": typed(tk)}
+
+
 def _grid_layout(N, titles, ylabel, height_per_row=210):
     """Layout of an N x 3 grid of 2D subplots sharing the time axis."""
     gap_x, gap_y = 0.05, 0.09 / max(N, 1) + 0.03
@@ -408,8 +416,8 @@ def axis_figure(run, quantity: str, *, violations=(), max_points: int = 4000) ->
             n = i * 3 + k + 1
             ref = {"xaxis": "x" if n == 1 else f"x{n}", "yaxis": "y" if n == 1 else f"y{n}"}
             keep = _decimate(t, vals[:, i, k], max_points)
-            data.append({"type": "scatter", "mode": "lines", "name": f"{cell.names[i]}.{'xyz'[k]}", "x": typed(t[keep]), "y": typed(vals[keep, i, k]),
-                         "line": {"color": PALETTE[i % len(PALETTE)], "width": 1.6}, "showlegend": False,
+            data.append({"type": "scatter", "mode": "lines", "name": f"{cell.names[i]}.{'xyz'[k]}", **_time_axis(t, keep), "y": typed(vals[keep, i, k]),
+                         "line": {"color": PALETTE[i % len(PALETTE)], "width": 1.6, "simplify": False}, "showlegend": False,
                          "hovertemplate": f"%{{y:.4g}} {unit} at %{{x:.3f}} s<extra>{cell.names[i]}.{'xyz'[k]}</extra>", **ref})
             for b in lims[i, k]:
                 if np.isfinite(b):

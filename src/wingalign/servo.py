@@ -45,6 +45,7 @@ __all__ = [
     "resolve_gains",
     "build_inputs",
     "simulate_servo",
+    "step_response",
     "run_inputs",
     "cup_margins",
     "monte_carlo",
@@ -242,12 +243,37 @@ def initial_wing_pose(cell, joint0, h0, stiffness):
     inverse dynamics' at t = 0). The springs stretch by h0 / K, so the wing points sit at
     e_i - h0_i / K; the rigid fit of r_i - c onto them gives (R0 (3, 3), Xc0 (3,) m).
     For forces in the range of W^T (any min-norm distribution) the fit is exact to first
-    order: the equal springs of a rigid body carry exactly the min-norm forces.
+    order: the equal springs of a rigid body carry exactly the min-norm forces. A few
+    Newton steps on the 6 pose coordinates then make it the springs' exact static
+    equilibrium (forces and moments balance the weight; valid for a move starting at rest).
     """
     e = kinematics.from_joint(cell, joint0)
     p = e - h0 / stiffness if stiffness > 0 else e
-    R0, Xc0 = kinematics.rigid_fit(cell.attach - cell.com, p)
-    return R0, Xc0
+    rho = cell.attach - cell.com
+    R0, Xc0 = kinematics.rigid_fit(rho, p)
+    if stiffness <= 0:
+        return R0, Xc0
+    # polish to the exact static equilibrium of the springs (the fit is exact to first order
+    # in the sag rotation, ~3e-5 rad: its residual is ~1e-9 m, ~0.05 N): Newton on (Xc, phi)
+    from .rotations import rotvec_to_matrix
+
+    g = dynamics.gravity_vector(cell)
+
+    def residual(y):
+        R = R0 @ rotvec_to_matrix(y[3:])
+        f = stiffness * (e - y[:3] - rho @ R.T)
+        return np.concatenate([f.sum(0) + cell.mass * g, np.cross(rho, f @ R).sum(0)]) / stiffness
+
+    y = np.concatenate([Xc0, np.zeros(3)])
+    for _ in range(4):
+        r = residual(y)
+        J = np.empty((6, 6))
+        for c in range(6):
+            d = np.zeros(6)
+            d[c] = 1e-7
+            J[:, c] = (residual(y + d) - residual(y - d)) / 2e-7
+        y = y - np.linalg.solve(J, r)
+    return R0 @ rotvec_to_matrix(y[3:]), y[:3]
 
 
 def build_inputs(
@@ -674,6 +700,34 @@ def _shape_run(inp, rec_ax, rec_f, rec_s, maxerr, cupmin, ev) -> ServoRun:
         inputs=inp,
         stats={"saturated": int(ev[K.E_SAT]), "maxerr": maxerr, "cupmin": cupmin, "max_internal": float(ev[K.E_MAXINT])},
     )
+
+
+def step_response(cell, axis: str = "P1.x", step: float = 1e-3, duration: float = 2.0, *, gains: Gains | None = None, feedforward: bool = False, substeps: int = 2):
+    """Step response of one axis alone (no wing: contact stiffness and damping 0).
+
+    axis: "P1.x" style name. step: position step, m, commanded from the second servo tick.
+    duration: s (a whole number of servo periods). The drive is the cell's (gains as
+    :func:`resolve_gains`, or ``gains``), friction, encoder and torque limit included;
+    the z axis starts holding its rod's weight. Returns (t (T,) s, x (T,) m the encoder
+    reading minus its start value, the :class:`ServoRun`).
+    """
+    name, _, a = axis.rpartition(".")
+    if name not in cell.names or a not in ("x", "y", "z"):
+        raise ServoError(f"step_response: axis = {axis!r} is not an axis of this cell (e.g. {cell.names[0]}.x)")
+    i, k = cell.names.index(name), "xyz".index(a)
+    free = dataclasses.replace(cell.servo, contact_stiffness=0.0, contact_damping=0.0)
+    c = dataclasses.replace(cell, servo=free).with_move(start=cell.move.start, target=cell.move.start, duration=float(duration))
+    inp = build_inputs(c, gains=resolve_gains(cell, gains), feedforward=feedforward, substeps=substeps, supervisor=False)
+    pl = inp.plan
+    pl[..., K.L_V] = 0.0
+    pl[..., K.L_A] = 0.0
+    pl[..., K.L_TFR] = 0.0
+    pl[..., K.L_TNF] = 0.0
+    pl[:, :, 2, K.L_TNF] = (cell.masses[:, 2] * cell.gravity * inp.ax[:, 2, K.A_KS])[None]  # the rod's own weight
+    pl[1:, i, k, K.L_J] += step
+    inp.integ0[:] = 0.0 if feedforward else pl[0, ..., K.L_TNF] / inp.ax[..., K.A_KS]
+    run = run_inputs(inp)
+    return run.t, run.joint_measured[:, i, k] - run.joint_measured[0, i, k], run
 
 
 def simulate_servo(cell, faults=(), **options) -> ServoRun:

@@ -68,6 +68,10 @@ NEV = 11
 REASON_NONE, REASON_FERR, REASON_INT, REASON_VAC, REASON_ESTOP = 0, 1, 2, 3, 4
 # supervisor states
 RUN, STOPPING, STOPPED = 0, 1, 2
+#: after an axis locks, a cup releases or an e-stop freezes the command (a jump), the step is divided by
+#: REFINE_FACTOR for REFINE_TIME seconds: the contact rings at ~200 Hz after the jump
+REFINE_FACTOR = 8
+REFINE_TIME = 0.05
 
 
 @njit(cache=True)
@@ -534,7 +538,6 @@ def simulate_kernel(ax, pp, G, borig, rho, normal, Iw, Iinv, gvec, sc, cup, B, p
     nv = 3 * N + 6
     o = 3 * N
     Ts = sc[S_TS]
-    h = Ts / nsub
     x = x0.copy()
     v = np.zeros(nv)
     R = R0.copy()
@@ -578,6 +581,7 @@ def simulate_kernel(ax, pp, G, borig, rho, normal, Iw, Iinv, gvec, sc, cup, B, p
             maxerr[i, k] = 0.0
             cupmin[i, k] = np.nan
     eps = 1e-9 * Ts
+    refine_until = -1.0  # finer steps until then, after a jump of the plant (lock, release)
     for n in range(n_ticks):
         t = n * Ts
         # --- faults that start now
@@ -586,13 +590,16 @@ def simulate_kernel(ax, pp, G, borig, rho, normal, Iw, Iinv, gvec, sc, cup, B, p
                 if locked[i, k] == 0 and t >= fax[i, k, F_STALL_T] - eps:
                     locked[i, k] = 1
                     v[3 * i + k] = 0.0
+                    refine_until = t + REFINE_TIME
             if mode[i] == 0 and t >= frel[i] - eps:
                 mode[i] = 1
+                refine_until = t + REFINE_TIME
                 if t < vac_t:
                     vac_t = t
                     ev[E_VAC] = i
         if not estopped and t >= estop_t - eps:
             estopped = True
+            refine_until = t + REFINE_TIME  # the command stops dead: a torque jump
             if state == RUN:
                 state = STOPPING
                 t_det = t
@@ -606,6 +613,7 @@ def simulate_kernel(ax, pp, G, borig, rho, normal, Iw, Iinv, gvec, sc, cup, B, p
                         braked[i, k] = 1
                         locked[i, k] = 1
                         v[3 * i + k] = 0.0
+                        refine_until = t + REFINE_TIME
         # --- CNC command at the path time tp
         for i in range(N):
             for k in range(3):
@@ -730,8 +738,16 @@ def simulate_kernel(ax, pp, G, borig, rho, normal, Iw, Iinv, gvec, sc, cup, B, p
                 if abs(v[p]) > sup[U_VSTAND]:
                     still = False
             if still:
+                # stop category 1: at standstill the drives are switched off and the brakes hold
                 state = STOPPED
                 t_stop = t
+                for i in range(N):
+                    for k in range(3):
+                        if braked[i, k] == 0:
+                            braked[i, k] = 1
+                            locked[i, k] = 1
+                            v[3 * i + k] = 0.0
+                refine_until = t + REFINE_TIME
         # --- record
         if record:
             for i in range(N):
@@ -772,8 +788,10 @@ def simulate_kernel(ax, pp, G, borig, rho, normal, Iw, Iinv, gvec, sc, cup, B, p
         r = rn
         rd = rdn
         # --- integrate the plant over the servo period
-        for s in range(nsub):
-            ros2_step(x, v, R, h, tau, azc, locked, ax, pp, G, borig, rho, normal, Iw, Iinv, gvec, sc, mode)
+        ns = nsub * REFINE_FACTOR if t < refine_until else nsub
+        hs = Ts / ns
+        for s in range(ns):
+            ros2_step(x, v, R, hs, tau, azc, locked, ax, pp, G, borig, rho, normal, Iw, Iinv, gvec, sc, mode)
         bad = False
         for p in range(nv):
             if not math.isfinite(x[p]) or not math.isfinite(v[p]):

@@ -151,20 +151,36 @@ def continuous_euler313(angles):
     2 pi turns of phi and psi. Between consecutive samples the branch is switched where
     that brings them closer (this happens where the path crosses theta = 0, where the
     branches meet: without it phi and psi would jump by pi there), then phi and psi are
-    unwrapped. The first sample keeps its branch. Returns (T, 3) rad.
+    unwrapped. At a singular sample (sin(theta) = 0 to rounding) phi is arbitrary: it is
+    taken from the previous sample and psi keeps phi + psi (phi - psi near theta = pi),
+    so the rotation is unchanged. The first sample keeps its angles. Returns (T, 3) rad.
     """
     a = np.array(angles, dtype=float)
-    if len(a) > 1:
-        d_same = _branch_gap(a[:-1], a[1:])
-        flipped = a[1:] + np.array([np.pi, 0.0, np.pi])
-        flipped[:, 1] = -a[1:, 1]
-        d_flip = _branch_gap(a[:-1], flipped)
-        # the gap between i and i+1 does not depend on whether both are flipped, so the
-        # switches are independent: a sample is flipped after an odd number of them
-        odd = (np.cumsum(d_flip < d_same) % 2).astype(bool)
-        a[1:][odd] = flipped[odd]
-    a[:, 0] = np.unwrap(a[:, 0])
-    a[:, 2] = np.unwrap(a[:, 2])
+    if len(a) < 2:
+        return a
+    sing = np.abs(np.sin(a[:, 1])) < 1e-12
+    sing[0] = False
+    ok = np.flatnonzero(~sing)
+    b = a[ok]
+    if len(b) > 1:
+        flipped = b[1:] + np.array([np.pi, 0.0, np.pi])
+        flipped[:, 1] = -b[1:, 1]
+        # the gap between samples i and i+1 does not depend on whether both are flipped,
+        # so the switches are independent: a sample is flipped after an odd number of them
+        odd = (np.cumsum(_branch_gap(b[:-1], flipped) < _branch_gap(b[:-1], b[1:])) % 2).astype(bool)
+        b[1:][odd] = flipped[odd]
+    b[:, 0] = np.unwrap(b[:, 0])
+    b[:, 2] = np.unwrap(b[:, 2])
+    a[ok] = b
+    if sing.any():
+        prev = np.maximum.accumulate(np.where(~sing, np.arange(len(a)), 0))[sing]
+        i = np.flatnonzero(sing)
+        up = np.cos(a[i, 1]) > 0
+        keep = np.where(up, a[i, 0] + a[i, 2], a[i, 2] - a[i, 0])  # the defined combination
+        phi = a[prev, 0]
+        psi = np.where(up, keep - phi, keep + phi)
+        a[i, 0] = phi
+        a[i, 2] = a[prev, 2] + (psi - a[prev, 2] + np.pi) % (2 * np.pi) - np.pi
     return a
 
 

@@ -51,10 +51,6 @@ def _parse(text: str, kind: str) -> float:
     except Exception as exc:  # pint raises several exception types
         raise UnitError(f"cannot read {text!r} as a quantity ({exc})") from None
     target = KINDS[kind]
-    if kind in ("angular_speed", "angle") and isinstance(q, pint.Quantity) and _angle_free(q):
-        # pint counts the radian as dimensionless: "50 Hz" would silently become 50 rad/s
-        # (not 2 pi x 50) and "3 1/s" 3 rad/s. Demand an explicit angle unit.
-        raise UnitError(f"{text!r} has no angle unit: write an {kind.replace('_', ' ')} with rad, deg, rev or rpm (e.g. {_EXAMPLE[kind]})")
     if not isinstance(q, pint.Quantity):
         value = float(q)
     else:
@@ -64,6 +60,10 @@ def _parse(text: str, kind: str) -> float:
             want = target or "a plain number"
             word = kind.replace("_", " ")
             raise UnitError(f"{text!r} is not {'an' if word[0] in 'aeiou' else 'a'} {word} (expected a unit convertible to {want})") from None
+    if kind in ("angular_speed", "angle") and isinstance(q, pint.Quantity) and _angle_free(q):
+        # pint counts the radian as dimensionless: "50 Hz" would silently become 50 rad/s
+        # (not 2 pi x 50) and "3 1/s" 3 rad/s. Demand an explicit angle unit.
+        raise UnitError(f"{text!r} is not an {kind.replace('_', ' ')}: it has no angle unit: write it with rad, deg, rev or rpm (e.g. {_EXAMPLE[kind]})")
     return value
 
 

@@ -56,15 +56,15 @@ def print_check(res, *, limit_rows: int | None = None) -> None:
         console.print(f"({len(rows) - limit_rows} more rows: --all shows them)")
     for v in res.violations:
         if v["quantity"] == "qp_status":
-            console.print(f"[bold red]the program failed[/] at t = {v['time']:.6g} s: {v['worst']}")
+            console.print(f"[bold red]the program failed[/] at t = {v['time']:.6g} s: {v['worst']}", soft_wrap=True)
     for n in res.notes:
-        console.print(f"note: {n}", highlight=False)
+        console.print(f"note: {n}", highlight=False, soft_wrap=True)
     if res.unchecked:
         groups = {}
         for u in res.unchecked:
             groups.setdefault(u["quantity"], set()).add(u["positioner"])
         txt = "; ".join(f"{q} ({', '.join(sorted(p))})" for q, p in groups.items())
-        console.print(f"[dim]unchecked (no limit in the cell): {txt}[/]", highlight=False)
+        console.print(f"[dim]unchecked (no limit in the cell): {txt}[/]", highlight=False, soft_wrap=True)
     if res.feasible:
         console.print("[bold green]FEASIBLE[/]: every checked limit holds")
     else:
@@ -73,17 +73,17 @@ def print_check(res, *, limit_rows: int | None = None) -> None:
 
 def _print_fastest(fr, cell_arg, distribution) -> None:
     if fr.status == "UNBOUNDED":
-        console.print("fastest: no checked limit depends on the duration (set max_speed, max_accel, max_force, max_torque, ...)")
+        console.print("fastest: no checked limit depends on the duration (set max_speed, max_accel, max_force, max_torque, ...)", soft_wrap=True)
         return
     if fr.status == "NO_DURATION":
         what = ", ".join(f"{v['positioner']} {v['axis']} {v['quantity']}" for v in fr.broken_at_rest[:5])
-        console.print(f"[bold red]fastest: no duration meets the limits[/]: broken even at standstill: {what}", highlight=False)
+        console.print(f"[bold red]fastest: no duration meets the limits[/]: broken even at standstill: {what}", highlight=False, soft_wrap=True)
         if distribution == "min-norm" and any(v["quantity"] in FORCE_QUANTITIES for v in fr.broken_at_rest):
-            console.print("the internal forces may save it: try --distribution optimal")
+            console.print("the internal forces may save it: try --distribution optimal", soft_wrap=True)
         return
     t = fr.tightest
     console.print(f"[bold]fastest duration: {fr.duration:.6f} s[/] (root {fr.exact:.10g} s; binding: {t['positioner']} {t['axis']} "
-                  f"{t['quantity']}, margin {t['margin_pct']:.2g} %)", highlight=False)
+                  f"{t['quantity']}, margin {t['margin_pct']:.2g} %)", highlight=False, soft_wrap=True)
     if fr.per_limit:
         tab = Table(title="the duration each limit alone allows (largest first)")
         for col in ("positioner", "axis", "quantity", "duration (s)"):
@@ -93,7 +93,7 @@ def _print_fastest(fr, cell_arg, distribution) -> None:
         console.print(tab)
     cell_txt = f" {cell_arg}" if cell_arg else ""
     dist = "" if distribution == "min-norm" else f" --distribution {distribution}"
-    console.print(f"use it: wingalign simulate{cell_txt} --duration {fr.duration:.6f}{dist} --out DIR", highlight=False)
+    console.print(f"use it: wingalign simulate{cell_txt} --duration {fr.duration:.6f}{dist} --out DIR", highlight=False, soft_wrap=True)
 
 
 @app.command("check")

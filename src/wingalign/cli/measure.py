@@ -116,6 +116,8 @@ def _fit_block(fit) -> dict:
         "normalized": {n: (None if not np.isfinite(z) else float(z)) for n, z in zip(fit.names, fit.normalized)},
         "flagged": list(fit.flagged),
         "rejected": list(fit.rejected),
+        "rejected_residuals": {n: d for n, (d, _) in fit.rejected_at.items()},
+        "rejected_scores": {n: z for n, (_, z) in fit.rejected_at.items()},
         "points": list(fit.names),
         "sigma_source": fit.sigma_source,
         "variance_factor": fit.variance_factor,
@@ -179,7 +181,9 @@ def _warn_fit(fit, label="") -> None:
                 f"(> k = {fit.k:g}){'' if fit.rejected else '; --reject drops the worst such point and refits'}",
                 highlight=False, soft_wrap=True)
     for n in fit.rejected:
-        err_console.print(f"[yellow]rejected:[/] {label}point {n!r}", highlight=False)
+        d, z = fit.rejected_at[n]
+        err_console.print(f"[yellow]rejected:[/] {label}point {n!r} (residual {d * 1e3:.4f} mm, a {z:.1f}-sigma deviation, "
+                          f"before it was dropped)", highlight=False, soft_wrap=True)
     for note in fit.notes:
         err_console.print(f"[yellow]note:[/] {label}{note}", highlight=False, soft_wrap=True)
     if fit.sigma_source == "residuals" and fit.dof <= 0:
@@ -370,6 +374,7 @@ def plan_cmd(
     rate: Optional[float] = typer.Option(None, help="Samples per second (Hz); default the cell's move.rate."),
     duration: Optional[float] = typer.Option(None, help="Move duration (s); default the cell's move.duration."),
     figures: bool = typer.Option(True, help="Write displacement.png and torque.png."),
+    report: bool = typer.Option(False, "--report", help="Also write report.html (plots, 3D animation, summary, fit residuals)."),
     unit: str = _UNIT,
     lock: Optional[str] = _LOCK,
     reject: bool = _REJECT,
@@ -450,4 +455,4 @@ def plan_cmd(
     console.print(f"measured posture: X = {np.array2string(U0[:3] * 1e3, precision=4)} mm, "
                   f"Euler 313 = {np.array2string(U0[3:], precision=6)} rad (rms {fit.rms * 1e3:.4f} mm over {len(fit.names)} points); "
                   f"path {c.move.path}", highlight=False)
-    run_and_write(c, out, distribution=distribution, figures=figures, extra_files=extra, extra_summary=summary)
+    run_and_write(c, out, distribution=distribution, figures=figures, extra_files=extra, extra_summary=summary, report=report)

@@ -27,9 +27,12 @@ def report_files(run, out, extra_files=None, **options):
     options: keyword options of :func:`wingalign.report.build_report` (frames, exaggerate...).
     """
 
-    def write(tmp: Path) -> None:
-        from ..report import write_report
+    from ..report import load_cell_mesh, write_report
 
+    if "mesh" not in options:
+        options["mesh"] = load_cell_mesh(run.cell)  # a bad mesh fails before anything is written
+
+    def write(tmp: Path) -> None:
         if extra_files is not None:
             extra_files(tmp)
         with Progress(SpinnerColumn(), TextColumn("report: {task.description}"), BarColumn(), TimeElapsedColumn(), console=console, transient=False) as prog:
