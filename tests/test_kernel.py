@@ -131,7 +131,7 @@ def test_friction_switch_changes_forces(paper):
     np.testing.assert_array_equal(on.force[[0, -1]], off.force[[0, -1]])
 
 
-def test_square_cell_yawed_bases(paper):
+def test_square_cell_yawed_bases():
     cell = make_cell(square_cell_dict(com_mm=(120.0, -80.0, 300.0), duration=4.0, rate=50.0))
     assert_runs_agree(kernel.run_kernel(cell), simulate_numpy(cell))
 
@@ -197,7 +197,7 @@ def random_cells(draw):
     return make_cell(d), draw(st.booleans())
 
 
-@settings(max_examples=int(__import__("os").environ.get("KW_EXAMPLES", 40)), deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(random_cells())
 def test_random_cells_match_numpy(case):
     cell, friction = case

@@ -296,17 +296,34 @@ def test_measurement_and_servo_files_are_shown(tmp_path, paper_run):
     (tmp_path / "measurement.json").write_text(json.dumps({"residuals": {"ERS1": 0.00012, "ERS7": 0.0031}, "rms": 0.0021, "max": 0.0031, "rejected": ["ERS7"]}))
     (tmp_path / "servo.json").write_text(json.dumps({"max_following_error": 4.2e-5, "max_internal_force": 812.0, "fault_at": 5.0, "detected_at": 5.012, "stopped_at": 5.2, "cup_limit_broken": True}))
     t = np.linspace(0, 6, 61)
-    cols = ["t"] + [f"{n}_{a}_err" for n in ("P1", "P2", "P3") for a in "xyz"] + ["internal", "state"]
+    cols = ["t"] + [f"{n}_{a}_err" for n in ("P1", "P2", "P3") for a in "xyz"] + ["internal", "pose_err", "state"]
     with open(tmp_path / "servo.csv", "w") as fh:
         fh.write(",".join(cols) + "\n")
         for tk in t:
-            fh.write(",".join([f"{tk}"] + [f"{1e-5 * tk}"] * 9 + [f"{100 * tk}", "run"]) + "\n")
+            fh.write(",".join([f"{tk}"] + [f"{1e-5 * tk}"] * 9 + [f"{100 * tk}", f"{2e-5 * tk}", "run"]) + "\n")
     path = rp.write_report(paper_run, tmp_path)
     page = path.read_text()
     assert "ERS7" in page and "3.1000" in page and "rejected" in page  # residual in mm
     assert "812 N" in page and "0.042 mm" in page and "5.012 s" in page
     figs = json.loads(re.search(r'id="wa-figures">(.*?)</script>', page, re.S).group(1))
-    assert len(figs["wa-plot-servo"]["data"]) == 10  # 9 following errors + internal force
+    names = [d["name"] for d in figs["wa-plot-servo"]["data"]]
+    assert sorted(names) == sorted([f"{n}.{a}" for n in ("P1", "P2", "P3") for a in "xyz"] + ["internal force", "wing position error"])
+
+
+def test_shipped_tight_cell_report_lists_the_checks_violations(tmp_path):
+    pytest.importorskip("wingalign.checks")
+    from wingalign.checks import check_run
+
+    cell = wingalign.load_cell(REPO / "cells" / "paper-2009-tight.toml")
+    run = wingalign.simulate(cell)
+    chk = check_run(run)
+    assert not chk.feasible
+    page = rp.build_report(run, check=chk)
+    assert '<body data-state="broken">' in page and "NOT FEASIBLE" in page
+    table = re.search(r"<table id='violations'>(.*?)</table>", page, re.S).group(1)
+    assert table.count("<tr>") == len(chk.violations) + 1  # the header and one row per violation
+    rows = [re.findall(r"<td[^>]*>(.*?)</td>", r)[:3] for r in re.findall(r"<tr>(.*?)</tr>", table)[1:]]
+    assert rows == [[v["positioner"], v["axis"], v["quantity"]] for v in chk.violations]  # worst first, as the check orders them
 
 
 def test_bad_servo_csv_names_file_line_and_column(tmp_path, paper_run):
@@ -415,6 +432,29 @@ WING_XYZ = """() => { const gd = document.getElementById('wa-scene');
   return {name: tr.name, active: gd.layout.sliders[0].active, x: Array.from(tr.x), y: Array.from(tr.y), z: Array.from(tr.z)}; }"""
 
 
+EVENT_LOG = """() => { window.waAnimated = 0; window.waFrames = 0; window.waEvents = []; const gd = document.getElementById('wa-scene');
+  gd.on('plotly_animated', () => window.waAnimated++);
+  gd.on('plotly_animatingframe', () => window.waFrames++);
+  ['plotly_buttonclicked', 'plotly_sliderchange', 'plotly_animatingframe', 'plotly_animated', 'plotly_animationinterrupted'].forEach(
+    n => gd.on(n, e => window.waEvents.push(n.slice(7) + '@' + (performance.now() | 0) + (e && e.name ? ':' + e.name : '')))); }"""
+
+
+def _wait(page, condition: str, timeout: float = 60_000):
+    """Wait for a JS condition; on a timeout, fail with the 3D view's event log (slider, frames, buttons)."""
+    from playwright.sync_api import TimeoutError as PWTimeout
+
+    try:
+        page.wait_for_function(f"() => {condition}", timeout=timeout)
+    except PWTimeout:
+        state = page.evaluate("() => [document.getElementById('wa-scene').layout.sliders[0].active, (window.waEvents || []).join(' ')]")
+        pytest.fail(f"timed out waiting for {condition}; slider at {state[0]}; events: {state[1]}")
+
+
+PLAYED = """() => { const gd = document.getElementById('wa-scene');
+  const m = JSON.parse(document.getElementById('wa-meta').textContent).scene; const tr = gd.data[m.wing];
+  return {frames: window.waFrames, frame: gd._fullLayout._currentFrame, x: Array.from(tr.x), y: Array.from(tr.y), z: Array.from(tr.z)}; }"""
+
+
 def _expected_wing(run, time):
     """Polygon of the attachment points at ``time``, from the planned posture (SPEC's quintic)."""
     mv = run.cell.move
@@ -460,9 +500,9 @@ def test_browser_paper_report_renders_and_animates(browser, tmp_path, paper_run)
     rail = page.locator("#wa-scene .slider-rail-touch-rect")
     rail.scroll_into_view_if_needed()
     bb = rail.bounding_box()
-    page.evaluate("() => { window.waAnimated = 0; document.getElementById('wa-scene').on('plotly_animated', () => window.waAnimated++); }")
+    page.evaluate(EVENT_LOG)
     page.mouse.click(bb["x"] + 0.75 * bb["width"], bb["y"] + bb["height"] / 2)
-    page.wait_for_function("() => window.waAnimated > 0 && document.getElementById('wa-scene').layout.sliders[0].active > 0", timeout=20_000)
+    _wait(page, "window.waAnimated > 0 && document.getElementById('wa-scene').layout.sliders[0].active > 0")
     after = page.evaluate(WING_XYZ)
     times = json.loads(page.evaluate("() => document.getElementById('wa-meta').textContent"))["scene"]["frame_times"]
     assert 60 <= after["active"] <= 90
@@ -472,13 +512,19 @@ def test_browser_paper_report_renders_and_animates(browser, tmp_path, paper_run)
     # play moves it on by itself; pause stops it
     buttons = page.locator("#wa-scene .updatemenu-button")
     assert buttons.count() == 2
+    frames_before = page.evaluate("() => window.waFrames")
     buttons.nth(0).click()  # ▶ Play
-    page.wait_for_function(f"() => document.getElementById('wa-scene').layout.sliders[0].active > {after['active']}", timeout=20_000)
+    _wait(page, f"window.waFrames >= {frames_before + 3}")  # three frames played by themselves
     buttons.nth(1).click()  # ❚❚ Pause
-    page.wait_for_timeout(400)
-    a1 = page.evaluate(WING_XYZ)["active"]
-    page.wait_for_timeout(600)
-    assert page.evaluate(WING_XYZ)["active"] == a1
+    page.wait_for_timeout(500)
+    still = page.evaluate(PLAYED)
+    page.wait_for_timeout(800)
+    again = page.evaluate(PLAYED)
+    assert again == still  # paused: no more frames, the wing stays
+    k = int(still["frame"])
+    assert k > after["active"]  # played on from where the slider was
+    got = np.array([still["x"], still["y"], still["z"]]).T
+    np.testing.assert_allclose(got, _expected_wing(paper_run, times[k]), atol=2e-6)  # along the planned motion
     assert log["errors"] == []
     assert all(u.startswith("file://") or u.startswith("data:") for u in log["requests"]), log["requests"]
     assert page.evaluate("() => document.body.dataset.state") == "unchecked"

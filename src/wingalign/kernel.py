@@ -42,13 +42,13 @@ __all__ = ["run_kernel", "simulate_many", "MoveBatch", "BATCH_OUTPUTS", "warm_up
 #: quantities :func:`simulate_many` can return, each (M, T, N, 3)
 BATCH_OUTPUTS = ("joint", "displacement", "velocity", "acceleration", "force", "torque", "contact_force")
 
-_DB = SPEED_DEADBAND
-
 # Layout of the per-move parameter row ``mv`` (float64):
 #   0: tf, 1..6: U0, 7..12: dU = Uf - U0, 13..21: R0 (row-major), 22..24: w (geodesic axis*angle, {M})
 _MV_LEN = 25
-# Layout of the body row ``body``: 0: m_B, 1: g0, 2..4: c (com in {M}), 5..13: I_B row-major
-_BODY_LEN = 14
+# Layout of the body row ``body``: 0: m_B, 1: g0, 2..4: c (com in {M}), 5..13: I_B row-major,
+#   14: the friction speed deadband (an argument, not a global: numba freezes globals into
+#   the on-disk cache, which only notices edits of this file)
+_BODY_LEN = 15
 # Layout of the per-positioner rows ``pos`` (N, 20):
 #   0..2 r_i (attach in {M}), 3..5 b_i, 6 cos(gamma), 7 sin(gamma), 8 m1+m2+m3, 9 m2+m3,
 #   10 m3, 11..13 mu, 14..16 k = l eta / 2 pi, 17..19 J / k
@@ -61,11 +61,11 @@ _POS_LEN = 20
 
 
 @njit(cache=True)
-def _sgn(v):
-    """sign(v) with a deadband: 0 for |v| <= SPEED_DEADBAND (as actuators._sign)."""
-    if v > _DB:
+def _sgn(v, db):
+    """sign(v) with a deadband: 0 for |v| <= db (as actuators._sign, db = SPEED_DEADBAND)."""
+    if v > db:
         return 1.0
-    if v < -_DB:
+    if v < -db:
         return -1.0
     return 0.0
 
@@ -79,6 +79,7 @@ def _samples(lo, hi, t, mv, body, pos, Wp, B, geodesic, friction,
     (or numba-inlined) function taking the arrays costs an atomic reference-count update
     per array per sample, which doubled the run time.
     """
+    db = body[14]
     for i in range(lo, hi):
         tk = t[i]
         tf = mv[0]
@@ -247,9 +248,9 @@ def _samples(lo, hi, t, mv, body, pos, Wp, B, geodesic, friction,
             if friction:
                 Nx = m123 * g0 + hz + m3 * jaz
                 Ny = m23 * g0 + hz + m3 * jaz
-                Fx += pos[n, 11] * _sgn(jvx) * Nx
-                Fy += pos[n, 12] * _sgn(jvy) * Ny
-                muz = pos[n, 13] * _sgn(jvz)
+                Fx += pos[n, 11] * _sgn(jvx, db) * Nx
+                Fy += pos[n, 12] * _sgn(jvy, db) * Ny
+                muz = pos[n, 13] * _sgn(jvz, db)
                 if muz != 0.0:  # (the side load's sqrt is the costliest term; 0 * it adds nothing)
                     Fz += muz * math.sqrt(hx * hx + hy * hy)
             force[i, n, 0], force[i, n, 1], force[i, n, 2] = Fx, Fy, Fz
@@ -351,6 +352,7 @@ def _body_row(cell) -> np.ndarray:
     body[1] = cell.gravity
     body[2:5] = cell.com
     body[5:14] = np.asarray(cell.inertia, dtype=float).reshape(9)
+    body[14] = SPEED_DEADBAND
     return body
 
 

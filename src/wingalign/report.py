@@ -255,7 +255,7 @@ def limit_rows(run) -> list[LimitRow]:
                 rows.append(LimitRow(name, ax, "stroke", "mm", (lo_j[i, k] * 1e3, hi_j[i, k] * 1e3), None))
             for q, (attr, lim, unit, f) in _LIMITED.items():
                 a = np.abs(getattr(run, attr)[:, i, k])
-                kt = int(np.argmax(a))
+                kt = int(np.argmax(np.where(np.isnan(a), -np.inf, a)))  # NaN: a sample without admissible forces
                 peak = float(a[kt]) * f
                 L = float(getattr(cell.limits, lim)[i, k]) * f
                 if np.isfinite(L):

@@ -17,6 +17,7 @@ the math modules.
 from __future__ import annotations
 
 import base64
+import re
 
 import numpy as np
 
@@ -448,17 +449,22 @@ def servo_figure(table: dict, *, names=(), events=None, max_points: int = 3000) 
     events: {label: time s} drawn as vertical lines (fault, detection, standstill).
     """
     t = np.asarray(table["t"], dtype=float)
-    errs = [c for c in table if c.endswith("_err")]
+    errs = [c for c in table if re.fullmatch(r".+_[xyz]_err", c)]
     data = []
+    if "pose_err" in table:
+        y = np.asarray(table["pose_err"], dtype=float) * 1e3
+        keep = _decimate(t, y, max_points)
+        data.append({"type": "scatter", "mode": "lines", "name": "wing position error", **_time_axis(t, keep), "y": typed(y[keep]),
+                     "line": {"width": 2, "color": "#222222"}, "xaxis": "x", "yaxis": "y"})
     for n, c in enumerate(errs):
         y = np.asarray(table[c], dtype=float) * 1e3
         keep = _decimate(t, np.abs(y), max_points)
-        data.append({"type": "scatter", "mode": "lines", "name": c.removesuffix("_err").replace("_", "."), "x": typed(t[keep]), "y": typed(y[keep]),
+        data.append({"type": "scatter", "mode": "lines", "name": c.removesuffix("_err").replace("_", "."), **_time_axis(t, keep), "y": typed(y[keep]),
                      "line": {"width": 1.2, "color": PALETTE[(n // 3) % len(PALETTE)], "dash": ("solid", "dot", "dash")[n % 3]}, "xaxis": "x", "yaxis": "y"})
     if "internal" in table:
         y = np.asarray(table["internal"], dtype=float)
         keep = _decimate(t, y, max_points)
-        data.append({"type": "scatter", "mode": "lines", "name": "internal force", "x": typed(t[keep]), "y": typed(y[keep]),
+        data.append({"type": "scatter", "mode": "lines", "name": "internal force", **_time_axis(t, keep), "y": typed(y[keep]),
                      "line": {"color": "#d62728", "width": 1.6}, "xaxis": "x2", "yaxis": "y2"})
     shapes = []
     for label, tv in (events or {}).items():
@@ -473,7 +479,8 @@ def servo_figure(table: dict, *, names=(), events=None, max_points: int = 3000) 
         "xaxis2": {"domain": [0, 1], "anchor": "y2", "title": {"text": "time (s)"}},
         "yaxis2": {"domain": [0, 0.45], "title": {"text": "internal force (N)"}},
         "shapes": shapes,
-        "annotations": [{"text": f"{label} {tv:.3g} s", "x": tv, "xref": "x2", "y": 0.47, "yref": "paper", "showarrow": False, "font": {"size": 10}}
-                        for label, tv in (events or {}).items() if tv is not None and np.isfinite(tv)],
+        "annotations": [{"text": f"{label} {tv:.4g} s", "x": tv, "xref": "x2", "xanchor": "left", "y": 0.99 - 0.05 * n, "yref": "paper",
+                         "showarrow": False, "font": {"size": 10}, "bgcolor": "rgba(255,255,255,0.8)"}
+                        for n, (label, tv) in enumerate((k, v) for k, v in (events or {}).items() if v is not None and np.isfinite(v))],
     }
     return {"data": data, "layout": layout}

@@ -25,6 +25,8 @@ Arrays are time-leading, (T, N, 3) = (servo tick, positioner, axis), SI units.
 from __future__ import annotations
 
 import dataclasses
+import os
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -36,6 +38,7 @@ from .errors import InputError
 from .servo_faults import Fault, parse_faults
 
 __all__ = [
+    "Fault",
     "Gains",
     "ServoInputs",
     "ServoRun",
@@ -556,7 +559,7 @@ class ServoRun:
             "saturated_samples": int(self.stats.get("saturated", 0)),
             "gains": gains,
             "faults": [{"spec": f.spec, "kind": f.kind, "target": f.target(names), "at_s": f.at, "value": f.value, "value_unit": f.value_unit} for f in inp.faults],
-            "limits": {"max_following_error_m": cell.servo.max_following_error, "max_internal_force_N": cell.servo.max_internal_force, "stop_time_s": cell.servo.stop_time, "vacuum_switch_delay_s": inp.options["vacuum_delay"]},
+            "limits": {"max_following_error_m": cell.servo.max_following_error, "max_internal_force_N": cell.servo.max_internal_force, "stop_time_s": cell.servo.stop_time, "vacuum_switch_delay_s": inp.options["vacuum_delay"], "standstill_speed_m_s": inp.options["standstill_speed"]},
             "max_following_error": float(ferr[kt, ki, kk]),
             "max_following_error_axis": f"{names[ki]}.{'xyz'[kk]}",
             "max_following_error_time": float(self.t[kt]),
@@ -574,6 +577,8 @@ class ServoRun:
             "detection_target": ev["reason_target"],
             "detection_delay_s": (None if ev["detected_at"] is None or ev["fault_at"] is None else ev["detected_at"] - ev["fault_at"]),
             "stop_duration_s": (None if ev["stopped_at"] is None or ev["detected_at"] is None else ev["stopped_at"] - ev["detected_at"]),
+            "stopped_by": ev["stopped_by"],
+            "stop_note": "stopped_at: all axes slower than standstill_speed after the stop ramp ('standstill'), or stop_time after the ramp at the latest ('timeout', the drives still creeping against each other); then the brakes hold and the drives are off",
             "final_state": STATES[int(self.state[-1])],
             "diverged_at": ev.get("diverged_at"),
             "cup_limit_broken": bool(self.cup["broken"]),
@@ -667,6 +672,7 @@ def _events(inp, ev) -> dict:
         "reason": reason,
         "reason_target": target,
         "diverged_at": (float(ev[K.E_BAD]) if ev[K.E_BAD] > 0 else None),
+        "stopped_by": (None if not np.isfinite(ev[K.E_STOP]) else ("timeout" if ev[K.E_TIMEOUT] > 0 else ("brakes" if reason == "estop" else "standstill"))),
     }
 
 
@@ -818,7 +824,7 @@ def monte_carlo(
     offset_spread: float = 5e-6,
     friction_spread: float = 0.5,
     progress=None,
-    chunk: int | None = None,
+    workers: int | None = None,
     **options,
 ) -> MonteCarlo:
     """``runs`` servo simulations with random drive gains, encoder offsets and friction.
@@ -826,9 +832,9 @@ def monte_carlo(
     Each gain of each axis is scaled by a factor uniform in [1 - gain_spread, 1 + gain_spread],
     each encoder reads an offset uniform in [-offset_spread, offset_spread] m from t = 0,
     each friction coefficient is scaled by a factor uniform in [1 - friction_spread,
-    1 + friction_spread]; numpy's default_rng(seed). The runs go in parallel (numba
-    prange) in chunks; progress(done, total) is called after each. options: as
-    :func:`build_inputs`.
+    1 + friction_spread]; numpy's default_rng(seed). The runs go in parallel on ``workers``
+    threads (default: the CPU count; the compiled kernel releases the GIL);
+    progress(done, total) is called after each run. options: as :func:`build_inputs`.
     """
     if int(runs) != runs or runs < 1:
         raise ServoError(f"monte_carlo: runs = {runs!r} must be a positive integer")
@@ -854,24 +860,26 @@ def monte_carlo(
     maxerr = np.zeros((M, N, 3))
     cupmin = np.zeros((M, N, 3))
     ev = np.zeros((M, K.NEV))
-    if chunk is None:
-        import numba
-
-        chunk = max(1, numba.get_num_threads())
+    if workers is None:
+        workers = max(1, os.cpu_count() or 1)
     args = base.kernel_args()
-    done = 0
+    d_ax, d_f, d_s = np.empty((1, N, 3, 3)), np.empty((1, N, 3)), np.empty((1, K.NRS))
+
+    def one(m):
+        a = list(args)
+        a[0], a[13], a[18] = axb[m], faxb[m], integ0b[m]
+        # the kernel releases the GIL (nogil): the threads run in parallel
+        K.simulate_kernel(*a, base.nsub, base.n_ticks, False, d_ax, d_f, d_s, maxerr[m], cupmin[m], ev[m])
+        return m
+
     if progress is not None:
         progress(0, M)
-    while done < M:
-        sl = slice(done, min(M, done + chunk))
-        a = list(args)
-        a[0] = np.ascontiguousarray(axb[sl])
-        a[13] = np.ascontiguousarray(faxb[sl])
-        a[18] = np.ascontiguousarray(integ0b[sl])
-        K.batch_kernel(*a, base.nsub, base.n_ticks, maxerr[sl], cupmin[sl], ev[sl])
-        done = sl.stop
-        if progress is not None:
-            progress(done, M)
+    done = 0
+    with ThreadPoolExecutor(max_workers=workers) as pool:
+        for _ in pool.map(one, range(M)):
+            done += 1
+            if progress is not None:
+                progress(done, M)
     bad = ev[:, K.E_BAD] > 0
     if bad.any():
         raise RuntimeError(f"monte_carlo: {int(bad.sum())} of {M} runs diverged (first: run {int(np.flatnonzero(bad)[0])})")
@@ -958,6 +966,3 @@ def write_monte_carlo(mc: MonteCarlo, out, *, figures: bool = True) -> Path:
         write_monte_carlo_files(tmp, mc, figures=figures)
     return out
 
-
-# silence "imported but unused" for names re-exported for users
-_ = (Fault, dataclasses)

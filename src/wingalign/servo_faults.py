@@ -82,6 +82,13 @@ class Fault:
 def _quantity(spec: str, what: str, text: str, kinds: tuple[str, ...]):
     """(SI value, kind) of ``text``, trying each unit kind in order."""
     last = None
+    try:  # a bare number is SI
+        v = float(text.strip())
+    except ValueError:
+        pass
+    else:
+        if v == v and abs(v) != float("inf"):
+            return v, kinds[0]
     for kind in kinds:
         try:
             return to_si(text.strip(), kind), kind

@@ -32,7 +32,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit, prange
+from numba import njit
 
 GAMMA = 1.0 + 1.0 / math.sqrt(2.0)
 
@@ -62,13 +62,14 @@ R_INT, R_POSE, R_STATE, R_TAU_P, R_X = 0, 1, 2, 3, 4  # R_X..R_X+2: the wing's c
 R_R = 7  # R_R..R_R+8: the wing rotation R, row-major
 NRS = 16
 # event / statistics slots of ``ev`` (NEV,)
-E_DET, E_STOP, E_REASON, E_REASON_I, E_REASON_K, E_MAXINT, E_MAXINT_T, E_SAT, E_VAC, E_MAXPOSE, E_BAD = range(11)
-NEV = 11
+E_DET, E_STOP, E_REASON, E_REASON_I, E_REASON_K, E_MAXINT, E_MAXINT_T, E_SAT, E_VAC, E_MAXPOSE, E_BAD, E_TIMEOUT = range(12)
+NEV = 12
 # reason codes
 REASON_NONE, REASON_FERR, REASON_INT, REASON_VAC, REASON_ESTOP = 0, 1, 2, 3, 4
 # supervisor states
 RUN, STOPPING, STOPPED = 0, 1, 2
-#: after an axis locks, a cup releases or an e-stop freezes the command (a jump), the step is divided by
+#: after an axis locks, a cup releases, an e-stop freezes the command or an encoder offset or
+#: a lag starts (a jump of the plant or of the torque), the step is divided by
 #: REFINE_FACTOR for REFINE_TIME seconds: the contact rings at ~200 Hz after the jump
 REFINE_FACTOR = 8
 REFINE_TIME = 0.05
@@ -520,7 +521,7 @@ def cup_margin(fM, n, cupi, released):
     return mh, mp, ms
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def simulate_kernel(ax, pp, G, borig, rho, normal, Iw, Iinv, gvec, sc, cup, B, plan, fax, frel, sup, x0, R0, integ0, nsub, n_ticks, record, rec_ax, rec_f, rec_s, maxerr, cupmin, ev):
     """Run the servo loop for n_ticks servo periods (rows t = 0, Ts, ..., (n_ticks - 1) Ts).
 
@@ -575,6 +576,7 @@ def simulate_kernel(ax, pp, G, borig, rho, normal, Iw, Iinv, gvec, sc, cup, B, p
     ev[E_MAXPOSE] = 0.0
     ev[E_SAT] = 0.0
     ev[E_BAD] = 0.0
+    ev[E_TIMEOUT] = 0.0
     ev[E_REASON] = REASON_NONE
     for i in range(N):
         for k in range(3):
@@ -591,6 +593,9 @@ def simulate_kernel(ax, pp, G, borig, rho, normal, Iw, Iinv, gvec, sc, cup, B, p
                     locked[i, k] = 1
                     v[3 * i + k] = 0.0
                     refine_until = t + REFINE_TIME
+                for slot in (F_OFF_T, F_LAG_T):  # an encoder offset or a lag starts: a torque jump
+                    if fax[i, k, slot] - eps <= t < fax[i, k, slot] + Ts - eps:
+                        refine_until = t + REFINE_TIME
             if mode[i] == 0 and t >= frel[i] - eps:
                 mode[i] = 1
                 refine_until = t + REFINE_TIME
@@ -737,7 +742,12 @@ def simulate_kernel(ax, pp, G, borig, rho, normal, Iw, Iinv, gvec, sc, cup, B, p
             for p in range(3 * N):
                 if abs(v[p]) > sup[U_VSTAND]:
                     still = False
-            if still:
+            # at the latest stop_time after the ramp ended (2 stop_time after detection) the
+            # power goes anyway: drives that still fight each other (a jammed axis) creep
+            timeout = (not estopped) and t >= t_det + 2.0 * sup[U_STOPT] - eps
+            if timeout and not still:
+                ev[E_TIMEOUT] = 1.0
+            if still or timeout:
                 # stop category 1: at standstill the drives are switched off and the brakes hold
                 state = STOPPED
                 t_stop = t
@@ -810,18 +820,3 @@ def simulate_kernel(ax, pp, G, borig, rho, normal, Iw, Iinv, gvec, sc, cup, B, p
             break
     ev[E_DET] = t_det
     ev[E_STOP] = t_stop
-
-
-@njit(cache=True, parallel=True)
-def batch_kernel(axb, pp, G, borig, rho, normal, Iw, Iinv, gvec, sc, cup, B, plan, faxb, frel, sup, x0, R0, integ0b, nsub, n_ticks, maxerr, cupmin, ev):
-    """Many independent runs in parallel (numba prange); axb (M, N, 3, NAX), faxb (M, N, 3, NFA),
-    integ0b (M, N, 3); outputs maxerr (M, N, 3), cupmin (M, N, 3), ev (M, NEV). No records."""
-    M = axb.shape[0]
-    N = G.shape[0]
-    for m in prange(M):
-        d_ax = np.empty((1, N, 3, 3))
-        d_f = np.empty((1, N, 3))
-        d_s = np.empty((1, NRS))
-        simulate_kernel(
-            axb[m], pp, G, borig, rho, normal, Iw, Iinv, gvec, sc, cup, B, plan, faxb[m], frel, sup, x0, R0, integ0b[m], nsub, n_ticks, False, d_ax, d_f, d_s, maxerr[m], cupmin[m], ev[m]
-        )

@@ -160,7 +160,7 @@ def _interp(plan, tp, Ts):
 def simulate_ref(inp, n_ticks: int):
     """The servo loop in python for n_ticks ticks, without the supervisor's limits and
     e-stop (stall, offset, release and lag faults are honoured, with the kernel's finer
-    steps for REFINE_TIME after a lock or a release).
+    steps for REFINE_TIME after a lock, a release, or the start of an offset or a lag).
 
     Returns dict of arrays: q (T, N, 3), err (T, N, 3), tau (T, N, 3), f (T, N, 3),
     internal (T,), R (T, 3, 3), Xc (T, 3).
@@ -187,7 +187,8 @@ def simulate_ref(inp, n_ticks: int):
         v[:o][newly.ravel()] = 0.0
         released = (~mode) & (t >= inp.frel - eps)
         mode |= released
-        if newly.any() or released.any():
+        starts = ((fax[..., K.F_OFF_T] - eps <= t) & (t < fax[..., K.F_OFF_T] + Ts - eps)) | ((fax[..., K.F_LAG_T] - eps <= t) & (t < fax[..., K.F_LAG_T] + Ts - eps))
+        if newly.any() or released.any() or starts.any():
             refine_until = t + K.REFINE_TIME
         P = _interp(inp.plan, t, Ts)  # (N, 3, NPL); no stop: plan time = t
         jc, vc, ac = P[..., K.L_J], P[..., K.L_V], P[..., K.L_A]

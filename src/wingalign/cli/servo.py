@@ -41,7 +41,8 @@ def print_servo(run) -> None:
         console.print("supervisor: no limit crossed, the cell ran to the end" + ("" if s["supervisor"] else " (supervisor off)"), highlight=False)
     else:
         console.print(
-            f"supervisor: [bold]{s['detection_reason']}[/] ({s['detection_target']}): fault {_t(s['fault_at'])} -> detected {_t(s['detected_at'])} -> standstill {_t(s['stopped_at'])}",
+            f"supervisor: [bold]{s['detection_reason']}[/] ({s['detection_target']}): fault {_t(s['fault_at'])} -> detected {_t(s['detected_at'])} -> stopped {_t(s['stopped_at'])}"
+            + (f" ({s['stopped_by']})" if s["stopped_by"] else ""),
             highlight=False,
         )
     cup = s["cup_check"]
@@ -96,6 +97,9 @@ def servo_cmd(
         fail(f"--substeps = {substeps}: must be a positive integer")
     if not np.isfinite(tail) or tail < 0:
         fail(f"--tail = {tail!r}: must be >= 0 seconds")
+    for opt, v, hi in (("--gain-spread", gain_spread, 1.0), ("--friction-spread", friction_spread, 1.0), ("--offset-spread", offset_spread, np.inf)):
+        if not (0 <= v < hi):
+            fail(f"{opt} = {v!r}: must be in [0, {hi:g})" + ("" if hi < np.inf else " m"))
     opts = dict(feedforward=feedforward, substeps=substeps, tail=tail, seed=seed, supervisor=supervisor)
     inp = S.build_inputs(c, fault, **opts)  # parses the faults first: a bad one exits 2 before any work
     run = S.run_inputs(inp)

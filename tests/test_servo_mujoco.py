@@ -1,0 +1,185 @@
+"""The same closed chain in MuJoCo: an independent multibody engine against the servo kernel.
+
+MuJoCo model (MJCF built from the cell): per positioner a chain of three slide joints with
+bodies of mass m1, m2, m3 (so MuJoCo's own mass matrix gives x: m1+m2+m3, y: m2+m3, z: m3)
+and ``armature`` = J (2 pi / l eta)^2 (the reflected rotor inertia), driven by ``motor``
+actuators with gear 1 / k_s (ctrl = motor torque); the wing a free body (mass, full
+inertia at its centre of mass) with a site at each attachment point. MuJoCo integrates
+the multibody dynamics (semi-implicit Euler, 0.1 ms); the contact spring-dampers are
+applied between ``mj_step1`` and ``mj_step2`` from MuJoCo's site positions and
+velocities (``mj_objectVelocity``) through ``mj_applyFT``, and so is the axis friction
+law (its normal load from those forces). The drives run the same law at the same 1 ms
+servo period in python. A jammed axis is held by projection (its joint reset after each
+step). Not shared with the kernel: kinematics, mass matrices, the wing's rotation and
+gyroscopic terms, the integrator.
+"""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from cells import make_cell
+
+mujoco = pytest.importorskip("mujoco")
+
+from wingalign import servo_kernel as K  # noqa: E402
+from wingalign.rotations import matrix_to_quaternion  # noqa: E402
+from wingalign.servo import build_inputs, run_inputs  # noqa: E402
+
+
+def _f(v) -> str:
+    return repr(float(v))
+
+
+def mjcf(cell, inp, dt):
+    N = cell.n
+    ks = cell.lead * cell.reduction / (2 * np.pi)
+    arm = cell.rotor_inertia / ks**2
+    X0 = inp.x0[3 * N : 3 * N + 3] - inp.R0 @ cell.com  # origin of {M}
+    q = matrix_to_quaternion(inp.R0)  # x y z w
+    I, c = cell.inertia, cell.com
+    s = [f'<mujoco model="wing"><option timestep="{_f(dt)}" gravity="0 0 {_f(-cell.gravity)}" integrator="Euler"><flag contact="disable"/></option><worldbody>']
+    for i, nm in enumerate(cell.names):
+        b, g = cell.base_origin[i], cell.base_yaw[i]
+        m1, m2, m3 = cell.masses[i]
+        s.append(f'<body name="{nm}_base" pos="{_f(b[0])} {_f(b[1])} {_f(b[2])}" euler="0 0 {_f(g)}">')
+        for k, (a, m) in enumerate(zip("xyz", (m1, m2, m3))):
+            axis = ("1 0 0", "0 1 0", "0 0 1")[k]
+            s.append(f'<body name="{nm}_{a}"><inertial pos="0 0 0" mass="{_f(m)}" diaginertia="1 1 1"/><joint name="{nm}_{a}" type="slide" axis="{axis}" armature="{_f(arm[i, k])}"/>')
+        s.append(f'<site name="{nm}_ee"/></body></body></body></body>')
+    s.append(f'<body name="wing" pos="{_f(X0[0])} {_f(X0[1])} {_f(X0[2])}" quat="{_f(q[3])} {_f(q[0])} {_f(q[1])} {_f(q[2])}"><freejoint/>')
+    s.append(f'<inertial pos="{_f(c[0])} {_f(c[1])} {_f(c[2])}" mass="{_f(cell.mass)}" fullinertia="{_f(I[0, 0])} {_f(I[1, 1])} {_f(I[2, 2])} {_f(I[0, 1])} {_f(I[0, 2])} {_f(I[1, 2])}"/>')
+    for i, nm in enumerate(cell.names):
+        r = cell.attach[i]
+        s.append(f'<site name="{nm}_att" pos="{_f(r[0])} {_f(r[1])} {_f(r[2])}"/>')
+    s.append("</body></worldbody><actuator>")
+    for i, nm in enumerate(cell.names):
+        for k, a in enumerate("xyz"):
+            s.append(f'<motor name="{nm}_{a}_m" joint="{nm}_{a}" gear="{_f(1 / ks[i, k])}"/>')
+    s.append("</actuator></mujoco>")
+    return "".join(s)
+
+
+def run_mujoco(cell, inp, dt, n_ticks):
+    """The servo loop on MuJoCo; honours stall and encoder-offset faults (no supervisor)."""
+    m = mujoco.MjModel.from_xml_string(mjcf(cell, inp, dt))
+    d = mujoco.MjData(m)
+    N = cell.n
+    o = 3 * N
+    d.qpos[:o] = inp.x0[:o]
+    mujoco.mj_forward(m, d)
+    Ts = inp.period
+    per = int(round(Ts / dt))
+    sid = lambda name: mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, name)  # noqa: E731
+    bid = lambda name: mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, name)  # noqa: E731
+    ee = [sid(f"{nm}_ee") for nm in cell.names]
+    att = [sid(f"{nm}_att") for nm in cell.names]
+    rod = [bid(f"{nm}_z") for nm in cell.names]
+    wing = bid("wing")
+    ax, fax = inp.ax, inp.fax
+    ks, vs, Kc, Cc = ax[..., K.A_KS], inp.sc[K.S_VS], inp.sc[K.S_K], inp.sc[K.S_C]
+    pp, g0, G = inp.pp, cell.gravity, inp.G
+    integ = inp.integ0.copy()
+    qprev = None
+    locked = np.zeros(o, dtype=bool)
+    hold = np.zeros(o)
+    res6 = np.zeros(6)
+    qfrc = np.zeros(m.nv)
+    z3 = np.zeros(3)
+    out = {k: [] for k in ("err", "tau", "f", "internal")}
+    Tp = inp.plan.shape[0]
+    for n in range(n_ticks):
+        t = n * Ts
+        new = (~locked) & (t >= fax[..., K.F_STALL_T].ravel() - 1e-12)
+        locked |= new
+        hold[new] = d.qpos[:o][new]
+        d.qvel[:o][new] = 0.0
+        P = inp.plan[min(n, Tp - 1)]
+        jc, vc, ac = P[..., K.L_J], P[..., K.L_V], P[..., K.L_A]
+        tc = P[..., K.L_TNF] + ks * ax[..., K.A_VISC] * vc + P[..., K.L_TFR] * np.tanh(np.abs(vc) / vs)
+        off = np.where(t >= fax[..., K.F_OFF_T] - 1e-12, fax[..., K.F_OFF_V], 0.0)
+        res = ax[..., K.A_ENC]
+        qm = res * np.floor((d.qpos[:o].reshape(N, 3) + off) / res + 0.5)
+        qprev = qm if qprev is None else qprev
+        e_v = vc + ax[..., K.A_KP] * (jc - qm) - (qm - qprev) / Ts
+        tau = ks * (ax[..., K.A_KV] * e_v + integ + tc / ks)
+        integ = integ + ax[..., K.A_KI] * e_v * Ts
+        qprev = qm
+        d.ctrl[:] = tau.ravel()
+        for s in range(per):
+            mujoco.mj_step1(m, d)
+            f = np.empty((N, 3))
+            for i in range(N):
+                mujoco.mj_objectVelocity(m, d, mujoco.mjtObj.mjOBJ_SITE, ee[i], res6, 0)
+                vee = res6[3:].copy()
+                mujoco.mj_objectVelocity(m, d, mujoco.mjtObj.mjOBJ_SITE, att[i], res6, 0)
+                f[i] = Kc * (d.site_xpos[ee[i]] - d.site_xpos[att[i]]) + Cc * (vee - res6[3:])
+            qfrc[:] = 0.0
+            for i in range(N):
+                mujoco.mj_applyFT(m, d, f[i], z3, d.site_xpos[att[i]], wing, qfrc)
+                mujoco.mj_applyFT(m, d, -f[i], z3, d.site_xpos[ee[i]], rod[i], qfrc)
+            h = np.einsum("nji,nj->ni", G, f)
+            qv = d.qvel[:o].reshape(N, 3)
+            Nl = np.stack([np.abs(pp[:, K.P_M123] * g0 + h[:, 2] + pp[:, K.P_M3] * ac[:, 2]), np.abs(pp[:, K.P_M23] * g0 + h[:, 2] + pp[:, K.P_M3] * ac[:, 2]), np.hypot(h[:, 0], h[:, 1])], 1)
+            qfrc[:o] -= (ax[..., K.A_MU] * Nl * np.tanh(qv / vs) + ax[..., K.A_VISC] * qv).ravel()
+            d.qfrc_applied[:] = qfrc
+            if s == 0:
+                R = d.xmat[wing].reshape(3, 3)
+                out["err"].append(jc - qm)
+                out["tau"].append(tau)
+                out["f"].append(f)
+                out["internal"].append(np.linalg.norm((f @ R).ravel() @ inp.B))
+            mujoco.mj_step2(m, d)
+            d.qpos[:o][locked] = hold[locked]
+            d.qvel[:o][locked] = 0.0
+    return {k: np.array(v) for k, v in out.items()}
+
+
+def test_mujoco_mass_matrix_is_the_axis_inertia():
+    from wingalign.servo import axis_inertia
+
+    cell = make_cell(duration=1.0)
+    inp = build_inputs(cell)
+    m = mujoco.MjModel.from_xml_string(mjcf(cell, inp, 1e-4))
+    d = mujoco.MjData(m)
+    d.qpos[:9] = inp.x0[:9]
+    mujoco.mj_forward(m, d)
+    M = np.zeros((m.nv, m.nv))
+    mujoco.mj_fullM(m, d, M)
+    np.testing.assert_allclose(np.diag(M)[:9], axis_inertia(cell, load=False).ravel(), rtol=1e-12)
+    np.testing.assert_allclose(M[:9, :9], np.diag(np.diag(M)[:9]), atol=1e-12)  # orthogonal slides
+
+
+def test_nominal_move_agrees_with_mujoco():
+    """Paper move in 2 s (10x faster than the paper's, so dynamics matter). Stated
+    tolerances: following errors within 5 % of their peak (~2.3 um; MuJoCo vs kernel
+    measured 1.2 %), contact forces within 0.5 N of ~2300 N (measured 0.13 N), torques
+    within 1 % of their peak (measured 0.35 %)."""
+    cell = make_cell(duration=2.0)
+    inp = build_inputs(cell, supervisor=False)
+    T = inp.n_ticks
+    mj = run_mujoco(cell, inp, 1e-4, T)
+    r = run_inputs(inp)
+    epk = np.abs(r.following_error).max()
+    assert np.abs(mj["err"] - r.following_error).max() < 0.05 * epk
+    assert np.abs(mj["f"] - r.contact_force).max() < 0.5
+    assert np.abs(mj["tau"] - r.torque).max() < 0.01 * np.abs(r.torque).max()
+    assert np.abs(mj["internal"] - r.internal_force).max() < 0.5
+
+
+def test_faulted_chain_agrees_with_mujoco():
+    """A jammed z axis and an encoder offset load the wing with kN of internal force: the two
+    engines agree on the contact forces within 1 % of their peak (measured 0.5 %, at the
+    offset's torque jump; MuJoCo's first-order Euler needs 50 us steps there, it converges
+    onto the kernel as its step halves), on the internal force within 1 %, on the
+    following errors within 2 % of their peak (measured 0.002 %)."""
+    cell = make_cell(duration=2.0)
+    inp = build_inputs(cell, ["P2.z:stall@0.3s", "P3.y:offset=50um@0.1s"], supervisor=False)
+    T = 800
+    mj = run_mujoco(cell, inp, 5e-5, T)
+    r = run_inputs(inp)
+    fpk = np.abs(r.contact_force[:T]).max()
+    ipk = r.internal_force[:T].max()
+    assert ipk > 2000  # the faults did load the wing
+    assert np.abs(mj["f"] - r.contact_force[:T]).max() < 0.01 * fpk
+    assert np.abs(mj["internal"] - r.internal_force[:T]).max() < 0.01 * ipk
+    assert np.abs(mj["err"] - r.following_error[:T]).max() < 0.02 * np.abs(r.following_error[:T]).max()
