@@ -409,9 +409,9 @@ def run_kernel(cell, rate: float | None = None, *, friction: bool = True, parall
 
     cell: a :class:`~wingalign.cell.Cell`. rate: samples per second, Hz (default the
     cell's move.rate). friction: include Coulomb friction (keyword only).
-    parallel: split the samples over numba's threads (keyword only; default False: on an
-    idle 2-core machine it halves the time, but when another process holds a core the
-    threaded run waits for it and is several times slower than the serial one, see
+    parallel: split the samples over numba's threads (keyword only; default False: on a
+    quiet 2-core machine it saves about a third, but when another process holds a core
+    the threaded run waits for it and is several times slower than the serial one, see
     docs/sections/performance.md).
     Returns a :class:`~wingalign.simulate.Run` equal (to roundoff) to
     :func:`~wingalign.simulate.simulate_numpy`; every array is a view into one block.
