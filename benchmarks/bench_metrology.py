@@ -19,26 +19,18 @@ Measured, for 50 points around the paper's start posture with 25 um noise:
 """
 from __future__ import annotations
 
-import time
+import sys
+from pathlib import Path
 
 import numpy as np
 
 from wingalign import metrology as m
 from wingalign.rotations import euler313_to_matrix
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))  # this folder: the shared _timing module
+from _timing import timeit  # noqa: E402
+
 U0 = np.array([0.050, 0.060, -0.035, 0.025, -0.022, 0.005])
-
-
-def timeit(f, repeat: int, warm: int = 1):
-    """(median, min) seconds of f() over `repeat` calls after `warm` excluded calls."""
-    for _ in range(warm):
-        f()
-    ts = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        f()
-        ts.append(time.perf_counter() - t0)
-    return float(np.median(ts)), float(np.min(ts))
 
 
 def row(label, med, mn, target=None):

@@ -16,7 +16,6 @@ import argparse
 import json
 import platform
 import sys
-import time
 import tomllib
 from pathlib import Path
 
@@ -24,21 +23,13 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "src"))
+sys.path.insert(0, str(Path(__file__).resolve().parent))  # this folder: the shared _timing module
+from _timing import best  # noqa: E402
 
 from wingalign import dynamics, kinematics, trajectory  # noqa: E402
 from wingalign.cell import load_cell, parse_cell  # noqa: E402
 from wingalign.checks import check_cell  # noqa: E402
 from wingalign.optimal import _solve_clarabel, _solve_daqp, build_qp, simulate_optimal  # noqa: E402
-
-
-def best(fn, repeat):
-    ts = []
-    out = fn()  # warm-up (imports, caches)
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        out = fn()
-        ts.append(time.perf_counter() - t0)
-    return min(ts), out
 
 
 def cells():

@@ -5,7 +5,7 @@ cell with a wing mesh (cells/paper-2009-mesh.toml, 1,040 triangles). Prints the 
 3 builds (simulation excluded) and the page's size, with the part that is plotly.js.
 Run: .venv/bin/python benchmarks/bench_report.py
 """
-import time
+import sys
 from pathlib import Path
 
 from plotly.offline import get_plotlyjs
@@ -13,19 +13,18 @@ from plotly.offline import get_plotlyjs
 import wingalign
 from wingalign.report import build_report
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))  # this folder: the shared _timing module
+from _timing import best  # noqa: E402
+
 ROOT = Path(__file__).resolve().parents[1]
 
 
 def bench(label, cell, rate=None, repeat=3):
     run = wingalign.simulate(cell, rate=rate)
-    best = float("inf")
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        page = build_report(run)
-        best = min(best, time.perf_counter() - t0)
+    seconds, page = best(lambda: build_report(run), repeat, warm=0)
     size = len(page.encode())
     js = len(get_plotlyjs().encode())
-    print(f"{label:<34} {len(run.t):>6} samples  build {best * 1e3:7.1f} ms  page {size / 1e6:5.2f} MB (plotly.js {js / 1e6:.2f} MB, rest {(size - js) / 1e6:.2f} MB)")
+    print(f"{label:<34} {len(run.t):>6} samples  build {seconds * 1e3:7.1f} ms  page {size / 1e6:5.2f} MB (plotly.js {js / 1e6:.2f} MB, rest {(size - js) / 1e6:.2f} MB)")
 
 
 if __name__ == "__main__":

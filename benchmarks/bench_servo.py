@@ -22,25 +22,16 @@ from __future__ import annotations
 
 import argparse
 import os
+import sys
 import tempfile
 import time
-
-import numpy as np
+from pathlib import Path
 
 import wingalign
 from wingalign import servo as S
 
-
-def timeit(f, repeat: int, warm: int = 1):
-    """(median, min) seconds of f() over `repeat` calls after `warm` excluded calls."""
-    for _ in range(warm):
-        f()
-    ts = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        f()
-        ts.append(time.perf_counter() - t0)
-    return float(np.median(ts)), float(np.min(ts))
+sys.path.insert(0, str(Path(__file__).resolve().parent))  # this folder: the shared _timing module
+from _timing import timeit  # noqa: E402
 
 
 def row(label, med, mn, target=None, sim=None):

@@ -136,3 +136,5 @@ def test_joint_rows_with_and_without_header(tmp_path):
         read_joint_rows(_write(tmp_path, "n.csv", "P1_x,P1_y,P1_z,P2_x,P2_y,P2_z,P3_x,P3_y,P3_z\n1,2,3,4,nan,6,7,8,9\n"), names)
     with pytest.raises(PointFileError, match="empty joint file"):
         read_joint_rows(_write(tmp_path, "e.csv", ""), names)
+    with pytest.raises(PointFileError, match="line 2: t = 'nan' is not finite"):
+        read_joint_rows(_write(tmp_path, "tn.csv", "t,P1_x,P1_y,P1_z,P2_x,P2_y,P2_z,P3_x,P3_y,P3_z\nnan,1,2,3,4,5,6,7,8,9\n"), names)

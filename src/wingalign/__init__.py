@@ -6,6 +6,14 @@ Quick start::
     import wingalign
     cell = wingalign.load_cell(None)          # the built-in paper-2009 case
     run = wingalign.simulate(cell, rate=1000)  # arrays (T, N, 3), SI units
+
+Many different moves of one cell at once (the compiled kernel, vectorised across moves)::
+
+    batch = wingalign.simulate_many(cell, starts, targets, durations, samples=201)
+    # starts, targets: (M, 6) postures; durations: (M,) s; batch.torque: (M, T, N, 3) N m
+
+``simulate_many`` is :func:`wingalign.kernel.simulate_many`, imported on first use (the
+kernel needs numba, which ``import wingalign`` does not load).
 """
 from __future__ import annotations
 
@@ -15,4 +23,18 @@ from .simulate import Run, simulate
 
 __version__ = "0.1.0"
 
-__all__ = ["Cell", "CellError", "InputError", "Run", "load_cell", "simulate", "__version__"]
+__all__ = ["Cell", "CellError", "InputError", "Run", "load_cell", "simulate", "simulate_many", "__version__"]
+
+
+def __getattr__(name: str):
+    # lazy: wingalign.simulate_many imports the numba kernel only when first asked for
+    if name == "simulate_many":
+        from .kernel import simulate_many
+
+        globals()[name] = simulate_many  # later look-ups skip this function
+        return simulate_many
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | {"simulate_many"})

@@ -73,6 +73,7 @@ AngSpeed = Annotated[float, _unit("angular_speed")]
 Stiffness = Annotated[float, _unit("stiffness")]
 Damping = Annotated[float, _unit("damping")]
 Plain = Annotated[float, _unit("dimensionless")]
+Rate = Annotated[float, _unit("rate")]
 
 
 class _Strict(BaseModel):
@@ -108,9 +109,9 @@ class _Contact(_Strict):
 
 
 class _PositionerServo(_Strict):
-    kp: tuple[Plain, Plain, Plain] | None = None  # position loop gain, 1/s (P of cascade)
-    kv: tuple[Plain, Plain, Plain] | None = None  # velocity loop gain, N*s/m
-    ki: tuple[Plain, Plain, Plain] | None = None  # velocity loop integral, N/m (0: no integral)
+    kp: tuple[Rate, Rate, Rate] | None = None  # position loop gain, 1/s (P of cascade)
+    kv: tuple[Damping, Damping, Damping] | None = None  # velocity loop gain, N*s/m
+    ki: tuple[Stiffness, Stiffness, Stiffness] | None = None  # velocity loop integral, N/m (0: no integral)
     viscous: tuple[Damping, Damping, Damping] = (0.0, 0.0, 0.0)
     # missing: a motor encoder of 2^20 counts per motor turn, lead * reduction / 2^20
     encoder_resolution: tuple[Length, Length, Length] | None = None

@@ -39,6 +39,7 @@ from enum import IntEnum
 import numpy as np
 
 from . import actuators, distribution, dynamics, kinematics, trajectory
+from .jsonplain import to_plain as _plain
 
 __all__ = ["CheckStatus", "CheckResult", "check_run", "check_cell", "QUANTITIES", "TOL", "evaluate_margins"]
 
@@ -110,22 +111,6 @@ class CheckResult:
     def to_json(self, indent: int | None = 1) -> str:
         """:meth:`to_dict` as a JSON string (non-finite numbers as null)."""
         return json.dumps(self.to_dict(), indent=indent, allow_nan=False)
-
-
-def _plain(o):
-    if isinstance(o, dict):
-        return {str(k): _plain(v) for k, v in o.items()}
-    if isinstance(o, (list, tuple)):
-        return [_plain(v) for v in o]
-    if isinstance(o, np.ndarray):
-        return _plain(o.tolist())
-    if isinstance(o, (float, np.floating)):
-        return float(o) if np.isfinite(o) else None
-    if isinstance(o, np.integer):
-        return int(o)
-    if isinstance(o, np.bool_):
-        return bool(o)
-    return o
 
 
 # ---------------------------------------------------------------------------

@@ -36,6 +36,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from . import checks
+from .jsonplain import to_plain
 
 __all__ = ["FastestResult", "fastest_duration", "per_limit_durations"]
 
@@ -61,7 +62,7 @@ class FastestResult:
     distribution: str = "min-norm"
 
     def to_dict(self) -> dict:
-        return checks._plain(self.__dict__)
+        return to_plain(self.__dict__)
 
 
 def _first_positive_root(a, b, c):

@@ -454,7 +454,9 @@ def run_kernel(cell, rate: float | None = None, *, friction: bool = True, parall
         _samples(0, T, *args)
     U, Ud, Udd = v["U"], v["Ud"], v["Udd"]
     if geodesic:
-        _geodesic_euler_output(U, Ud, Udd, v["R"], t, move.start, move.target)
+        # the Euler-313 output (I/O only) of the kernel's R, exactly as trajectory.plan makes it;
+        # on entry U's angle columns hold the quintic's angles
+        U[:, 3:], Ud[:, 3:], Udd[:, 3:] = trajectory._geodesic_euler313(v["R"], t, move.start[3:], move.target[3:])
     motion = trajectory.WingMotion(t, U, Ud, Udd, U[:, :3], Ud[:, :3], Udd[:, :3], v["R"], v["om"], v["omd"])
     return Run(
         cell=cell,
@@ -474,23 +476,6 @@ def run_kernel(cell, rate: float | None = None, *, friction: bool = True, parall
         motion=motion,
         extra={"friction": bool(friction), "engine": "numba"},
     )
-
-
-def _geodesic_euler_output(U, Ud, Udd, R, t, start, target) -> None:
-    """Euler-313 output of a geodesic path, in place, exactly as trajectory.plan makes it
-    (an I/O format only: the kernel's physics uses R, omega). U's angle columns hold the
-    quintic's angles on entry; they are replaced by the angles of the kernel's R."""
-    ang = trajectory._euler_along(R, np.asarray(start, dtype=float)[3:])
-    Uf = np.asarray(target, dtype=float)
-    if np.allclose(euler313_to_matrix(Uf[3:]), R[-1], atol=1e-12):
-        ang[-1] = Uf[3:]
-    U[:, 3:] = ang
-    if len(t) > 1:
-        Ud[:, 3:] = np.gradient(ang, t, axis=0)
-        Udd[:, 3:] = np.gradient(Ud[:, 3:], t, axis=0)
-    else:
-        Ud[:, 3:] = 0.0
-        Udd[:, 3:] = 0.0
 
 
 # ---------------------------------------------------------------------------

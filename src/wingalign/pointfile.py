@@ -26,7 +26,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import InputError
-from .metrology import MAX_CONDITION, condition_number, sigma_to_cov
+from .metrology import MAX_CONDITION, collinearity_message, condition_number, sigma_to_cov
 from .units import UnitError, to_si
 
 __all__ = ["PointFileError", "PointSet", "PointPairs", "JointRows", "read_points", "pair_points", "read_joint_rows", "length_unit", "FORMAT_HELP"]
@@ -94,6 +94,18 @@ def _err(path, msg) -> PointFileError:
     return PointFileError(f"{path}: {msg}")
 
 
+def _number(path, where: str, label: str, text: str, scale: float) -> float:
+    """``float(text) * scale``; PointFileError "<path>: <where>: <label> = 'text' is not a number"
+    (or "is not finite")."""
+    try:
+        x = float(text)
+    except ValueError:
+        raise _err(path, f"{where}: {label} = {text!r} is not a number") from None
+    if not math.isfinite(x):
+        raise _err(path, f"{where}: {label} = {text!r} is not finite")
+    return x * scale
+
+
 def _text(path: Path) -> str:
     try:
         raw = path.read_bytes()
@@ -157,14 +169,7 @@ def read_points(path, unit: str = "mm") -> PointSet:
         first[name] = lineno
 
         def num(col):
-            v = rec[col]
-            try:
-                x = float(v)
-            except ValueError:
-                raise _err(p, f"line {lineno}, point {name!r}: {col} = {v!r} is not a number") from None
-            if not math.isfinite(x):
-                raise _err(p, f"line {lineno}, point {name!r}: {col} = {v!r} is not finite")
-            return x * scale
+            return _number(p, f"line {lineno}, point {name!r}", col, rec[col], scale)
 
         xyz.append([num("x"), num("y"), num("z")])
         if sig_cols:
@@ -221,10 +226,7 @@ def pair_points(nominal: PointSet, measured: PointSet, *, allow_missing: bool = 
     P = nominal.xyz[ni]
     cn = condition_number(P)
     if not cn <= max_condition:
-        raise PointFileError(
-            f"{nominal.source}: points {', '.join(common)} are {'collinear' if not np.isfinite(cn) else 'nearly collinear'} "
-            f"(condition number {cn:.3g} > {max_condition:.3g}): the rotation about their line is not determined"
-        )
+        raise PointFileError(f"{nominal.source}: {collinearity_message(common, cn, max_condition)}")
     return PointPairs(
         names=tuple(common),
         nominal=P,
@@ -305,22 +307,9 @@ def read_joint_rows(path, names, unit: str = "mm") -> JointRows:
         fields = [f.strip() for f in next(csv.reader([line]))]
         if len(fields) != width:
             raise _err(p, f"line {lineno}: {len(fields)} values, expected {width}" + ("" if t_col is not None or width != 3 * N else f" (3 x {N} positioners)"))
-        vals = []
-        for c, lab in zip(cols, labels):
-            v = fields[c]
-            try:
-                x = float(v)
-            except ValueError:
-                raise _err(p, f"line {lineno}: {lab} = {v!r} is not a number") from None
-            if not math.isfinite(x):
-                raise _err(p, f"line {lineno}: {lab} = {v!r} is not finite")
-            vals.append(x * scale)
+        vals = [_number(p, f"line {lineno}", lab, fields[c], scale) for c, lab in zip(cols, labels)]
         if t_col is not None:
-            try:
-                tv = float(fields[t_col])
-            except ValueError:
-                raise _err(p, f"line {lineno}: t = {fields[t_col]!r} is not a number") from None
-            T.append(tv)
+            T.append(_number(p, f"line {lineno}", "t", fields[t_col], 1.0))
         J.append(vals)
         lines.append(lineno)
     return JointRows(joint=np.array(J).reshape(-1, N, 3), t=np.array(T) if t_col is not None else None, lines=tuple(lines), source=str(p))

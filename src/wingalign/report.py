@@ -28,6 +28,7 @@ import numpy as np
 
 from .errors import InputError
 from . import report_figures as rf
+from .jsonplain import to_plain
 
 __all__ = [
     "REPORT_NAME",
@@ -515,21 +516,6 @@ def _json_script(el_id: str, obj) -> str:
     return f'<script type="application/json" id="{el_id}">{text}</script>'
 
 
-def _clean(o):
-    """NaN/inf -> None for JSON (plotly.js reads null as a gap)."""
-    if isinstance(o, dict):
-        return {k: _clean(v) for k, v in o.items()}
-    if isinstance(o, (list, tuple)):
-        return [_clean(v) for v in o]
-    if isinstance(o, (float, np.floating)):
-        return float(o) if np.isfinite(o) else None
-    if isinstance(o, np.integer):
-        return int(o)
-    if isinstance(o, np.bool_):
-        return bool(o)
-    return o
-
-
 def build_report(run, *, folders=(), frames: int = 100, exaggerate: float = 1.0, check="auto", mesh="cell", progress=None, title=None) -> str:
     """The report page of ``run`` as one HTML string (self-contained, offline).
 
@@ -607,7 +593,7 @@ def build_report(run, *, folders=(), frames: int = 100, exaggerate: float = 1.0,
 <meta name="generator" content="{_e(prov['tool'])}"><title>{_e(title)}</title><style>{_CSS}</style>
 <script type="text/javascript">{get_plotlyjs()}</script></head>
 <body data-state="{state}">{body}
-{_json_script("wa-figures", _clean(figs))}{_json_script("wa-config", _PLOTLY_CONFIG)}{_json_script("wa-meta", _clean({"scene": scene_meta, "state": state}))}
+{_json_script("wa-figures", to_plain(figs))}{_json_script("wa-config", _PLOTLY_CONFIG)}{_json_script("wa-meta", to_plain({"scene": scene_meta, "state": state}))}
 <script type="text/javascript">{_JS}</script>
 </body></html>
 """

@@ -18,6 +18,8 @@ from pathlib import Path
 
 import numpy as np
 
+from .jsonplain import to_plain as _plain  # (also imported from here by cli/measure.py)
+
 __all__ = ["atomic_folder", "write_csv", "write_json", "summary", "write_run"]
 
 
@@ -64,23 +66,6 @@ def write_json(path: Path, obj) -> None:
     with open(path, "w") as fh:
         json.dump(_plain(obj), fh, indent=1, allow_nan=False)
         fh.write("\n")
-
-
-def _plain(o):
-    if isinstance(o, dict):
-        return {str(k): _plain(v) for k, v in o.items()}
-    if isinstance(o, (list, tuple)):
-        return [_plain(v) for v in o]
-    if isinstance(o, np.ndarray):
-        return _plain(o.tolist())
-    if isinstance(o, (np.floating, float)):
-        v = float(o)
-        return v if np.isfinite(v) else None
-    if isinstance(o, (np.integer,)):
-        return int(o)
-    if isinstance(o, np.bool_):
-        return bool(o)
-    return o
 
 
 def _peak(t, x):

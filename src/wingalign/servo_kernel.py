@@ -101,11 +101,23 @@ def expso3(xi, out):
 
 @njit(cache=True)
 def _matmul3(A, B, out):
+    """out (3, 3) = A B, A and B (3, 3)."""
     for i in range(3):
         for j in range(3):
             s = 0.0
             for k in range(3):
                 s += A[i, k] * B[k, j]
+            out[i, j] = s
+
+
+@njit(cache=True)
+def _matmul3_bt(A, B, out):
+    """out (3, 3) = A B^T, A and B (3, 3)."""
+    for i in range(3):
+        for j in range(3):
+            s = 0.0
+            for k in range(3):
+                s += A[i, k] * B[j, k]
             out[i, j] = s
 
 
@@ -264,14 +276,16 @@ def coupling_blocks(R, Pi, locked, ax, G, rho, Iinv, sc, L9, PE9):
     N = G.shape[0]
     mb = sc[S_MB]
     E = np.zeros((3, 9))
+    S = np.zeros((3, 3))  # [rho_i]x (its diagonal stays 0)
+    RS = np.empty((3, 3))
+    SRt = np.empty((3, 3))
+    ISRt = np.empty((3, 3))
     for i in range(N):
         # Rrho_x = R [rho]x
-        S = np.zeros((3, 3))
         r = rho[i]
         S[0, 1], S[0, 2] = -r[2], r[1]
         S[1, 0], S[1, 2] = r[2], -r[0]
         S[2, 0], S[2, 1] = -r[1], r[0]
-        RS = np.empty((3, 3))
         _matmul3(R, S, RS)
         for a in range(3):
             for b in range(3):
@@ -292,19 +306,11 @@ def coupling_blocks(R, Pi, locked, ax, G, rho, Iinv, sc, L9, PE9):
             for b in range(3):
                 L9[i, 3 + a, b] = (1.0 / mb) if a == b else 0.0
         # Iinv S R^T
-        SRt = np.empty((3, 3))
+        _matmul3_bt(S, R, SRt)
+        _matmul3(Iinv, SRt, ISRt)
         for a in range(3):
             for b in range(3):
-                s = 0.0
-                for c in range(3):
-                    s += S[a, c] * R[b, c]
-                SRt[a, b] = s
-        for a in range(3):
-            for b in range(3):
-                s = 0.0
-                for c in range(3):
-                    s += Iinv[a, c] * SRt[c, b]
-                L9[i, 6 + a, b] = s
+                L9[i, 6 + a, b] = ISRt[a, b]
 
 
 @njit(cache=True)
@@ -521,6 +527,313 @@ def cup_margin(fM, n, cupi, released):
     return mh, mp, ms
 
 
+# ---------------------------------------------------------------------------
+# The servo loop: one tick = faults, CNC command, encoders, observation,
+# supervisor, drives, standstill, record, path time, plant integration
+# ---------------------------------------------------------------------------
+
+
+@njit(cache=True, inline="always")
+def _reset_outputs(ev, maxerr, cupmin):
+    """Events NaN but the counters and peaks (0) and the reason (none); maxerr 0, cupmin NaN."""
+    for a in range(NEV):
+        ev[a] = np.nan
+    ev[E_MAXINT] = 0.0
+    ev[E_MAXPOSE] = 0.0
+    ev[E_SAT] = 0.0
+    ev[E_BAD] = 0.0
+    ev[E_TIMEOUT] = 0.0
+    ev[E_REASON] = REASON_NONE
+    for i in range(maxerr.shape[0]):
+        for k in range(3):
+            maxerr[i, k] = 0.0
+            cupmin[i, k] = np.nan
+
+
+@njit(cache=True, inline="always")
+def _start_faults(t, Ts, eps, fax, frel, locked, v, mode, refine_until, vac_t, ev):
+    """Axis and cup faults that start at tick time t (s): a stall locks its axis (speed 0),
+    a release frees its cup (the first one sets vac_t and ev[E_VAC]); a stall, a release,
+    an encoder offset or a lag that starts refines the steps. Returns (refine_until, vac_t)."""
+    N = locked.shape[0]
+    for i in range(N):
+        for k in range(3):
+            if locked[i, k] == 0 and t >= fax[i, k, F_STALL_T] - eps:
+                locked[i, k] = 1
+                v[3 * i + k] = 0.0
+                refine_until = t + REFINE_TIME
+            for slot in (F_OFF_T, F_LAG_T):  # an encoder offset or a lag starts: a torque jump
+                if fax[i, k, slot] - eps <= t < fax[i, k, slot] + Ts - eps:
+                    refine_until = t + REFINE_TIME
+        if mode[i] == 0 and t >= frel[i] - eps:
+            mode[i] = 1
+            refine_until = t + REFINE_TIME
+            if t < vac_t:
+                vac_t = t
+                ev[E_VAC] = i
+    return refine_until, vac_t
+
+
+@njit(cache=True, inline="always")
+def _apply_brakes(t, estop_t, eps, fax, braked, locked, v):
+    """After an e-stop at estop_t (s), lock each axis whose brake delay has passed at t (s).
+    Returns True if a brake closed now."""
+    closed = False
+    for i in range(braked.shape[0]):
+        for k in range(3):
+            if braked[i, k] == 0 and t >= estop_t + fax[i, k, F_BRAKE_DT] - eps:
+                braked[i, k] = 1
+                locked[i, k] = 1
+                v[3 * i + k] = 0.0
+                closed = True
+    return closed
+
+
+@njit(cache=True, inline="always")
+def _lock_all(braked, locked, v):
+    """Stop category 1: every brake that is still open closes (its axis locks, speed 0)."""
+    for i in range(braked.shape[0]):
+        for k in range(3):
+            if braked[i, k] == 0:
+                braked[i, k] = 1
+                locked[i, k] = 1
+                v[3 * i + k] = 0.0
+
+
+@njit(cache=True, inline="always")
+def _cnc_command(n, tp, r, rd, plan, ax, sc, jc, vc, tc, azc, hist):
+    """CNC command of tick n at the path time tp (s), the path advancing at the rate r
+    (1: as planned, 0: stopped) changing at rd (1/s).
+
+    Writes jc (N, 3) m, vc (N, 3) m/s, the torque feed-forward tc (N, 3) N m (inverse
+    dynamics, corrected for the path rate, plus the plan's Coulomb part shaped like the
+    plant's tanh(v / v_s)), azc (N,) the commanded z acceleration m/s^2, and hist[n].
+    """
+    Ts = sc[S_TS]
+    for i in range(jc.shape[0]):
+        for k in range(3):
+            jp = _interp(plan, tp, Ts, i, k, L_J)
+            vp = _interp(plan, tp, Ts, i, k, L_V)
+            ap = _interp(plan, tp, Ts, i, k, L_A)
+            jc[i, k] = jp
+            vc[i, k] = vp * r
+            acmd = ap * r * r + vp * rd
+            m_eff_ks = ax[i, k, A_KS] / ax[i, k, A_MINV]
+            tff = _interp(plan, tp, Ts, i, k, L_TNF) + m_eff_ks * (acmd - ap) + ax[i, k, A_KS] * ax[i, k, A_VISC] * vc[i, k]
+            # Coulomb part of the plan's torque (mu N sign(v)), shaped like the plant's
+            # tanh(v / v_s); 0 once the command stands still
+            tff += _interp(plan, tp, Ts, i, k, L_TFR) * math.tanh(abs(vc[i, k]) / sc[S_VS])
+            tc[i, k] = tff
+            if k == 2:
+                azc[i] = acmd
+            hist[n, i, k, 0] = jc[i, k]
+            hist[n, i, k, 1] = vc[i, k]
+            hist[n, i, k, 2] = tc[i, k]
+
+
+@njit(cache=True, inline="always")
+def _encoders(t, eps, x, fax, ax, qm):
+    """Encoder readings qm (N, 3) m at t (s): the joint plus any offset fault, quantised."""
+    for i in range(qm.shape[0]):
+        for k in range(3):
+            off = 0.0
+            if t >= fax[i, k, F_OFF_T] - eps:
+                off = fax[i, k, F_OFF_V]
+            res = ax[i, k, A_ENC]
+            qm[i, k] = res * math.floor((x[3 * i + k] + off) / res + 0.5)
+
+
+@njit(cache=True, inline="always")
+def _internal_force(R, f, B, FM):
+    """|B^T F_M|, N: the null-space part of the contact forces f (N, 3) {F} taken in {M}
+    (written to FM (3N,))."""
+    N = f.shape[0]
+    for i in range(N):
+        for a in range(3):
+            FM[3 * i + a] = R[0, a] * f[i, 0] + R[1, a] * f[i, 1] + R[2, a] * f[i, 2]
+    s2 = 0.0
+    for c in range(B.shape[1]):
+        s = 0.0
+        for p in range(3 * N):
+            s += B[p, c] * FM[p]
+        s2 += s * s
+    return math.sqrt(s2)
+
+
+@njit(cache=True, inline="always")
+def _pose_error(tp, Ts, x, R, rho, plan):
+    """Largest distance (m) of a wing attachment point Xc + R rho_i from the plan's at tp (s)."""
+    o = 3 * rho.shape[0]
+    pose = 0.0
+    for i in range(rho.shape[0]):
+        d2 = 0.0
+        for a in range(3):
+            pa = x[o + a] + R[a, 0] * rho[i, 0] + R[a, 1] * rho[i, 1] + R[a, 2] * rho[i, 2]
+            dd = pa - _interp(plan, tp, Ts, i, a, L_P)
+            d2 += dd * dd
+        if d2 > pose * pose:
+            pose = math.sqrt(d2)
+    return pose
+
+
+@njit(cache=True, inline="always")
+def _update_cup_minima(FM, normal, cup, mode, fm, nrm, cupi, cupmin):
+    """cupmin (N, 3) = the least cup margins (hold, press, slip) so far, N, given the
+    forces FM (3N,) on the wing in {M}; unchecked margins leave NaN. fm (3,), nrm (3,),
+    cupi (NCUP,): scratch."""
+    for i in range(cupmin.shape[0]):
+        for a in range(3):
+            fm[a] = FM[3 * i + a]
+            nrm[a] = normal[i, a]
+        for c in range(NCUP):
+            cupi[c] = cup[i, c]
+        mm = cup_margin(fm, nrm, cupi, mode[i] != 0)
+        for c in range(3):
+            if not math.isnan(mm[c]) and (math.isnan(cupmin[i, c]) or mm[c] < cupmin[i, c]):
+                cupmin[i, c] = mm[c]
+
+
+@njit(cache=True, inline="always")
+def _following_errors(jc, qm, maxerr):
+    """Update the peaks maxerr (N, 3) m of |jc - qm|; returns (worst m, its i, its k)."""
+    worst = 0.0
+    wi, wk = -1, -1
+    for i in range(jc.shape[0]):
+        for k in range(3):
+            e = abs(jc[i, k] - qm[i, k])
+            if e > maxerr[i, k]:
+                maxerr[i, k] = e
+            if e > worst:
+                worst = e
+                wi, wk = i, k
+    return worst, wi, wk
+
+
+@njit(cache=True, inline="always")
+def _trip(t, eps, worst, wi, wk, fint, vac_t, sup, ev):
+    """The supervisor's check in state run: the reason code that trips now (REASON_NONE if
+    none), in order following error, internal force, vacuum switch; writes the culprit to
+    ev[E_REASON_I], ev[E_REASON_K]."""
+    trig = REASON_NONE
+    if worst > sup[U_MAXERR]:
+        trig = REASON_FERR
+        ev[E_REASON_I] = wi
+        ev[E_REASON_K] = wk
+    elif fint > sup[U_MAXINT]:
+        trig = REASON_INT
+    elif t >= vac_t + sup[U_VACDELAY] - eps:
+        trig = REASON_VAC
+        ev[E_REASON_I] = ev[E_VAC]
+    return trig
+
+
+@njit(cache=True, inline="always")
+def _lagged_command(n, Ts, fax, hist, i, k):
+    """The command (j m, v m/s, tau_ff N m) a lagging drive (i, k) sees at tick n: that of
+    F_LAG_N ticks earlier, not before the lag started."""
+    kl = int(math.floor(fax[i, k, F_LAG_T] / Ts + 0.5))
+    if kl < 0:
+        kl = 0
+    m = n - int(fax[i, k, F_LAG_N])
+    if m < kl:
+        m = kl
+    if m > n:
+        m = n
+    return hist[m, i, k, 0], hist[m, i, k, 1], hist[m, i, k, 2]
+
+
+@njit(cache=True, inline="always")
+def _drives(n, t, Ts, eps, ff, ax, fax, hist, braked, jc, vc, tc, qm, qprev, integ, tau):
+    """Drive torques tau (N, 3) N m of tick n at t (s), 0 on a braked axis; the integrators
+    integ (N, 3) N updated; the measured speed is the backward difference of the encoder
+    (qprev: the previous reading). Returns the number of saturated drives."""
+    nsat = 0
+    for i in range(jc.shape[0]):
+        for k in range(3):
+            res_v = (qm[i, k] - qprev[i, k]) / Ts
+            if braked[i, k] != 0:
+                tau[i, k] = 0.0
+                continue
+            jr, vr, tr = jc[i, k], vc[i, k], tc[i, k]
+            if t >= fax[i, k, F_LAG_T] - eps:
+                jr, vr, tr = _lagged_command(n, Ts, fax, hist, i, k)
+            tq, integ[i, k], sat = drive_torque(
+                jr, vr, tr, qm[i, k], res_v, integ[i, k], ff, ax[i, k, A_KP], ax[i, k, A_KV], ax[i, k, A_KI], ax[i, k, A_KS], ax[i, k, A_TMAX], Ts
+            )
+            tau[i, k] = tq
+            nsat += sat
+    return nsat
+
+
+@njit(cache=True, inline="always")
+def _at_standstill(v, N, vstand):
+    """All axes slower than vstand (m/s)."""
+    still = True
+    for p in range(3 * N):
+        if abs(v[p]) > vstand:
+            still = False
+    return still
+
+
+@njit(cache=True, inline="always")
+def _record(n, qm, jc, tau, f, fint, pose, state, tp, x, R, rec_ax, rec_f, rec_s):
+    """Row n of the records (see :func:`simulate_kernel`)."""
+    N = qm.shape[0]
+    o = 3 * N
+    for i in range(N):
+        for k in range(3):
+            rec_ax[n, i, k, 0] = qm[i, k]
+            rec_ax[n, i, k, 1] = jc[i, k] - qm[i, k]
+            rec_ax[n, i, k, 2] = tau[i, k]
+            rec_f[n, i, k] = f[i, k]
+    rec_s[n, R_INT] = fint
+    rec_s[n, R_POSE] = pose
+    rec_s[n, R_STATE] = state
+    rec_s[n, R_TAU_P] = tp
+    for a in range(3):
+        rec_s[n, R_X + a] = x[o + a]
+        for b in range(3):
+            rec_s[n, R_R + 3 * a + b] = R[a, b]
+
+
+@njit(cache=True, inline="always")
+def _blank_records(first, n_ticks, rec_ax, rec_f, rec_s):
+    """Rows first .. n_ticks - 1 of the records NaN (after a divergence)."""
+    for m in range(first, n_ticks):
+        for i in range(rec_ax.shape[1]):
+            for k in range(3):
+                for c in range(3):
+                    rec_ax[m, i, k, c] = np.nan
+                rec_f[m, i, k] = np.nan
+        for c in range(NRS):
+            rec_s[m, c] = np.nan
+
+
+@njit(cache=True, inline="always")
+def _path_rate(state, estopped, t, Ts, t_det, stop_time):
+    """Rate (r, dr/dt 1/s) of the path time at the next tick t + Ts: 1 while running, 0 after
+    an e-stop; in a controlled stop detected at t_det (s) it falls smoothly (smoothstep)
+    from 1 to 0 over stop_time (s)."""
+    if state == RUN:
+        return 1.0, 0.0
+    if estopped:
+        return 0.0, 0.0
+    u = (t + Ts - t_det) / stop_time
+    if u >= 1.0:
+        return 0.0, 0.0
+    return 1.0 - u * u * (3.0 - 2.0 * u), -6.0 * u * (1.0 - u) / stop_time
+
+
+@njit(cache=True, inline="always")
+def _is_finite(x, v):
+    """Every position and velocity coordinate is finite."""
+    ok = True
+    for p in range(x.shape[0]):
+        if not math.isfinite(x[p]) or not math.isfinite(v[p]):
+            ok = False
+    return ok
+
+
 @njit(cache=True, nogil=True)
 def simulate_kernel(ax, pp, G, borig, rho, normal, Iw, Iinv, gvec, sc, cup, B, plan, fax, frel, sup, x0, R0, integ0, nsub, n_ticks, record, rec_ax, rec_f, rec_s, maxerr, cupmin, ev):
     """Run the servo loop for n_ticks servo periods (rows t = 0, Ts, ..., (n_ticks - 1) Ts).
@@ -537,8 +850,8 @@ def simulate_kernel(ax, pp, G, borig, rho, normal, Iw, Iinv, gvec, sc, cup, B, p
     """
     N = G.shape[0]
     nv = 3 * N + 6
-    o = 3 * N
     Ts = sc[S_TS]
+    # plant state: x = [j (3N), Xc, xi], v = [j', Xc', omega], R; drive integrators
     x = x0.copy()
     v = np.zeros(nv)
     R = R0.copy()
@@ -560,6 +873,7 @@ def simulate_kernel(ax, pp, G, borig, rho, normal, Iw, Iinv, gvec, sc, cup, B, p
     fm = np.empty(3)
     nrm = np.empty(3)
     cupi = np.empty(NCUP)
+    # supervisor and path state: the path time tp advances at the rate r (changing at rd)
     state = RUN
     tp = 0.0
     r = 1.0
@@ -570,38 +884,13 @@ def simulate_kernel(ax, pp, G, borig, rho, normal, Iw, Iinv, gvec, sc, cup, B, p
     estopped = False
     vac_t = np.inf
     ff = sup[U_FF]
-    for a in range(NEV):
-        ev[a] = np.nan
-    ev[E_MAXINT] = 0.0
-    ev[E_MAXPOSE] = 0.0
-    ev[E_SAT] = 0.0
-    ev[E_BAD] = 0.0
-    ev[E_TIMEOUT] = 0.0
-    ev[E_REASON] = REASON_NONE
-    for i in range(N):
-        for k in range(3):
-            maxerr[i, k] = 0.0
-            cupmin[i, k] = np.nan
+    _reset_outputs(ev, maxerr, cupmin)
     eps = 1e-9 * Ts
     refine_until = -1.0  # finer steps until then, after a jump of the plant (lock, release)
     for n in range(n_ticks):
         t = n * Ts
         # --- faults that start now
-        for i in range(N):
-            for k in range(3):
-                if locked[i, k] == 0 and t >= fax[i, k, F_STALL_T] - eps:
-                    locked[i, k] = 1
-                    v[3 * i + k] = 0.0
-                    refine_until = t + REFINE_TIME
-                for slot in (F_OFF_T, F_LAG_T):  # an encoder offset or a lag starts: a torque jump
-                    if fax[i, k, slot] - eps <= t < fax[i, k, slot] + Ts - eps:
-                        refine_until = t + REFINE_TIME
-            if mode[i] == 0 and t >= frel[i] - eps:
-                mode[i] = 1
-                refine_until = t + REFINE_TIME
-                if t < vac_t:
-                    vac_t = t
-                    ev[E_VAC] = i
+        refine_until, vac_t = _start_faults(t, Ts, eps, fax, frel, locked, v, mode, refine_until, vac_t, ev)
         if not estopped and t >= estop_t - eps:
             estopped = True
             refine_until = t + REFINE_TIME  # the command stops dead: a torque jump
@@ -611,137 +900,38 @@ def simulate_kernel(ax, pp, G, borig, rho, normal, Iw, Iinv, gvec, sc, cup, B, p
                 ev[E_REASON] = REASON_ESTOP
             r = 0.0
             rd = 0.0
-        if estopped:
+        if estopped and _apply_brakes(t, estop_t, eps, fax, braked, locked, v):
+            refine_until = t + REFINE_TIME
+        # --- CNC command at the path time tp, measurement
+        _cnc_command(n, tp, r, rd, plan, ax, sc, jc, vc, tc, azc, hist)
+        _encoders(t, eps, x, fax, ax, qm)
+        if n == 0:
             for i in range(N):
                 for k in range(3):
-                    if braked[i, k] == 0 and t >= estop_t + fax[i, k, F_BRAKE_DT] - eps:
-                        braked[i, k] = 1
-                        locked[i, k] = 1
-                        v[3 * i + k] = 0.0
-                        refine_until = t + REFINE_TIME
-        # --- CNC command at the path time tp
-        for i in range(N):
-            for k in range(3):
-                jp = _interp(plan, tp, Ts, i, k, L_J)
-                vp = _interp(plan, tp, Ts, i, k, L_V)
-                ap = _interp(plan, tp, Ts, i, k, L_A)
-                jc[i, k] = jp
-                vc[i, k] = vp * r
-                acmd = ap * r * r + vp * rd
-                m_eff_ks = ax[i, k, A_KS] / ax[i, k, A_MINV]
-                tff = _interp(plan, tp, Ts, i, k, L_TNF) + m_eff_ks * (acmd - ap) + ax[i, k, A_KS] * ax[i, k, A_VISC] * vc[i, k]
-                # Coulomb part of the plan's torque (mu N sign(v)), shaped like the plant's
-                # tanh(v / v_s); 0 once the command stands still
-                tff += _interp(plan, tp, Ts, i, k, L_TFR) * math.tanh(abs(vc[i, k]) / sc[S_VS])
-                tc[i, k] = tff
-                if k == 2:
-                    azc[i] = acmd
-                hist[n, i, k, 0] = jc[i, k]
-                hist[n, i, k, 1] = vc[i, k]
-                hist[n, i, k, 2] = tc[i, k]
-        # --- measurement (encoder with offset and quantisation)
-        for i in range(N):
-            for k in range(3):
-                off = 0.0
-                if t >= fax[i, k, F_OFF_T] - eps:
-                    off = fax[i, k, F_OFF_V]
-                res = ax[i, k, A_ENC]
-                qm[i, k] = res * math.floor((x[3 * i + k] + off) / res + 0.5)
-                if n == 0:
                     qprev[i, k] = qm[i, k]
-        # --- contact forces, internal force, pose error
+        # --- contact forces, internal force, pose error, cup margins
         contact_forces(x, v, R, G, borig, rho, normal, pp, sc, mode, f, Pi)
-        for i in range(N):
-            for a in range(3):
-                FM[3 * i + a] = R[0, a] * f[i, 0] + R[1, a] * f[i, 1] + R[2, a] * f[i, 2]
-        s2 = 0.0
-        for c in range(B.shape[1]):
-            s = 0.0
-            for p in range(3 * N):
-                s += B[p, c] * FM[p]
-            s2 += s * s
-        fint = math.sqrt(s2)
-        pose = 0.0
-        for i in range(N):
-            d2 = 0.0
-            for a in range(3):
-                pa = x[o + a] + R[a, 0] * rho[i, 0] + R[a, 1] * rho[i, 1] + R[a, 2] * rho[i, 2]
-                dd = pa - _interp(plan, tp, Ts, i, a, L_P)
-                d2 += dd * dd
-            if d2 > pose * pose:
-                pose = math.sqrt(d2)
-        # cup margins
-        for i in range(N):
-            for a in range(3):
-                fm[a] = FM[3 * i + a]
-                nrm[a] = normal[i, a]
-            for c in range(NCUP):
-                cupi[c] = cup[i, c]
-            mh, mp, ms = cup_margin(fm, nrm, cupi, mode[i] != 0)
-            mm = (mh, mp, ms)
-            for c in range(3):
-                if not math.isnan(mm[c]) and (math.isnan(cupmin[i, c]) or mm[c] < cupmin[i, c]):
-                    cupmin[i, c] = mm[c]
+        fint = _internal_force(R, f, B, FM)
+        pose = _pose_error(tp, Ts, x, R, rho, plan)
+        _update_cup_minima(FM, normal, cup, mode, fm, nrm, cupi, cupmin)
         # --- supervisor
-        worst = 0.0
-        wi, wk = -1, -1
-        for i in range(N):
-            for k in range(3):
-                e = abs(jc[i, k] - qm[i, k])
-                if e > maxerr[i, k]:
-                    maxerr[i, k] = e
-                if e > worst:
-                    worst = e
-                    wi, wk = i, k
+        worst, wi, wk = _following_errors(jc, qm, maxerr)
         if fint > ev[E_MAXINT]:
             ev[E_MAXINT] = fint
             ev[E_MAXINT_T] = t
         if pose > ev[E_MAXPOSE]:
             ev[E_MAXPOSE] = pose
         if state == RUN:
-            trig = REASON_NONE
-            if worst > sup[U_MAXERR]:
-                trig = REASON_FERR
-                ev[E_REASON_I] = wi
-                ev[E_REASON_K] = wk
-            elif fint > sup[U_MAXINT]:
-                trig = REASON_INT
-            elif t >= vac_t + sup[U_VACDELAY] - eps:
-                trig = REASON_VAC
-                ev[E_REASON_I] = ev[E_VAC]
+            trig = _trip(t, eps, worst, wi, wk, fint, vac_t, sup, ev)
             if trig != REASON_NONE:
                 state = STOPPING
                 t_det = t
                 ev[E_REASON] = trig
         # --- drives
-        for i in range(N):
-            for k in range(3):
-                res_v = (qm[i, k] - qprev[i, k]) / Ts
-                if braked[i, k] != 0:
-                    tau[i, k] = 0.0
-                    continue
-                jr, vr, tr = jc[i, k], vc[i, k], tc[i, k]
-                if t >= fax[i, k, F_LAG_T] - eps:
-                    kl = int(math.floor(fax[i, k, F_LAG_T] / Ts + 0.5))
-                    if kl < 0:
-                        kl = 0
-                    m = n - int(fax[i, k, F_LAG_N])
-                    if m < kl:
-                        m = kl
-                    if m > n:
-                        m = n
-                    jr, vr, tr = hist[m, i, k, 0], hist[m, i, k, 1], hist[m, i, k, 2]
-                tq, integ[i, k], sat = drive_torque(
-                    jr, vr, tr, qm[i, k], res_v, integ[i, k], ff, ax[i, k, A_KP], ax[i, k, A_KV], ax[i, k, A_KI], ax[i, k, A_KS], ax[i, k, A_TMAX], Ts
-                )
-                tau[i, k] = tq
-                ev[E_SAT] += sat
+        ev[E_SAT] += _drives(n, t, Ts, eps, ff, ax, fax, hist, braked, jc, vc, tc, qm, qprev, integ, tau)
         # --- standstill
         if state == STOPPING and r == 0.0 and t_stop == np.inf:
-            still = True
-            for p in range(3 * N):
-                if abs(v[p]) > sup[U_VSTAND]:
-                    still = False
+            still = _at_standstill(v, N, sup[U_VSTAND])
             # at the latest stop_time after the ramp ended (2 stop_time after detection) the
             # power goes anyway: drives that still fight each other (a jammed axis) creep
             timeout = (not estopped) and t >= t_det + 2.0 * sup[U_STOPT] - eps
@@ -751,49 +941,16 @@ def simulate_kernel(ax, pp, G, borig, rho, normal, Iw, Iinv, gvec, sc, cup, B, p
                 # stop category 1: at standstill the drives are switched off and the brakes hold
                 state = STOPPED
                 t_stop = t
-                for i in range(N):
-                    for k in range(3):
-                        if braked[i, k] == 0:
-                            braked[i, k] = 1
-                            locked[i, k] = 1
-                            v[3 * i + k] = 0.0
+                _lock_all(braked, locked, v)
                 refine_until = t + REFINE_TIME
         # --- record
         if record:
-            for i in range(N):
-                for k in range(3):
-                    rec_ax[n, i, k, 0] = qm[i, k]
-                    rec_ax[n, i, k, 1] = jc[i, k] - qm[i, k]
-                    rec_ax[n, i, k, 2] = tau[i, k]
-                    rec_f[n, i, k] = f[i, k]
-            rec_s[n, R_INT] = fint
-            rec_s[n, R_POSE] = pose
-            rec_s[n, R_STATE] = state
-            rec_s[n, R_TAU_P] = tp
-            for a in range(3):
-                rec_s[n, R_X + a] = x[o + a]
-                for b in range(3):
-                    rec_s[n, R_R + 3 * a + b] = R[a, b]
+            _record(n, qm, jc, tau, f, fint, pose, state, tp, x, R, rec_ax, rec_f, rec_s)
         for i in range(N):
             for k in range(3):
                 qprev[i, k] = qm[i, k]
         # --- path time for the next tick
-        rn = r
-        rdn = rd
-        if state == RUN:
-            rn = 1.0
-            rdn = 0.0
-        elif estopped:
-            rn = 0.0
-            rdn = 0.0
-        else:
-            u = (t + Ts - t_det) / sup[U_STOPT]
-            if u >= 1.0:
-                rn = 0.0
-                rdn = 0.0
-            else:
-                rn = 1.0 - u * u * (3.0 - 2.0 * u)
-                rdn = -6.0 * u * (1.0 - u) / sup[U_STOPT]
+        rn, rdn = _path_rate(state, estopped, t, Ts, t_det, sup[U_STOPT])
         tp += 0.5 * (r + rn) * Ts
         r = rn
         rd = rdn
@@ -802,21 +959,10 @@ def simulate_kernel(ax, pp, G, borig, rho, normal, Iw, Iinv, gvec, sc, cup, B, p
         hs = Ts / ns
         for s in range(ns):
             ros2_step(x, v, R, hs, tau, azc, locked, ax, pp, G, borig, rho, normal, Iw, Iinv, gvec, sc, mode)
-        bad = False
-        for p in range(nv):
-            if not math.isfinite(x[p]) or not math.isfinite(v[p]):
-                bad = True
-        if bad:
+        if not _is_finite(x, v):
             ev[E_BAD] = t + Ts
             if record:
-                for m in range(n + 1, n_ticks):
-                    for i in range(N):
-                        for k in range(3):
-                            for c in range(3):
-                                rec_ax[m, i, k, c] = np.nan
-                            rec_f[m, i, k] = np.nan
-                    for c in range(NRS):
-                        rec_s[m, c] = np.nan
+                _blank_records(n + 1, n_ticks, rec_ax, rec_f, rec_s)
             break
     ev[E_DET] = t_det
     ev[E_STOP] = t_stop

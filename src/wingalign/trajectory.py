@@ -123,13 +123,35 @@ def plan(start, target, duration: float, t, *, path: str = "euler313") -> WingMo
         R = R0 @ rotvec_to_matrix(sig[:, None] * w)
         omega = (d1 / duration)[:, None] * w
         omegad = (d2 / duration**2)[:, None] * w
-        ang = _euler_along(R, U0[3:])
-        ang[-1] = Uf[3:] if np.allclose(euler313_to_matrix(Uf[3:]), R[-1], atol=1e-12) else ang[-1]
+        ang, ang_d, ang_dd = _geodesic_euler313(R, t, U0[3:], Uf[3:])
         U = np.concatenate([X, ang], axis=1)
-        Ud = np.concatenate([Xd, np.gradient(ang, t, axis=0) if len(t) > 1 else np.zeros_like(ang)], axis=1)
-        Udd = np.concatenate([Xdd, np.gradient(Ud[:, 3:], t, axis=0) if len(t) > 1 else np.zeros_like(ang)], axis=1)
+        Ud = np.concatenate([Xd, ang_d], axis=1)
+        Udd = np.concatenate([Xdd, ang_dd], axis=1)
         return WingMotion(t, U, Ud, Udd, X, Xd, Xdd, R, omega, omegad)
     raise ValueError(f"plan: path must be 'euler313' or 'geodesic', got {path!r}")
+
+
+def _geodesic_euler313(R, t, first, last):
+    """The Euler-313 output of a sampled geodesic path (an I/O format only: the physics
+    uses R, omega), shared by :func:`plan` and the compiled kernel's ``run_kernel``.
+
+    R: (T, 3, 3) rotation {M} -> {F}. t: (T,) s. first, last: (3,) rad, the start's and
+    the target's angles: ``first`` chooses the branch (see :func:`_euler_along`); the
+    last sample takes ``last`` itself where it gives R[-1] (to 1e-12).
+    Returns ang, ang_d, ang_dd: each (T, 3): rad, rad/s, rad/s^2 (the rates by finite
+    differences, np.gradient over t; zero for a single sample).
+    """
+    ang = _euler_along(R, first)
+    last = np.asarray(last, dtype=float)
+    if np.allclose(euler313_to_matrix(last), R[-1], atol=1e-12):
+        ang[-1] = last
+    if len(t) > 1:
+        ang_d = np.gradient(ang, t, axis=0)
+        ang_dd = np.gradient(ang_d, t, axis=0)
+    else:
+        ang_d = np.zeros_like(ang)
+        ang_dd = np.zeros_like(ang)
+    return ang, ang_d, ang_dd
 
 
 def _euler_along(R, first):

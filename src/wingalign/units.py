@@ -26,6 +26,7 @@ KINDS: dict[str, str] = {
     "inertia": "kg*m^2",
     "time": "s",
     "frequency": "Hz",
+    "rate": "1/s",
     "speed": "m/s",
     "acceleration": "m/s^2",
     "force": "N",

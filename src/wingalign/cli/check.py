@@ -13,7 +13,7 @@ from typing import Optional
 import typer
 from rich.table import Table
 
-from .common import CellArg, app, console, fail, handles_input_errors, load_cell_arg
+from .common import CellArg, DurationOpt, PathOpt, RateOpt, app, console, fail, handles_input_errors, load_cell_arg
 from ..checks import FORCE_QUANTITIES
 from .simulate import apply_move_options
 
@@ -104,9 +104,9 @@ def check_cmd(
     distribution: str = typer.Option("min-norm", "--distribution", help="Force distribution: min-norm (the paper) or optimal (QP)."),
     fastest: bool = typer.Option(False, "--fastest", help="Find the shortest duration that meets every limit, and check the move at it."),
     out: Optional[Path] = typer.Option(None, "--out", "-o", help="Also write the checked move's results folder (simulate's files + check.json)."),
-    rate: Optional[float] = typer.Option(None, help="Samples per second (Hz); default the cell's move.rate."),
-    duration: Optional[float] = typer.Option(None, help="Move duration (s); default the cell's move.duration."),
-    path: Optional[str] = typer.Option(None, help="Orientation path: euler313 (the paper) or geodesic."),
+    rate: Optional[float] = RateOpt,
+    duration: Optional[float] = DurationOpt,
+    path: Optional[str] = PathOpt,
     all_rows: bool = typer.Option(False, "--all", help="Show every margin (default: the 25 worst)."),
 ):
     """Check the move against every limit of the cell: strokes, speeds, forces, torques, cups."""

@@ -12,7 +12,8 @@ from rich.markup import escape
 
 from ..errors import InputError
 
-__all__ = ["app", "console", "err_console", "fail", "handles_input_errors", "load_cell_arg", "CellArg"]
+__all__ = ["app", "console", "err_console", "fail", "handles_input_errors", "load_cell_arg", "CellArg",
+           "RateOpt", "DurationOpt", "PathOpt", "DistributionOpt"]
 
 app = typer.Typer(
     name="wingalign",
@@ -25,6 +26,11 @@ console = Console()
 err_console = Console(stderr=True)
 
 CellArg = typer.Argument(None, help="Cell file (TOML). Default: the built-in paper-2009 case.", show_default=False)
+# the move overrides of the commands that simulate the cell's move (see cli/simulate.apply_move_options)
+RateOpt = typer.Option(None, help="Samples per second (Hz); default the cell's move.rate.")
+DurationOpt = typer.Option(None, help="Move duration (s); default the cell's move.duration.")
+PathOpt = typer.Option(None, help="Orientation path: euler313 (the paper) or geodesic.")
+DistributionOpt = typer.Option("min-norm", help="Force distribution: min-norm (the paper) or optimal.")
 
 
 def fail(message: str, code: int = 2):

@@ -168,9 +168,26 @@ def measurement_dict(fit, reg=None, pairs=None, mpairs=None, *, files=None, unit
 
 
 def _json_text(obj) -> str:
-    from ..results import _plain
+    from ..jsonplain import to_plain
 
-    return json.dumps(_plain(obj), indent=1, allow_nan=False)
+    return json.dumps(to_plain(obj), indent=1, allow_nan=False)
+
+
+def _input_files(nominal, measured, frame) -> dict:
+    """The "files" entry of the measurement JSON: the point files given, as str."""
+    files = {"nominal": str(nominal), "measured": str(measured)}
+    if frame:
+        files.update(monuments_nominal=str(frame[0]), monuments_measured=str(frame[1]))
+    return files
+
+
+def _warn_measurement(fit, reg, pairs, mpairs) -> None:
+    """Warnings of a measurement on stderr: points in one file only, outliers, rejections, notes."""
+    _warn_missing(mpairs, "monuments: ")
+    _warn_missing(pairs)
+    if reg is not None:
+        _warn_fit(reg.monuments, "monument ")
+    _warn_fit(fit)
 
 
 def _warn_fit(fit, label="") -> None:
@@ -237,6 +254,7 @@ _MAXREJ = typer.Option(1, "--max-reject", min=0, help="With --reject: at most th
 _K = typer.Option(3.0, "--k", help="Outlier threshold, in sigmas.")
 _FRAME = typer.Option(None, "--frame", help="MONUMENTS_NOMINAL.csv MONUMENTS_MEASURED.csv: register the tracker to the floor monuments first.")
 _MISSING = typer.Option(False, "--allow-missing", help="Fit the common points when some names are in one file only.")
+_JSON = typer.Option(False, "--json", help="Print one JSON object (SI units) on stdout.")
 
 
 @app.command("measure")
@@ -245,7 +263,7 @@ def measure_cmd(
     nominal: Path = typer.Argument(..., help="Nominal points in the wing frame {M} (CSV name,x,y,z[,sigma|sx,sy,sz])."),
     measured: Path = typer.Argument(..., help="Measured points in {F} (or in the tracker frame with --frame)."),
     unit: str = _UNIT,
-    as_json: bool = typer.Option(False, "--json", help="Print one JSON object (SI units) on stdout."),
+    as_json: bool = _JSON,
     lock: Optional[str] = _LOCK,
     reject: bool = _REJECT,
     max_reject: int = _MAXREJ,
@@ -257,15 +275,9 @@ def measure_cmd(
     locks = parse_lock(lock, unit)
     fit, reg, pairs, mpairs = measure_files(nominal, measured, unit=unit, lock=locks, k=k, reject=reject,
                                             max_reject=max_reject, frame=frame, allow_missing=allow_missing)
-    files = {"nominal": str(nominal), "measured": str(measured)}
-    if frame:
-        files.update(monuments_nominal=str(frame[0]), monuments_measured=str(frame[1]))
-    _warn_missing(mpairs, "monuments: ")
-    _warn_missing(pairs)
-    if reg is not None:
-        _warn_fit(reg.monuments, "monument ")
-    _warn_fit(fit)
+    _warn_measurement(fit, reg, pairs, mpairs)
     if as_json:
+        files = _input_files(nominal, measured, frame)
         typer.echo(_json_text(measurement_dict(fit, reg, pairs, mpairs, files=files, unit=unit)))
     else:
         _print_fit(fit, reg)
@@ -278,7 +290,7 @@ def fk_cmd(
     joints: Path = typer.Argument(..., help="Joint readings: one row of 3N values per line (P1 x, y, z, P2 ...), optional header."),
     unit: str = _UNIT,
     threshold: str = typer.Option("0.1 mm", "--threshold", help="Rigidity residual above which a row is flagged (plain number: --unit)."),
-    as_json: bool = typer.Option(False, "--json", help="Print one JSON object (SI units) on stdout."),
+    as_json: bool = _JSON,
 ):
     """The posture from joint readings, with each row's rigidity residual (exit 1 if a row is flagged)."""
     from ..kinematics import forward_kinematics
@@ -413,11 +425,7 @@ def plan_cmd(
         target_info = {"source": f"{c.source}: [move] to", "posture": Uf}
     fit, reg, pairs, mpairs = measure_files(measured[0], measured[1], unit=unit, lock=locks, k=k, reject=reject,
                                             max_reject=max_reject, frame=frame, allow_missing=allow_missing, reference=Uf[3:])
-    _warn_missing(mpairs, "monuments: ")
-    _warn_missing(pairs)
-    if reg is not None:
-        _warn_fit(reg.monuments, "monument ")
-    _warn_fit(fit)
+    _warn_measurement(fit, reg, pairs, mpairs)
     # start angles on the branch nearest the target's (an euler313 path then turns the short way)
     U0 = np.concatenate([fit.X, metrology.closest_euler313(fit.R, Uf[3:])])
     if path is None:
@@ -426,10 +434,7 @@ def plan_cmd(
         arr.setflags(write=False)
     c = c.with_move(start=U0, target=Uf)
     c = apply_move_options(c, rate=rate, duration=duration, path=path)
-    files = {"nominal": str(measured[0]), "measured": str(measured[1])}
-    if frame:
-        files.update(monuments_nominal=str(frame[0]), monuments_measured=str(frame[1]))
-    obj = measurement_dict(fit, reg, pairs, mpairs, files=files, unit=unit)
+    obj = measurement_dict(fit, reg, pairs, mpairs, files=_input_files(measured[0], measured[1], frame), unit=unit)
     obj["start"] = U0
     obj["target"] = target_info
     obj["path"] = c.move.path

@@ -13,7 +13,7 @@ from typing import Optional
 import typer
 from rich.progress import BarColumn, Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
 
-from .common import CellArg, app, console, fail, handles_input_errors, load_cell_arg
+from .common import CellArg, DistributionOpt, DurationOpt, PathOpt, RateOpt, app, console, fail, handles_input_errors, load_cell_arg
 
 __all__ = ["report_cmd", "report_files"]
 
@@ -52,10 +52,10 @@ def report_files(run, out, extra_files=None, **options):
 def report_cmd(
     cell: Optional[Path] = CellArg,
     out: Path = typer.Option(Path("out/report"), "--out", "-o", help="Results folder (written atomically); gets report.html and simulate's files."),
-    rate: Optional[float] = typer.Option(None, help="Samples per second (Hz); default the cell's move.rate."),
-    duration: Optional[float] = typer.Option(None, help="Move duration (s); default the cell's move.duration."),
-    path: Optional[str] = typer.Option(None, help="Orientation path: euler313 (the paper) or geodesic."),
-    distribution: str = typer.Option("min-norm", help="Force distribution: min-norm (the paper) or optimal."),
+    rate: Optional[float] = RateOpt,
+    duration: Optional[float] = DurationOpt,
+    path: Optional[str] = PathOpt,
+    distribution: str = DistributionOpt,
     figures: bool = typer.Option(True, help="Write displacement.png and torque.png too."),
     frames: int = typer.Option(100, help="Frames of the 3D animation (the samples are subsampled evenly)."),
     exaggerate: float = typer.Option(1.0, help="Display factor on the wing's motion in the 3D view (1 = true motion)."),

@@ -8,7 +8,7 @@ import numpy as np
 import typer
 from rich.table import Table
 
-from .common import CellArg, app, console, fail, handles_input_errors, load_cell_arg
+from .common import CellArg, DistributionOpt, DurationOpt, PathOpt, RateOpt, app, console, fail, handles_input_errors, load_cell_arg
 
 __all__ = ["simulate_cmd", "print_peaks"]
 
@@ -39,10 +39,10 @@ def print_peaks(run) -> None:
 def simulate_cmd(
     cell: Optional[Path] = CellArg,
     out: Path = typer.Option(Path("out/simulate"), "--out", "-o", help="Results folder (written atomically)."),
-    rate: Optional[float] = typer.Option(None, help="Samples per second (Hz); default the cell's move.rate."),
-    duration: Optional[float] = typer.Option(None, help="Move duration (s); default the cell's move.duration."),
-    path: Optional[str] = typer.Option(None, help="Orientation path: euler313 (the paper) or geodesic."),
-    distribution: str = typer.Option("min-norm", help="Force distribution: min-norm (the paper) or optimal."),
+    rate: Optional[float] = RateOpt,
+    duration: Optional[float] = DurationOpt,
+    path: Optional[str] = PathOpt,
+    distribution: str = DistributionOpt,
     figures: bool = typer.Option(True, help="Write displacement.png and torque.png."),
     report: bool = typer.Option(False, "--report", help="Also write report.html (plots, 3D animation, summary)."),
 ):
