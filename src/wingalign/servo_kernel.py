@@ -25,7 +25,14 @@ linear stage systems (I - gamma h A) k = F are reduced exactly to the nv velocit
 (kx = Fx + gamma h kv) and solved by LU with partial pivoting.
 
 Everything here is plain loops over small arrays; :mod:`wingalign.servo_reference` is the
-numpy oracle of the step and of the drive law, :mod:`wingalign.servo` builds the inputs.
+numpy oracle of the step and of the drive law, :mod:`wingalign.servo_inputs` builds the
+inputs. The servo loop (:func:`simulate_kernel`) is a sequence of named per-tick steps,
+inlined at the Numba IR level (``inline="always"``): as separate calls they measured
+~10 % slower at one integrator step per servo period.
+
+The kernel stays in this one file on purpose: Numba's on-disk cache (``cache=True``) does
+not see changes in functions or constants defined in other files, so a kernel split over
+several modules could silently run stale compiled code after an edit.
 """
 from __future__ import annotations
 
@@ -107,17 +114,6 @@ def _matmul3(A, B, out):
             s = 0.0
             for k in range(3):
                 s += A[i, k] * B[k, j]
-            out[i, j] = s
-
-
-@njit(cache=True)
-def _matmul3_bt(A, B, out):
-    """out (3, 3) = A B^T, A and B (3, 3)."""
-    for i in range(3):
-        for j in range(3):
-            s = 0.0
-            for k in range(3):
-                s += A[i, k] * B[j, k]
             out[i, j] = s
 
 
@@ -305,8 +301,10 @@ def coupling_blocks(R, Pi, locked, ax, G, rho, Iinv, sc, L9, PE9):
         for a in range(3):
             for b in range(3):
                 L9[i, 3 + a, b] = (1.0 / mb) if a == b else 0.0
-        # Iinv S R^T
-        _matmul3_bt(S, R, SRt)
+        # Iinv S R^T, with S R^T = -(R S)^T as S is skew
+        for a in range(3):
+            for b in range(3):
+                SRt[a, b] = -RS[b, a]
         _matmul3(Iinv, SRt, ISRt)
         for a in range(3):
             for b in range(3):
@@ -529,7 +527,8 @@ def cup_margin(fM, n, cupi, released):
 
 # ---------------------------------------------------------------------------
 # The servo loop: one tick = faults, CNC command, encoders, observation,
-# supervisor, drives, standstill, record, path time, plant integration
+# supervisor, drives, standstill, record, path time, plant integration.
+# The steps are inlined into simulate_kernel (inline="always", see the module docstring).
 # ---------------------------------------------------------------------------
 
 
