@@ -55,7 +55,7 @@ CASES = [
     ("missing-duration", lambda d: _pop(d, ("move", "duration")), "move.duration: missing key", None),
     ("two-positioners", lambda d: d["positioner"].pop(), "positioner = ['P1', 'P2']", "at least 3 positioners, got 2"),
     ("no-positioner", lambda d: d.update(positioner=[]), "positioner = []", "at least 3 positioners, got 0"),
-    ("duplicate-name", _mut(("positioner", 2, "name"), "P1"), "positioner[2].name = 'P1'", "duplicate name"),
+    ("duplicate-name", _mut(("positioner", 2, "name"), "P1"), "positioner[2] (P1).name = 'P1'", "duplicate name"),
     ("zero-wing-mass", _mut(("wing", "mass"), "0 kg"), "wing.mass = '0 kg'", "positive"),
     ("negative-wing-mass", _mut(("wing", "mass"), -500), "wing.mass = -500", "positive"),
     ("negative-slide-mass", _mut(("positioner", 1, "masses", 2), "-35 kg"), "positioner[1] (P2).masses[2] = '-35 kg'", "positive"),

@@ -416,7 +416,7 @@ def _build(f: _CellFile, data: dict, source: str) -> Cell:
         if not nm.strip() or any(c in nm for c in ",\n\"") or "_" in nm:
             raise _err(source, f"positioner[{i}].name", nm, "a name must be non-empty, without commas, quotes or underscores")
         if names.index(nm) != i:
-            raise _err(source, f"positioner[{i}].name", nm, f"duplicate name (also positioner[{names.index(nm)}])")
+            raise _err(source, f"positioner[{i}] ({nm}).name", nm, f"duplicate name (also positioner[{names.index(nm)}])")
     if f.cell.gravity < 0:
         raise _err(source, "cell.gravity", data["cell"].get("gravity"), "gravity g0 must be >= 0")
     if f.wing.mass <= 0:
