@@ -97,7 +97,7 @@ def test_torque_jumps_when_an_axis_starts_to_move():
     v = jm.velocity
     assert (np.abs(v[1, :, :2]) > SPEED_DEADBAND).all() and (np.abs(v[1, :, :2]) < 1e-9).all()
     h = run.contact_force  # {F}; bases not turned in the paper's case
-    m123, m23, m3 = cell.masses.sum(1), cell.masses[:, 1:].sum(1), cell.masses[:, 2]
+    m123, m23 = cell.masses.sum(1), cell.masses[:, 1:].sum(1)
     Nx = m123 * cell.gravity + h[0, :, 2]
     Ny = m23 * cell.gravity + h[0, :, 2]
     k = screw_ratio(cell)

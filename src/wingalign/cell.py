@@ -221,9 +221,6 @@ class Limits:
     max_rms_torque: np.ndarray
     max_motor_speed: np.ndarray
 
-    def names(self) -> tuple[str, ...]:
-        return tuple(f.name for f in dataclasses.fields(self))
-
 
 @dataclass(frozen=True)
 class Contact:

@@ -39,7 +39,7 @@ from enum import IntEnum
 import numpy as np
 
 from . import actuators, distribution, dynamics, kinematics, trajectory
-from .jsonplain import to_plain as _plain
+from .jsonplain import to_plain
 
 __all__ = ["CheckStatus", "CheckResult", "check_run", "check_cell", "QUANTITIES", "TOL", "evaluate_margins"]
 
@@ -101,7 +101,7 @@ class CheckResult:
 
     def to_dict(self) -> dict:
         """Plain-JSON form: feasible, status, violations, margins, unchecked, notes, ..."""
-        return _plain({
+        return to_plain({
             "feasible": self.feasible, "status": self.status.name, "cell": self.cell, "distribution": self.distribution,
             "duration_s": self.duration, "samples": self.samples, "violations": self.violations, "margins": self.margins,
             "tightest": self.tightest, "unchecked": self.unchecked, "redundancy_saved": self.redundancy_saved,

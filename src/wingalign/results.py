@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .jsonplain import to_plain as _plain  # (also imported from here by cli/measure.py)
+from .jsonplain import to_plain
 
 __all__ = ["atomic_folder", "write_csv", "write_json", "summary", "write_run"]
 
@@ -64,7 +64,7 @@ def write_csv(path: Path, columns: list[str], data: np.ndarray) -> None:
 
 def write_json(path: Path, obj) -> None:
     with open(path, "w") as fh:
-        json.dump(_plain(obj), fh, indent=1, allow_nan=False)
+        json.dump(to_plain(obj), fh, indent=1, allow_nan=False)
         fh.write("\n")
 
 

@@ -68,7 +68,7 @@ class ServoRun:
 
     def numeric_table(self) -> np.ndarray:
         """(T, C - 1) numbers of servo.csv (all columns but ``state``), SI."""
-        T, N = self.t.shape[0], self.cell.n
+        T = self.t.shape[0]
         per_axis = np.stack([self.joint_measured, self.following_error, self.torque], axis=-1).reshape(T, -1)
         return np.concatenate([self.t[:, None], per_axis, self.contact_force.reshape(T, -1), self.internal_force[:, None], self.pose_error[:, None]], axis=1)
 

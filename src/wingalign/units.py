@@ -74,7 +74,7 @@ _ANGLE_UNITS = ("radian", "degree", "revolution", "turn", "arcminute", "arcsecon
 
 def _angle_free(q) -> bool:
     """True when a quantity's units carry a time or other dimension but name no angle."""
-    names = [str(u) for u in q.unit_items()] if hasattr(q, "unit_items") else [str(u) for u in q._units]
+    names = [name for name, _ in q.unit_items()]
     if not names:
         return False  # plain number: SI, rad or rad/s
     return not any(any(a in n for a in _ANGLE_UNITS) for n in names)

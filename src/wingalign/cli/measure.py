@@ -17,7 +17,7 @@ import typer
 from rich.table import Table
 
 from ..errors import InputError
-from .common import CellArg, app, console, err_console, handles_input_errors, load_cell_arg
+from .common import CellArg, DistributionOpt, DurationOpt, RateOpt, app, console, err_console, handles_input_errors, load_cell_arg
 
 __all__ = ["measure_cmd", "fk_cmd", "plan_cmd", "measure_files", "measurement_dict", "parse_lock", "parse_posture"]
 
@@ -382,9 +382,9 @@ def plan_cmd(
     target: Optional[Path] = typer.Option(None, "--target", help="Point file: where the nominal points must be in {F} at the end of the move."),
     out: Path = typer.Option(Path("out/plan"), "--out", "-o", help="Results folder (written atomically)."),
     path: Optional[str] = typer.Option(None, "--path", help="Orientation path: geodesic (default for plans from measurements) or euler313."),
-    distribution: str = typer.Option("min-norm", help="Force distribution: min-norm (the paper) or optimal."),
-    rate: Optional[float] = typer.Option(None, help="Samples per second (Hz); default the cell's move.rate."),
-    duration: Optional[float] = typer.Option(None, help="Move duration (s); default the cell's move.duration."),
+    distribution: str = DistributionOpt,
+    rate: Optional[float] = RateOpt,
+    duration: Optional[float] = DurationOpt,
     figures: bool = typer.Option(True, help="Write displacement.png and torque.png."),
     report: bool = typer.Option(False, "--report", help="Also write report.html (plots, 3D animation, summary, fit residuals)."),
     unit: str = _UNIT,
