@@ -24,8 +24,8 @@ from pathlib import Path
 
 import numpy as np
 
-from wingalign import metrology as m
-from wingalign.rotations import euler313_to_matrix
+from wingalign.metrology import fit as m
+from wingalign.core.rotations import euler313_to_matrix
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))  # this folder: the shared _timing module
 from _timing import timeit  # noqa: E402

@@ -26,10 +26,10 @@ sys.path.insert(0, str(ROOT / "src"))
 sys.path.insert(0, str(Path(__file__).resolve().parent))  # this folder: the shared _timing module
 from _timing import best  # noqa: E402
 
-from wingalign import dynamics, kinematics, trajectory  # noqa: E402
-from wingalign.cell import load_cell, parse_cell  # noqa: E402
-from wingalign.checks import check_cell  # noqa: E402
-from wingalign.optimal import _solve_clarabel, _solve_daqp, build_qp, simulate_optimal  # noqa: E402
+from wingalign.core import dynamics, kinematics, trajectory  # noqa: E402
+from wingalign.model.cell import load_cell, parse_cell  # noqa: E402
+from wingalign.check.limits import check_cell  # noqa: E402
+from wingalign.check.optimal import _solve_clarabel, _solve_daqp, build_qp, simulate_optimal  # noqa: E402
 
 
 def cells():

@@ -29,8 +29,8 @@ import numba
 import numpy as np
 
 import wingalign
-from wingalign import kernel, trajectory
-from wingalign.simulate import simulate, simulate_numpy
+from wingalign.core import kernel, trajectory
+from wingalign.core.simulate import simulate, simulate_numpy
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))  # this folder: the shared _timing module
 from _timing import timeit  # noqa: E402
@@ -71,7 +71,7 @@ def first_call_cost(code: str, cache_dir: str | None) -> float:
     """Seconds of `code` (after the imports) in a fresh process; cache_dir: NUMBA_CACHE_DIR
     (an empty folder = cold compile) or None (the package's __pycache__)."""
     prog = (
-        "import time, wingalign, wingalign.kernel as k\n"
+        "import time, wingalign, wingalign.core.kernel as k\n"
         "cell = wingalign.load_cell(None)\n"
         f"t0 = time.perf_counter()\n{code}\nprint(time.perf_counter() - t0)"
     )

@@ -1,4 +1,4 @@
-"""Time and size of the HTML report (wingalign.report.build_report).
+"""Time and size of the HTML report (wingalign.report.page.build_report).
 
 Cases: the paper's cell at 100 Hz (2,001 samples) and 1 kHz (20,001), and the example
 cell with a wing mesh (cells/paper-2009-mesh.toml, 1,040 triangles). Prints the best of
@@ -11,7 +11,7 @@ from pathlib import Path
 from plotly.offline import get_plotlyjs
 
 import wingalign
-from wingalign.report import build_report
+from wingalign.report.page import build_report
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))  # this folder: the shared _timing module
 from _timing import best  # noqa: E402

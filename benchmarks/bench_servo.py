@@ -28,7 +28,7 @@ import time
 from pathlib import Path
 
 import wingalign
-from wingalign import servo as S
+from wingalign.servo import api as S
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))  # this folder: the shared _timing module
 from _timing import timeit  # noqa: E402

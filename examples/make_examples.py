@@ -18,9 +18,9 @@ from pathlib import Path
 
 import numpy as np
 
-from wingalign.cell import load_cell
-from wingalign.kinematics import joint_positions
-from wingalign.rotations import euler313_to_matrix, rz
+from wingalign.model.cell import load_cell
+from wingalign.core.kinematics import joint_positions
+from wingalign.core.rotations import euler313_to_matrix, rz
 
 HERE = Path(__file__).resolve().parent
 

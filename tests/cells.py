@@ -18,7 +18,7 @@ from pathlib import Path
 
 from paths import PAPER_CELL
 
-from wingalign.cell import parse_cell
+from wingalign.model.cell import parse_cell
 
 __all__ = [
     "PAPER_ATTACH_MM",

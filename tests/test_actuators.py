@@ -9,12 +9,12 @@ import pytest
 from cells import cell_dict, make_cell, positioner
 
 from wingalign import simulate
-from wingalign.actuators import SPEED_DEADBAND, axis_forces, motor_speeds, motor_torques, screw_ratio
-from wingalign.distribution import min_norm_forces
-from wingalign.dynamics import required_wrench, wrench_matrix
-from wingalign.kinematics import inverse_kinematics
-from wingalign.simulate import run_from_forces
-from wingalign.trajectory import plan
+from wingalign.core.actuators import SPEED_DEADBAND, axis_forces, motor_speeds, motor_torques, screw_ratio
+from wingalign.core.distribution import min_norm_forces
+from wingalign.core.dynamics import required_wrench, wrench_matrix
+from wingalign.core.kinematics import inverse_kinematics
+from wingalign.core.simulate import run_from_forces
+from wingalign.core.trajectory import plan
 
 
 @pytest.fixture(scope="module")

@@ -15,9 +15,9 @@ from hypothesis import strategies as st
 from typer.testing import CliRunner
 
 import wingalign
-from wingalign.cell import CellError, load_cell, parse_cell
+from wingalign.model.cell import CellError, load_cell, parse_cell
 from wingalign.cli import app
-from wingalign.errors import InputError
+from wingalign.model.errors import InputError
 
 runner = CliRunner()
 

@@ -16,8 +16,8 @@ import numpy as np
 import pytest
 from cells import cell_dict, make_cell, positioner
 
-from wingalign.checks import CheckStatus, check_cell, check_run
-from wingalign.simulate import simulate_numpy
+from wingalign.check.limits import CheckStatus, check_cell, check_run
+from wingalign.core.simulate import simulate_numpy
 
 ATTACH = ((1000.0, 0.0, 0.0), (-500.0, 866.0254, 0.0), (-500.0, -866.0254, 0.0))  # centroid at the origin
 T, RATE, D = 2.0, 7.5, 0.1  # s, Hz, m
@@ -194,7 +194,7 @@ def test_unchecked_and_json():
 
 
 def test_safety_factor_default_and_validation():
-    from wingalign.cell import CellError
+    from wingalign.model.cell import CellError
 
     c = cell(**cups(static_friction=0.3))
     assert c.contact.safety_factor[0] == 2.0 and c.contact.vacuum_hold[0] == 0.0

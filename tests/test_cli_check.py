@@ -11,8 +11,8 @@ from cells import cell_dict, positioner, write_cell
 from paths import REPO
 from typer.testing import CliRunner
 
-from wingalign.cell import load_cell
-from wingalign.checks import check_cell
+from wingalign.model.cell import load_cell
+from wingalign.check.limits import check_cell
 from wingalign.cli import app
 
 runner = CliRunner()

@@ -13,7 +13,7 @@ from paths import REPO
 from typer.testing import CliRunner
 
 from wingalign.cli import app
-from wingalign.kinematics import joint_positions
+from wingalign.core.kinematics import joint_positions
 
 runner = CliRunner()
 EX = REPO / "examples"
@@ -54,8 +54,8 @@ def test_measure_json_contract_and_consistency_with_the_paper_posture():
     assert sorted(d["residuals"]) == [f"ERS{i}" for i in range(1, 9)]
     assert d["rejected"] == [] and d["sigma_source"] == "file"
     # the examples are U0 plus 0.025 mm noise: the fit is within a few sigma of U0
-    from wingalign.metrology import perturbation
-    from wingalign.rotations import euler313_to_matrix, quaternion_to_matrix
+    from wingalign.metrology.fit import perturbation
+    from wingalign.core.rotations import euler313_to_matrix, quaternion_to_matrix
 
     R = quaternion_to_matrix(np.array(d["quaternion"]))
     assert np.allclose(euler313_to_matrix(np.array(d["euler313"])), R, atol=1e-12)
@@ -89,8 +89,8 @@ def test_tracker_registration_to_monuments():
     reg = d["registration"]
     assert reg is not None and sorted(reg["residuals"]) == [f"MON{i}" for i in range(1, 7)]
     assert np.allclose(reg["position"], [3.5, -2.5, 1.2], atol=1e-4)  # the tracker as placed
-    from wingalign.metrology import perturbation
-    from wingalign.rotations import euler313_to_matrix, quaternion_to_matrix
+    from wingalign.metrology.fit import perturbation
+    from wingalign.core.rotations import euler313_to_matrix, quaternion_to_matrix
 
     delta = perturbation(quaternion_to_matrix(np.array(d["quaternion"])), np.array(d["position"]),
                          euler313_to_matrix(U0[3:]), U0[:3])
@@ -166,7 +166,7 @@ def test_fk_flags_the_corrupted_row():
     faults = [row for row in d["rows"] if row["fault"]]
     assert [row["t"] for row in faults] == [15.0]
     good = [row for row in d["rows"] if not row["fault"]]
-    from wingalign.rotations import euler313_to_matrix
+    from wingalign.core.rotations import euler313_to_matrix
 
     first = np.array(good[0]["posture"])
     assert np.abs(first[:3] - U0[:3]).max() < 1e-5  # 1 um encoder noise
@@ -179,7 +179,7 @@ def test_fk_names_the_suspect_with_four_positioners(tmp_path):
     d = cell_dict()
     d["positioner"].append(positioner("P4", (-300, -1200, 1150)))
     cell = write_cell(tmp_path, d, "four.toml")
-    from wingalign.cell import load_cell
+    from wingalign.model.cell import load_cell
 
     c = load_cell(cell)
     j = joint_positions(c, np.vstack([U0, U0 * 0.5]))

@@ -11,7 +11,8 @@ from cells import cell_dict, square_cell_dict, write_cell
 from typer.testing import CliRunner
 
 import wingalign
-from wingalign import plots, results
+from wingalign.report import plots
+from wingalign.io import results
 from wingalign.cli import app
 
 runner = CliRunner()

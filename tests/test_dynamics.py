@@ -12,10 +12,10 @@ import scipy.linalg
 from cells import cell_dict, make_cell, positioner, square_cell_dict
 
 from wingalign import simulate
-from wingalign.distribution import distribute, internal_magnitude, internal_part, min_norm_forces, null_space, pseudoinverse
-from wingalign.dynamics import gravity_vector, required_wrench, wrench_matrix
-from wingalign.kinematics import inverse_kinematics
-from wingalign.trajectory import plan
+from wingalign.core.distribution import distribute, internal_magnitude, internal_part, min_norm_forces, null_space, pseudoinverse
+from wingalign.core.dynamics import gravity_vector, required_wrench, wrench_matrix
+from wingalign.core.kinematics import inverse_kinematics
+from wingalign.core.trajectory import plan
 
 H = 1e-3  # s, step of the numerical derivatives
 BIG = dict(start=(100.0, -50.0, 30.0, 0.4, 0.3, -0.5), target=(-20.0, 40.0, -10.0, -0.2, 0.6, 0.3), duration=4.0, rate=25.0)

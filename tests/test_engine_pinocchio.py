@@ -28,9 +28,9 @@ import pytest
 from cells import make_cell, square_cell_dict
 
 import wingalign
-from wingalign import distribution, dynamics
-from wingalign.rotations import rz
-from wingalign.simulate import simulate
+from wingalign.core import distribution, dynamics
+from wingalign.core.rotations import rz
+from wingalign.core.simulate import simulate
 
 pin = pytest.importorskip("pinocchio")
 

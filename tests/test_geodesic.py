@@ -12,8 +12,8 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from wingalign.rotations import euler313_to_matrix, matrix_to_euler313, matrix_to_rotvec
-from wingalign.trajectory import continuous_euler313, plan
+from wingalign.core.rotations import euler313_to_matrix, matrix_to_euler313, matrix_to_rotvec
+from wingalign.core.trajectory import continuous_euler313, plan
 
 U0 = np.array([0.050, 0.060, -0.035, 0.025, -0.022, 0.005])
 TF = 20.0

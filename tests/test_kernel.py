@@ -15,10 +15,10 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import wingalign
-from wingalign import kernel
-from wingalign.errors import InputError
-from wingalign.rotations import euler313_to_matrix
-from wingalign.simulate import simulate, simulate_numpy
+from wingalign.core import kernel
+from wingalign.model.errors import InputError
+from wingalign.core.rotations import euler313_to_matrix
+from wingalign.core.simulate import simulate, simulate_numpy
 
 RTOL = 1e-12
 

@@ -10,7 +10,7 @@ from hypothesis.extra import numpy as hnp
 from scipy.spatial.transform import Rotation
 
 from wingalign import simulate
-from wingalign.kinematics import (
+from wingalign.core.kinematics import (
     forward_kinematics,
     from_joint,
     inverse_kinematics,
@@ -19,8 +19,8 @@ from wingalign.kinematics import (
     rigid_fit,
     to_joint,
 )
-from wingalign.rotations import euler313_to_matrix, matrix_to_rotvec, rz
-from wingalign.trajectory import plan
+from wingalign.core.rotations import euler313_to_matrix, matrix_to_rotvec, rz
+from wingalign.core.trajectory import plan
 
 # a move with large rotations, so every term of q' and q'' matters
 BIG_START = np.array([0.10, -0.05, 0.03, 0.4, 0.3, -0.5])

@@ -17,11 +17,11 @@ from scipy.stats import chi2
 
 from cells import cell_dict, make_cell, positioner
 
-from wingalign import metrology as m
-from wingalign.cell import load_cell
-from wingalign.errors import InputError
-from wingalign.kinematics import forward_kinematics, joint_positions, rigid_fit
-from wingalign.rotations import euler313_to_matrix, matrix_to_rotvec
+from wingalign.metrology import fit as m
+from wingalign.model.cell import load_cell
+from wingalign.model.errors import InputError
+from wingalign.core.kinematics import forward_kinematics, joint_positions, rigid_fit
+from wingalign.core.rotations import euler313_to_matrix, matrix_to_rotvec
 
 U0 = np.array([0.050, 0.060, -0.035, 0.025, -0.022, 0.005])  # the paper's start posture
 RNG = np.random.default_rng(20090)

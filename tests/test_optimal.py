@@ -20,10 +20,10 @@ import numpy as np
 import pytest
 from cells import paper_dict, square_cell_dict
 
-from wingalign import actuators, distribution, dynamics, kinematics, trajectory
-from wingalign.cell import load_cell, parse_cell
-from wingalign.checks import check_run
-from wingalign.optimal import (
+from wingalign.core import actuators, distribution, dynamics, kinematics, trajectory
+from wingalign.model.cell import load_cell, parse_cell
+from wingalign.check.limits import check_run
+from wingalign.check.optimal import (
     InfeasibleMove,
     QPStatus,
     build_qp,
@@ -32,8 +32,8 @@ from wingalign.optimal import (
     simulate_optimal,
     torque_map,
 )
-from wingalign.rotations import rotvec_to_matrix
-from wingalign.simulate import simulate_numpy
+from wingalign.core.rotations import rotvec_to_matrix
+from wingalign.core.simulate import simulate_numpy
 
 from paths import REPO
 

@@ -15,7 +15,7 @@ import pytest
 from paths import PAPER_CELL, PAPER_VECTORS
 
 import wingalign
-from wingalign.cell import builtin_cell_path
+from wingalign.model.cell import builtin_cell_path
 
 
 @pytest.fixture(scope="module")

@@ -4,8 +4,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from wingalign.errors import InputError
-from wingalign.pointfile import PointFileError, pair_points, read_joint_rows, read_points
+from wingalign.model.errors import InputError
+from wingalign.metrology.pointfile import PointFileError, pair_points, read_joint_rows, read_points
 
 
 def _write(tmp_path, name, text, mode="w"):

@@ -1,4 +1,4 @@
-"""The HTML report (wingalign.report, report_figures, mesh, cli/report.py).
+"""The HTML report (wingalign.report.page, report_figures, mesh, cli/report.py).
 
 Geometry is checked against the kinematics written out here (q_i = R r_i + X from the
 Euler-313 matrix of SPEC.md, q_i = b_i + Rz(gamma_i) j_i), meshes against analytic
@@ -23,11 +23,11 @@ import pytest
 from typer.testing import CliRunner
 
 import wingalign
-from wingalign.cell import parse_cell
+from wingalign.model.cell import parse_cell
 from wingalign.cli import app
-from wingalign.mesh import Mesh, MeshError, read_mesh, write_stl
-from wingalign import report as rp
-from wingalign import report_figures as rf
+from wingalign.report.mesh import Mesh, MeshError, read_mesh, write_stl
+from wingalign.report import page as rp
+from wingalign.report import figures as rf
 
 from paths import PAPER_CELL, REPO
 
@@ -311,8 +311,8 @@ def test_measurement_and_servo_files_are_shown(tmp_path, paper_run):
 
 
 def test_shipped_tight_cell_report_lists_the_checks_violations(tmp_path):
-    pytest.importorskip("wingalign.checks")
-    from wingalign.checks import check_run
+    pytest.importorskip("wingalign.check.limits")
+    from wingalign.check.limits import check_run
 
     cell = wingalign.load_cell(REPO / "cells" / "paper-2009-tight.toml")
     run = wingalign.simulate(cell)

@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 from scipy.spatial.transform import Rotation
 
-from wingalign.rotations import (
+from wingalign.core.rotations import (
     euler313_body_omega_dot,
     euler313_rate_matrix,
     euler313_rates_to_body_omega,

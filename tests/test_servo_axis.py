@@ -16,8 +16,8 @@ import pytest
 from cells import make_cell
 from scipy import signal
 
-from wingalign import servo as S
-from wingalign.servo import Gains, ServoError, axis_inertia, step_response, tune_gains
+from wingalign.servo import api as S
+from wingalign.servo.api import Gains, ServoError, axis_inertia, step_response, tune_gains
 
 
 def _ideal(cell, period=1e-3):
@@ -133,7 +133,7 @@ def test_default_gains_stable_for_the_paper_cells_coupled_inertia():
     """The inertia the axes see through the rigid wing spans 0.70 .. 16.7 times the tuned one
     (the docstring's figure), inside the stability bound 44 of the default tuning."""
     cell = make_cell()
-    from wingalign.rotations import euler313_to_matrix, skew
+    from wingalign.core.rotations import euler313_to_matrix, skew
 
     R = euler313_to_matrix(cell.move.start[3:])
     rho = (cell.attach - cell.com) @ R.T

@@ -9,9 +9,9 @@ import pytest
 from cells import cell_dict, make_cell, square_cell_dict, write_cell
 from typer.testing import CliRunner
 
-from wingalign import servo_kernel as K
+from wingalign.servo import kernel as K
 from wingalign.cli import app
-from wingalign.servo import build_inputs, monte_carlo, run_inputs, simulate_servo, write_servo
+from wingalign.servo.api import build_inputs, monte_carlo, run_inputs, simulate_servo, write_servo
 
 runner = CliRunner()
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"

@@ -12,9 +12,9 @@ import numpy as np
 import pytest
 from cells import cell_dict, make_cell
 
-from wingalign.errors import InputError
-from wingalign.servo import build_inputs, run_inputs, simulate_servo
-from wingalign.servo_faults import FaultError, parse_fault, parse_faults
+from wingalign.model.errors import InputError
+from wingalign.servo.api import build_inputs, run_inputs, simulate_servo
+from wingalign.servo.faults import FaultError, parse_fault, parse_faults
 
 NAMES = ("P1", "P2", "P3")
 

@@ -8,12 +8,12 @@ import pytest
 from cells import make_cell
 from scipy.spatial.transform import Rotation
 
-from wingalign import servo_kernel as K
-from wingalign import servo_reference as ref
-from wingalign.distribution import min_norm_forces
-from wingalign.dynamics import required_wrench, wrench_matrix
-from wingalign.servo import build_inputs, run_inputs
-from wingalign.trajectory import plan_move
+from wingalign.servo import kernel as K
+from wingalign.servo import reference as ref
+from wingalign.core.distribution import min_norm_forces
+from wingalign.core.dynamics import required_wrench, wrench_matrix
+from wingalign.servo.api import build_inputs, run_inputs
+from wingalign.core.trajectory import plan_move
 
 
 @pytest.fixture(scope="module")
@@ -139,7 +139,7 @@ def test_stiff_jacobian_is_the_contact_jacobian(cell2, friction):
         xx, vv = x + dx, v + dv
         xi = xx[3 * N + 3 :].copy()
         xx[3 * N + 3 :] = 0
-        from wingalign.rotations import rotvec_to_matrix
+        from wingalign.core.rotations import rotvec_to_matrix
 
         return ref.accelerations_ref(inp, xx, vv, R @ rotvec_to_matrix(xi), tau, az, locked, mode)[0]
 

@@ -21,9 +21,9 @@ from cells import make_cell
 
 mujoco = pytest.importorskip("mujoco")
 
-from wingalign import servo_kernel as K  # noqa: E402
-from wingalign.rotations import matrix_to_quaternion  # noqa: E402
-from wingalign.servo import build_inputs, run_inputs  # noqa: E402
+from wingalign.servo import kernel as K  # noqa: E402
+from wingalign.core.rotations import matrix_to_quaternion  # noqa: E402
+from wingalign.servo.api import build_inputs, run_inputs  # noqa: E402
 
 
 def _f(v) -> str:
@@ -135,7 +135,7 @@ def run_mujoco(cell, inp, dt, n_ticks):
 
 
 def test_mujoco_mass_matrix_is_the_axis_inertia():
-    from wingalign.servo import axis_inertia
+    from wingalign.servo.api import axis_inertia
 
     cell = make_cell(duration=1.0)
     inp = build_inputs(cell)

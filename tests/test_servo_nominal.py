@@ -9,8 +9,8 @@ import pytest
 from cells import cell_dict, make_cell, paper_dict
 from paths import PAPER_VECTORS
 
-from wingalign import checks
-from wingalign.servo import build_inputs, cup_margins, run_inputs
+from wingalign.check import limits as checks
+from wingalign.servo.api import build_inputs, cup_margins, run_inputs
 
 
 @pytest.fixture(scope="module")

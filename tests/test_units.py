@@ -4,7 +4,7 @@ import math
 
 import pytest
 
-from wingalign.units import UnitError, to_si
+from wingalign.model.units import UnitError, to_si
 
 
 @pytest.mark.parametrize(

@@ -12,14 +12,14 @@ Many different moves of one cell at once (the compiled kernel, vectorised across
     batch = wingalign.simulate_many(cell, starts, targets, durations, samples=201)
     # starts, targets: (M, 6) postures; durations: (M,) s; batch.torque: (M, T, N, 3) N m
 
-``simulate_many`` is :func:`wingalign.kernel.simulate_many`, imported on first use (the
+``simulate_many`` is :func:`wingalign.core.kernel.simulate_many`, imported on first use (the
 kernel needs numba, which ``import wingalign`` does not load).
 """
 from __future__ import annotations
 
-from .cell import Cell, CellError, load_cell
-from .errors import InputError
-from .simulate import Run, simulate
+from wingalign.model.cell import Cell, CellError, load_cell
+from wingalign.model.errors import InputError
+from wingalign.core.simulate import Run, simulate
 
 __version__ = "0.1.0"
 
@@ -29,7 +29,7 @@ __all__ = ["Cell", "CellError", "InputError", "Run", "load_cell", "simulate", "s
 def __getattr__(name: str):
     # lazy: wingalign.simulate_many imports the numba kernel only when first asked for
     if name == "simulate_many":
-        from .kernel import simulate_many
+        from wingalign.core.kernel import simulate_many
 
         globals()[name] = simulate_many  # later look-ups skip this function
         return simulate_many

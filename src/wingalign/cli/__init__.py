@@ -9,7 +9,7 @@ from __future__ import annotations
 import importlib
 import pkgutil
 
-from .common import app
+from wingalign.cli.common import app
 
 __all__ = ["app", "main"]
 

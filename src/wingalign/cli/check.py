@@ -13,9 +13,9 @@ from typing import Optional
 import typer
 from rich.table import Table
 
-from .common import CellArg, DurationOpt, PathOpt, RateOpt, app, console, fail, handles_input_errors, load_cell_arg
-from ..checks import FORCE_QUANTITIES
-from .simulate import apply_move_options
+from wingalign.cli.common import CellArg, DurationOpt, PathOpt, RateOpt, app, console, fail, handles_input_errors, load_cell_arg
+from wingalign.check.limits import FORCE_QUANTITIES
+from wingalign.cli.simulate import apply_move_options
 
 __all__ = ["check_cmd", "print_check", "DISPLAY"]
 
@@ -35,7 +35,7 @@ def _fmt(x, q):
 
 
 def print_check(res, *, limit_rows: int | None = None) -> None:
-    """The terminal report of a :class:`~wingalign.checks.CheckResult`: worst margins first."""
+    """The terminal report of a :class:`~wingalign.check.limits.CheckResult`: worst margins first."""
     rows = []
     for pos, axes in res.margins.items():
         for axis, qs in axes.items():
@@ -110,8 +110,8 @@ def check_cmd(
     all_rows: bool = typer.Option(False, "--all", help="Show every margin (default: the 25 worst)."),
 ):
     """Check the move against every limit of the cell: strokes, speeds, forces, torques, cups."""
-    from ..checks import check_cell
-    from ..fastest import fastest_duration
+    from wingalign.check.limits import check_cell
+    from wingalign.check.fastest import fastest_duration
 
     if distribution not in ("min-norm", "optimal"):
         fail(f"--distribution = {distribution!r}: must be 'min-norm' or 'optimal'")
@@ -130,7 +130,7 @@ def check_cmd(
             doc["fastest"]["command"] = f"wingalign simulate{' ' + str(cell) if cell else ''} --duration {fr.duration:.6f}" + (
                 "" if distribution == "min-norm" else f" --distribution {distribution}")
     if out is not None:
-        from ..results import write_json, write_run
+        from wingalign.io.results import write_json, write_run
 
         write_run(run, out, extra_files=lambda tmp: write_json(tmp / "check.json", doc))
     if json_out:

@@ -10,7 +10,7 @@ import typer
 from rich.console import Console
 from rich.markup import escape
 
-from ..errors import InputError
+from wingalign.model.errors import InputError
 
 __all__ = ["app", "console", "err_console", "fail", "handles_input_errors", "load_cell_arg", "CellArg",
            "RateOpt", "DurationOpt", "PathOpt", "DistributionOpt"]
@@ -56,7 +56,7 @@ def handles_input_errors(fn):
 
 def load_cell_arg(path: Optional[Path]):
     """Load the cell named on the command line (None: built-in), exit 2 if bad."""
-    from ..cell import load_cell
+    from wingalign.model.cell import load_cell
 
     return load_cell(path)
 
@@ -67,7 +67,7 @@ def is_tty() -> bool:
 
 def _version(value: bool):
     if value:
-        from .. import __version__
+        from wingalign import __version__
 
         console.print(f"wingalign {__version__}")
         raise typer.Exit(0)

@@ -16,8 +16,8 @@ import numpy as np
 import typer
 from rich.table import Table
 
-from ..errors import InputError
-from .common import CellArg, DistributionOpt, DurationOpt, RateOpt, app, console, err_console, handles_input_errors, load_cell_arg
+from wingalign.model.errors import InputError
+from wingalign.cli.common import CellArg, DistributionOpt, DurationOpt, RateOpt, app, console, err_console, handles_input_errors, load_cell_arg
 
 __all__ = ["measure_cmd", "fk_cmd", "plan_cmd", "measure_files", "measurement_dict", "parse_lock", "parse_posture"]
 
@@ -31,7 +31,7 @@ _LENGTH_DOF = ("x", "y", "z")
 
 def _value(text: str, kind: str, unit: str, what: str) -> float:
     """A number (in ``unit`` for lengths, rad for angles) or a string with its own unit."""
-    from ..units import UnitError, to_si
+    from wingalign.model.units import UnitError, to_si
 
     s = text.strip()
     try:
@@ -44,7 +44,7 @@ def _value(text: str, kind: str, unit: str, what: str) -> float:
     if not np.isfinite(x):
         raise InputError(f"{what} = {text!r}: not a finite number")
     if kind == "length":
-        from ..pointfile import length_unit
+        from wingalign.metrology.pointfile import length_unit
 
         return x * length_unit(unit)
     return x
@@ -52,7 +52,7 @@ def _value(text: str, kind: str, unit: str, what: str) -> float:
 
 def parse_lock(text: Optional[str], unit: str = "mm") -> dict:
     """``"z,theta"`` or ``"z=0.5,theta=-0.022"`` -> {dof: SI value} (unlisted value: 0)."""
-    from ..metrology import DOF
+    from wingalign.metrology.fit import DOF
 
     if not text:
         return {}
@@ -89,8 +89,8 @@ def parse_posture(text: str, unit: str = "mm") -> np.ndarray:
 def measure_files(nominal, measured, *, unit="mm", lock=None, k=3.0, reject=False, max_reject=1, frame=None,
                   allow_missing=False, reference=None):
     """Read the point files and fit the posture. Returns (fit, registration or None, pairs, mon_pairs)."""
-    from .. import metrology
-    from ..pointfile import pair_points, read_points
+    from wingalign.metrology import fit as metrology
+    from wingalign.metrology.pointfile import pair_points, read_points
 
     nom = read_points(nominal, unit)
     meas = read_points(measured, unit)
@@ -129,7 +129,7 @@ def _fit_block(fit) -> dict:
 
 def measurement_dict(fit, reg=None, pairs=None, mpairs=None, *, files=None, unit="mm") -> dict:
     """The JSON object of ``measure --json`` (SI: m, rad)."""
-    from ..metrology import COVARIANCE_ORDER, euler313_covariance
+    from wingalign.metrology.fit import COVARIANCE_ORDER, euler313_covariance
 
     d = {
         "position": fit.X,
@@ -152,8 +152,8 @@ def measurement_dict(fit, reg=None, pairs=None, mpairs=None, *, files=None, unit
     }
     if reg is not None:
         mf = reg.monuments
-        from ..metrology import small_euler313
-        from ..rotations import matrix_to_quaternion
+        from wingalign.metrology.fit import small_euler313
+        from wingalign.core.rotations import matrix_to_quaternion
 
         d["registration"] = {
             "position": reg.X,
@@ -168,7 +168,7 @@ def measurement_dict(fit, reg=None, pairs=None, mpairs=None, *, files=None, unit
 
 
 def _json_text(obj) -> str:
-    from ..jsonplain import to_plain
+    from wingalign.io.jsonplain import to_plain
 
     return json.dumps(to_plain(obj), indent=1, allow_nan=False)
 
@@ -293,9 +293,9 @@ def fk_cmd(
     as_json: bool = _JSON,
 ):
     """The posture from joint readings, with each row's rigidity residual (exit 1 if a row is flagged)."""
-    from ..kinematics import forward_kinematics
-    from ..pointfile import read_joint_rows
-    from ..rotations import matrix_to_euler313
+    from wingalign.core.kinematics import forward_kinematics
+    from wingalign.metrology.pointfile import read_joint_rows
+    from wingalign.core.rotations import matrix_to_euler313
 
     c = load_cell_arg(cell)
     thr = _value(threshold, "length", unit, "--threshold")
@@ -359,7 +359,7 @@ def _suspect(c, joint, thr):
     joint: (N, 3) one row, m. With N = 3 removing a positioner leaves 2 points, which are
     always rigid: no positioner can be singled out.
     """
-    from ..kinematics import from_joint, rigid_fit
+    from wingalign.core.kinematics import from_joint, rigid_fit
 
     if c.n < 4:
         return None
@@ -396,10 +396,10 @@ def plan_cmd(
     allow_missing: bool = _MISSING,
 ):
     """Plan the move from the measured posture to a target, then write everything simulate writes."""
-    from .. import metrology
-    from ..pointfile import pair_points, read_points
-    from ..results import write_json
-    from .simulate import apply_move_options, run_and_write
+    from wingalign.metrology import fit as metrology
+    from wingalign.metrology.pointfile import pair_points, read_points
+    from wingalign.io.results import write_json
+    from wingalign.cli.simulate import apply_move_options, run_and_write
 
     c = load_cell_arg(cell)
     if target_posture is not None and target is not None:

@@ -13,21 +13,21 @@ from typing import Optional
 import typer
 from rich.progress import BarColumn, Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
 
-from .common import CellArg, DistributionOpt, DurationOpt, PathOpt, RateOpt, app, console, fail, handles_input_errors, load_cell_arg
+from wingalign.cli.common import CellArg, DistributionOpt, DurationOpt, PathOpt, RateOpt, app, console, fail, handles_input_errors, load_cell_arg
 
 __all__ = ["report_cmd", "report_files"]
 
-_STEPS = 6  # the progress callbacks of wingalign.report.write_report
+_STEPS = 6  # the progress callbacks of wingalign.report.page.write_report
 
 
 def report_files(run, out, extra_files=None, **options):
-    """A callable(tmp_folder) for :func:`~wingalign.results.write_run`: runs ``extra_files`` first
+    """A callable(tmp_folder) for :func:`~wingalign.io.results.write_run`: runs ``extra_files`` first
     (e.g. the plan's measurement.json), then writes report.html with a rich progress bar.
 
-    options: keyword options of :func:`wingalign.report.build_report` (frames, exaggerate...).
+    options: keyword options of :func:`wingalign.report.page.build_report` (frames, exaggerate...).
     """
 
-    from ..report import load_cell_mesh, write_report
+    from wingalign.report.page import load_cell_mesh, write_report
 
     if "mesh" not in options:
         options["mesh"] = load_cell_mesh(run.cell)  # a bad mesh fails before anything is written
@@ -65,7 +65,7 @@ def report_cmd(
         fail(f"--frames = {frames!r}: need at least 2 frames")
     if not (math.isfinite(exaggerate) and exaggerate > 0):
         fail(f"--exaggerate = {exaggerate!r}: must be a positive factor")
-    from .simulate import apply_move_options, run_and_write
+    from wingalign.cli.simulate import apply_move_options, run_and_write
 
     c = load_cell_arg(cell)
     c = apply_move_options(c, rate=rate, duration=duration, path=path)

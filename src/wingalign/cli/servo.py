@@ -8,7 +8,7 @@ import numpy as np
 import typer
 from rich.table import Table
 
-from .common import CellArg, app, console, fail, handles_input_errors, load_cell_arg
+from wingalign.cli.common import CellArg, app, console, fail, handles_input_errors, load_cell_arg
 
 __all__ = ["servo_cmd", "print_servo"]
 
@@ -86,8 +86,8 @@ def servo_cmd(
     figures: bool = typer.Option(True, help="Write servo.png, servo_errors.png, servo_torque.png (and monte_carlo.png)."),
 ):
     """Simulate the move through the 3N servo drives holding the wing on stiff contacts; with faults, a supervisor, Monte Carlo."""
-    from .. import servo as S
-    from .simulate import apply_move_options
+    from wingalign.servo import api as S
+    from wingalign.cli.simulate import apply_move_options
 
     c = load_cell_arg(cell)
     c = apply_move_options(c, duration=duration)

@@ -8,7 +8,7 @@ import numpy as np
 import typer
 from rich.table import Table
 
-from .common import CellArg, DistributionOpt, DurationOpt, PathOpt, RateOpt, app, console, fail, handles_input_errors, load_cell_arg
+from wingalign.cli.common import CellArg, DistributionOpt, DurationOpt, PathOpt, RateOpt, app, console, fail, handles_input_errors, load_cell_arg
 
 __all__ = ["simulate_cmd", "print_peaks"]
 
@@ -58,11 +58,11 @@ def run_and_write(c, out: Path, *, distribution: str = "min-norm", figures: bool
     Shared by ``simulate`` and ``plan``. extra_files: callable(tmp_folder) that writes
     more files into the same atomic folder. extra_summary: dict merged into summary.json.
     report: also write report.html (after extra_files, so it shows what they wrote);
-    report_options: keyword options of :func:`wingalign.report.build_report`.
-    Returns the :class:`~wingalign.simulate.Run`.
+    report_options: keyword options of :func:`wingalign.report.page.build_report`.
+    Returns the :class:`~wingalign.core.simulate.Run`.
     """
-    from ..results import write_run
-    from ..simulate import simulate
+    from wingalign.io.results import write_run
+    from wingalign.core.simulate import simulate
 
     if distribution not in ("min-norm", "optimal"):
         fail(f"--distribution = {distribution!r}: must be 'min-norm' or 'optimal'")
@@ -70,7 +70,7 @@ def run_and_write(c, out: Path, *, distribution: str = "min-norm", figures: bool
     if extra_summary:
         run.extra.setdefault("summary", {}).update(extra_summary)
     if report:
-        from .report import report_files
+        from wingalign.cli.report import report_files
 
         extra_files = report_files(run, out, extra_files, **(report_options or {}))
     write_run(run, out, figures=figures, extra_files=extra_files)

@@ -1,0 +1,432 @@
+"""Check a planned move against the cell's limits, before the wing moves.
+
+``check_run(run)`` evaluates a :class:`~wingalign.core.simulate.Run` against every limit the
+cell sets (any limit may be missing: it is then *unchecked*, and listed so):
+
+per axis (positioner i, axis x/y/z)
+    stroke (joint coordinate in [lo, hi]), speed |j'|, accel |j''|, axial force |F|,
+    motor torque |tau| (peak), rms torque sqrt(1/tf int tau^2 dt), motor speed |j'| / k;
+per cup (axis "contact"), with f_n = n . f the normal force of the cup on the wing in
+{M} (positive pressing into the skin) and f_t = f - f_n n:
+    hold:      f_n >= -vacuum_hold / safety_factor
+    min_press: f_n >= min_press
+    no_slip:   |f_t| <= static_friction (f_n + vacuum_hold) / safety_factor.
+
+Margins. For an upper limit L on a value x: (L - x) / L. For the stroke: distance to the
+nearer end over the stroke length. For the cup: (f_n - bound) / scale and (cap - |f_t|) /
+scale, with scale the bound (|cap|), but at least 5 % of an equal share of the weight
+m_B g0 / N (times mu / sf for no_slip): a pad with no suction has a hold bound of 0.
+A limit is broken where its margin is below -1e-9.
+
+Peaks between samples. Joint speeds and accelerations are not exactly quintic in time
+when the wing turns, so the samples can miss the true extrema. For every checked series
+the (up to) two lowest discrete local minima of the margin are refined by golden-section
+search on the bracketing interval [t_(k-1), t_(k+1)], evaluating the analytic pipeline
+(planner, IK, dynamics, distribution, Eq. 22/26) at the trial times; 48 steps shrink the
+bracket by 1e-10. The rms torque is the trapezoid integral over the samples.
+
+With the optimal distribution, samples where no admissible forces exist are checked with
+the least-violating forces of the relaxed program (they say by how much each conflicting
+limit must give); where the minimum-norm forces break a force-dependent limit that the
+optimal forces meet, ``redundancy_saved`` says so.
+"""
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from enum import IntEnum
+
+import numpy as np
+
+from wingalign.core import actuators, distribution, dynamics, kinematics, trajectory
+from wingalign.io.jsonplain import to_plain
+
+__all__ = ["CheckStatus", "CheckResult", "check_run", "check_cell", "QUANTITIES", "TOL", "evaluate_margins"]
+
+#: quantity -> (cell key, SI unit, per "axis" or per "contact")
+QUANTITIES = {
+    "stroke": ("stroke", "m", "axis"),
+    "speed": ("max_speed", "m/s", "axis"),
+    "accel": ("max_accel", "m/s^2", "axis"),
+    "force": ("max_force", "N", "axis"),
+    "torque": ("max_torque", "N*m", "axis"),
+    "rms_torque": ("max_rms_torque", "N*m", "axis"),
+    "motor_speed": ("max_motor_speed", "rad/s", "axis"),
+    "hold": ("contact.vacuum_hold", "N", "contact"),
+    "min_press": ("contact.min_press", "N", "contact"),
+    "no_slip": ("contact.static_friction", "N", "contact"),
+}
+#: force-dependent quantities (the distribution changes them)
+FORCE_QUANTITIES = ("force", "torque", "rms_torque", "hold", "min_press", "no_slip")
+#: a margin below -TOL (fraction) breaks the limit
+TOL = 1e-9
+#: cup margins are relative to the bound, but to at least this fraction of an equal share
+#: of the weight, m_B g0 / N (a pad without suction has a hold bound of 0)
+CONTACT_FLOOR = 0.05
+_GOLDEN_STEPS = 48
+
+
+class CheckStatus(IntEnum):
+    """Outcome of a check (the values are the exit codes of ``wingalign check``)."""
+
+    WITHIN_LIMITS = 0
+    LIMIT_BROKEN = 1
+
+
+@dataclass
+class CheckResult:
+    """The check of one move.
+
+    feasible: every checked limit holds. violations: [{"positioner", "axis" (x/y/z or
+    "contact"), "quantity", "limit", "worst", "time", "unit", "margin_pct"}], worst first,
+    SI units. margins: {positioner: {axis: {quantity: {"value", "limit", "margin_pct",
+    "time", "unit"}}}}. unchecked: [{"positioner", "axis", "quantity", "key"}] limits the
+    cell does not set. notes: sentences for the report. redundancy_saved: limits the
+    minimum-norm forces break and the optimal ones meet (optimal runs only).
+    """
+
+    feasible: bool
+    status: CheckStatus
+    violations: list
+    margins: dict
+    unchecked: list
+    notes: list = field(default_factory=list)
+    distribution: str = "min-norm"
+    cell: str = ""
+    duration: float = float("nan")
+    samples: int = 0
+    redundancy_saved: list = field(default_factory=list)
+    infeasible_samples: int = 0
+    tightest: dict | None = None
+
+    def to_dict(self) -> dict:
+        """Plain-JSON form: feasible, status, violations, margins, unchecked, notes, ..."""
+        return to_plain({
+            "feasible": self.feasible, "status": self.status.name, "cell": self.cell, "distribution": self.distribution,
+            "duration_s": self.duration, "samples": self.samples, "violations": self.violations, "margins": self.margins,
+            "tightest": self.tightest, "unchecked": self.unchecked, "redundancy_saved": self.redundancy_saved,
+            "infeasible_samples": self.infeasible_samples, "notes": self.notes,
+        })
+
+    def to_json(self, indent: int | None = 1) -> str:
+        """:meth:`to_dict` as a JSON string (non-finite numbers as null)."""
+        return json.dumps(self.to_dict(), indent=indent, allow_nan=False)
+
+
+# ---------------------------------------------------------------------------
+# Margin series
+# ---------------------------------------------------------------------------
+
+
+def _upper(x, L):
+    """value |x|, limit, margin (L - |x|) / L: arrays (T, N, 3); NaN where L is NaN."""
+    v = np.abs(x)
+    Lb = np.broadcast_to(L, v.shape)
+    return v, Lb, (Lb - v) / Lb
+
+
+def evaluate_margins(cell, joint, velocity, acceleration, force, torque, F_wing) -> dict:
+    """Value, limit and margin of every checked quantity at T samples.
+
+    joint, velocity, acceleration: (T, N, 3) m, m/s, m/s^2. force: (T, N, 3) axial N.
+    torque: (T, N, 3) N m. F_wing: (T, N, 3) contact forces on the wing in {M}, N.
+    Returns {name: (value, limit, margin)}, each (T, N, 3) for axis quantities (names
+    "stroke_hi", "stroke_lo", "speed", ...) or (T, N) for cups ("hold", ...); margins as
+    fractions. Only quantities with at least one finite limit are present.
+    """
+    L, ct = cell.limits, cell.contact
+    out = {}
+    lo, hi = L.stroke[..., 0], L.stroke[..., 1]
+    if np.isfinite(hi).any():
+        span = hi - lo
+        out["stroke_hi"] = (joint, np.broadcast_to(hi, joint.shape), (hi - joint) / span)
+        out["stroke_lo"] = (joint, np.broadcast_to(lo, joint.shape), (joint - lo) / span)
+    for name, x, lim in (("speed", velocity, L.max_speed), ("accel", acceleration, L.max_accel), ("force", force, L.max_force),
+                         ("torque", torque, L.max_torque), ("motor_speed", actuators.motor_speeds(cell, velocity), L.max_motor_speed)):
+        if np.isfinite(lim).any():
+            out[name] = _upper(x, lim)
+    if ct.present.any():
+        n = ct.normal
+        fn = np.einsum("tnj,nj->tn", F_wing, n)
+        ft = np.linalg.norm(F_wing - fn[..., None] * n, axis=-1)
+        floor = CONTACT_FLOOR * cell.mass * (cell.gravity if cell.gravity > 0 else 9.81) / cell.n
+        sf, H = ct.safety_factor, ct.vacuum_hold
+        bound = np.broadcast_to(-H / sf, fn.shape)
+        out["hold"] = (fn, bound, (fn - bound) / np.maximum(H / sf, floor))
+        if np.isfinite(ct.min_press).any():
+            p = np.broadcast_to(ct.min_press, fn.shape)
+            out["min_press"] = (fn, p, (fn - p) / np.maximum(p, floor))
+        if np.isfinite(ct.static_friction).any():
+            mup = ct.static_friction / sf
+            cap = mup * (fn + H)
+            out["no_slip"] = (ft, cap, (cap - ft) / np.maximum(np.abs(cap), mup * floor))
+    return out
+
+
+def _forces_for_check(run):
+    """Contact forces, axial forces and torques to check: the run's, except at infeasible
+    optimal samples, where the relaxed (least-violating) forces stand in."""
+    F, Fa, tau = run.contact_force_wing, run.force, run.torque
+    sol = run.extra.get("optimal") if run.extra else None
+    if sol is None:
+        return F, Fa, tau
+    bad = np.isnan(F).any(axis=(1, 2)) & np.isfinite(sol.relaxed).all(axis=(1, 2))
+    if not bad.any():
+        return F, Fa, tau
+    F, Fa, tau = F.copy(), Fa.copy(), tau.copy()
+    R = run.motion.R[bad]
+    h = kinematics.to_joint(run.cell, np.einsum("tij,tnj->tni", R, sol.relaxed[bad]), vector=True)
+    fric = run.extra.get("friction", True)
+    Fa[bad] = actuators.axis_forces(run.cell, h, run.velocity[bad], run.acceleration[bad], friction=fric)
+    tau[bad] = actuators.motor_torques(run.cell, Fa[bad], run.acceleration[bad])
+    F[bad] = sol.relaxed[bad]
+    return F, Fa, tau
+
+
+def _run_margins(run) -> dict:
+    F, Fa, tau = _forces_for_check(run)
+    return evaluate_margins(run.cell, run.joint, run.velocity, run.acceleration, Fa, tau, F)
+
+
+def _run_at(run, times):
+    """The run's pipeline (same cell, move, distribution, friction) at arbitrary times (C,)."""
+    from wingalign.core.simulate import run_from_forces
+
+    cell, mv = run.cell, run.cell.move
+    ts, inv = np.unique(np.clip(times, 0.0, mv.duration), return_inverse=True)
+    motion = trajectory.plan(mv.start, mv.target, mv.duration, ts, path=mv.path)
+    fric = run.extra.get("friction", True)
+    sol = run.extra.get("optimal")
+    if run.distribution == "optimal" and sol is not None:
+        from wingalign.check.optimal import run_optimal
+
+        r = run_optimal(cell, motion, friction=fric, faces=sol.faces, cone=sol.cone, solver=sol.solver, on_infeasible="nan")
+    else:
+        jm = kinematics.inverse_kinematics(cell, motion)
+        P = dynamics.required_wrench(cell, motion)
+        W = dynamics.wrench_matrix(cell)
+        r = run_from_forces(cell, motion, jm, P, distribution.min_norm_forces(W, P), W=W, friction=fric)
+    return {k: tuple(a[inv] for a in v) for k, v in _run_margins(r).items()}
+
+
+def _refine(run, series, n_best=2, steps=_GOLDEN_STEPS):
+    """Golden-section search of the margin minima between samples.
+
+    series: {name: (value, limit, margin)} at the run's samples. Returns
+    {(name, col): (margin, value, limit, time)} of the refined minima (col: flat index).
+    """
+    t = run.t
+    T = len(t)
+    cands = []
+    for name, (_v, _l, mar) in series.items():
+        M = mar.reshape(T, -1)
+        for col in range(M.shape[1]):
+            m = M[:, col]
+            if not np.isfinite(m).any():
+                continue
+            mm = np.where(np.isfinite(m), m, np.inf)
+            left = np.concatenate([[np.inf], mm[:-1]])
+            right = np.concatenate([mm[1:], [np.inf]])
+            loc = np.flatnonzero((mm <= left) & (mm <= right) & np.isfinite(mm))
+            for k in loc[np.argsort(mm[loc], kind="stable")[:n_best]]:
+                a, b = t[max(k - 1, 0)], t[min(k + 1, T - 1)]
+                if b > a:
+                    cands.append((name, col, a, b))
+    if not cands:
+        return {}
+    names = [c[0] for c in cands]
+    cols = np.array([c[1] for c in cands])
+    a = np.array([c[2] for c in cands])
+    b = np.array([c[3] for c in cands])
+    idx = np.arange(len(cands))
+
+    def margin_at(x):
+        ev = _run_at(run, x)
+        out = np.empty(len(x))
+        for name in set(names):
+            sel = np.array([nm == name for nm in names])
+            out[sel] = ev[name][2].reshape(len(x), -1)[idx[sel], cols[sel]]
+        return np.where(np.isfinite(out), out, np.inf)
+
+    g = (np.sqrt(5.0) - 1.0) / 2.0
+    x1, x2 = b - g * (b - a), a + g * (b - a)
+    f1, f2 = margin_at(x1), margin_at(x2)
+    for _ in range(steps):
+        left = f1 < f2  # the minimum lies in [a, x2]
+        b = np.where(left, x2, b)
+        a = np.where(left, a, x1)
+        nx1 = np.where(left, b - g * (b - a), x2)
+        nx2 = np.where(left, x1, a + g * (b - a))
+        new = margin_at(np.where(left, nx1, nx2))
+        f1, f2 = np.where(left, new, f2), np.where(left, f1, new)
+        x1, x2 = nx1, nx2
+    xb = np.where(f1 <= f2, x1, x2)
+    ev = _run_at(run, xb)
+    out = {}
+    for c, (name, col) in enumerate(zip(names, cols)):
+        v, lim, mar = (ev[name][j].reshape(len(xb), -1)[c, col] for j in range(3))
+        key = (name, int(col))
+        if np.isfinite(mar) and (key not in out or mar < out[key][0]):
+            out[key] = (float(mar), float(v), float(lim), float(xb[c]))
+    return out
+
+
+# ---------------------------------------------------------------------------
+# The check
+# ---------------------------------------------------------------------------
+
+
+def _unchecked(cell) -> list:
+    L, ct = cell.limits, cell.contact
+    out = []
+    for i, name in enumerate(cell.names):
+        for q in ("stroke", "speed", "accel", "force", "torque", "rms_torque", "motor_speed"):
+            arr = getattr(L, QUANTITIES[q][0])
+            for k, ax in enumerate("xyz"):
+                if not np.isfinite(arr[i, k]).all():
+                    out.append({"positioner": name, "axis": ax, "quantity": q, "key": QUANTITIES[q][0]})
+        for q in ("hold", "min_press", "no_slip"):
+            miss = not ct.present[i] or (q == "min_press" and not np.isfinite(ct.min_press[i])) or (
+                q == "no_slip" and not np.isfinite(ct.static_friction[i]))
+            if miss:
+                key = "contact" if not ct.present[i] else QUANTITIES[q][0]
+                out.append({"positioner": name, "axis": "contact", "quantity": q, "key": key})
+    return out
+
+
+def _rms(run, tau):
+    t = run.t
+    if len(t) < 2:
+        return np.abs(tau[0])
+    return np.sqrt(np.trapezoid(tau**2, t, axis=0) / (t[-1] - t[0]))
+
+
+def _collect(run, series, refined, tau):
+    """{(pos, axis, quantity): (margin, value, limit, time)} worst over samples and refinement."""
+    cell, t = run.cell, run.t
+    T, N = len(t), cell.n
+    best = {}
+
+    def put(key, cand):  # a refined minimum must beat the sample by more than roundoff (ties keep the sample)
+        if np.isfinite(cand[0]) and (key not in best or cand[0] < best[key][0] - 1e-13 * (1 + abs(best[key][0]))):
+            best[key] = cand
+
+    for name, (val, lim, mar) in series.items():
+        q = "stroke" if name.startswith("stroke") else name
+        M = mar.reshape(T, -1)
+        V, Lm = val.reshape(T, -1), np.broadcast_to(lim, val.shape).reshape(T, -1)
+        for col in range(M.shape[1]):
+            m = np.where(np.isfinite(M[:, col]), M[:, col], np.inf)
+            if not np.isfinite(m).any():
+                continue
+            k = int(np.argmin(m))
+            axis = "contact" if mar.ndim == 2 else "xyz"[col % 3]
+            i = col if mar.ndim == 2 else col // 3
+            key = (cell.names[i], axis, q)
+            put(key, (float(m[k]), float(V[k, col]), float(Lm[k, col]), float(t[k])))
+            if (name, col) in refined:
+                put(key, refined[(name, col)])
+    Lr = cell.limits.max_rms_torque
+    if np.isfinite(Lr).any():
+        rms = _rms(run, tau)
+        for i in range(N):
+            for k in range(3):
+                if np.isfinite(Lr[i, k]) and np.isfinite(rms[i, k]):
+                    best[(cell.names[i], "xyz"[k], "rms_torque")] = ((Lr[i, k] - rms[i, k]) / Lr[i, k], rms[i, k], Lr[i, k], None)
+    return best
+
+
+def check_run(run, *, refine: bool = True) -> CheckResult:
+    """Check a :class:`~wingalign.core.simulate.Run` against the limits of ``run.cell``.
+
+    refine: search the peaks between samples on the analytic pipeline (needs the run's
+    planned move; keyword only). Returns a :class:`CheckResult`.
+    """
+    cell = run.cell
+    F, Fa, tau = _forces_for_check(run)
+    series = evaluate_margins(cell, run.joint, run.velocity, run.acceleration, Fa, tau, F)
+    refined = _refine(run, series) if (refine and run.motion is not None and len(run.t) > 1) else {}
+    best = _collect(run, series, refined, tau)
+    notes = []
+    margins, violations = {}, []
+    for (pos, axis, q), (m, v, lim, tm) in best.items():
+        unit = QUANTITIES[q][1]
+        margins.setdefault(pos, {}).setdefault(axis, {})[q] = {"value": v, "limit": lim, "margin_pct": 100.0 * m, "time": tm, "unit": unit}
+        if m < -TOL:
+            violations.append({"positioner": pos, "axis": axis, "quantity": q, "limit": lim, "worst": v, "time": tm, "unit": unit, "margin_pct": 100.0 * m})
+    violations.sort(key=lambda d: d["margin_pct"])
+    infeasible = 0
+    saved = []
+    sol = run.extra.get("optimal") if run.extra else None
+    if run.distribution == "optimal" and sol is not None:
+        from wingalign.check.optimal import QPStatus
+
+        bad = np.flatnonzero(sol.status != QPStatus.SOLVED)
+        infeasible = len(bad)
+        if infeasible:
+            k = int(bad[0])
+            notes.append(f"the optimal program has no admissible forces at {infeasible} of {len(run.t)} samples "
+                         f"(first at t = {run.t[k]:.6g} s); there the values are those of the least-violating forces")
+            other = [s for s in bad if sol.status[s] != QPStatus.INFEASIBLE]
+            for s in other[:1]:
+                violations.append({"positioner": "*", "axis": "contact", "quantity": "qp_status", "limit": QPStatus.SOLVED.name,
+                                   "worst": QPStatus(int(sol.status[s])).name, "time": float(run.t[s]), "unit": "", "margin_pct": -100.0})
+        saved = _redundancy(run, sol, best)
+        if saved:
+            what = ", ".join(f"{d['positioner']} {d['quantity']}" + ("" if d["axis"] == "contact" else f" ({d['axis']})") for d in saved)
+            still = [v for v in violations if v["quantity"] in FORCE_QUANTITIES]
+            if not violations:
+                notes.append(f"redundancy saved the move: the minimum-norm forces break {what}; the optimal distribution meets every limit")
+            elif not still:
+                notes.append(f"redundancy saved the cup and force limits ({what} broken by the minimum-norm forces); "
+                             "the limits still broken do not depend on the distribution")
+            else:
+                notes.append(f"the optimal distribution meets {what}, which the minimum-norm forces break")
+    unchecked = _unchecked(cell)
+    if not best:
+        notes.append("the cell sets no limits: nothing was checked")
+    tight = None
+    if best:
+        (pos, axis, q), (m, v, lim, tm) = min(best.items(), key=lambda kv: kv[1][0])
+        tight = {"positioner": pos, "axis": axis, "quantity": q, "margin_pct": 100.0 * m, "time": tm}
+    feasible = not violations
+    return CheckResult(
+        feasible=feasible, status=CheckStatus.WITHIN_LIMITS if feasible else CheckStatus.LIMIT_BROKEN, violations=violations,
+        margins=margins, unchecked=unchecked, notes=notes, distribution=run.distribution, cell=cell.name,
+        duration=float(run.t[-1] - run.t[0]), samples=len(run.t), redundancy_saved=saved, infeasible_samples=infeasible, tightest=tight,
+    )
+
+
+def _redundancy(run, sol, best_opt):
+    """Force-dependent limits broken by the min-norm forces (at the samples) but met by the run."""
+    cell = run.cell
+    F0 = sol.min_norm
+    h = kinematics.to_joint(cell, np.einsum("tij,tnj->tni", run.motion.R, F0), vector=True)
+    Fa = actuators.axis_forces(cell, h, run.velocity, run.acceleration, friction=run.extra.get("friction", True))
+    tau = actuators.motor_torques(cell, Fa, run.acceleration)
+    series = {k: v for k, v in evaluate_margins(cell, run.joint, run.velocity, run.acceleration, Fa, tau, F0).items() if k in FORCE_QUANTITIES}
+    best_mn = _collect(run, series, {}, tau)
+    out = []
+    for key, (m, v, lim, tm) in sorted(best_mn.items(), key=lambda kv: kv[1][0]):
+        if key[2] in FORCE_QUANTITIES and m < -TOL and key in best_opt and best_opt[key][0] >= -TOL:
+            out.append({"positioner": key[0], "axis": key[1], "quantity": key[2], "min_norm_worst": v, "limit": lim, "time": tm,
+                        "min_norm_margin_pct": 100.0 * m, "optimal_margin_pct": 100.0 * best_opt[key][0]})
+    return out
+
+
+def check_cell(cell, *, distribution: str = "min-norm", rate: float | None = None, friction: bool = True, refine: bool = True, **optimal_options):
+    """Simulate the cell's move with ``distribution`` and check it; returns (CheckResult, Run).
+
+    With "optimal", infeasible samples do not raise: they are reported.
+    """
+    from wingalign.core.simulate import simulate_numpy
+
+    if distribution == "min-norm":
+        run = simulate_numpy(cell, rate, friction=friction)
+    elif distribution == "optimal":
+        from wingalign.check.optimal import simulate_optimal
+
+        run = simulate_optimal(cell, rate, friction=friction, on_infeasible="nan", **optimal_options)
+    else:
+        raise ValueError(f"check_cell: distribution must be 'min-norm' or 'optimal', got {distribution!r}")
+    return check_run(run, refine=refine), run

@@ -1,0 +1,7 @@
+"""wingalign.core: the inverse pipeline of the paper, pure math.
+
+Rotations (Euler 313), the quintic trajectory, inverse kinematics, Newton-Euler wing
+dynamics, the force distribution, ball-screw actuator torques, and the compiled kernel
+that fuses them. Arrays are time-leading, SI units. May import :mod:`wingalign.model`
+only; never I/O, plotting, servers or terminal output.
+"""

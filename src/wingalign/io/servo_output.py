@@ -1,0 +1,74 @@
+"""Files of the servo simulation: servo.csv, servo.json, monte_carlo.json, monte_carlo.csv and the figures.
+
+Folders are written atomically (:func:`wingalign.io.results.atomic_folder`): a failure
+leaves no partial output. The figures come from :mod:`wingalign.report.servo_plots`.
+"""
+from __future__ import annotations
+
+import io
+from pathlib import Path
+
+import numpy as np
+
+from wingalign.io.results import atomic_folder, write_csv, write_json
+
+__all__ = ["write_servo", "write_monte_carlo", "write_servo_files", "write_monte_carlo_files"]
+
+
+def _write_servo_csv(path: Path, run) -> None:
+    """servo.csv: the numeric columns of ``run`` and the state as text, SI."""
+    buf = io.StringIO()
+    np.savetxt(buf, run.numeric_table(), delimiter=",", fmt="%.12g")
+    states = run.state_names()
+    lines = buf.getvalue().splitlines()
+    with open(path, "w", newline="") as fh:
+        fh.write(",".join(run.columns) + "\n")
+        fh.write("\n".join(f"{ln},{s}" for ln, s in zip(lines, states)))
+        fh.write("\n")
+
+
+def write_servo_files(folder: Path, run, *, figures: bool = True) -> None:
+    """servo.csv, servo.json and (figures) servo.png, servo_errors.png, servo_torque.png into folder."""
+    folder = Path(folder)
+    _write_servo_csv(folder / "servo.csv", run)
+    write_json(folder / "servo.json", run.summary())
+    if figures:
+        from wingalign.report import servo_plots
+
+        servo_plots.overview_figure(run, folder / "servo.png")
+        servo_plots.error_figure(run, folder / "servo_errors.png")
+        servo_plots.torque_figure(run, folder / "servo_torque.png")
+
+
+def write_monte_carlo_files(folder: Path, mc, *, figures: bool = True) -> None:
+    """monte_carlo.json, monte_carlo.csv and (figures) monte_carlo.png into folder."""
+    folder = Path(folder)
+    write_json(folder / "monte_carlo.json", mc.summary())
+    cols, data = mc.table()
+    write_csv(folder / "monte_carlo.csv", cols, data)
+    if figures:
+        from wingalign.report import servo_plots
+
+        servo_plots.monte_carlo_figure(mc, folder / "monte_carlo.png")
+
+
+def write_servo(run, out, *, figures: bool = True, monte_carlo=None) -> Path:
+    """Write the servo results folder atomically (results.atomic_folder). Returns it.
+
+    run: a :class:`~wingalign.servo.run.ServoRun`; monte_carlo: an optional
+    :class:`~wingalign.servo.montecarlo.MonteCarlo` whose files go into the same folder.
+    """
+    out = Path(out)
+    with atomic_folder(out) as tmp:
+        write_servo_files(tmp, run, figures=figures)
+        if monte_carlo is not None:
+            write_monte_carlo_files(tmp, monte_carlo, figures=figures)
+    return out
+
+
+def write_monte_carlo(mc, out, *, figures: bool = True) -> Path:
+    """Write only the Monte Carlo files into ``out`` atomically."""
+    out = Path(out)
+    with atomic_folder(out) as tmp:
+        write_monte_carlo_files(tmp, mc, figures=figures)
+    return out

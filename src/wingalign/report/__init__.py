@@ -1,0 +1,6 @@
+"""wingalign.report: what a person looks at.
+
+The self-contained HTML report (page), its plotly figures, wing meshes, and the static
+matplotlib plots of results folders. May import model, core, metrology, check, servo
+and io.jsonplain; nothing imports it but io (lazily, for figures) and cli.
+"""

@@ -1,0 +1,23 @@
+"""wingalign.servo: the servo simulation, the cell run forward in time.
+
+3N PID-driven axes holding one rigid wing through stiff contacts, with faults and a
+supervisor; the compiled kernel (:mod:`wingalign.servo.kernel`, one file so that numba's
+disk cache keys on it) and its numpy reference. The public names are those of
+:mod:`wingalign.servo.api`, loaded on first use (the kernel needs numba). May import
+model, core, check and io.jsonplain; never plotting or terminal output.
+"""
+from __future__ import annotations
+
+
+def __getattr__(name: str):
+    if name.startswith("__") or name == "api":
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    import importlib
+
+    api = importlib.import_module("wingalign.servo.api")
+    try:
+        value = getattr(api, name)
+    except AttributeError:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}") from None
+    globals()[name] = value
+    return value

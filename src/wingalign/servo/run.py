@@ -1,0 +1,262 @@
+"""Run driver of the servo simulation and its result, :class:`ServoRun`.
+
+:func:`simulate_servo` builds the kernel's inputs (:mod:`wingalign.servo.inputs`), runs
+the compiled kernel (:func:`run_inputs`) and shapes its records into a :class:`ServoRun`,
+whose :meth:`ServoRun.summary` is the content of servo.json. :func:`step_response` runs
+one axis alone.
+
+Arrays are time-leading, (T, N, 3) = (servo tick, positioner, axis), SI units.
+"""
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from wingalign.servo import kernel as K
+from wingalign.servo.axes import Gains, ServoError, axis_inertia, resolve_gains
+from wingalign.servo.inputs import ServoInputs, build_inputs
+from wingalign.servo.supervisor import STATES, cup_report, decode_events
+
+__all__ = ["ServoRun", "run_inputs", "simulate_servo", "step_response"]
+
+
+@dataclass(frozen=True)
+class ServoRun:
+    """One servo simulation over T servo ticks.
+
+    t: (T,) s. joint_measured: (T, N, 3) encoder readings, m. following_error: (T, N, 3)
+    command - reading, m. torque: (T, N, 3) motor torque, N m. contact_force: (T, N, 3)
+    force of each end-effector on the wing in {F}, N; contact_force_wing: the same in {M}.
+    internal_force: (T,) |null-space part| of the contact forces in {M}, N. pose_error:
+    (T,) largest distance of a wing attachment point from the commanded one, m.
+    state: (T,) int codes of :data:`STATES`. wing_com: (T, 3) centre of mass in {F}, m;
+    wing_rotation: (T, 3, 3). path_time: (T,) s, plan time of the command (it stops
+    advancing in a controlled stop). events: dict (fault_at, detected_at, stopped_at,
+    reason, ...). cup: dict, the cup checks. inputs: the :class:`ServoInputs`.
+    """
+
+    cell: object
+    t: np.ndarray
+    joint_measured: np.ndarray
+    following_error: np.ndarray
+    torque: np.ndarray
+    contact_force: np.ndarray
+    contact_force_wing: np.ndarray
+    internal_force: np.ndarray
+    pose_error: np.ndarray
+    state: np.ndarray
+    wing_com: np.ndarray
+    wing_rotation: np.ndarray
+    path_time: np.ndarray
+    events: dict
+    cup: dict
+    inputs: ServoInputs = field(repr=False)
+    stats: dict = field(default_factory=dict, repr=False)
+
+    @property
+    def columns(self) -> list[str]:
+        """Column names of servo.csv."""
+        cols = ["t"]
+        for name in self.cell.names:
+            for ax in "xyz":
+                cols += [f"{name}_{ax}_q", f"{name}_{ax}_err", f"{name}_{ax}_torque"]
+        for name in self.cell.names:
+            cols += [f"{name}_fx", f"{name}_fy", f"{name}_fz"]
+        return cols + ["internal", "pose_err", "state"]
+
+    def numeric_table(self) -> np.ndarray:
+        """(T, C - 1) numbers of servo.csv (all columns but ``state``), SI."""
+        T = self.t.shape[0]
+        per_axis = np.stack([self.joint_measured, self.following_error, self.torque], axis=-1).reshape(T, -1)
+        return np.concatenate([self.t[:, None], per_axis, self.contact_force.reshape(T, -1), self.internal_force[:, None], self.pose_error[:, None]], axis=1)
+
+    def state_names(self) -> np.ndarray:
+        """(T,) the supervisor state of each row as text."""
+        return np.array(STATES, dtype=object)[self.state]
+
+    def plan_contact_force(self) -> np.ndarray:
+        """Inverse-dynamics contact forces at each row's path time: (T, N, 3) {F}, N."""
+        run = self.inputs.plan_run
+        Ts = self.inputs.period
+        u = np.clip(self.path_time / Ts, 0, len(run.t) - 1)
+        n = np.minimum(np.floor(u).astype(int), len(run.t) - 2)
+        a = (u - n)[:, None, None]
+        return (1 - a) * run.contact_force[n] + a * run.contact_force[n + 1]
+
+    def summary(self) -> dict:
+        """The content of servo.json (SI units)."""
+        return {**_summary_settings(self), **_summary_peaks(self), **_summary_stop(self), "cup_limit_broken": bool(self.cup["broken"]), "cup_check": self.cup}
+
+
+def _axis_name(names, i, k) -> str:
+    return f"{names[i]}.{'xyz'[k]}"
+
+
+def _summary_settings(run: ServoRun) -> dict:
+    """servo.json: the run's settings, gains, faults and limits."""
+    cell, inp = run.cell, run.inputs
+    names = cell.names
+    mt = cell.limits.max_torque
+    return {
+        "cell": cell.name,
+        "duration_s": float(run.t[-1]),
+        "period_s": inp.period,
+        "rows": int(len(run.t)),
+        "integrator": f"ROS2 Rosenbrock-W (L-stable, order 2), {inp.nsub} steps per servo period, stiff contact/friction part linearly implicit, rotation on SO(3) by the exponential map",
+        "feedforward": bool(inp.options["feedforward"]),
+        "supervisor": bool(inp.options["supervisor"]),
+        "bandwidth_Hz": cell.servo.bandwidth,
+        "contact_stiffness_N_m": cell.servo.contact_stiffness,
+        "contact_damping_N_s_m": cell.servo.contact_damping,
+        "friction_speed_m_s": inp.options["friction_speed"],
+        "torque_saturation": ("none: the cell gives no max_torque" if np.isnan(mt).all() else "at limits.max_torque" + (" (axes without a limit: none)" if np.isnan(mt).any() else "")),
+        "saturated_samples": int(run.stats.get("saturated", 0)),
+        "gains": _gains_table(cell, inp.gains),
+        "faults": [{"spec": f.spec, "kind": f.kind, "target": f.target(names), "at_s": f.at, "value": f.value, "value_unit": f.value_unit} for f in inp.faults],
+        "limits": {"max_following_error_m": cell.servo.max_following_error, "max_internal_force_N": cell.servo.max_internal_force, "stop_time_s": cell.servo.stop_time, "vacuum_switch_delay_s": inp.options["vacuum_delay"], "standstill_speed_m_s": inp.options["standstill_speed"]},
+    }
+
+
+def _gains_table(cell, g: Gains) -> dict:
+    """servo.json "gains": per axis the gains, the axis's own inertia and its torque limit."""
+    mt = cell.limits.max_torque
+    Mx = axis_inertia(cell, load=False)
+    return {
+        _axis_name(cell.names, i, k): {"kp_1_s": g.kp[i, k], "kv_N_s_m": g.kv[i, k], "ki_N_m": g.ki[i, k], "axis_inertia_kg": Mx[i, k], "max_torque_Nm": (None if np.isnan(mt[i, k]) else mt[i, k])}
+        for i in range(cell.n)
+        for k in range(3)
+    }
+
+
+def _summary_peaks(run: ServoRun) -> dict:
+    """servo.json: the peaks of following error, internal force, pose error, force deviation, torque."""
+    cell = run.cell
+    names = cell.names
+    ferr = np.abs(run.following_error)
+    kt, ki, kk = np.unravel_index(np.nanargmax(ferr), ferr.shape) if np.isfinite(ferr).any() else (0, 0, 0)
+    it = int(np.nanargmax(run.internal_force)) if np.isfinite(run.internal_force).any() else 0
+    fdev = np.linalg.norm(run.contact_force - run.plan_contact_force(), axis=-1)
+    return {
+        "max_following_error": float(ferr[kt, ki, kk]),
+        "max_following_error_axis": _axis_name(names, ki, kk),
+        "max_following_error_time": float(run.t[kt]),
+        "max_following_error_per_axis": {_axis_name(names, i, k): float(np.nanmax(ferr[:, i, k])) for i in range(cell.n) for k in range(3)},
+        "max_internal_force": float(run.internal_force[it]),
+        "max_internal_force_time": float(run.t[it]),
+        "max_pose_error": float(np.nanmax(run.pose_error)),
+        "max_contact_force_deviation_N": float(np.nanmax(fdev)),
+        "max_contact_force_deviation_note": "largest |f - f_inverse_dynamics| over the run, the plan's forces taken at the command's path time",
+        "max_torque": {_axis_name(names, i, k): float(np.nanmax(np.abs(run.torque[:, i, k]))) for i in range(cell.n) for k in range(3)},
+    }
+
+
+def _summary_stop(run: ServoRun) -> dict:
+    """servo.json: the fault, its detection and the stop."""
+    ev = run.events
+    return {
+        "fault_at": ev["fault_at"],
+        "detected_at": ev["detected_at"],
+        "stopped_at": ev["stopped_at"],
+        "detection_reason": ev["reason"],
+        "detection_target": ev["reason_target"],
+        "detection_delay_s": (None if ev["detected_at"] is None or ev["fault_at"] is None else ev["detected_at"] - ev["fault_at"]),
+        "stop_duration_s": (None if ev["stopped_at"] is None or ev["detected_at"] is None else ev["stopped_at"] - ev["detected_at"]),
+        "stopped_by": ev["stopped_by"],
+        "stop_note": "stopped_at: all axes slower than standstill_speed after the stop ramp ('standstill'), or stop_time after the ramp at the latest ('timeout', the drives still creeping against each other); then the brakes hold and the drives are off",
+        "final_state": STATES[int(run.state[-1])],
+        "diverged_at": ev.get("diverged_at"),
+    }
+
+
+def run_inputs(inp: ServoInputs, *, record: bool = True) -> ServoRun:
+    """Run the kernel on prepared inputs and shape a :class:`ServoRun`."""
+    N, T = inp.cell.n, inp.n_ticks
+    shape_T = T if record else 1
+    rec_ax = np.full((shape_T, N, 3, 3), np.nan)
+    rec_f = np.full((shape_T, N, 3), np.nan)
+    rec_s = np.full((shape_T, K.NRS), np.nan)
+    maxerr = np.zeros((N, 3))
+    cupmin = np.zeros((N, 3))
+    ev = np.zeros(K.NEV)
+    K.simulate_kernel(*inp.kernel_args(), inp.nsub, T, record, rec_ax, rec_f, rec_s, maxerr, cupmin, ev)
+    return _shape_run(inp, rec_ax, rec_f, rec_s, maxerr, cupmin, ev)
+
+
+def _shape_run(inp, rec_ax, rec_f, rec_s, maxerr, cupmin, ev) -> ServoRun:
+    """The kernel's records as a :class:`ServoRun`; RuntimeError if the run diverged."""
+    cell = inp.cell
+    T = rec_ax.shape[0]
+    t = np.arange(T) * inp.period
+    R = rec_s[:, K.R_R : K.R_R + 9].reshape(T, 3, 3)
+    f = rec_f
+    FM = np.einsum("tji,tnj->tni", R, f)
+    events = decode_events(inp, ev)
+    if events["diverged_at"] is not None:
+        raise RuntimeError(f"servo simulation diverged at t = {events['diverged_at']:g} s (non-finite state); reduce the servo period or gains, or add substeps")
+    cup = cup_report(cell, t, FM, inp.frel)
+    return ServoRun(
+        cell=cell,
+        t=t,
+        joint_measured=rec_ax[..., 0],
+        following_error=rec_ax[..., 1],
+        torque=rec_ax[..., 2],
+        contact_force=f,
+        contact_force_wing=FM,
+        internal_force=rec_s[:, K.R_INT],
+        pose_error=rec_s[:, K.R_POSE],
+        state=rec_s[:, K.R_STATE].astype(int),
+        wing_com=rec_s[:, K.R_X : K.R_X + 3],
+        wing_rotation=R,
+        path_time=rec_s[:, K.R_TAU_P],
+        events=events,
+        cup=cup,
+        inputs=inp,
+        stats={"saturated": int(ev[K.E_SAT]), "maxerr": maxerr, "cupmin": cupmin, "max_internal": float(ev[K.E_MAXINT])},
+    )
+
+
+def simulate_servo(cell, faults=(), **options) -> ServoRun:
+    """Simulate the cell's move through its servo drives, with optional faults.
+
+    faults: specs such as ``"P2.z:stall@5s"`` (see :mod:`wingalign.servo.faults`) or
+    :class:`Fault` objects. options: those of :func:`build_inputs` (gains, feedforward,
+    substeps, tail, seed, friction_speed, vacuum_delay, standstill_speed, supervisor, plan).
+    Returns a :class:`ServoRun` with one row per servo period.
+    """
+    return run_inputs(build_inputs(cell, faults, **options))
+
+
+def step_response(cell, axis: str = "P1.x", step: float = 1e-3, duration: float = 2.0, *, gains: Gains | None = None, feedforward: bool = False, substeps: int = 2):
+    """Step response of one axis alone (no wing: contact stiffness and damping 0).
+
+    axis: "P1.x" style name. step: position step, m, commanded from the second servo tick.
+    duration: s (a whole number of servo periods). The drive is the cell's (gains as
+    :func:`resolve_gains`, or ``gains``), friction, encoder and torque limit included;
+    the z axis starts holding its rod's weight. Returns (t (T,) s, x (T,) m the encoder
+    reading minus its start value, the :class:`ServoRun`).
+    """
+    name, _, a = axis.rpartition(".")
+    if name not in cell.names or a not in ("x", "y", "z"):
+        raise ServoError(f"step_response: axis = {axis!r} is not an axis of this cell (e.g. {cell.names[0]}.x)")
+    i, k = cell.names.index(name), "xyz".index(a)
+    free = dataclasses.replace(cell.servo, contact_stiffness=0.0, contact_damping=0.0)
+    c = dataclasses.replace(cell, servo=free).with_move(start=cell.move.start, target=cell.move.start, duration=float(duration))
+    inp = build_inputs(c, gains=resolve_gains(cell, gains), feedforward=feedforward, substeps=substeps, supervisor=False)
+    _hold_still_then_step(inp, cell, i, k, step, feedforward)
+    run = run_inputs(inp)
+    return run.t, run.joint_measured[:, i, k] - run.joint_measured[0, i, k], run
+
+
+def _hold_still_then_step(inp: ServoInputs, cell, i: int, k: int, step: float, feedforward: bool) -> None:
+    """Rewrite the plan of ``inp`` in place: every axis at rest (z holding its rod's
+    weight), axis (i, k) commanded ``step`` m from the second tick."""
+    pl = inp.plan
+    pl[..., K.L_V] = 0.0
+    pl[..., K.L_A] = 0.0
+    pl[..., K.L_TFR] = 0.0
+    pl[..., K.L_TNF] = 0.0
+    pl[:, :, 2, K.L_TNF] = (cell.masses[:, 2] * cell.gravity * inp.ax[:, 2, K.A_KS])[None]  # the rod's own weight
+    pl[1:, i, k, K.L_J] += step
+    inp.integ0[:] = 0.0 if feedforward else pl[0, ..., K.L_TNF] / inp.ax[..., K.A_KS]
