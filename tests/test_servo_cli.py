@@ -122,12 +122,12 @@ def test_monte_carlo_batch_equals_single_runs_and_is_reproducible(tmp_path):
     base = build_inputs(cell)
     for m in (0, 3):
         inp = build_inputs(cell)
-        inp.ax[..., K.A_KP] *= mc.factors["kp"][m]
-        inp.ax[..., K.A_KV] *= mc.factors["kv"][m]
-        inp.ax[..., K.A_KI] *= mc.factors["ki"][m]
-        inp.ax[..., K.A_MU] *= mc.factors["friction"][m]
-        inp.fax[..., K.F_OFF_T] = 0.0
-        inp.fax[..., K.F_OFF_V] = mc.offset[m]
+        inp.axis_params[..., K.AXIS_KP] *= mc.factors["kp"][m]
+        inp.axis_params[..., K.AXIS_KV] *= mc.factors["kv"][m]
+        inp.axis_params[..., K.AXIS_KI] *= mc.factors["ki"][m]
+        inp.axis_params[..., K.AXIS_FRICTION] *= mc.factors["friction"][m]
+        inp.axis_faults[..., K.FAULT_OFFSET_AT] = 0.0
+        inp.axis_faults[..., K.FAULT_OFFSET] = mc.offset[m]
         r = run_inputs(inp)
         np.testing.assert_allclose(mc.max_following_error[m], np.abs(r.following_error).max(0), rtol=1e-12)
         assert mc.max_internal_force[m] == pytest.approx(r.internal_force.max(), rel=1e-12)

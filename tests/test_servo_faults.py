@@ -13,6 +13,7 @@ import pytest
 from cells import cell_dict, make_cell
 
 from wingalign.model.errors import InputError
+from wingalign.servo import kernel as K
 from wingalign.servo.api import build_inputs, run_inputs, simulate_servo
 from wingalign.servo.faults import FaultError, parse_fault, parse_faults
 
@@ -185,7 +186,7 @@ def test_lag_is_seen_by_internal_force_not_following_error(setup):
 def test_estop_brakes_every_axis_within_the_spread(setup):
     cell, plan, _ = setup
     r = simulate_servo(cell, ["estop=30ms@1.5s"], plan=plan, seed=4)
-    dt = r.inputs.fax[..., 5]
+    dt = r.inputs.axis_faults[..., K.FAULT_BRAKE_DELAY]
     assert sorted(np.round(dt.ravel() * 1e3, 9)) == pytest.approx(np.linspace(0, 30, 9))
     assert r.events["stopped_at"] <= 1.5 + 0.03 + 1e-9
     # axes stop one after another: the spread itself strains the wing

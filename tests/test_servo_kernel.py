@@ -69,12 +69,12 @@ def test_free_wing_conserves_momentum_and_energy_on_so3():
     inp = _free_body_inputs()
     N = 3
     nv = 3 * N + 6
-    x = inp.x0.copy()
+    x = inp.position0.copy()
     v = np.zeros(nv)
     v[3 * N : 3 * N + 3] = [0.01, -0.02, 0.03]
     v[3 * N + 3 :] = [0.3, -0.5, 0.8]  # rad/s, body frame
-    R = inp.R0.copy()
-    I = inp.Iw
+    R = inp.rotation0.copy()
+    I = inp.wing_inertia
     L0 = R @ I @ v[3 * N + 3 :]
     E0 = 0.5 * v[3 * N + 3 :] @ I @ v[3 * N + 3 :]
     X0 = x[3 * N : 3 * N + 3].copy()
@@ -84,7 +84,7 @@ def test_free_wing_conserves_momentum_and_energy_on_so3():
     mode = np.zeros(N, dtype=np.int64)
     h = 1e-3
     for _ in range(4000):
-        K.ros2_step(x, v, R, h, tau, az, locked, inp.ax, inp.pp, inp.G, inp.borig, inp.rho, inp.normal, inp.Iw, inp.Iinv, inp.gvec, inp.sc, mode)
+        K.ros2_step(x, v, R, h, tau, az, locked, inp.axis_params, inp.positioner_params, inp.base_rotation, inp.base_origin, inp.attach_offset, inp.cup_normal, inp.wing_inertia, inp.wing_inertia_inv, inp.gravity, inp.scalars, mode)
     w = v[3 * N + 3 :]
     L = R @ I @ w
     E = 0.5 * w @ I @ w
@@ -101,9 +101,9 @@ def test_free_wing_second_order_in_time():
     N = 3
 
     def spin(h, T=2.0):
-        x, v, R = inp.x0.copy(), np.zeros(3 * N + 6), inp.R0.copy()
+        x, v, R = inp.position0.copy(), np.zeros(3 * N + 6), inp.rotation0.copy()
         v[3 * N + 3 :] = [0.3, -0.5, 0.8]
-        args = (np.zeros((N, 3)), np.zeros(N), np.ones((N, 3), dtype=np.int64), inp.ax, inp.pp, inp.G, inp.borig, inp.rho, inp.normal, inp.Iw, inp.Iinv, inp.gvec, inp.sc, np.zeros(N, dtype=np.int64))
+        args = (np.zeros((N, 3)), np.zeros(N), np.ones((N, 3), dtype=np.int64), inp.axis_params, inp.positioner_params, inp.base_rotation, inp.base_origin, inp.attach_offset, inp.cup_normal, inp.wing_inertia, inp.wing_inertia_inv, inp.gravity, inp.scalars, np.zeros(N, dtype=np.int64))
         for _ in range(int(round(T / h))):
             K.ros2_step(x, v, R, h, *args)
         return R
@@ -124,10 +124,10 @@ def test_stiff_jacobian_is_the_contact_jacobian(cell2, friction):
     N = 3
     nv = 3 * N + 6
     rng = np.random.default_rng(1)
-    x = inp.x0.copy()
+    x = inp.position0.copy()
     x[: 3 * N] += rng.normal(0, 1e-5, 3 * N)
     v = rng.normal(0, 1e-3, nv)
-    R = inp.R0.copy()
+    R = inp.rotation0.copy()
     tau = rng.normal(0, 0.1, (N, 3))
     az = np.zeros(N)
     locked = np.zeros((N, 3), dtype=bool)
@@ -154,12 +154,12 @@ def test_stiff_jacobian_is_the_contact_jacobian(cell2, friction):
     if friction:
         # the true Jacobian also has the rails' normal-load slope: a_x = -Minv mu |N_x| tanh(v/vs)
         # with N_x = m g0 + h_z + ..., and dh_z = A's z-axis row / (-Minv_z) (mu_z = 0 here)
-        th = np.tanh(v[: 3 * N].reshape(N, 3) / inp.sc[K.S_VS])
+        th = np.tanh(v[: 3 * N].reshape(N, 3) / inp.scalars[K.SCALAR_FRICTION_SPEED])
         for i in range(N):
-            dhz_x = Ax[3 * i + 2] / -inp.ax[i, 2, K.A_MINV]
-            dhz_v = Av[3 * i + 2] / -inp.ax[i, 2, K.A_MINV]
+            dhz_x = Ax[3 * i + 2] / -inp.axis_params[i, 2, K.AXIS_INV_MASS]
+            dhz_v = Av[3 * i + 2] / -inp.axis_params[i, 2, K.AXIS_INV_MASS]
             for k in (0, 1):
-                s_k = inp.ax[i, k, K.A_MINV] * inp.ax[i, k, K.A_MU] * th[i, k]  # N_x, N_y > 0 here
+                s_k = inp.axis_params[i, k, K.AXIS_INV_MASS] * inp.axis_params[i, k, K.AXIS_FRICTION] * th[i, k]  # N_x, N_y > 0 here
                 Jx[3 * i + k] += s_k * dhz_x
                 Jv[3 * i + k] += s_k * dhz_v
     # what is left (gyroscopic terms, the rotation's effect on R^T f) is tiny against
@@ -194,7 +194,7 @@ def test_initial_state_is_the_static_equilibrium(cell2):
     inp = build_inputs(cell2, supervisor=False)
     run = run_inputs(inp)
     N = 3
-    acc, *_ = ref.accelerations_ref(inp, inp.x0, np.zeros(3 * N + 6), inp.R0, run.torque[0], np.zeros(N), np.zeros((N, 3), bool), np.zeros(N, bool))
+    acc, *_ = ref.accelerations_ref(inp, inp.position0, np.zeros(3 * N + 6), inp.rotation0, run.torque[0], np.zeros(N), np.zeros((N, 3), bool), np.zeros(N, bool))
     assert np.abs(acc[3 * N :]).max() < 1e-9
     W = wrench_matrix(cell2)
     R = run.wing_rotation[0]
@@ -224,14 +224,14 @@ def test_released_cup_only_pushes():
     mode = np.array([1, 0, 0])
     f = np.empty((N, 3))
     Pi = np.empty((N, 3, 3))
-    Kc = inp.sc[K.S_K]
+    Kc = inp.scalars[K.SCALAR_CONTACT_STIFFNESS]
     for push, tang in ((+1e-5, 0.0), (-1e-5, 0.0), (+1e-5, 2e-6), (+1e-5, 8e-6)):
         x = np.zeros(nv)
         v = np.zeros(nv)
         # put the wing so that p_1 = e_1 - (tang, 0, push): the spring pushes up by K push
-        e1 = inp.borig[0] + inp.G[0] @ x[:3]
-        x[3 * N : 3 * N + 3] = e1 - inp.rho[0] - np.array([tang, 0.0, push])
-        K.contact_forces(x, v, R, inp.G, inp.borig, inp.rho, inp.normal, inp.pp, inp.sc, mode, f, Pi)
+        e1 = inp.base_origin[0] + inp.base_rotation[0] @ x[:3]
+        x[3 * N : 3 * N + 3] = e1 - inp.attach_offset[0] - np.array([tang, 0.0, push])
+        K.contact_forces(x, v, R, inp.base_rotation, inp.base_origin, inp.attach_offset, inp.cup_normal, inp.positioner_params, inp.scalars, mode, f, Pi)
         if push < 0:
             assert np.all(f[0] == 0.0)
         else:

@@ -34,8 +34,8 @@ def mjcf(cell, inp, dt):
     N = cell.n
     ks = cell.lead * cell.reduction / (2 * np.pi)
     arm = cell.rotor_inertia / ks**2
-    X0 = inp.x0[3 * N : 3 * N + 3] - inp.R0 @ cell.com  # origin of {M}
-    q = matrix_to_quaternion(inp.R0)  # x y z w
+    X0 = inp.position0[3 * N : 3 * N + 3] - inp.rotation0 @ cell.com  # origin of {M}
+    q = matrix_to_quaternion(inp.rotation0)  # x y z w
     I, c = cell.inertia, cell.com
     s = [f'<mujoco model="wing"><option timestep="{_f(dt)}" gravity="0 0 {_f(-cell.gravity)}" integrator="Euler"><flag contact="disable"/></option><worldbody>']
     for i, nm in enumerate(cell.names):
@@ -65,7 +65,7 @@ def run_mujoco(cell, inp, dt, n_ticks):
     d = mujoco.MjData(m)
     N = cell.n
     o = 3 * N
-    d.qpos[:o] = inp.x0[:o]
+    d.qpos[:o] = inp.position0[:o]
     mujoco.mj_forward(m, d)
     Ts = inp.period
     per = int(round(Ts / dt))
@@ -75,10 +75,10 @@ def run_mujoco(cell, inp, dt, n_ticks):
     att = [sid(f"{nm}_att") for nm in cell.names]
     rod = [bid(f"{nm}_z") for nm in cell.names]
     wing = bid("wing")
-    ax, fax = inp.ax, inp.fax
-    ks, vs, Kc, Cc = ax[..., K.A_KS], inp.sc[K.S_VS], inp.sc[K.S_K], inp.sc[K.S_C]
-    pp, g0, G = inp.pp, cell.gravity, inp.G
-    integ = inp.integ0.copy()
+    ax, fax = inp.axis_params, inp.axis_faults
+    ks, vs, Kc, Cc = ax[..., K.AXIS_SCREW], inp.scalars[K.SCALAR_FRICTION_SPEED], inp.scalars[K.SCALAR_CONTACT_STIFFNESS], inp.scalars[K.SCALAR_CONTACT_DAMPING]
+    pp, g0, G = inp.positioner_params, cell.gravity, inp.base_rotation
+    integ = inp.integrator0.copy()
     qprev = None
     locked = np.zeros(o, dtype=bool)
     hold = np.zeros(o)
@@ -89,20 +89,20 @@ def run_mujoco(cell, inp, dt, n_ticks):
     Tp = inp.plan.shape[0]
     for n in range(n_ticks):
         t = n * Ts
-        new = (~locked) & (t >= fax[..., K.F_STALL_T].ravel() - 1e-12)
+        new = (~locked) & (t >= fax[..., K.FAULT_STALL_AT].ravel() - 1e-12)
         locked |= new
         hold[new] = d.qpos[:o][new]
         d.qvel[:o][new] = 0.0
         P = inp.plan[min(n, Tp - 1)]
-        jc, vc, ac = P[..., K.L_J], P[..., K.L_V], P[..., K.L_A]
-        tc = P[..., K.L_TNF] + ks * ax[..., K.A_VISC] * vc + P[..., K.L_TFR] * np.tanh(np.abs(vc) / vs)
-        off = np.where(t >= fax[..., K.F_OFF_T] - 1e-12, fax[..., K.F_OFF_V], 0.0)
-        res = ax[..., K.A_ENC]
+        jc, vc, ac = P[..., K.PLAN_JOINT], P[..., K.PLAN_SPEED], P[..., K.PLAN_ACCELERATION]
+        tc = P[..., K.PLAN_TORQUE_NO_FRICTION] + ks * ax[..., K.AXIS_VISCOUS] * vc + P[..., K.PLAN_TORQUE_FRICTION] * np.tanh(np.abs(vc) / vs)
+        off = np.where(t >= fax[..., K.FAULT_OFFSET_AT] - 1e-12, fax[..., K.FAULT_OFFSET], 0.0)
+        res = ax[..., K.AXIS_ENCODER]
         qm = res * np.floor((d.qpos[:o].reshape(N, 3) + off) / res + 0.5)
         qprev = qm if qprev is None else qprev
-        e_v = vc + ax[..., K.A_KP] * (jc - qm) - (qm - qprev) / Ts
-        tau = ks * (ax[..., K.A_KV] * e_v + integ + tc / ks)
-        integ = integ + ax[..., K.A_KI] * e_v * Ts
+        e_v = vc + ax[..., K.AXIS_KP] * (jc - qm) - (qm - qprev) / Ts
+        tau = ks * (ax[..., K.AXIS_KV] * e_v + integ + tc / ks)
+        integ = integ + ax[..., K.AXIS_KI] * e_v * Ts
         qprev = qm
         d.ctrl[:] = tau.ravel()
         for s in range(per):
@@ -119,15 +119,15 @@ def run_mujoco(cell, inp, dt, n_ticks):
                 mujoco.mj_applyFT(m, d, -f[i], z3, d.site_xpos[ee[i]], rod[i], qfrc)
             h = np.einsum("nji,nj->ni", G, f)
             qv = d.qvel[:o].reshape(N, 3)
-            Nl = np.stack([np.abs(pp[:, K.P_M123] * g0 + h[:, 2] + pp[:, K.P_M3] * ac[:, 2]), np.abs(pp[:, K.P_M23] * g0 + h[:, 2] + pp[:, K.P_M3] * ac[:, 2]), np.hypot(h[:, 0], h[:, 1])], 1)
-            qfrc[:o] -= (ax[..., K.A_MU] * Nl * np.tanh(qv / vs) + ax[..., K.A_VISC] * qv).ravel()
+            Nl = np.stack([np.abs(pp[:, K.POS_MASS_ON_X] * g0 + h[:, 2] + pp[:, K.POS_MASS_ON_Z] * ac[:, 2]), np.abs(pp[:, K.POS_MASS_ON_Y] * g0 + h[:, 2] + pp[:, K.POS_MASS_ON_Z] * ac[:, 2]), np.hypot(h[:, 0], h[:, 1])], 1)
+            qfrc[:o] -= (ax[..., K.AXIS_FRICTION] * Nl * np.tanh(qv / vs) + ax[..., K.AXIS_VISCOUS] * qv).ravel()
             d.qfrc_applied[:] = qfrc
             if s == 0:
                 R = d.xmat[wing].reshape(3, 3)
                 out["err"].append(jc - qm)
                 out["tau"].append(tau)
                 out["f"].append(f)
-                out["internal"].append(np.linalg.norm((f @ R).ravel() @ inp.B))
+                out["internal"].append(np.linalg.norm((f @ R).ravel() @ inp.null_space))
             mujoco.mj_step2(m, d)
             d.qpos[:o][locked] = hold[locked]
             d.qvel[:o][locked] = 0.0
@@ -141,7 +141,7 @@ def test_mujoco_mass_matrix_is_the_axis_inertia():
     inp = build_inputs(cell)
     m = mujoco.MjModel.from_xml_string(mjcf(cell, inp, 1e-4))
     d = mujoco.MjData(m)
-    d.qpos[:9] = inp.x0[:9]
+    d.qpos[:9] = inp.position0[:9]
     mujoco.mj_forward(m, d)
     M = np.zeros((m.nv, m.nv))
     mujoco.mj_fullM(m, d, M)

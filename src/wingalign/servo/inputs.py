@@ -28,47 +28,100 @@ FRICTION_SPEED = 1e-4
 
 @dataclass
 class ServoInputs:
-    """Everything the kernel needs, SI; see :func:`wingalign.servo.kernel.simulate_kernel`.
+    """Everything the kernel needs, SI; the arguments of
+    :func:`wingalign.servo.kernel.simulate_kernel` in that order (:meth:`kernel_args`).
 
-    plan_run / plan_run_nofriction: the inverse-dynamics runs at the servo rate.
-    faults: the parsed faults. gains: :class:`Gains`. n_ticks: rows of the output.
+    N positioners, nv = 3N + 6; the slot layouts of the tables are the constants of
+    :mod:`wingalign.servo.kernel`.
+
+    * cell: the :class:`~wingalign.model.cell.Cell` simulated.
+    * axis_params (N, 3, AXIS_SLOTS): per axis inverse mass, screw ratio, friction,
+      encoder resolution, drive gains, torque limit.
+    * positioner_params (N, POS_SLOTS): the masses each slide carries, the cup friction.
+    * base_rotation (N, 3, 3): the rotation of each base {B_i} -> {F} (the kernel's G).
+    * base_origin (N, 3): base origins in {F}, m.
+    * attach_offset (N, 3): attachment points from the wing's centre of mass, r_i - c, in
+      {M}, m (the kernel's rho).
+    * cup_normal (N, 3): unit cup normals into the wing, {M}.
+    * wing_inertia, wing_inertia_inv (3, 3): about the centre of mass in {M}, kg m^2.
+    * gravity (3,): gravity in {F}, m/s^2.
+    * scalars (SCALAR_SLOTS,): wing mass, contact stiffness and damping, friction speed,
+      g0, servo period.
+    * cup_limits (N, CUP_SLOTS): the cups' limits and which are checked.
+    * null_space (3N, 3N - 6): orthonormal basis of null(W) (the kernel's B).
+    * plan (Tp, N, 3, PLAN_SLOTS): the inverse dynamics at each servo tick.
+    * axis_faults (N, 3, FAULT_SLOTS); release_at (N,): cup release times, s (inf: none).
+    * supervisor (SUP_SLOTS,): the supervisor's limits and the run's switches.
+    * position0 (nv,): initial [joints m, wing centre of mass Xc m in {F}, 0 0 0];
+      rotation0 (3, 3): initial wing rotation {M} -> {F}; integrator0 (N, 3): the drives'
+      velocity-loop integrators at t = 0, N.
+    * substeps: ROS2 steps per servo period. n_ticks: rows of the output.
+    * gains: :class:`Gains`. faults: the parsed faults. plan_run / plan_run_nofriction:
+      the inverse-dynamics runs at the servo rate. wrench_matrix: W (6, 3N).
+      options: the keyword options of :func:`build_inputs`.
     """
 
     cell: object
-    ax: np.ndarray
-    pp: np.ndarray
-    G: np.ndarray
-    borig: np.ndarray
-    rho: np.ndarray
-    normal: np.ndarray
-    Iw: np.ndarray
-    Iinv: np.ndarray
-    gvec: np.ndarray
-    sc: np.ndarray
-    cup: np.ndarray
-    B: np.ndarray
+    axis_params: np.ndarray
+    positioner_params: np.ndarray
+    base_rotation: np.ndarray
+    base_origin: np.ndarray
+    attach_offset: np.ndarray
+    cup_normal: np.ndarray
+    wing_inertia: np.ndarray
+    wing_inertia_inv: np.ndarray
+    gravity: np.ndarray
+    scalars: np.ndarray
+    cup_limits: np.ndarray
+    null_space: np.ndarray
     plan: np.ndarray
-    fax: np.ndarray
-    frel: np.ndarray
-    sup: np.ndarray
-    x0: np.ndarray
-    R0: np.ndarray
-    integ0: np.ndarray
-    nsub: int
+    axis_faults: np.ndarray
+    release_at: np.ndarray
+    supervisor: np.ndarray
+    position0: np.ndarray
+    rotation0: np.ndarray
+    integrator0: np.ndarray
+    substeps: int
     n_ticks: int
     gains: Gains
     faults: tuple = ()
     plan_run: object = None
     plan_run_nofriction: object = None
-    W: np.ndarray | None = None
+    wrench_matrix: np.ndarray | None = None
     options: dict = field(default_factory=dict)
 
     @property
     def period(self) -> float:
-        return float(self.sc[K.S_TS])
+        """The servo period Ts, s."""
+        return float(self.scalars[K.SCALAR_PERIOD])
 
-    def kernel_args(self):
-        return (self.ax, self.pp, self.G, self.borig, self.rho, self.normal, self.Iw, self.Iinv, self.gvec, self.sc, self.cup, self.B, self.plan, self.fax, self.frel, self.sup, self.x0, self.R0, self.integ0)
+    def kernel_args(self) -> tuple:
+        """The kernel's input arrays, in the order of :func:`~wingalign.servo.kernel.simulate_kernel`."""
+        return tuple(getattr(self, name) for name in KERNEL_INPUTS)
+
+
+#: the fields of :class:`ServoInputs` that are the kernel's first arguments, in order
+KERNEL_INPUTS = (
+    "axis_params",
+    "positioner_params",
+    "base_rotation",
+    "base_origin",
+    "attach_offset",
+    "cup_normal",
+    "wing_inertia",
+    "wing_inertia_inv",
+    "gravity",
+    "scalars",
+    "cup_limits",
+    "null_space",
+    "plan",
+    "axis_faults",
+    "release_at",
+    "supervisor",
+    "position0",
+    "rotation0",
+    "integrator0",
+)
 
 
 def servo_plan(cell, Ts: float):
@@ -155,39 +208,39 @@ def build_inputs(
     g = resolve_gains(cell, gains)
     check_gains(g)
     ff = s.feedforward if feedforward is None else bool(feedforward)
-    ax = axis_table(cell, g)
-    fax, frel, estop_t = fault_tables(cell, faults, run, Ts, seed)
-    sup = supervisor_settings(s, supervisor=supervisor, vacuum_delay=vacuum_delay, standstill_speed=standstill_speed, feedforward=ff, estop_at=estop_t)
-    x0, R0, integ0 = initial_state(cell, run, run_nf, ff)
+    axis_params = axis_table(cell, g)
+    axis_faults, release_at, estop_t = fault_tables(cell, faults, run, Ts, seed)
+    supervisor_params = supervisor_settings(s, supervisor=supervisor, vacuum_delay=vacuum_delay, standstill_speed=standstill_speed, feedforward=ff, estop_at=estop_t)
+    position0, rotation0, integrator0 = initial_state(cell, run, run_nf, ff)
     W = dynamics.wrench_matrix(cell)
     return ServoInputs(
         cell=cell,
-        ax=ax,
-        pp=positioner_table(cell),
-        G=np.ascontiguousarray(kinematics.rz(cell.base_yaw)),
-        borig=np.ascontiguousarray(cell.base_origin, dtype=float),
-        rho=np.ascontiguousarray(cell.attach - cell.com),
-        normal=np.ascontiguousarray(cell.contact.normal, dtype=float),
-        Iw=np.ascontiguousarray(cell.inertia, dtype=float),
-        Iinv=np.linalg.inv(cell.inertia),
-        gvec=dynamics.gravity_vector(cell),
-        sc=scalar_table(cell, friction_speed),
-        cup=cup_table(cell),
-        B=np.ascontiguousarray(distribution.null_space(W)),
+        axis_params=axis_params,
+        positioner_params=positioner_table(cell),
+        base_rotation=np.ascontiguousarray(kinematics.rz(cell.base_yaw)),
+        base_origin=np.ascontiguousarray(cell.base_origin, dtype=float),
+        attach_offset=np.ascontiguousarray(cell.attach - cell.com),
+        cup_normal=np.ascontiguousarray(cell.contact.normal, dtype=float),
+        wing_inertia=np.ascontiguousarray(cell.inertia, dtype=float),
+        wing_inertia_inv=np.linalg.inv(cell.inertia),
+        gravity=dynamics.gravity_vector(cell),
+        scalars=scalar_table(cell, friction_speed),
+        cup_limits=cup_table(cell),
+        null_space=np.ascontiguousarray(distribution.null_space(W)),
         plan=plan_table(cell, run, run_nf),
-        fax=fax,
-        frel=frel,
-        sup=sup,
-        x0=x0,
-        R0=np.ascontiguousarray(R0),
-        integ0=integ0,
-        nsub=int(substeps),
+        axis_faults=axis_faults,
+        release_at=release_at,
+        supervisor=supervisor_params,
+        position0=position0,
+        rotation0=np.ascontiguousarray(rotation0),
+        integrator0=integrator0,
+        substeps=int(substeps),
         n_ticks=n_ticks,
         gains=g,
         faults=faults,
         plan_run=run,
         plan_run_nofriction=run_nf,
-        W=W,
+        wrench_matrix=W,
         options=dict(feedforward=ff, substeps=int(substeps), tail=tail, seed=seed, friction_speed=friction_speed, vacuum_delay=vacuum_delay, standstill_speed=standstill_speed, supervisor=supervisor),
     )
 
@@ -207,88 +260,89 @@ def screw_ratio(cell) -> np.ndarray:
 
 
 def axis_table(cell, g: Gains) -> np.ndarray:
-    """``ax`` (N, 3, NAX): inverse inertia, screw ratio, friction, encoder, gains, torque limit."""
+    """``axis_params`` (N, 3, AXIS_SLOTS): inverse mass, screw ratio, friction, weight, encoder
+    resolution, drive gains, torque limit (inf where the cell gives none)."""
     s = cell.servo
-    ax = np.zeros((cell.n, 3, K.NAX))
-    ax[..., K.A_MINV] = 1.0 / axis_inertia(cell, load=False)
-    ax[..., K.A_KS] = screw_ratio(cell)
-    ax[..., K.A_MU] = cell.friction
-    ax[..., K.A_VISC] = s.viscous
-    ax[:, 2, K.A_GRAV] = cell.masses[:, 2] * cell.gravity
-    ax[..., K.A_ENC] = s.encoder_resolution
-    ax[..., K.A_KP] = g.kp
-    ax[..., K.A_KV] = g.kv
-    ax[..., K.A_KI] = g.ki
+    params = np.zeros((cell.n, 3, K.AXIS_SLOTS))
+    params[..., K.AXIS_INV_MASS] = 1.0 / axis_inertia(cell, load=False)
+    params[..., K.AXIS_SCREW] = screw_ratio(cell)
+    params[..., K.AXIS_FRICTION] = cell.friction
+    params[..., K.AXIS_VISCOUS] = s.viscous
+    params[:, 2, K.AXIS_WEIGHT] = cell.masses[:, 2] * cell.gravity
+    params[..., K.AXIS_ENCODER] = s.encoder_resolution
+    params[..., K.AXIS_KP] = g.kp
+    params[..., K.AXIS_KV] = g.kv
+    params[..., K.AXIS_KI] = g.ki
     tmax = cell.limits.max_torque
-    ax[..., K.A_TMAX] = np.where(np.isnan(tmax), np.inf, tmax)
-    return ax
+    params[..., K.AXIS_MAX_TORQUE] = np.where(np.isnan(tmax), np.inf, tmax)
+    return params
 
 
 def positioner_table(cell) -> np.ndarray:
-    """``pp`` (N, NPP): the masses each slide carries (normal loads), the cup's friction."""
+    """``positioner_params`` (N, POS_SLOTS): the masses each slide carries (normal loads), the cup's friction."""
     m = cell.masses
     c = cell.contact
-    pp = np.zeros((cell.n, K.NPP))
-    pp[:, K.P_M123] = m.sum(1)
-    pp[:, K.P_M23] = m[:, 1] + m[:, 2]
-    pp[:, K.P_M3] = m[:, 2]
-    pp[:, K.P_MUCUP] = np.where(np.isfinite(c.static_friction), c.static_friction, 0.0)
-    return pp
+    params = np.zeros((cell.n, K.POS_SLOTS))
+    params[:, K.POS_MASS_ON_X] = m.sum(1)
+    params[:, K.POS_MASS_ON_Y] = m[:, 1] + m[:, 2]
+    params[:, K.POS_MASS_ON_Z] = m[:, 2]
+    params[:, K.POS_CUP_FRICTION] = np.where(np.isfinite(c.static_friction), c.static_friction, 0.0)
+    return params
 
 
 def cup_table(cell) -> np.ndarray:
-    """``cup`` (N, NCUP): the cups' limits (unset: neutral values) and which are checked."""
+    """``cup_limits`` (N, CUP_SLOTS): the cups' limits (unset: neutral values) and which are checked."""
     c = cell.contact
-    cup = np.zeros((cell.n, K.NCUP))
-    cup[:, K.C_HOLD] = np.where(np.isfinite(c.vacuum_hold), c.vacuum_hold, 0.0)
-    cup[:, K.C_PRESS] = np.where(np.isfinite(c.min_press), c.min_press, 0.0)
-    cup[:, K.C_SF] = np.where(np.isfinite(c.safety_factor), c.safety_factor, 1.0)
-    cup[:, K.C_MUS] = np.where(np.isfinite(c.static_friction), c.static_friction, 0.0)
-    cup[:, K.C_CHK_HOLD] = c.present & np.isfinite(c.vacuum_hold)
-    cup[:, K.C_CHK_PRESS] = c.present & np.isfinite(c.min_press)
-    cup[:, K.C_CHK_SLIP] = c.present & np.isfinite(c.static_friction)
-    return cup
+    limits = np.zeros((cell.n, K.CUP_SLOTS))
+    limits[:, K.CUP_HOLD] = np.where(np.isfinite(c.vacuum_hold), c.vacuum_hold, 0.0)
+    limits[:, K.CUP_MIN_PRESS] = np.where(np.isfinite(c.min_press), c.min_press, 0.0)
+    limits[:, K.CUP_SAFETY_FACTOR] = np.where(np.isfinite(c.safety_factor), c.safety_factor, 1.0)
+    limits[:, K.CUP_STATIC_FRICTION] = np.where(np.isfinite(c.static_friction), c.static_friction, 0.0)
+    limits[:, K.CUP_CHECK_HOLD] = c.present & np.isfinite(c.vacuum_hold)
+    limits[:, K.CUP_CHECK_PRESS] = c.present & np.isfinite(c.min_press)
+    limits[:, K.CUP_CHECK_SLIP] = c.present & np.isfinite(c.static_friction)
+    return limits
 
 
 def plan_table(cell, run, run_nf) -> np.ndarray:
-    """``plan`` (Tp, N, 3, NPL): joint position, speed, acceleration, torque without and
+    """``plan`` (Tp, N, 3, PLAN_SLOTS): joint position, speed, acceleration, torque without and
     friction part of the torque, end-effector centres in {F}, at each servo tick."""
-    plan = np.zeros((len(run.t), cell.n, 3, K.NPL))
-    plan[..., K.L_J] = run.joint
-    plan[..., K.L_V] = run.velocity
-    plan[..., K.L_A] = run.acceleration
-    plan[..., K.L_TNF] = run_nf.torque
-    plan[..., K.L_TFR] = run.torque - run_nf.torque
-    plan[..., K.L_P] = kinematics.from_joint(cell, run.joint)
+    plan = np.zeros((len(run.t), cell.n, 3, K.PLAN_SLOTS))
+    plan[..., K.PLAN_JOINT] = run.joint
+    plan[..., K.PLAN_SPEED] = run.velocity
+    plan[..., K.PLAN_ACCELERATION] = run.acceleration
+    plan[..., K.PLAN_TORQUE_NO_FRICTION] = run_nf.torque
+    plan[..., K.PLAN_TORQUE_FRICTION] = run.torque - run_nf.torque
+    plan[..., K.PLAN_EFFECTOR] = kinematics.from_joint(cell, run.joint)
     return plan
 
 
 def fault_tables(cell, faults, run, Ts: float, seed: int):
-    """The faults as the kernel sees them: (``fax`` (N, 3, NFA), ``frel`` (N,) cup release
+    """The faults as the kernel sees them: (``axis_faults`` (N, 3, FAULT_SLOTS), ``release_at`` (N,) cup release
     times s, the e-stop time s); absent faults at time inf."""
     N = cell.n
-    fax = np.zeros((N, 3, K.NFA))
-    fax[..., K.F_STALL_T] = np.inf
-    fax[..., K.F_OFF_T] = np.inf
-    fax[..., K.F_LAG_T] = np.inf
-    frel = np.full(N, np.inf)
-    estop_t = np.inf
+    axis_faults = np.zeros((N, 3, K.FAULT_SLOTS))
+    axis_faults[..., K.FAULT_STALL_AT] = np.inf
+    axis_faults[..., K.FAULT_OFFSET_AT] = np.inf
+    axis_faults[..., K.FAULT_LAG_AT] = np.inf
+    release_at = np.full(N, np.inf)
+    estop_at = np.inf
     for f in faults:
         i, k = f.positioner, f.axis
         if f.kind == "stall":
-            fax[i, k, K.F_STALL_T] = f.at
+            axis_faults[i, k, K.FAULT_STALL_AT] = f.at
         elif f.kind == "offset":
-            fax[i, k, K.F_OFF_T] = f.at
-            fax[i, k, K.F_OFF_V] = f.value
+            axis_faults[i, k, K.FAULT_OFFSET_AT] = f.at
+            axis_faults[i, k, K.FAULT_OFFSET] = f.value
         elif f.kind == "lag":
-            fax[i, k, K.F_LAG_T] = f.at
-            fax[i, k, K.F_LAG_N] = max(1, int(round(_lag_delay(cell, f, run) / Ts)))
+            axis_faults[i, k, K.FAULT_LAG_AT] = f.at
+            axis_faults[i, k, K.FAULT_LAG_TICKS] = max(1, int(round(_lag_delay(cell, f, run) / Ts)))
         elif f.kind == "release":
-            frel[i] = f.at
+            release_at[i] = f.at
         elif f.kind == "estop":
-            estop_t = f.at
-            fax[..., K.F_BRAKE_DT] = _brake_delays(N, f.value, seed)
-    return fax, frel, estop_t
+            estop_at = f.at
+            axis_faults[..., K.FAULT_BRAKE_DELAY] = _brake_delays(N, f.value, seed)
+    return axis_faults, release_at, estop_at
 
 
 def _lag_delay(cell, f, run) -> float:
@@ -311,25 +365,25 @@ def _brake_delays(N: int, spread: float, seed: int) -> np.ndarray:
 
 
 def scalar_table(cell, friction_speed: float) -> np.ndarray:
-    """``sc`` (NSC,): wing mass, contact stiffness and damping, v_s, g0, servo period."""
+    """``scalars`` (SCALAR_SLOTS,): wing mass, contact stiffness and damping, v_s, g0, servo period."""
     s = cell.servo
-    sc = np.zeros(K.NSC)
-    sc[K.S_MB] = cell.mass
-    sc[K.S_K] = s.contact_stiffness
-    sc[K.S_C] = s.contact_damping
-    sc[K.S_VS] = friction_speed
-    sc[K.S_G0] = cell.gravity
-    sc[K.S_TS] = float(s.period)
-    return sc
+    scalars = np.zeros(K.SCALAR_SLOTS)
+    scalars[K.SCALAR_WING_MASS] = cell.mass
+    scalars[K.SCALAR_CONTACT_STIFFNESS] = s.contact_stiffness
+    scalars[K.SCALAR_CONTACT_DAMPING] = s.contact_damping
+    scalars[K.SCALAR_FRICTION_SPEED] = friction_speed
+    scalars[K.SCALAR_GRAVITY] = cell.gravity
+    scalars[K.SCALAR_PERIOD] = float(s.period)
+    return scalars
 
 
 def initial_state(cell, run, run_nf, feedforward: bool):
-    """(x0 (nv,), R0 (3, 3), integ0 (N, 3) N): the plan's first joints, the wing at rest
+    """(position0 (nv,), rotation0 (3, 3), integrator0 (N, 3) N): the plan's first joints, the wing at rest
     on the springs, and without feed-forward drives already holding the load."""
     N = cell.n
-    R0, Xc0 = initial_wing_pose(cell, run.joint[0], run.contact_force[0], cell.servo.contact_stiffness)
-    x0 = np.zeros(3 * N + 6)
-    x0[: 3 * N] = run.joint[0].ravel()
-    x0[3 * N : 3 * N + 3] = Xc0
-    integ0 = np.zeros((N, 3)) if feedforward else run_nf.torque[0] / screw_ratio(cell)  # a drive already holding the load
-    return x0, R0, integ0
+    rotation0, com0 = initial_wing_pose(cell, run.joint[0], run.contact_force[0], cell.servo.contact_stiffness)
+    position0 = np.zeros(3 * N + 6)
+    position0[: 3 * N] = run.joint[0].ravel()
+    position0[3 * N : 3 * N + 3] = com0
+    integrator0 = np.zeros((N, 3)) if feedforward else run_nf.torque[0] / screw_ratio(cell)  # a drive already holding the load
+    return position0, rotation0, integrator0

@@ -13,7 +13,7 @@ The plant (SPEC.md symbols; N positioners, nv = 3N + 6 velocity coordinates):
 * contact i, a 3D spring-damper between the end-effector centre e_i and the wing point
   p_i = Xc + R rho_i: f_i = K (e_i - p_i) + C (e_i' - p_i'), the force on the wing in {F}.
   A released cup (vacuum lost) only pushes along its normal n (f_i . R n >= 0, else no
-  force), its tangential force capped at mu_cup times the normal force.
+  force), its tangential force capped at mu_cup times the cup_normal force.
 
 Integrator: ROS2, the two-stage linearly implicit Rosenbrock-W method of Verwer et al.
 (1999) with gamma = 1 + 1/sqrt(2): L-stable and of order 2 for *any* matrix A in place of
@@ -30,9 +30,18 @@ inputs. The servo loop (:func:`simulate_kernel`) is a sequence of named per-tick
 inlined at the Numba IR level (``inline="always"``): as separate calls they measured
 ~10 % slower at one integrator step per servo period.
 
-The kernel stays in this one file on purpose: Numba's on-disk cache (``cache=True``) does
-not see changes in functions or constants defined in other files, so a kernel split over
-several modules could silently run stale compiled code after an edit.
+The kernel's inputs are a few flat float tables (per axis, per positioner, per cup, the
+plan, the faults, the supervisor's limits, scalars) and its outputs a few record tables;
+their slots are named by the module-level integer constants below (``AXIS_SCREW``,
+``PLAN_JOINT``, ``EV_DETECTED_AT``, ...), which Numba freezes into the compiled code as
+constants. :mod:`wingalign.servo.inputs` fills the tables by these names and
+:class:`~wingalign.servo.inputs.ServoInputs` holds them under worded fields. Inside the
+kernel the physics keeps the paper's symbols (G, rho, R, K, C, tau, x, v).
+
+The kernel stays in this one file on purpose, slot constants included: Numba's on-disk
+cache (``cache=True``) keys on this file and does not see changes in functions or
+constants defined in other files, so a kernel split over several modules could silently
+run stale compiled code after an edit.
 """
 from __future__ import annotations
 
@@ -43,38 +52,131 @@ from numba import njit
 
 GAMMA = 1.0 + 1.0 / math.sqrt(2.0)
 
-# per-axis parameter slots of ``ax`` (N, 3, NAX)
-A_MINV, A_KS, A_MU, A_VISC, A_GRAV, A_ENC, A_KP, A_KV, A_KI, A_TMAX = range(10)
-NAX = 10
-# per-positioner slots of ``pp`` (N, NPP)
-P_M123, P_M23, P_M3, P_MUCUP = range(4)
-NPP = 4
-# scalar slots of ``sc``
-S_MB, S_K, S_C, S_VS, S_G0, S_TS = range(6)
-NSC = 6
-# per-axis fault slots of ``fax`` (N, 3, NFA); times are inf when the fault is absent
-F_STALL_T, F_OFF_T, F_OFF_V, F_LAG_T, F_LAG_N, F_BRAKE_DT = range(6)
-NFA = 6
-# supervisor / run slots of ``sup``
-U_MAXERR, U_MAXINT, U_STOPT, U_VACDELAY, U_VSTAND, U_FF, U_ESTOP_T = range(7)
-NSUP = 7
-# cup slots of ``cup`` (N, NCUP); the check flags are 0/1
-C_HOLD, C_PRESS, C_SF, C_MUS, C_CHK_HOLD, C_CHK_PRESS, C_CHK_SLIP = range(7)
-NCUP = 7
-# plan slots (Tp, N, 3, NPL)
-L_J, L_V, L_A, L_TNF, L_TFR, L_P = range(6)
-NPL = 6
-# scalar record slots of ``rec_s`` (T, NRS)
-R_INT, R_POSE, R_STATE, R_TAU_P, R_X = 0, 1, 2, 3, 4  # R_X..R_X+2: the wing's centre of mass Xc in {F}, m
-R_R = 7  # R_R..R_R+8: the wing rotation R, row-major
-NRS = 16
-# event / statistics slots of ``ev`` (NEV,)
-E_DET, E_STOP, E_REASON, E_REASON_I, E_REASON_K, E_MAXINT, E_MAXINT_T, E_SAT, E_VAC, E_MAXPOSE, E_BAD, E_TIMEOUT = range(12)
-NEV = 12
-# reason codes
-REASON_NONE, REASON_FERR, REASON_INT, REASON_VAC, REASON_ESTOP = 0, 1, 2, 3, 4
-# supervisor states
-RUN, STOPPING, STOPPED = 0, 1, 2
+# ---------------------------------------------------------------------------
+# Slot layouts of the kernel's tables. Numba freezes these module-level integers into
+# the compiled code as constants (no lookup at run time); the tables are filled by
+# :mod:`wingalign.servo.inputs` and read back by :mod:`wingalign.servo.run`.
+# ---------------------------------------------------------------------------
+
+# ``axis_params`` (N, 3, AXIS_SLOTS): one row per axis (positioner i, axis k = x, y, z)
+AXIS_INV_MASS = 0  # 1 / M, M = carriage masses + J / k_s^2, 1/kg
+AXIS_SCREW = 1  # k_s = l eta / 2 pi, m of travel per rad of motor
+AXIS_FRICTION = 2  # mu, Coulomb friction coefficient of the slide
+AXIS_VISCOUS = 3  # c_v, viscous friction, N s/m
+AXIS_WEIGHT = 4  # G = m3 g0 on z (0 on x, y), N
+AXIS_ENCODER = 5  # encoder resolution, m
+AXIS_KP = 6  # position-loop gain, 1/s
+AXIS_KV = 7  # velocity-loop gain, N s/m
+AXIS_KI = 8  # velocity-loop integral gain, N/m
+AXIS_MAX_TORQUE = 9  # motor peak torque, N m (inf: none)
+AXIS_SLOTS = 10
+
+# ``positioner_params`` (N, POS_SLOTS)
+POS_MASS_ON_X = 0  # m1 + m2 + m3, the mass the x rail carries, kg
+POS_MASS_ON_Y = 1  # m2 + m3, kg
+POS_MASS_ON_Z = 2  # m3, kg
+POS_CUP_FRICTION = 3  # mu_cup, the released cup's tangential force cap over its normal force
+POS_SLOTS = 4
+
+# ``scalars`` (SCALAR_SLOTS,)
+SCALAR_WING_MASS = 0  # m_B, kg
+SCALAR_CONTACT_STIFFNESS = 1  # K, N/m
+SCALAR_CONTACT_DAMPING = 2  # C, N s/m
+SCALAR_FRICTION_SPEED = 3  # v_s of tanh(v / v_s), m/s
+SCALAR_GRAVITY = 4  # g0, m/s^2
+SCALAR_PERIOD = 5  # Ts, the servo period, s
+SCALAR_SLOTS = 6
+
+# ``axis_faults`` (N, 3, FAULT_SLOTS); times are inf when the fault is absent
+FAULT_STALL_AT = 0  # the axis jams, s
+FAULT_OFFSET_AT = 1  # the encoder starts reading FAULT_OFFSET more, s
+FAULT_OFFSET = 2  # m
+FAULT_LAG_AT = 3  # the drive starts seeing the command FAULT_LAG_TICKS ticks late, s
+FAULT_LAG_TICKS = 4  # servo ticks
+FAULT_BRAKE_DELAY = 5  # after an e-stop, the brake of this axis closes this much later, s
+FAULT_SLOTS = 6
+
+# ``supervisor`` (SUP_SLOTS,): the supervisor's limits and the run's switches
+SUP_MAX_FOLLOWING_ERROR = 0  # m (inf: unchecked)
+SUP_MAX_INTERNAL_FORCE = 1  # N (inf: unchecked)
+SUP_STOP_TIME = 2  # length of the controlled stop's ramp, s
+SUP_VACUUM_DELAY = 3  # a released cup is seen this long after, s (inf: unchecked)
+SUP_STANDSTILL_SPEED = 4  # all axes slower: standstill, m/s
+SUP_FEEDFORWARD = 5  # 1: velocity and torque feed-forward on, 0: off
+SUP_ESTOP_AT = 6  # e-stop time, s (inf: none)
+SUP_SLOTS = 7
+
+# ``cup_limits`` (N, CUP_SLOTS); the check flags are 0/1
+CUP_HOLD = 0  # vacuum hold force, N
+CUP_MIN_PRESS = 1  # least pressing force, N
+CUP_SAFETY_FACTOR = 2  # sf
+CUP_STATIC_FRICTION = 3  # mu_s of the slip condition
+CUP_CHECK_HOLD = 4
+CUP_CHECK_PRESS = 5
+CUP_CHECK_SLIP = 6
+CUP_SLOTS = 7
+
+# ``plan`` (Tp, N, 3, PLAN_SLOTS): the inverse dynamics at each servo tick
+PLAN_JOINT = 0  # joint position, m
+PLAN_SPEED = 1  # joint speed, m/s
+PLAN_ACCELERATION = 2  # joint acceleration, m/s^2
+PLAN_TORQUE_NO_FRICTION = 3  # motor torque without Coulomb friction, N m
+PLAN_TORQUE_FRICTION = 4  # the Coulomb friction part of the motor torque, N m
+PLAN_EFFECTOR = 5  # end-effector centre coordinate in {F}, m (axis slot k = coordinate k)
+PLAN_SLOTS = 6
+
+# ``rec_axes`` (T, N, 3, AXIS_REC_SLOTS): per axis and tick
+AXIS_REC_ENCODER = 0  # encoder reading, m
+AXIS_REC_FOLLOWING_ERROR = 1  # command - reading, m
+AXIS_REC_TORQUE = 2  # motor torque, N m
+AXIS_REC_SLOTS = 3
+
+# ``rec_scalars`` (T, REC_SLOTS): per tick
+REC_INTERNAL_FORCE = 0  # |B^T F_M|, N
+REC_POSE_ERROR = 1  # largest attachment-point distance from the plan, m
+REC_STATE = 2  # supervisor state code (STATE_*)
+REC_PATH_TIME = 3  # plan time of the command, s
+REC_WING_COM = 4  # 4..6: the wing's centre of mass Xc in {F}, m
+REC_WING_ROTATION = 7  # 7..15: the wing rotation R ({M} -> {F}), row-major
+REC_SLOTS = 16
+
+# ``command_history`` (T, N, 3, HIST_SLOTS): the CNC commands, for lagging drives
+HIST_JOINT = 0  # m
+HIST_SPEED = 1  # m/s
+HIST_TORQUE = 2  # torque feed-forward, N m
+HIST_SLOTS = 3
+
+# ``cup_min`` (N, MARGIN_SLOTS): least cup margins so far, N (NaN: unchecked)
+MARGIN_HOLD = 0
+MARGIN_PRESS = 1
+MARGIN_SLIP = 2
+MARGIN_SLOTS = 3
+
+# ``events`` (EV_SLOTS,): events and peaks of a run
+EV_DETECTED_AT = 0  # the supervisor tripped, s (inf: never)
+EV_STOPPED_AT = 1  # standstill reached and brakes closed, s (inf: never)
+EV_REASON = 2  # REASON_* code
+EV_REASON_POSITIONER = 3  # the culprit positioner index (following error, vacuum)
+EV_REASON_AXIS = 4  # the culprit axis index (following error)
+EV_MAX_INTERNAL_FORCE = 5  # N
+EV_MAX_INTERNAL_FORCE_AT = 6  # s
+EV_SATURATED = 7  # count of saturated drive samples
+EV_VACUUM_POSITIONER = 8  # the first cup released
+EV_MAX_POSE_ERROR = 9  # m
+EV_DIVERGED_AT = 10  # s; 0: finite throughout
+EV_TIMED_OUT = 11  # 1: the stop ended by the timeout, not at standstill
+EV_SLOTS = 12
+
+# reason codes (:data:`wingalign.servo.supervisor.REASONS` names them)
+REASON_NONE = 0
+REASON_FOLLOWING_ERROR = 1
+REASON_INTERNAL_FORCE = 2
+REASON_VACUUM = 3
+REASON_ESTOP = 4
+# supervisor states (:data:`wingalign.servo.supervisor.STATES` names them)
+STATE_RUN = 0
+STATE_STOPPING = 1
+STATE_STOPPED = 2
 #: after an axis locks, a cup releases, an e-stop freezes the command or an encoder offset or
 #: a lag starts (a jump of the plant or of the torque), the step is divided by
 #: REFINE_FACTOR for REFINE_TIME seconds: the contact rings at ~200 Hz after the jump
@@ -118,16 +220,16 @@ def _matmul3(A, B, out):
 
 
 @njit(cache=True)
-def contact_forces(x, v, R, G, borig, rho, normal, pp, sc, mode, f, Pi):
+def contact_forces(x, v, R, G, base_origin, rho, cup_normal, positioner_params, scalars, cup_released, f, Pi):
     """Contact forces f (N, 3) on the wing in {F}, N, and their Jacobian projectors Pi (N, 3, 3).
 
     x, v: (nv,) positions [j (3N), Xc, xi] and velocities [j', Xc', omega]; R: (3, 3) the
-    wing rotation (already including exp(xi)). mode: (N,) 0 held cup, 1 released cup.
+    wing rotation (already including exp(xi)). cup_released: (N,) 0 held cup, 1 released cup.
     """
     N = G.shape[0]
     o = 3 * N
-    K = sc[S_K]
-    C = sc[S_C]
+    K = scalars[SCALAR_CONTACT_STIFFNESS]
+    C = scalars[SCALAR_CONTACT_DAMPING]
     w = v[o + 3 : o + 6]
     wF = np.empty(3)
     for a in range(3):
@@ -142,19 +244,19 @@ def contact_forces(x, v, R, G, borig, rho, normal, pp, sc, mode, f, Pi):
         c1 = wF[2] * Rr[0] - wF[0] * Rr[2]
         c2 = wF[0] * Rr[1] - wF[1] * Rr[0]
         for a in range(3):
-            e = borig[i, a] + G[i, a, 0] * x[3 * i] + G[i, a, 1] * x[3 * i + 1] + G[i, a, 2] * x[3 * i + 2]
+            e = base_origin[i, a] + G[i, a, 0] * x[3 * i] + G[i, a, 1] * x[3 * i + 1] + G[i, a, 2] * x[3 * i + 2]
             ed = G[i, a, 0] * v[3 * i] + G[i, a, 1] * v[3 * i + 1] + G[i, a, 2] * v[3 * i + 2]
             cw = c0 if a == 0 else (c1 if a == 1 else c2)
             fs[a] = K * (e - x[o + a] - Rr[a]) + C * (ed - v[o + a] - cw)
-        if mode[i] == 0:
+        if cup_released[i] == 0:
             for a in range(3):
                 f[i, a] = fs[a]
                 for b in range(3):
                     Pi[i, a, b] = 1.0 if a == b else 0.0
         else:
-            n0 = R[0, 0] * normal[i, 0] + R[0, 1] * normal[i, 1] + R[0, 2] * normal[i, 2]
-            n1 = R[1, 0] * normal[i, 0] + R[1, 1] * normal[i, 1] + R[1, 2] * normal[i, 2]
-            n2 = R[2, 0] * normal[i, 0] + R[2, 1] * normal[i, 1] + R[2, 2] * normal[i, 2]
+            n0 = R[0, 0] * cup_normal[i, 0] + R[0, 1] * cup_normal[i, 1] + R[0, 2] * cup_normal[i, 2]
+            n1 = R[1, 0] * cup_normal[i, 0] + R[1, 1] * cup_normal[i, 1] + R[1, 2] * cup_normal[i, 2]
+            n2 = R[2, 0] * cup_normal[i, 0] + R[2, 1] * cup_normal[i, 1] + R[2, 2] * cup_normal[i, 2]
             fn = fs[0] * n0 + fs[1] * n1 + fs[2] * n2
             if fn <= 0.0:
                 for a in range(3):
@@ -164,7 +266,7 @@ def contact_forces(x, v, R, G, borig, rho, normal, pp, sc, mode, f, Pi):
             else:
                 t0, t1, t2 = fs[0] - fn * n0, fs[1] - fn * n1, fs[2] - fn * n2
                 nt = math.sqrt(t0 * t0 + t1 * t1 + t2 * t2)
-                cap = pp[i, P_MUCUP] * fn
+                cap = positioner_params[i, POS_CUP_FRICTION] * fn
                 sc_t = 1.0
                 stick = True
                 if nt > cap:
@@ -180,44 +282,44 @@ def contact_forces(x, v, R, G, borig, rho, normal, pp, sc, mode, f, Pi):
 
 
 @njit(cache=True)
-def accelerations(x, v, R, tau, azc, locked, ax, pp, G, borig, rho, normal, Iw, Iinv, gvec, sc, mode, f, Pi, acc, frd):
+def accelerations(x, v, R, tau, z_accel_cmd, locked, axis_params, positioner_params, G, base_origin, rho, cup_normal, inertia, inertia_inv, gravity, scalars, cup_released, f, Pi, acc, friction_slope):
     """Right-hand side of the velocity equations.
 
-    tau: (N, 3) motor torques, N m (zero-order hold); azc: (N,) commanded z acceleration
+    tau: (N, 3) motor torques, N m (zero-order hold); z_accel_cmd: (N,) commanded z acceleration
     (m/s^2) in the normal loads; locked: (N, 3) 0/1 (a locked axis does not move).
-    Writes acc (nv,) (m/s^2, rad/s^2), f (N, 3) N, Pi (N, 3, 3), frd (N, 3) friction slope
+    Writes acc (nv,) (m/s^2, rad/s^2), f (N, 3) N, Pi (N, 3, 3), friction_slope (N, 3) friction slope
     dF/dj' (N s/m).
     """
     N = G.shape[0]
     o = 3 * N
-    contact_forces(x, v, R, G, borig, rho, normal, pp, sc, mode, f, Pi)
-    g0 = sc[S_G0]
-    vs = sc[S_VS]
+    contact_forces(x, v, R, G, base_origin, rho, cup_normal, positioner_params, scalars, cup_released, f, Pi)
+    g0 = scalars[SCALAR_GRAVITY]
+    vs = scalars[SCALAR_FRICTION_SPEED]
     h = np.empty(3)
     for i in range(N):
         for a in range(3):
             h[a] = G[i, 0, a] * f[i, 0] + G[i, 1, a] * f[i, 1] + G[i, 2, a] * f[i, 2]
-        nx = abs(pp[i, P_M123] * g0 + h[2] + pp[i, P_M3] * azc[i])
-        ny = abs(pp[i, P_M23] * g0 + h[2] + pp[i, P_M3] * azc[i])
+        nx = abs(positioner_params[i, POS_MASS_ON_X] * g0 + h[2] + positioner_params[i, POS_MASS_ON_Z] * z_accel_cmd[i])
+        ny = abs(positioner_params[i, POS_MASS_ON_Y] * g0 + h[2] + positioner_params[i, POS_MASS_ON_Z] * z_accel_cmd[i])
         nz = math.sqrt(h[0] * h[0] + h[1] * h[1])
         for k in range(3):
             idx = 3 * i + k
             if locked[i, k] != 0:
                 acc[idx] = 0.0
-                frd[i, k] = 0.0
+                friction_slope[i, k] = 0.0
                 continue
             nl = nx if k == 0 else (ny if k == 1 else nz)
             th = math.tanh(v[idx] / vs)
-            mu = ax[i, k, A_MU]
-            fr = mu * nl * th + ax[i, k, A_VISC] * v[idx]
-            frd[i, k] = mu * nl * (1.0 - th * th) / vs + ax[i, k, A_VISC]
-            acc[idx] = ax[i, k, A_MINV] * (tau[i, k] / ax[i, k, A_KS] - h[k] - ax[i, k, A_GRAV] - fr)
-    mb = sc[S_MB]
+            mu = axis_params[i, k, AXIS_FRICTION]
+            fr = mu * nl * th + axis_params[i, k, AXIS_VISCOUS] * v[idx]
+            friction_slope[i, k] = mu * nl * (1.0 - th * th) / vs + axis_params[i, k, AXIS_VISCOUS]
+            acc[idx] = axis_params[i, k, AXIS_INV_MASS] * (tau[i, k] / axis_params[i, k, AXIS_SCREW] - h[k] - axis_params[i, k, AXIS_WEIGHT] - fr)
+    mb = scalars[SCALAR_WING_MASS]
     for a in range(3):
         s = 0.0
         for i in range(N):
             s += f[i, a]
-        acc[o + a] = gvec[a] + s / mb
+        acc[o + a] = gravity[a] + s / mb
     # moments in {M}: sum rho_i x (R^T f_i) - omega x I omega
     mom = np.zeros(3)
     fm = np.empty(3)
@@ -230,12 +332,12 @@ def accelerations(x, v, R, tau, azc, locked, ax, pp, G, borig, rho, normal, Iw, 
     w = v[o + 3 : o + 6]
     Iwv = np.empty(3)
     for a in range(3):
-        Iwv[a] = Iw[a, 0] * w[0] + Iw[a, 1] * w[1] + Iw[a, 2] * w[2]
+        Iwv[a] = inertia[a, 0] * w[0] + inertia[a, 1] * w[1] + inertia[a, 2] * w[2]
     mom[0] -= w[1] * Iwv[2] - w[2] * Iwv[1]
     mom[1] -= w[2] * Iwv[0] - w[0] * Iwv[2]
     mom[2] -= w[0] * Iwv[1] - w[1] * Iwv[0]
     for a in range(3):
-        acc[o + 3 + a] = Iinv[a, 0] * mom[0] + Iinv[a, 1] * mom[1] + Iinv[a, 2] * mom[2]
+        acc[o + 3 + a] = inertia_inv[a, 0] * mom[0] + inertia_inv[a, 1] * mom[1] + inertia_inv[a, 2] * mom[2]
 
 
 @njit(cache=True)
@@ -262,7 +364,7 @@ def position_rates(x, v, locked, out):
 
 
 @njit(cache=True)
-def coupling_blocks(R, Pi, locked, ax, G, rho, Iinv, sc, L9, PE9):
+def coupling_blocks(R, Pi, locked, axis_params, G, rho, inertia_inv, scalars, L9, PE9):
     """Per-contact blocks of the stiff Jacobian: A_x = K sum L_i Pi_i E_i, A_v = C sum L_i Pi_i E_i.
 
     E_i (3 x 9) maps the 9 coordinates (axes of positioner i, wing translation, wing rotation)
@@ -270,7 +372,7 @@ def coupling_blocks(R, Pi, locked, ax, G, rho, Iinv, sc, L9, PE9):
     Writes L9 (N, 9, 3) and PE9 = Pi_i E_i (N, 3, 9).
     """
     N = G.shape[0]
-    mb = sc[S_MB]
+    mb = scalars[SCALAR_WING_MASS]
     E = np.zeros((3, 9))
     S = np.zeros((3, 3))  # [rho_i]x (its diagonal stays 0)
     RS = np.empty((3, 3))
@@ -294,18 +396,18 @@ def coupling_blocks(R, Pi, locked, ax, G, rho, Iinv, sc, L9, PE9):
                 for b in range(3):
                     s += Pi[i, a, b] * E[b, c]
                 PE9[i, a, c] = s
-        # L rows: axes of i: -diag(Minv) G^T ; wing translation: I/mb ; rotation: Iinv [rho]x R^T
+        # L rows: axes of i: -diag(Minv) G^T ; wing translation: I/mb ; rotation: inertia_inv [rho]x R^T
         for k in range(3):
             for b in range(3):
-                L9[i, k, b] = 0.0 if locked[i, k] != 0 else -ax[i, k, A_MINV] * G[i, b, k]
+                L9[i, k, b] = 0.0 if locked[i, k] != 0 else -axis_params[i, k, AXIS_INV_MASS] * G[i, b, k]
         for a in range(3):
             for b in range(3):
                 L9[i, 3 + a, b] = (1.0 / mb) if a == b else 0.0
-        # Iinv S R^T, with S R^T = -(R S)^T as S is skew
+        # inertia_inv S R^T, with S R^T = -(R S)^T as S is skew
         for a in range(3):
             for b in range(3):
                 SRt[a, b] = -RS[b, a]
-        _matmul3(Iinv, SRt, ISRt)
+        _matmul3(inertia_inv, SRt, ISRt)
         for a in range(3):
             for b in range(3):
                 L9[i, 6 + a, b] = ISRt[a, b]
@@ -320,19 +422,19 @@ def _cols(i, N, c):
 
 
 @njit(cache=True)
-def stiff_matrix(L9, PE9, frd, locked, ax, sc, h, S):
+def stiff_matrix(L9, PE9, friction_slope, locked, axis_params, scalars, h, S):
     """S = I - gamma h A_v - (gamma h)^2 A_x (nv x nv), the reduced stage matrix."""
     N = L9.shape[0]
     nv = S.shape[0]
     gh = GAMMA * h
-    alpha = gh * sc[S_C] + gh * gh * sc[S_K]
+    alpha = gh * scalars[SCALAR_CONTACT_DAMPING] + gh * gh * scalars[SCALAR_CONTACT_STIFFNESS]
     for p in range(nv):
         for q in range(nv):
             S[p, q] = 1.0 if p == q else 0.0
     for i in range(N):
         for k in range(3):
             if locked[i, k] == 0:
-                S[3 * i + k, 3 * i + k] += gh * ax[i, k, A_MINV] * frd[i, k]
+                S[3 * i + k, 3 * i + k] += gh * axis_params[i, k, AXIS_INV_MASS] * friction_slope[i, k]
     for i in range(N):
         for r in range(9):
             p = _cols(i, N, r)
@@ -345,10 +447,10 @@ def stiff_matrix(L9, PE9, frd, locked, ax, sc, h, S):
 
 
 @njit(cache=True)
-def add_ax_times(L9, PE9, sc, scale, bx, out):
+def add_ax_times(L9, PE9, scalars, scale, bx, out):
     """out += scale * A_x bx, with A_x = K sum L_i Pi_i E_i (bx, out: (nv,))."""
     N = L9.shape[0]
-    K = sc[S_K]
+    K = scalars[SCALAR_CONTACT_STIFFNESS]
     t = np.empty(3)
     for i in range(N):
         for b in range(3):
@@ -412,14 +514,14 @@ def lu_solve(A, piv, b):
 
 
 @njit(cache=True)
-def ros2_step(x, v, R, h, tau, azc, locked, ax, pp, G, borig, rho, normal, Iw, Iinv, gvec, sc, mode):
+def ros2_step(x, v, R, h, tau, z_accel_cmd, locked, axis_params, positioner_params, G, base_origin, rho, cup_normal, inertia, inertia_inv, gravity, scalars, cup_released):
     """One ROS2 step of length h (s); updates x, v, R in place (x's xi part is 0 on entry/exit)."""
     N = G.shape[0]
     nv = x.shape[0]
     o = 3 * N
     f = np.empty((N, 3))
     Pi = np.empty((N, 3, 3))
-    frd = np.empty((N, 3))
+    friction_slope = np.empty((N, 3))
     acc = np.empty(nv)
     Fx = np.empty(nv)
     L9 = np.empty((N, 9, 3))
@@ -428,13 +530,13 @@ def ros2_step(x, v, R, h, tau, azc, locked, ax, pp, G, borig, rho, normal, Iw, I
     piv = np.empty(nv, dtype=np.int64)
     gh = GAMMA * h
     # stage 1 at y_n
-    accelerations(x, v, R, tau, azc, locked, ax, pp, G, borig, rho, normal, Iw, Iinv, gvec, sc, mode, f, Pi, acc, frd)
+    accelerations(x, v, R, tau, z_accel_cmd, locked, axis_params, positioner_params, G, base_origin, rho, cup_normal, inertia, inertia_inv, gravity, scalars, cup_released, f, Pi, acc, friction_slope)
     position_rates(x, v, locked, Fx)
-    coupling_blocks(R, Pi, locked, ax, G, rho, Iinv, sc, L9, PE9)
-    stiff_matrix(L9, PE9, frd, locked, ax, sc, h, S)
+    coupling_blocks(R, Pi, locked, axis_params, G, rho, inertia_inv, scalars, L9, PE9)
+    stiff_matrix(L9, PE9, friction_slope, locked, axis_params, scalars, h, S)
     lu_factor(S, piv)
     k1v = acc.copy()
-    add_ax_times(L9, PE9, sc, gh, Fx, k1v)
+    add_ax_times(L9, PE9, scalars, gh, Fx, k1v)
     lu_solve(S, piv, k1v)
     k1x = Fx + gh * k1v
     # stage 2 at y_n + h k1
@@ -444,11 +546,11 @@ def ros2_step(x, v, R, h, tau, azc, locked, ax, pp, G, borig, rho, normal, Iw, I
     expso3(x1[o + 3 : o + 6], E1)
     R1 = np.empty((3, 3))
     _matmul3(R, E1, R1)
-    accelerations(x1, v1, R1, tau, azc, locked, ax, pp, G, borig, rho, normal, Iw, Iinv, gvec, sc, mode, f, Pi, acc, frd)
+    accelerations(x1, v1, R1, tau, z_accel_cmd, locked, axis_params, positioner_params, G, base_origin, rho, cup_normal, inertia, inertia_inv, gravity, scalars, cup_released, f, Pi, acc, friction_slope)
     position_rates(x1, v1, locked, Fx)
     bx = Fx - 2.0 * k1x
     k2v = acc - 2.0 * k1v
-    add_ax_times(L9, PE9, sc, gh, bx, k2v)
+    add_ax_times(L9, PE9, scalars, gh, bx, k2v)
     lu_solve(S, piv, k2v)
     k2x = bx + gh * k2v
     for p in range(nv):
@@ -479,17 +581,17 @@ def _interp(plan, tp, Ts, i, k, slot):
 
 
 @njit(cache=True)
-def drive_torque(jr, vr, tr, qm, vm, integ, ff, kp, kv, ki, ks, tmax, Ts):
+def drive_torque(jr, vr, tr, encoder, vm, integrator, ff, kp, kv, ki, ks, tmax, Ts):
     """Cascaded position-P / velocity-PI drive law of one axis.
 
     jr, vr: reference position (m) and speed (m/s); tr: torque feed-forward (N m);
-    qm, vm: measured position and speed; integ: velocity-loop integrator (N); ff: 0/1.
-    Returns (tau (N m), new integ (N), saturated 0/1). Conditional integration: the
+    encoder, vm: measured position and speed; integrator: velocity-loop integrator (N); ff: 0/1.
+    Returns (tau (N m), new integrator (N), saturated 0/1). Conditional integration: the
     integrator does not move while the torque is saturated in the direction of the error.
     """
-    vref = ff * vr + kp * (jr - qm)
-    ev = vref - vm
-    Fc = kv * ev + integ + ff * tr / ks
+    vref = ff * vr + kp * (jr - encoder)
+    speed_error = vref - vm
+    Fc = kv * speed_error + integrator + ff * tr / ks
     tau = ks * Fc
     sat = 0
     if tau > tmax:
@@ -498,30 +600,30 @@ def drive_torque(jr, vr, tr, qm, vm, integ, ff, kp, kv, ki, ks, tmax, Ts):
     elif tau < -tmax:
         tau = -tmax
         sat = 1
-    if sat == 0 or (ev * tau < 0.0):
-        integ = integ + ki * ev * Ts
-    return tau, integ, sat
+    if sat == 0 or (speed_error * tau < 0.0):
+        integrator = integrator + ki * speed_error * Ts
+    return tau, integrator, sat
 
 
 @njit(cache=True)
-def cup_margin(fM, n, cupi, released):
+def cup_margin(fM, n, cup_one, released):
     """Cup margins of one end-effector (N): (hold, press, slip); NaN where unchecked.
 
     fM: (3,) force of the cup on the wing in {M}; n: (3,) unit normal into the wing;
-    cupi: (NCUP,) the cup's limits; released: the cup has lost its vacuum (hold = 0).
+    cup_one: (CUP_SLOTS,) the limits of the cup; released: the cup has lost its vacuum (hold = 0).
     hold: f_n + hold / sf >= 0; press: f_n - min_press >= 0;
     slip: mu (f_n + hold) / sf - |f_t| >= 0 (hold taken as 0 when unset).
     """
     fn = fM[0] * n[0] + fM[1] * n[1] + fM[2] * n[2]
     t0, t1, t2 = fM[0] - fn * n[0], fM[1] - fn * n[1], fM[2] - fn * n[2]
     ft = math.sqrt(t0 * t0 + t1 * t1 + t2 * t2)
-    hold = cupi[C_HOLD]
-    if released or not cupi[C_CHK_HOLD] > 0:
+    hold = cup_one[CUP_HOLD]
+    if released or not cup_one[CUP_CHECK_HOLD] > 0:
         hold = 0.0
-    sf = cupi[C_SF]
-    mh = fn + hold / sf if (cupi[C_CHK_HOLD] > 0 or released) else np.nan
-    mp = fn - cupi[C_PRESS] if cupi[C_CHK_PRESS] > 0 else np.nan
-    ms = cupi[C_MUS] * (fn + hold) / sf - ft if cupi[C_CHK_SLIP] > 0 else np.nan
+    sf = cup_one[CUP_SAFETY_FACTOR]
+    mh = fn + hold / sf if (cup_one[CUP_CHECK_HOLD] > 0 or released) else np.nan
+    mp = fn - cup_one[CUP_MIN_PRESS] if cup_one[CUP_CHECK_PRESS] > 0 else np.nan
+    ms = cup_one[CUP_STATIC_FRICTION] * (fn + hold) / sf - ft if cup_one[CUP_CHECK_SLIP] > 0 else np.nan
     return mh, mp, ms
 
 
@@ -533,54 +635,54 @@ def cup_margin(fM, n, cupi, released):
 
 
 @njit(cache=True, inline="always")
-def _reset_outputs(ev, maxerr, cupmin):
-    """Events NaN but the counters and peaks (0) and the reason (none); maxerr 0, cupmin NaN."""
-    for a in range(NEV):
-        ev[a] = np.nan
-    ev[E_MAXINT] = 0.0
-    ev[E_MAXPOSE] = 0.0
-    ev[E_SAT] = 0.0
-    ev[E_BAD] = 0.0
-    ev[E_TIMEOUT] = 0.0
-    ev[E_REASON] = REASON_NONE
-    for i in range(maxerr.shape[0]):
+def _reset_outputs(events, max_error, cup_min):
+    """Events NaN but the counters and peaks (0) and the reason (none); max_error 0, cup_min NaN."""
+    for a in range(EV_SLOTS):
+        events[a] = np.nan
+    events[EV_MAX_INTERNAL_FORCE] = 0.0
+    events[EV_MAX_POSE_ERROR] = 0.0
+    events[EV_SATURATED] = 0.0
+    events[EV_DIVERGED_AT] = 0.0
+    events[EV_TIMED_OUT] = 0.0
+    events[EV_REASON] = REASON_NONE
+    for i in range(max_error.shape[0]):
         for k in range(3):
-            maxerr[i, k] = 0.0
-            cupmin[i, k] = np.nan
+            max_error[i, k] = 0.0
+            cup_min[i, k] = np.nan
 
 
 @njit(cache=True, inline="always")
-def _start_faults(t, Ts, eps, fax, frel, locked, v, mode, refine_until, vac_t, ev):
+def _start_faults(t, Ts, eps, axis_faults, release_at, locked, v, cup_released, refine_until, vac_t, events):
     """Axis and cup faults that start at tick time t (s): a stall locks its axis (speed 0),
-    a release frees its cup (the first one sets vac_t and ev[E_VAC]); a stall, a release,
+    a release frees its cup (the first one sets vac_t and events[EV_VACUUM_POSITIONER]); a stall, a release,
     an encoder offset or a lag that starts refines the steps. Returns (refine_until, vac_t)."""
     N = locked.shape[0]
     for i in range(N):
         for k in range(3):
-            if locked[i, k] == 0 and t >= fax[i, k, F_STALL_T] - eps:
+            if locked[i, k] == 0 and t >= axis_faults[i, k, FAULT_STALL_AT] - eps:
                 locked[i, k] = 1
                 v[3 * i + k] = 0.0
                 refine_until = t + REFINE_TIME
-            for slot in (F_OFF_T, F_LAG_T):  # an encoder offset or a lag starts: a torque jump
-                if fax[i, k, slot] - eps <= t < fax[i, k, slot] + Ts - eps:
+            for slot in (FAULT_OFFSET_AT, FAULT_LAG_AT):  # an encoder offset or a lag starts: a torque jump
+                if axis_faults[i, k, slot] - eps <= t < axis_faults[i, k, slot] + Ts - eps:
                     refine_until = t + REFINE_TIME
-        if mode[i] == 0 and t >= frel[i] - eps:
-            mode[i] = 1
+        if cup_released[i] == 0 and t >= release_at[i] - eps:
+            cup_released[i] = 1
             refine_until = t + REFINE_TIME
             if t < vac_t:
                 vac_t = t
-                ev[E_VAC] = i
+                events[EV_VACUUM_POSITIONER] = i
     return refine_until, vac_t
 
 
 @njit(cache=True, inline="always")
-def _apply_brakes(t, estop_t, eps, fax, braked, locked, v):
+def _apply_brakes(t, estop_t, eps, axis_faults, braked, locked, v):
     """After an e-stop at estop_t (s), lock each axis whose brake delay has passed at t (s).
     Returns True if a brake closed now."""
     closed = False
     for i in range(braked.shape[0]):
         for k in range(3):
-            if braked[i, k] == 0 and t >= estop_t + fax[i, k, F_BRAKE_DT] - eps:
+            if braked[i, k] == 0 and t >= estop_t + axis_faults[i, k, FAULT_BRAKE_DELAY] - eps:
                 braked[i, k] = 1
                 locked[i, k] = 1
                 v[3 * i + k] = 0.0
@@ -600,46 +702,46 @@ def _lock_all(braked, locked, v):
 
 
 @njit(cache=True, inline="always")
-def _cnc_command(n, tp, r, rd, plan, ax, sc, jc, vc, tc, azc, hist):
+def _cnc_command(n, tp, r, rd, plan, axis_params, scalars, joint_cmd, speed_cmd, torque_ff, z_accel_cmd, command_history):
     """CNC command of tick n at the path time tp (s), the path advancing at the rate r
     (1: as planned, 0: stopped) changing at rd (1/s).
 
-    Writes jc (N, 3) m, vc (N, 3) m/s, the torque feed-forward tc (N, 3) N m (inverse
+    Writes joint_cmd (N, 3) m, speed_cmd (N, 3) m/s, the torque feed-forward torque_ff (N, 3) N m (inverse
     dynamics, corrected for the path rate, plus the plan's Coulomb part shaped like the
-    plant's tanh(v / v_s)), azc (N,) the commanded z acceleration m/s^2, and hist[n].
+    plant's tanh(v / v_s)), z_accel_cmd (N,) the commanded z acceleration m/s^2, and command_history[n].
     """
-    Ts = sc[S_TS]
-    for i in range(jc.shape[0]):
+    Ts = scalars[SCALAR_PERIOD]
+    for i in range(joint_cmd.shape[0]):
         for k in range(3):
-            jp = _interp(plan, tp, Ts, i, k, L_J)
-            vp = _interp(plan, tp, Ts, i, k, L_V)
-            ap = _interp(plan, tp, Ts, i, k, L_A)
-            jc[i, k] = jp
-            vc[i, k] = vp * r
+            jp = _interp(plan, tp, Ts, i, k, PLAN_JOINT)
+            vp = _interp(plan, tp, Ts, i, k, PLAN_SPEED)
+            ap = _interp(plan, tp, Ts, i, k, PLAN_ACCELERATION)
+            joint_cmd[i, k] = jp
+            speed_cmd[i, k] = vp * r
             acmd = ap * r * r + vp * rd
-            m_eff_ks = ax[i, k, A_KS] / ax[i, k, A_MINV]
-            tff = _interp(plan, tp, Ts, i, k, L_TNF) + m_eff_ks * (acmd - ap) + ax[i, k, A_KS] * ax[i, k, A_VISC] * vc[i, k]
+            m_eff_ks = axis_params[i, k, AXIS_SCREW] / axis_params[i, k, AXIS_INV_MASS]
+            tff = _interp(plan, tp, Ts, i, k, PLAN_TORQUE_NO_FRICTION) + m_eff_ks * (acmd - ap) + axis_params[i, k, AXIS_SCREW] * axis_params[i, k, AXIS_VISCOUS] * speed_cmd[i, k]
             # Coulomb part of the plan's torque (mu N sign(v)), shaped like the plant's
             # tanh(v / v_s); 0 once the command stands still
-            tff += _interp(plan, tp, Ts, i, k, L_TFR) * math.tanh(abs(vc[i, k]) / sc[S_VS])
-            tc[i, k] = tff
+            tff += _interp(plan, tp, Ts, i, k, PLAN_TORQUE_FRICTION) * math.tanh(abs(speed_cmd[i, k]) / scalars[SCALAR_FRICTION_SPEED])
+            torque_ff[i, k] = tff
             if k == 2:
-                azc[i] = acmd
-            hist[n, i, k, 0] = jc[i, k]
-            hist[n, i, k, 1] = vc[i, k]
-            hist[n, i, k, 2] = tc[i, k]
+                z_accel_cmd[i] = acmd
+            command_history[n, i, k, HIST_JOINT] = joint_cmd[i, k]
+            command_history[n, i, k, HIST_SPEED] = speed_cmd[i, k]
+            command_history[n, i, k, HIST_TORQUE] = torque_ff[i, k]
 
 
 @njit(cache=True, inline="always")
-def _encoders(t, eps, x, fax, ax, qm):
-    """Encoder readings qm (N, 3) m at t (s): the joint plus any offset fault, quantised."""
-    for i in range(qm.shape[0]):
+def _encoders(t, eps, x, axis_faults, axis_params, encoder):
+    """Encoder readings: encoder (N, 3) m at t (s): the joint plus any offset fault, quantised."""
+    for i in range(encoder.shape[0]):
         for k in range(3):
             off = 0.0
-            if t >= fax[i, k, F_OFF_T] - eps:
-                off = fax[i, k, F_OFF_V]
-            res = ax[i, k, A_ENC]
-            qm[i, k] = res * math.floor((x[3 * i + k] + off) / res + 0.5)
+            if t >= axis_faults[i, k, FAULT_OFFSET_AT] - eps:
+                off = axis_faults[i, k, FAULT_OFFSET]
+            res = axis_params[i, k, AXIS_ENCODER]
+            encoder[i, k] = res * math.floor((x[3 * i + k] + off) / res + 0.5)
 
 
 @njit(cache=True, inline="always")
@@ -668,7 +770,7 @@ def _pose_error(tp, Ts, x, R, rho, plan):
         d2 = 0.0
         for a in range(3):
             pa = x[o + a] + R[a, 0] * rho[i, 0] + R[a, 1] * rho[i, 1] + R[a, 2] * rho[i, 2]
-            dd = pa - _interp(plan, tp, Ts, i, a, L_P)
+            dd = pa - _interp(plan, tp, Ts, i, a, PLAN_EFFECTOR)
             d2 += dd * dd
         if d2 > pose * pose:
             pose = math.sqrt(d2)
@@ -676,32 +778,32 @@ def _pose_error(tp, Ts, x, R, rho, plan):
 
 
 @njit(cache=True, inline="always")
-def _update_cup_minima(FM, normal, cup, mode, fm, nrm, cupi, cupmin):
-    """cupmin (N, 3) = the least cup margins (hold, press, slip) so far, N, given the
+def _update_cup_minima(FM, cup_normal, cup_limits, cup_released, fm, nrm, cup_one, cup_min):
+    """cup_min (N, 3) = the least cup margins (hold, press, slip) so far, N, given the
     forces FM (3N,) on the wing in {M}; unchecked margins leave NaN. fm (3,), nrm (3,),
-    cupi (NCUP,): scratch."""
-    for i in range(cupmin.shape[0]):
+    cup_one (CUP_SLOTS,): scratch."""
+    for i in range(cup_min.shape[0]):
         for a in range(3):
             fm[a] = FM[3 * i + a]
-            nrm[a] = normal[i, a]
-        for c in range(NCUP):
-            cupi[c] = cup[i, c]
-        mm = cup_margin(fm, nrm, cupi, mode[i] != 0)
-        for c in range(3):
-            if not math.isnan(mm[c]) and (math.isnan(cupmin[i, c]) or mm[c] < cupmin[i, c]):
-                cupmin[i, c] = mm[c]
+            nrm[a] = cup_normal[i, a]
+        for c in range(CUP_SLOTS):
+            cup_one[c] = cup_limits[i, c]
+        mm = cup_margin(fm, nrm, cup_one, cup_released[i] != 0)
+        for c in range(MARGIN_SLOTS):
+            if not math.isnan(mm[c]) and (math.isnan(cup_min[i, c]) or mm[c] < cup_min[i, c]):
+                cup_min[i, c] = mm[c]
 
 
 @njit(cache=True, inline="always")
-def _following_errors(jc, qm, maxerr):
-    """Update the peaks maxerr (N, 3) m of |jc - qm|; returns (worst m, its i, its k)."""
+def _following_errors(joint_cmd, encoder, max_error):
+    """Update the peaks max_error (N, 3) m of |joint_cmd - encoder|; returns (worst m, its i, its k)."""
     worst = 0.0
     wi, wk = -1, -1
-    for i in range(jc.shape[0]):
+    for i in range(joint_cmd.shape[0]):
         for k in range(3):
-            e = abs(jc[i, k] - qm[i, k])
-            if e > maxerr[i, k]:
-                maxerr[i, k] = e
+            e = abs(joint_cmd[i, k] - encoder[i, k])
+            if e > max_error[i, k]:
+                max_error[i, k] = e
             if e > worst:
                 worst = e
                 wi, wk = i, k
@@ -709,55 +811,55 @@ def _following_errors(jc, qm, maxerr):
 
 
 @njit(cache=True, inline="always")
-def _trip(t, eps, worst, wi, wk, fint, vac_t, sup, ev):
+def _trip(t, eps, worst, wi, wk, fint, vac_t, supervisor, events):
     """The supervisor's check in state run: the reason code that trips now (REASON_NONE if
     none), in order following error, internal force, vacuum switch; writes the culprit to
-    ev[E_REASON_I], ev[E_REASON_K]."""
+    events[EV_REASON_POSITIONER], events[EV_REASON_AXIS]."""
     trig = REASON_NONE
-    if worst > sup[U_MAXERR]:
-        trig = REASON_FERR
-        ev[E_REASON_I] = wi
-        ev[E_REASON_K] = wk
-    elif fint > sup[U_MAXINT]:
-        trig = REASON_INT
-    elif t >= vac_t + sup[U_VACDELAY] - eps:
-        trig = REASON_VAC
-        ev[E_REASON_I] = ev[E_VAC]
+    if worst > supervisor[SUP_MAX_FOLLOWING_ERROR]:
+        trig = REASON_FOLLOWING_ERROR
+        events[EV_REASON_POSITIONER] = wi
+        events[EV_REASON_AXIS] = wk
+    elif fint > supervisor[SUP_MAX_INTERNAL_FORCE]:
+        trig = REASON_INTERNAL_FORCE
+    elif t >= vac_t + supervisor[SUP_VACUUM_DELAY] - eps:
+        trig = REASON_VACUUM
+        events[EV_REASON_POSITIONER] = events[EV_VACUUM_POSITIONER]
     return trig
 
 
 @njit(cache=True, inline="always")
-def _lagged_command(n, Ts, fax, hist, i, k):
+def _lagged_command(n, Ts, axis_faults, command_history, i, k):
     """The command (j m, v m/s, tau_ff N m) a lagging drive (i, k) sees at tick n: that of
-    F_LAG_N ticks earlier, not before the lag started."""
-    kl = int(math.floor(fax[i, k, F_LAG_T] / Ts + 0.5))
+    FAULT_LAG_TICKS ticks earlier, not before the lag started."""
+    kl = int(math.floor(axis_faults[i, k, FAULT_LAG_AT] / Ts + 0.5))
     if kl < 0:
         kl = 0
-    m = n - int(fax[i, k, F_LAG_N])
+    m = n - int(axis_faults[i, k, FAULT_LAG_TICKS])
     if m < kl:
         m = kl
     if m > n:
         m = n
-    return hist[m, i, k, 0], hist[m, i, k, 1], hist[m, i, k, 2]
+    return command_history[m, i, k, HIST_JOINT], command_history[m, i, k, HIST_SPEED], command_history[m, i, k, HIST_TORQUE]
 
 
 @njit(cache=True, inline="always")
-def _drives(n, t, Ts, eps, ff, ax, fax, hist, braked, jc, vc, tc, qm, qprev, integ, tau):
+def _drives(n, t, Ts, eps, ff, axis_params, axis_faults, command_history, braked, joint_cmd, speed_cmd, torque_ff, encoder, encoder_prev, integrator, tau):
     """Drive torques tau (N, 3) N m of tick n at t (s), 0 on a braked axis; the integrators
-    integ (N, 3) N updated; the measured speed is the backward difference of the encoder
-    (qprev: the previous reading). Returns the number of saturated drives."""
+    integrator (N, 3) N updated; the measured speed is the backward difference of the encoder
+    (encoder_prev: the previous reading). Returns the number of saturated drives."""
     nsat = 0
-    for i in range(jc.shape[0]):
+    for i in range(joint_cmd.shape[0]):
         for k in range(3):
-            res_v = (qm[i, k] - qprev[i, k]) / Ts
+            res_v = (encoder[i, k] - encoder_prev[i, k]) / Ts
             if braked[i, k] != 0:
                 tau[i, k] = 0.0
                 continue
-            jr, vr, tr = jc[i, k], vc[i, k], tc[i, k]
-            if t >= fax[i, k, F_LAG_T] - eps:
-                jr, vr, tr = _lagged_command(n, Ts, fax, hist, i, k)
-            tq, integ[i, k], sat = drive_torque(
-                jr, vr, tr, qm[i, k], res_v, integ[i, k], ff, ax[i, k, A_KP], ax[i, k, A_KV], ax[i, k, A_KI], ax[i, k, A_KS], ax[i, k, A_TMAX], Ts
+            jr, vr, tr = joint_cmd[i, k], speed_cmd[i, k], torque_ff[i, k]
+            if t >= axis_faults[i, k, FAULT_LAG_AT] - eps:
+                jr, vr, tr = _lagged_command(n, Ts, axis_faults, command_history, i, k)
+            tq, integrator[i, k], sat = drive_torque(
+                jr, vr, tr, encoder[i, k], res_v, integrator[i, k], ff, axis_params[i, k, AXIS_KP], axis_params[i, k, AXIS_KV], axis_params[i, k, AXIS_KI], axis_params[i, k, AXIS_SCREW], axis_params[i, k, AXIS_MAX_TORQUE], Ts
             )
             tau[i, k] = tq
             nsat += sat
@@ -775,37 +877,37 @@ def _at_standstill(v, N, vstand):
 
 
 @njit(cache=True, inline="always")
-def _record(n, qm, jc, tau, f, fint, pose, state, tp, x, R, rec_ax, rec_f, rec_s):
+def _record(n, encoder, joint_cmd, tau, f, fint, pose, state, tp, x, R, rec_axes, rec_force, rec_scalars):
     """Row n of the records (see :func:`simulate_kernel`)."""
-    N = qm.shape[0]
+    N = encoder.shape[0]
     o = 3 * N
     for i in range(N):
         for k in range(3):
-            rec_ax[n, i, k, 0] = qm[i, k]
-            rec_ax[n, i, k, 1] = jc[i, k] - qm[i, k]
-            rec_ax[n, i, k, 2] = tau[i, k]
-            rec_f[n, i, k] = f[i, k]
-    rec_s[n, R_INT] = fint
-    rec_s[n, R_POSE] = pose
-    rec_s[n, R_STATE] = state
-    rec_s[n, R_TAU_P] = tp
+            rec_axes[n, i, k, AXIS_REC_ENCODER] = encoder[i, k]
+            rec_axes[n, i, k, AXIS_REC_FOLLOWING_ERROR] = joint_cmd[i, k] - encoder[i, k]
+            rec_axes[n, i, k, AXIS_REC_TORQUE] = tau[i, k]
+            rec_force[n, i, k] = f[i, k]
+    rec_scalars[n, REC_INTERNAL_FORCE] = fint
+    rec_scalars[n, REC_POSE_ERROR] = pose
+    rec_scalars[n, REC_STATE] = state
+    rec_scalars[n, REC_PATH_TIME] = tp
     for a in range(3):
-        rec_s[n, R_X + a] = x[o + a]
+        rec_scalars[n, REC_WING_COM + a] = x[o + a]
         for b in range(3):
-            rec_s[n, R_R + 3 * a + b] = R[a, b]
+            rec_scalars[n, REC_WING_ROTATION + 3 * a + b] = R[a, b]
 
 
 @njit(cache=True, inline="always")
-def _blank_records(first, n_ticks, rec_ax, rec_f, rec_s):
+def _blank_records(first, n_ticks, rec_axes, rec_force, rec_scalars):
     """Rows first .. n_ticks - 1 of the records NaN (after a divergence)."""
     for m in range(first, n_ticks):
-        for i in range(rec_ax.shape[1]):
+        for i in range(rec_axes.shape[1]):
             for k in range(3):
-                for c in range(3):
-                    rec_ax[m, i, k, c] = np.nan
-                rec_f[m, i, k] = np.nan
-        for c in range(NRS):
-            rec_s[m, c] = np.nan
+                for c in range(AXIS_REC_SLOTS):
+                    rec_axes[m, i, k, c] = np.nan
+                rec_force[m, i, k] = np.nan
+        for c in range(REC_SLOTS):
+            rec_scalars[m, c] = np.nan
 
 
 @njit(cache=True, inline="always")
@@ -813,7 +915,7 @@ def _path_rate(state, estopped, t, Ts, t_det, stop_time):
     """Rate (r, dr/dt 1/s) of the path time at the next tick t + Ts: 1 while running, 0 after
     an e-stop; in a controlled stop detected at t_det (s) it falls smoothly (smoothstep)
     from 1 to 0 over stop_time (s)."""
-    if state == RUN:
+    if state == STATE_RUN:
         return 1.0, 0.0
     if estopped:
         return 0.0, 0.0
@@ -834,134 +936,143 @@ def _is_finite(x, v):
 
 
 @njit(cache=True, nogil=True)
-def simulate_kernel(ax, pp, G, borig, rho, normal, Iw, Iinv, gvec, sc, cup, B, plan, fax, frel, sup, x0, R0, integ0, nsub, n_ticks, record, rec_ax, rec_f, rec_s, maxerr, cupmin, ev):
+def simulate_kernel(axis_params, positioner_params, G, base_origin, rho, cup_normal, inertia, inertia_inv, gravity, scalars, cup_limits, B, plan, axis_faults, release_at, supervisor, position0, rotation0, integrator0, substeps, n_ticks, record, rec_axes, rec_force, rec_scalars, max_error, cup_min, events):
     """Run the servo loop for n_ticks servo periods (rows t = 0, Ts, ..., (n_ticks - 1) Ts).
 
-    Inputs (see :func:`wingalign.servo.api.build_inputs`): ax (N, 3, NAX), pp (N, NPP), G (N, 3, 3)
-    base rotations, borig (N, 3) m, rho (N, 3) m, normal (N, 3) cup normals in {M}, Iw, Iinv
-    (3, 3), gvec (3,) m/s^2, sc (NSC,), cup (N, NCUP), B (3N, 3N - 6) null-space basis of W,
-    plan (Tp, N, 3, NPL), fax (N, 3, NFA), frel (N,) release times (inf: none), sup (NSUP,),
-    x0 (nv,), R0 (3, 3), integ0 (N, 3) N, nsub substeps per servo period.
-    Outputs, written when record: rec_ax (T, N, 3, 3) [measured q m, following error m,
-    torque N m], rec_f (T, N, 3) contact forces on the wing in {F} N, rec_s (T, NRS).
-    Always: maxerr (N, 3) peak |following error| m, cupmin (N, 3) least cup margins N
-    (NaN: unchecked), ev (NEV,) events and peaks.
+    Inputs (built by :func:`wingalign.servo.inputs.build_inputs`, slot layouts at the top
+    of this module; N positioners, nv = 3N + 6):
+
+    * axis_params (N, 3, AXIS_SLOTS), positioner_params (N, POS_SLOTS), scalars
+      (SCALAR_SLOTS,), cup_limits (N, CUP_SLOTS), supervisor (SUP_SLOTS,);
+    * G (N, 3, 3) base rotations {B_i} -> {F}; base_origin (N, 3) m in {F}; rho (N, 3) m,
+      the attachment points from the centre of mass in {M}; cup_normal (N, 3) unit, {M};
+      inertia, inertia_inv (3, 3) kg m^2 about the centre of mass in {M}; gravity (3,)
+      m/s^2 in {F}; B (3N, 3N - 6) an orthonormal null-space basis of W;
+    * plan (Tp, N, 3, PLAN_SLOTS); axis_faults (N, 3, FAULT_SLOTS); release_at (N,) cup
+      release times, s (inf: none);
+    * position0 (nv,) [j m, Xc m, xi = 0], rotation0 (3, 3), integrator0 (N, 3) N the
+      drives' velocity-loop integrators; substeps ROS2 steps per servo period.
+
+    Outputs, written when record: rec_axes (T, N, 3, AXIS_REC_SLOTS), rec_force (T, N, 3)
+    contact forces on the wing in {F}, N, rec_scalars (T, REC_SLOTS). Always: max_error
+    (N, 3) peak |following error|, m; cup_min (N, MARGIN_SLOTS) least cup margins, N (NaN:
+    unchecked); events (EV_SLOTS,).
     """
     N = G.shape[0]
     nv = 3 * N + 6
-    Ts = sc[S_TS]
+    Ts = scalars[SCALAR_PERIOD]
     # plant state: x = [j (3N), Xc, xi], v = [j', Xc', omega], R; drive integrators
-    x = x0.copy()
+    x = position0.copy()
     v = np.zeros(nv)
-    R = R0.copy()
-    integ = integ0.copy()
+    R = rotation0.copy()
+    integrator = integrator0.copy()
     locked = np.zeros((N, 3), dtype=np.int64)
     braked = np.zeros((N, 3), dtype=np.int64)
-    mode = np.zeros(N, dtype=np.int64)
+    cup_released = np.zeros(N, dtype=np.int64)
     tau = np.zeros((N, 3))
-    azc = np.zeros(N)
-    qm = np.empty((N, 3))
-    qprev = np.empty((N, 3))
-    jc = np.empty((N, 3))
-    vc = np.empty((N, 3))
-    tc = np.empty((N, 3))
-    hist = np.empty((n_ticks, N, 3, 3))  # CNC commands (j, v, tau_ff) for lagging drives
+    z_accel_cmd = np.zeros(N)
+    encoder = np.empty((N, 3))
+    encoder_prev = np.empty((N, 3))
+    joint_cmd = np.empty((N, 3))
+    speed_cmd = np.empty((N, 3))
+    torque_ff = np.empty((N, 3))
+    command_history = np.empty((n_ticks, N, 3, HIST_SLOTS))  # CNC commands (j, v, tau_ff) for lagging drives
     f = np.empty((N, 3))
     Pi = np.empty((N, 3, 3))
     FM = np.empty(3 * N)
     fm = np.empty(3)
     nrm = np.empty(3)
-    cupi = np.empty(NCUP)
+    cup_one = np.empty(CUP_SLOTS)
     # supervisor and path state: the path time tp advances at the rate r (changing at rd)
-    state = RUN
+    state = STATE_RUN
     tp = 0.0
     r = 1.0
     rd = 0.0
     t_det = np.inf
     t_stop = np.inf
-    estop_t = sup[U_ESTOP_T]
+    estop_t = supervisor[SUP_ESTOP_AT]
     estopped = False
     vac_t = np.inf
-    ff = sup[U_FF]
-    _reset_outputs(ev, maxerr, cupmin)
+    ff = supervisor[SUP_FEEDFORWARD]
+    _reset_outputs(events, max_error, cup_min)
     eps = 1e-9 * Ts
     refine_until = -1.0  # finer steps until then, after a jump of the plant (lock, release)
     for n in range(n_ticks):
         t = n * Ts
         # --- faults that start now
-        refine_until, vac_t = _start_faults(t, Ts, eps, fax, frel, locked, v, mode, refine_until, vac_t, ev)
+        refine_until, vac_t = _start_faults(t, Ts, eps, axis_faults, release_at, locked, v, cup_released, refine_until, vac_t, events)
         if not estopped and t >= estop_t - eps:
             estopped = True
             refine_until = t + REFINE_TIME  # the command stops dead: a torque jump
-            if state == RUN:
-                state = STOPPING
+            if state == STATE_RUN:
+                state = STATE_STOPPING
                 t_det = t
-                ev[E_REASON] = REASON_ESTOP
+                events[EV_REASON] = REASON_ESTOP
             r = 0.0
             rd = 0.0
-        if estopped and _apply_brakes(t, estop_t, eps, fax, braked, locked, v):
+        if estopped and _apply_brakes(t, estop_t, eps, axis_faults, braked, locked, v):
             refine_until = t + REFINE_TIME
         # --- CNC command at the path time tp, measurement
-        _cnc_command(n, tp, r, rd, plan, ax, sc, jc, vc, tc, azc, hist)
-        _encoders(t, eps, x, fax, ax, qm)
+        _cnc_command(n, tp, r, rd, plan, axis_params, scalars, joint_cmd, speed_cmd, torque_ff, z_accel_cmd, command_history)
+        _encoders(t, eps, x, axis_faults, axis_params, encoder)
         if n == 0:
             for i in range(N):
                 for k in range(3):
-                    qprev[i, k] = qm[i, k]
+                    encoder_prev[i, k] = encoder[i, k]
         # --- contact forces, internal force, pose error, cup margins
-        contact_forces(x, v, R, G, borig, rho, normal, pp, sc, mode, f, Pi)
+        contact_forces(x, v, R, G, base_origin, rho, cup_normal, positioner_params, scalars, cup_released, f, Pi)
         fint = _internal_force(R, f, B, FM)
         pose = _pose_error(tp, Ts, x, R, rho, plan)
-        _update_cup_minima(FM, normal, cup, mode, fm, nrm, cupi, cupmin)
+        _update_cup_minima(FM, cup_normal, cup_limits, cup_released, fm, nrm, cup_one, cup_min)
         # --- supervisor
-        worst, wi, wk = _following_errors(jc, qm, maxerr)
-        if fint > ev[E_MAXINT]:
-            ev[E_MAXINT] = fint
-            ev[E_MAXINT_T] = t
-        if pose > ev[E_MAXPOSE]:
-            ev[E_MAXPOSE] = pose
-        if state == RUN:
-            trig = _trip(t, eps, worst, wi, wk, fint, vac_t, sup, ev)
+        worst, wi, wk = _following_errors(joint_cmd, encoder, max_error)
+        if fint > events[EV_MAX_INTERNAL_FORCE]:
+            events[EV_MAX_INTERNAL_FORCE] = fint
+            events[EV_MAX_INTERNAL_FORCE_AT] = t
+        if pose > events[EV_MAX_POSE_ERROR]:
+            events[EV_MAX_POSE_ERROR] = pose
+        if state == STATE_RUN:
+            trig = _trip(t, eps, worst, wi, wk, fint, vac_t, supervisor, events)
             if trig != REASON_NONE:
-                state = STOPPING
+                state = STATE_STOPPING
                 t_det = t
-                ev[E_REASON] = trig
+                events[EV_REASON] = trig
         # --- drives
-        ev[E_SAT] += _drives(n, t, Ts, eps, ff, ax, fax, hist, braked, jc, vc, tc, qm, qprev, integ, tau)
+        events[EV_SATURATED] += _drives(n, t, Ts, eps, ff, axis_params, axis_faults, command_history, braked, joint_cmd, speed_cmd, torque_ff, encoder, encoder_prev, integrator, tau)
         # --- standstill
-        if state == STOPPING and r == 0.0 and t_stop == np.inf:
-            still = _at_standstill(v, N, sup[U_VSTAND])
+        if state == STATE_STOPPING and r == 0.0 and t_stop == np.inf:
+            still = _at_standstill(v, N, supervisor[SUP_STANDSTILL_SPEED])
             # at the latest stop_time after the ramp ended (2 stop_time after detection) the
             # power goes anyway: drives that still fight each other (a jammed axis) creep
-            timeout = (not estopped) and t >= t_det + 2.0 * sup[U_STOPT] - eps
+            timeout = (not estopped) and t >= t_det + 2.0 * supervisor[SUP_STOP_TIME] - eps
             if timeout and not still:
-                ev[E_TIMEOUT] = 1.0
+                events[EV_TIMED_OUT] = 1.0
             if still or timeout:
                 # stop category 1: at standstill the drives are switched off and the brakes hold
-                state = STOPPED
+                state = STATE_STOPPED
                 t_stop = t
                 _lock_all(braked, locked, v)
                 refine_until = t + REFINE_TIME
         # --- record
         if record:
-            _record(n, qm, jc, tau, f, fint, pose, state, tp, x, R, rec_ax, rec_f, rec_s)
+            _record(n, encoder, joint_cmd, tau, f, fint, pose, state, tp, x, R, rec_axes, rec_force, rec_scalars)
         for i in range(N):
             for k in range(3):
-                qprev[i, k] = qm[i, k]
+                encoder_prev[i, k] = encoder[i, k]
         # --- path time for the next tick
-        rn, rdn = _path_rate(state, estopped, t, Ts, t_det, sup[U_STOPT])
+        rn, rdn = _path_rate(state, estopped, t, Ts, t_det, supervisor[SUP_STOP_TIME])
         tp += 0.5 * (r + rn) * Ts
         r = rn
         rd = rdn
         # --- integrate the plant over the servo period
-        ns = nsub * REFINE_FACTOR if t < refine_until else nsub
+        ns = substeps * REFINE_FACTOR if t < refine_until else substeps
         hs = Ts / ns
         for s in range(ns):
-            ros2_step(x, v, R, hs, tau, azc, locked, ax, pp, G, borig, rho, normal, Iw, Iinv, gvec, sc, mode)
+            ros2_step(x, v, R, hs, tau, z_accel_cmd, locked, axis_params, positioner_params, G, base_origin, rho, cup_normal, inertia, inertia_inv, gravity, scalars, cup_released)
         if not _is_finite(x, v):
-            ev[E_BAD] = t + Ts
+            events[EV_DIVERGED_AT] = t + Ts
             if record:
-                _blank_records(n + 1, n_ticks, rec_ax, rec_f, rec_s)
+                _blank_records(n + 1, n_ticks, rec_axes, rec_force, rec_scalars)
             break
-    ev[E_DET] = t_det
-    ev[E_STOP] = t_stop
+    events[EV_DETECTED_AT] = t_det
+    events[EV_STOPPED_AT] = t_stop

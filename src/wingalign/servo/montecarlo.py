@@ -17,7 +17,7 @@ import numpy as np
 
 from wingalign.servo import kernel as K
 from wingalign.servo.axes import ServoError
-from wingalign.servo.inputs import build_inputs
+from wingalign.servo.inputs import KERNEL_INPUTS, build_inputs
 from wingalign.servo.supervisor import REASONS
 
 __all__ = ["MonteCarlo", "monte_carlo"]
@@ -111,20 +111,20 @@ def monte_carlo(
     base = build_inputs(cell, faults, seed=seed, **options)
     M = int(runs)
     fk, offset = _draw(M, cell.n, seed, gain_spread, friction_spread, offset_spread)
-    maxerr, cupmin, ev = _run_parallel(base, *_perturbed_tables(base, fk, offset), workers=workers, progress=progress)
-    bad = ev[:, K.E_BAD] > 0
+    max_error, cup_min, events = _run_parallel(base, _perturbed_tables(base, fk, offset), workers=workers, progress=progress)
+    bad = events[:, K.EV_DIVERGED_AT] > 0
     if bad.any():
         raise RuntimeError(f"monte_carlo: {int(bad.sum())} of {M} runs diverged (first: run {int(np.flatnonzero(bad)[0])})")
-    settings = {"seed": seed, "gain_spread": gain_spread, "offset_spread_m": offset_spread, "friction_spread": friction_spread, "faults": [f.spec for f in base.faults], "period_s": base.period, "substeps": base.nsub, "duration_s": (base.n_ticks - 1) * base.period}
+    settings = {"seed": seed, "gain_spread": gain_spread, "offset_spread_m": offset_spread, "friction_spread": friction_spread, "faults": [f.spec for f in base.faults], "period_s": base.period, "substeps": base.substeps, "duration_s": (base.n_ticks - 1) * base.period}
     return MonteCarlo(
         factors=fk,
         offset=offset,
-        max_following_error=maxerr,
-        max_internal_force=ev[:, K.E_MAXINT],
-        detected_at=np.where(np.isfinite(ev[:, K.E_DET]), ev[:, K.E_DET], np.nan),
-        stopped_at=np.where(np.isfinite(ev[:, K.E_STOP]), ev[:, K.E_STOP], np.nan),
-        reason=ev[:, K.E_REASON].astype(int),
-        cup_min=cupmin,
+        max_following_error=max_error,
+        max_internal_force=events[:, K.EV_MAX_INTERNAL_FORCE],
+        detected_at=np.where(np.isfinite(events[:, K.EV_DETECTED_AT]), events[:, K.EV_DETECTED_AT], np.nan),
+        stopped_at=np.where(np.isfinite(events[:, K.EV_STOPPED_AT]), events[:, K.EV_STOPPED_AT], np.nan),
+        reason=events[:, K.EV_REASON].astype(int),
+        cup_min=cup_min,
         settings=settings,
         cell=cell,
     )
@@ -148,40 +148,43 @@ def _draw(M: int, N: int, seed: int, gain_spread: float, friction_spread: float,
 
 
 def _perturbed_tables(base, fk, offset):
-    """Per-run copies of the kernel's ``ax``, ``fax`` and ``integ0`` with the draws applied:
-    (M, N, 3, NAX), (M, N, 3, NFA), (M, N, 3). An encoder offset adds to a faulty one."""
+    """Per-run copies of the kernel's ``axis_params``, ``axis_faults`` and ``integrator0``
+    with the draws applied: (M, N, 3, AXIS_SLOTS), (M, N, 3, FAULT_SLOTS), (M, N, 3). An
+    encoder offset adds to a faulty one."""
     M = offset.shape[0]
-    axb = np.repeat(base.ax[None], M, axis=0)
-    axb[..., K.A_KP] *= fk["kp"]
-    axb[..., K.A_KV] *= fk["kv"]
-    axb[..., K.A_KI] *= fk["ki"]
-    axb[..., K.A_MU] *= fk["friction"]
-    faxb = np.repeat(base.fax[None], M, axis=0)
-    has_off = np.isfinite(faxb[..., K.F_OFF_T])
-    faxb[..., K.F_OFF_V] = np.where(has_off, faxb[..., K.F_OFF_V] + offset, offset)
-    faxb[..., K.F_OFF_T] = np.where(has_off, faxb[..., K.F_OFF_T], 0.0)
-    integ0b = np.repeat(base.integ0[None], M, axis=0)
-    return axb, faxb, integ0b
+    axis_params = np.repeat(base.axis_params[None], M, axis=0)
+    axis_params[..., K.AXIS_KP] *= fk["kp"]
+    axis_params[..., K.AXIS_KV] *= fk["kv"]
+    axis_params[..., K.AXIS_KI] *= fk["ki"]
+    axis_params[..., K.AXIS_FRICTION] *= fk["friction"]
+    axis_faults = np.repeat(base.axis_faults[None], M, axis=0)
+    has_offset = np.isfinite(axis_faults[..., K.FAULT_OFFSET_AT])
+    axis_faults[..., K.FAULT_OFFSET] = np.where(has_offset, axis_faults[..., K.FAULT_OFFSET] + offset, offset)
+    axis_faults[..., K.FAULT_OFFSET_AT] = np.where(has_offset, axis_faults[..., K.FAULT_OFFSET_AT], 0.0)
+    integrator0 = np.repeat(base.integrator0[None], M, axis=0)
+    return {"axis_params": axis_params, "axis_faults": axis_faults, "integrator0": integrator0}
 
 
-def _run_parallel(base, axb, faxb, integ0b, *, workers, progress):
-    """Run the kernel once per row of the tables on a thread pool, without records.
+def _run_parallel(base, per_run, *, workers, progress):
+    """Run the kernel once per run on a thread pool, without records; per_run: kernel
+    inputs by name (:data:`~wingalign.servo.inputs.KERNEL_INPUTS`), each with a leading
+    run axis (M, ...), that replace those of ``base``.
 
-    Returns maxerr (M, N, 3) m, cupmin (M, N, 3) N, ev (M, NEV)."""
-    M, N = axb.shape[0], base.cell.n
-    maxerr = np.zeros((M, N, 3))
-    cupmin = np.zeros((M, N, 3))
-    ev = np.zeros((M, K.NEV))
+    Returns max_error (M, N, 3) m, cup_min (M, N, MARGIN_SLOTS) N, events (M, EV_SLOTS)."""
+    M = next(iter(per_run.values())).shape[0]
+    N = base.cell.n
+    max_error = np.zeros((M, N, 3))
+    cup_min = np.zeros((M, N, K.MARGIN_SLOTS))
+    events = np.zeros((M, K.EV_SLOTS))
     if workers is None:
         workers = max(1, os.cpu_count() or 1)
-    args = base.kernel_args()
-    d_ax, d_f, d_s = np.empty((1, N, 3, 3)), np.empty((1, N, 3)), np.empty((1, K.NRS))
+    shared = dict(zip(KERNEL_INPUTS, base.kernel_args()))
+    unused_axes, unused_force, unused_scalars = np.empty((1, N, 3, K.AXIS_REC_SLOTS)), np.empty((1, N, 3)), np.empty((1, K.REC_SLOTS))
 
     def one(m):
-        a = list(args)
-        a[0], a[13], a[18] = axb[m], faxb[m], integ0b[m]
+        args = {**shared, **{name: table[m] for name, table in per_run.items()}}
         # the kernel releases the GIL (nogil): the threads run in parallel
-        K.simulate_kernel(*a, base.nsub, base.n_ticks, False, d_ax, d_f, d_s, maxerr[m], cupmin[m], ev[m])
+        K.simulate_kernel(*(args[name] for name in KERNEL_INPUTS), base.substeps, base.n_ticks, False, unused_axes, unused_force, unused_scalars, max_error[m], cup_min[m], events[m])
         return m
 
     if progress is not None:
@@ -192,4 +195,4 @@ def _run_parallel(base, axb, faxb, integ0b, *, workers, progress):
             done += 1
             if progress is not None:
                 progress(done, M)
-    return maxerr, cupmin, ev
+    return max_error, cup_min, events

@@ -18,29 +18,29 @@ from wingalign.core.rotations import rotvec_to_matrix, skew
 __all__ = ["contact_forces_ref", "accelerations_ref", "stiff_jacobian_ref", "ros2_step_ref", "drive_ref", "simulate_ref"]
 
 
-def contact_forces_ref(inp, x, v, R, mode):
+def contact_forces_ref(inp, x, v, R, cup_released):
     """f (N, 3) on the wing in {F}, N, and projectors Pi (N, 3, 3)."""
     N = inp.cell.n
     o = 3 * N
     j, jd = x[:o].reshape(N, 3), v[:o].reshape(N, 3)
     Xc, Vc, w = x[o : o + 3], v[o : o + 3], v[o + 3 : o + 6]
-    e = inp.borig + np.einsum("nij,nj->ni", inp.G, j)
-    ed = np.einsum("nij,nj->ni", inp.G, jd)
-    Rr = inp.rho @ R.T
+    e = inp.base_origin + np.einsum("nij,nj->ni", inp.base_rotation, j)
+    ed = np.einsum("nij,nj->ni", inp.base_rotation, jd)
+    Rr = inp.attach_offset @ R.T
     p = Xc + Rr
     pd = Vc + np.cross(R @ w, Rr)
-    fs = inp.sc[K.S_K] * (e - p) + inp.sc[K.S_C] * (ed - pd)
+    fs = inp.scalars[K.SCALAR_CONTACT_STIFFNESS] * (e - p) + inp.scalars[K.SCALAR_CONTACT_DAMPING] * (ed - pd)
     f = fs.copy()
     Pi = np.broadcast_to(np.eye(3), (N, 3, 3)).copy()
-    for i in np.flatnonzero(mode):
-        n = R @ inp.normal[i]
+    for i in np.flatnonzero(cup_released):
+        n = R @ inp.cup_normal[i]
         fn = fs[i] @ n
         if fn <= 0:
             f[i] = 0.0
             Pi[i] = 0.0
             continue
         ft = fs[i] - fn * n
-        cap = inp.pp[i, K.P_MUCUP] * fn
+        cap = inp.positioner_params[i, K.POS_CUP_FRICTION] * fn
         nt = np.linalg.norm(ft)
         if nt > cap:
             ft = ft * (cap / nt if nt > 0 else 0.0)
@@ -49,28 +49,28 @@ def contact_forces_ref(inp, x, v, R, mode):
     return f, Pi
 
 
-def accelerations_ref(inp, x, v, R, tau, azc, locked, mode):
+def accelerations_ref(inp, x, v, R, tau, z_accel_cmd, locked, cup_released):
     """(acc (nv,), f (N, 3), Pi (N, 3, 3), friction slopes (N, 3))."""
     N = inp.cell.n
     o = 3 * N
-    ax, pp, sc = inp.ax, inp.pp, inp.sc
-    f, Pi = contact_forces_ref(inp, x, v, R, mode)
-    h = np.einsum("nji,nj->ni", inp.G, f)
-    g0, vs = sc[K.S_G0], sc[K.S_VS]
-    Nl = np.stack([np.abs(pp[:, K.P_M123] * g0 + h[:, 2] + pp[:, K.P_M3] * azc), np.abs(pp[:, K.P_M23] * g0 + h[:, 2] + pp[:, K.P_M3] * azc), np.hypot(h[:, 0], h[:, 1])], axis=1)
+    axis, positioner, scalars = inp.axis_params, inp.positioner_params, inp.scalars
+    f, Pi = contact_forces_ref(inp, x, v, R, cup_released)
+    h = np.einsum("nji,nj->ni", inp.base_rotation, f)
+    g0, vs = scalars[K.SCALAR_GRAVITY], scalars[K.SCALAR_FRICTION_SPEED]
+    Nl = np.stack([np.abs(positioner[:, K.POS_MASS_ON_X] * g0 + h[:, 2] + positioner[:, K.POS_MASS_ON_Z] * z_accel_cmd), np.abs(positioner[:, K.POS_MASS_ON_Y] * g0 + h[:, 2] + positioner[:, K.POS_MASS_ON_Z] * z_accel_cmd), np.hypot(h[:, 0], h[:, 1])], axis=1)
     jd = v[:o].reshape(N, 3)
     th = np.tanh(jd / vs)
-    fr = ax[..., K.A_MU] * Nl * th + ax[..., K.A_VISC] * jd
-    frd = ax[..., K.A_MU] * Nl * (1 - th**2) / vs + ax[..., K.A_VISC]
-    a_ax = ax[..., K.A_MINV] * (tau / ax[..., K.A_KS] - h - ax[..., K.A_GRAV] - fr)
+    fr = axis[..., K.AXIS_FRICTION] * Nl * th + axis[..., K.AXIS_VISCOUS] * jd
+    frd = axis[..., K.AXIS_FRICTION] * Nl * (1 - th**2) / vs + axis[..., K.AXIS_VISCOUS]
+    a_ax = axis[..., K.AXIS_INV_MASS] * (tau / axis[..., K.AXIS_SCREW] - h - axis[..., K.AXIS_WEIGHT] - fr)
     a_ax = np.where(locked, 0.0, a_ax)
     frd = np.where(locked, 0.0, frd)
     acc = np.empty(o + 6)
     acc[:o] = a_ax.ravel()
-    acc[o : o + 3] = inp.gvec + f.sum(0) / sc[K.S_MB]
+    acc[o : o + 3] = inp.gravity + f.sum(0) / scalars[K.SCALAR_WING_MASS]
     w = v[o + 3 :]
-    mom = np.cross(inp.rho, f @ R).sum(0) - np.cross(w, inp.Iw @ w)
-    acc[o + 3 :] = inp.Iinv @ mom
+    mom = np.cross(inp.attach_offset, f @ R).sum(0) - np.cross(w, inp.wing_inertia @ w)
+    acc[o + 3 :] = inp.wing_inertia_inv @ mom
     return acc, f, Pi, frd
 
 
@@ -92,18 +92,18 @@ def stiff_jacobian_ref(inp, R, Pi, frd, locked):
     E = np.zeros((N, 3, nv))
     L = np.zeros((N, nv, 3))
     for i in range(N):
-        E[i, :, 3 * i : 3 * i + 3] = inp.G[i]
+        E[i, :, 3 * i : 3 * i + 3] = inp.base_rotation[i]
         E[i, :, o : o + 3] = -np.eye(3)
-        E[i, :, o + 3 :] = R @ skew(inp.rho[i])
-        L[i, 3 * i : 3 * i + 3] = -inp.ax[i, :, K.A_MINV][:, None] * inp.G[i].T
-        L[i, o : o + 3] = np.eye(3) / inp.sc[K.S_MB]
-        L[i, o + 3 :] = inp.Iinv @ skew(inp.rho[i]) @ R.T
+        E[i, :, o + 3 :] = R @ skew(inp.attach_offset[i])
+        L[i, 3 * i : 3 * i + 3] = -inp.axis_params[i, :, K.AXIS_INV_MASS][:, None] * inp.base_rotation[i].T
+        L[i, o : o + 3] = np.eye(3) / inp.scalars[K.SCALAR_WING_MASS]
+        L[i, o + 3 :] = inp.wing_inertia_inv @ skew(inp.attach_offset[i]) @ R.T
     lock = locked.ravel().astype(bool)
     L[:, :o][:, lock] = 0.0
     LPE = np.einsum("nva,nab,nbw->vw", L, Pi, E)
-    Ax = inp.sc[K.S_K] * LPE
-    Av = inp.sc[K.S_C] * LPE
-    Av[:o, :o] -= np.diag((inp.ax[..., K.A_MINV] * frd).ravel())
+    Ax = inp.scalars[K.SCALAR_CONTACT_STIFFNESS] * LPE
+    Av = inp.scalars[K.SCALAR_CONTACT_DAMPING] * LPE
+    Av[:o, :o] -= np.diag((inp.axis_params[..., K.AXIS_INV_MASS] * frd).ravel())
     A = np.zeros((2 * nv, 2 * nv))
     A[:nv, nv:] = np.eye(nv)
     A[np.flatnonzero(lock), nv + np.flatnonzero(lock)] = 0.0
@@ -112,14 +112,14 @@ def stiff_jacobian_ref(inp, R, Pi, frd, locked):
     return A
 
 
-def ros2_step_ref(inp, x, v, R, h, tau, azc, locked, mode):
+def ros2_step_ref(inp, x, v, R, h, tau, z_accel_cmd, locked, cup_released):
     """One ROS2 step; returns new (x, v, R)."""
     nv = x.size
     o = nv - 6
     gam = K.GAMMA
 
     def F(xx, vv, RR):
-        acc, f, Pi, frd = accelerations_ref(inp, xx, vv, RR, tau, azc, locked, mode)
+        acc, f, Pi, frd = accelerations_ref(inp, xx, vv, RR, tau, z_accel_cmd, locked, cup_released)
         return np.concatenate([position_rates_ref(xx, vv, locked), acc]), Pi, frd
 
     F0, Pi, frd = F(x, v, R)
@@ -137,14 +137,14 @@ def ros2_step_ref(inp, x, v, R, h, tau, azc, locked, mode):
     return xn, vn, Rn
 
 
-def drive_ref(jr, vr, tr, qm, vm, integ, ff, kp, kv, ki, ks, tmax, Ts):
-    """Vector form of the drive law (arrays (N, 3)); returns tau, integ, saturated."""
-    ev = ff * vr + kp * (jr - qm) - vm
-    tau = ks * (kv * ev + integ + ff * tr / ks)
+def drive_ref(jr, vr, tr, encoder, vm, integrator, ff, kp, kv, ki, ks, tmax, Ts):
+    """Vector form of the drive law (arrays (N, 3)); returns tau, integrator, saturated."""
+    ev = ff * vr + kp * (jr - encoder) - vm
+    tau = ks * (kv * ev + integrator + ff * tr / ks)
     sat = np.abs(tau) > tmax
     tau = np.clip(tau, -tmax, tmax)
-    integ = np.where(~sat | (ev * tau < 0), integ + ki * ev * Ts, integ)
-    return tau, integ, sat
+    integrator = np.where(~sat | (ev * tau < 0), integrator + ki * ev * Ts, integrator)
+    return tau, integrator, sat
 
 
 def _interp(plan, tp, Ts):
@@ -169,56 +169,56 @@ def simulate_ref(inp, n_ticks: int):
     o = 3 * N
     Ts = inp.period
     refine_until = -1.0
-    ax, fax, sup = inp.ax, inp.fax, inp.sup
-    vs = inp.sc[K.S_VS]
-    x, v, R = inp.x0.copy(), np.zeros(o + 6), inp.R0.copy()
-    integ = inp.integ0.copy()
+    axis, faults, supervisor = inp.axis_params, inp.axis_faults, inp.supervisor
+    vs = inp.scalars[K.SCALAR_FRICTION_SPEED]
+    x, v, R = inp.position0.copy(), np.zeros(o + 6), inp.rotation0.copy()
+    integrator = inp.integrator0.copy()
     locked = np.zeros((N, 3), dtype=bool)
-    mode = np.zeros(N, dtype=bool)
-    qprev = None
+    cup_released = np.zeros(N, dtype=bool)
+    encoder_prev = None
     hist = []
     out = {k: [] for k in ("q", "err", "tau", "f", "internal", "R", "Xc")}
-    ks = ax[..., K.A_KS]
+    ks = axis[..., K.AXIS_SCREW]
     eps = 1e-9 * Ts
     for n in range(n_ticks):
         t = n * Ts
-        newly = (~locked) & (t >= fax[..., K.F_STALL_T] - eps)
+        newly = (~locked) & (t >= faults[..., K.FAULT_STALL_AT] - eps)
         locked |= newly
         v[:o][newly.ravel()] = 0.0
-        released = (~mode) & (t >= inp.frel - eps)
-        mode |= released
-        starts = ((fax[..., K.F_OFF_T] - eps <= t) & (t < fax[..., K.F_OFF_T] + Ts - eps)) | ((fax[..., K.F_LAG_T] - eps <= t) & (t < fax[..., K.F_LAG_T] + Ts - eps))
-        if newly.any() or released.any() or starts.any():
+        newly_released = (~cup_released) & (t >= inp.release_at - eps)
+        cup_released |= newly_released
+        starts = ((faults[..., K.FAULT_OFFSET_AT] - eps <= t) & (t < faults[..., K.FAULT_OFFSET_AT] + Ts - eps)) | ((faults[..., K.FAULT_LAG_AT] - eps <= t) & (t < faults[..., K.FAULT_LAG_AT] + Ts - eps))
+        if newly.any() or newly_released.any() or starts.any():
             refine_until = t + K.REFINE_TIME
         P = _interp(inp.plan, t, Ts)  # (N, 3, NPL); no stop: plan time = t
-        jc, vc, ac = P[..., K.L_J], P[..., K.L_V], P[..., K.L_A]
-        tc = P[..., K.L_TNF] + ks * ax[..., K.A_VISC] * vc + P[..., K.L_TFR] * np.tanh(np.abs(vc) / vs)
-        azc = ac[:, 2]
+        jc, vc, ac = P[..., K.PLAN_JOINT], P[..., K.PLAN_SPEED], P[..., K.PLAN_ACCELERATION]
+        tc = P[..., K.PLAN_TORQUE_NO_FRICTION] + ks * axis[..., K.AXIS_VISCOUS] * vc + P[..., K.PLAN_TORQUE_FRICTION] * np.tanh(np.abs(vc) / vs)
+        z_accel_cmd = ac[:, 2]
         hist.append((jc, vc, tc))
-        off = np.where(t >= fax[..., K.F_OFF_T] - eps, fax[..., K.F_OFF_V], 0.0)
-        res = ax[..., K.A_ENC]
-        qm = res * np.floor((x[:o].reshape(N, 3) + off) / res + 0.5)
-        if qprev is None:
-            qprev = qm
-        vm = (qm - qprev) / Ts
-        f, _ = contact_forces_ref(inp, x, v, R, mode)
+        off = np.where(t >= faults[..., K.FAULT_OFFSET_AT] - eps, faults[..., K.FAULT_OFFSET], 0.0)
+        res = axis[..., K.AXIS_ENCODER]
+        encoder = res * np.floor((x[:o].reshape(N, 3) + off) / res + 0.5)
+        if encoder_prev is None:
+            encoder_prev = encoder
+        vm = (encoder - encoder_prev) / Ts
+        f, _ = contact_forces_ref(inp, x, v, R, cup_released)
         FM = (f @ R).ravel()
         jr, vr, tr = jc.copy(), vc.copy(), tc.copy()
-        lag = t >= fax[..., K.F_LAG_T] - eps
+        lag = t >= faults[..., K.FAULT_LAG_AT] - eps
         for i, k in zip(*np.nonzero(lag)):
-            kl = max(0, int(math.floor(fax[i, k, K.F_LAG_T] / Ts + 0.5)))
-            m = min(n, max(kl, n - int(fax[i, k, K.F_LAG_N])))
+            kl = max(0, int(math.floor(faults[i, k, K.FAULT_LAG_AT] / Ts + 0.5)))
+            m = min(n, max(kl, n - int(faults[i, k, K.FAULT_LAG_TICKS])))
             jr[i, k], vr[i, k], tr[i, k] = hist[m][0][i, k], hist[m][1][i, k], hist[m][2][i, k]
-        tau, integ, _ = drive_ref(jr, vr, tr, qm, vm, integ, sup[K.U_FF], ax[..., K.A_KP], ax[..., K.A_KV], ax[..., K.A_KI], ks, ax[..., K.A_TMAX], Ts)
-        out["q"].append(qm)
-        out["err"].append(jc - qm)
+        tau, integrator, _ = drive_ref(jr, vr, tr, encoder, vm, integrator, supervisor[K.SUP_FEEDFORWARD], axis[..., K.AXIS_KP], axis[..., K.AXIS_KV], axis[..., K.AXIS_KI], ks, axis[..., K.AXIS_MAX_TORQUE], Ts)
+        out["q"].append(encoder)
+        out["err"].append(jc - encoder)
         out["tau"].append(tau)
         out["f"].append(f)
-        out["internal"].append(np.linalg.norm(FM @ inp.B))
+        out["internal"].append(np.linalg.norm(FM @ inp.null_space))
         out["R"].append(R.copy())
         out["Xc"].append(x[o : o + 3].copy())
-        qprev = qm
-        ns = inp.nsub * K.REFINE_FACTOR if t < refine_until else inp.nsub
+        encoder_prev = encoder
+        ns = inp.substeps * K.REFINE_FACTOR if t < refine_until else inp.substeps
         for _ in range(ns):
-            x, v, R = ros2_step_ref(inp, x, v, R, Ts / ns, tau, azc, locked, mode)
+            x, v, R = ros2_step_ref(inp, x, v, R, Ts / ns, tau, z_accel_cmd, locked, cup_released)
     return {k: np.array(val) for k, val in out.items()}

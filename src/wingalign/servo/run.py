@@ -104,7 +104,7 @@ def _summary_settings(run: ServoRun) -> dict:
         "duration_s": float(run.t[-1]),
         "period_s": inp.period,
         "rows": int(len(run.t)),
-        "integrator": f"ROS2 Rosenbrock-W (L-stable, order 2), {inp.nsub} steps per servo period, stiff contact/friction part linearly implicit, rotation on SO(3) by the exponential map",
+        "integrator": f"ROS2 Rosenbrock-W (L-stable, order 2), {inp.substeps} steps per servo period, stiff contact/friction part linearly implicit, rotation on SO(3) by the exponential map",
         "feedforward": bool(inp.options["feedforward"]),
         "supervisor": bool(inp.options["supervisor"]),
         "bandwidth_Hz": cell.servo.bandwidth,
@@ -173,47 +173,46 @@ def _summary_stop(run: ServoRun) -> dict:
 def run_inputs(inp: ServoInputs, *, record: bool = True) -> ServoRun:
     """Run the kernel on prepared inputs and shape a :class:`ServoRun`."""
     N, T = inp.cell.n, inp.n_ticks
-    shape_T = T if record else 1
-    rec_ax = np.full((shape_T, N, 3, 3), np.nan)
-    rec_f = np.full((shape_T, N, 3), np.nan)
-    rec_s = np.full((shape_T, K.NRS), np.nan)
-    maxerr = np.zeros((N, 3))
-    cupmin = np.zeros((N, 3))
-    ev = np.zeros(K.NEV)
-    K.simulate_kernel(*inp.kernel_args(), inp.nsub, T, record, rec_ax, rec_f, rec_s, maxerr, cupmin, ev)
-    return _shape_run(inp, rec_ax, rec_f, rec_s, maxerr, cupmin, ev)
+    rows = T if record else 1
+    rec_axes = np.full((rows, N, 3, K.AXIS_REC_SLOTS), np.nan)
+    rec_force = np.full((rows, N, 3), np.nan)
+    rec_scalars = np.full((rows, K.REC_SLOTS), np.nan)
+    max_error = np.zeros((N, 3))
+    cup_min = np.zeros((N, K.MARGIN_SLOTS))
+    events = np.zeros(K.EV_SLOTS)
+    K.simulate_kernel(*inp.kernel_args(), inp.substeps, T, record, rec_axes, rec_force, rec_scalars, max_error, cup_min, events)
+    return _shape_run(inp, rec_axes, rec_force, rec_scalars, max_error, cup_min, events)
 
 
-def _shape_run(inp, rec_ax, rec_f, rec_s, maxerr, cupmin, ev) -> ServoRun:
+def _shape_run(inp, rec_axes, rec_force, rec_scalars, max_error, cup_min, events) -> ServoRun:
     """The kernel's records as a :class:`ServoRun`; RuntimeError if the run diverged."""
     cell = inp.cell
-    T = rec_ax.shape[0]
+    T = rec_axes.shape[0]
     t = np.arange(T) * inp.period
-    R = rec_s[:, K.R_R : K.R_R + 9].reshape(T, 3, 3)
-    f = rec_f
-    FM = np.einsum("tji,tnj->tni", R, f)
-    events = decode_events(inp, ev)
-    if events["diverged_at"] is not None:
-        raise RuntimeError(f"servo simulation diverged at t = {events['diverged_at']:g} s (non-finite state); reduce the servo period or gains, or add substeps")
-    cup = cup_report(cell, t, FM, inp.frel)
+    R = rec_scalars[:, K.REC_WING_ROTATION : K.REC_WING_ROTATION + 9].reshape(T, 3, 3)
+    FM = np.einsum("tji,tnj->tni", R, rec_force)
+    decoded = decode_events(inp, events)
+    if decoded["diverged_at"] is not None:
+        raise RuntimeError(f"servo simulation diverged at t = {decoded['diverged_at']:g} s (non-finite state); reduce the servo period or gains, or add substeps")
+    cup = cup_report(cell, t, FM, inp.release_at)
     return ServoRun(
         cell=cell,
         t=t,
-        joint_measured=rec_ax[..., 0],
-        following_error=rec_ax[..., 1],
-        torque=rec_ax[..., 2],
-        contact_force=f,
+        joint_measured=rec_axes[..., K.AXIS_REC_ENCODER],
+        following_error=rec_axes[..., K.AXIS_REC_FOLLOWING_ERROR],
+        torque=rec_axes[..., K.AXIS_REC_TORQUE],
+        contact_force=rec_force,
         contact_force_wing=FM,
-        internal_force=rec_s[:, K.R_INT],
-        pose_error=rec_s[:, K.R_POSE],
-        state=rec_s[:, K.R_STATE].astype(int),
-        wing_com=rec_s[:, K.R_X : K.R_X + 3],
+        internal_force=rec_scalars[:, K.REC_INTERNAL_FORCE],
+        pose_error=rec_scalars[:, K.REC_POSE_ERROR],
+        state=rec_scalars[:, K.REC_STATE].astype(int),
+        wing_com=rec_scalars[:, K.REC_WING_COM : K.REC_WING_COM + 3],
         wing_rotation=R,
-        path_time=rec_s[:, K.R_TAU_P],
-        events=events,
+        path_time=rec_scalars[:, K.REC_PATH_TIME],
+        events=decoded,
         cup=cup,
         inputs=inp,
-        stats={"saturated": int(ev[K.E_SAT]), "maxerr": maxerr, "cupmin": cupmin, "max_internal": float(ev[K.E_MAXINT])},
+        stats={"saturated": int(events[K.EV_SATURATED]), "maxerr": max_error, "cupmin": cup_min, "max_internal": float(events[K.EV_MAX_INTERNAL_FORCE])},
     )
 
 
@@ -252,11 +251,12 @@ def step_response(cell, axis: str = "P1.x", step: float = 1e-3, duration: float 
 def _hold_still_then_step(inp: ServoInputs, cell, i: int, k: int, step: float, feedforward: bool) -> None:
     """Rewrite the plan of ``inp`` in place: every axis at rest (z holding its rod's
     weight), axis (i, k) commanded ``step`` m from the second tick."""
-    pl = inp.plan
-    pl[..., K.L_V] = 0.0
-    pl[..., K.L_A] = 0.0
-    pl[..., K.L_TFR] = 0.0
-    pl[..., K.L_TNF] = 0.0
-    pl[:, :, 2, K.L_TNF] = (cell.masses[:, 2] * cell.gravity * inp.ax[:, 2, K.A_KS])[None]  # the rod's own weight
-    pl[1:, i, k, K.L_J] += step
-    inp.integ0[:] = 0.0 if feedforward else pl[0, ..., K.L_TNF] / inp.ax[..., K.A_KS]
+    plan = inp.plan
+    screw = inp.axis_params[..., K.AXIS_SCREW]
+    plan[..., K.PLAN_SPEED] = 0.0
+    plan[..., K.PLAN_ACCELERATION] = 0.0
+    plan[..., K.PLAN_TORQUE_FRICTION] = 0.0
+    plan[..., K.PLAN_TORQUE_NO_FRICTION] = 0.0
+    plan[:, :, 2, K.PLAN_TORQUE_NO_FRICTION] = (cell.masses[:, 2] * cell.gravity * screw[:, 2])[None]  # the rod's own weight
+    plan[1:, i, k, K.PLAN_JOINT] += step
+    inp.integrator0[:] = 0.0 if feedforward else plan[0, ..., K.PLAN_TORQUE_NO_FRICTION] / screw

@@ -26,20 +26,20 @@ STANDSTILL_SPEED = 1e-5
 
 
 def supervisor_settings(servo, *, supervisor: bool, vacuum_delay: float, standstill_speed: float, feedforward: bool, estop_at: float) -> np.ndarray:
-    """The kernel's ``sup`` (NSUP,) from the cell's servo settings.
+    """The kernel's ``supervisor`` (SUP_SLOTS,) from the cell's servo settings.
 
     supervisor: False disables the limit checks (infinite limits). estop_at: time of the
     e-stop, s (inf: none).
     """
-    sup = np.zeros(K.NSUP)
-    sup[K.U_MAXERR] = servo.max_following_error if supervisor else np.inf
-    sup[K.U_MAXINT] = servo.max_internal_force if supervisor else np.inf
-    sup[K.U_STOPT] = servo.stop_time
-    sup[K.U_VACDELAY] = vacuum_delay if supervisor else np.inf
-    sup[K.U_VSTAND] = standstill_speed
-    sup[K.U_FF] = 1.0 if feedforward else 0.0
-    sup[K.U_ESTOP_T] = estop_at
-    return sup
+    params = np.zeros(K.SUP_SLOTS)
+    params[K.SUP_MAX_FOLLOWING_ERROR] = servo.max_following_error if supervisor else np.inf
+    params[K.SUP_MAX_INTERNAL_FORCE] = servo.max_internal_force if supervisor else np.inf
+    params[K.SUP_STOP_TIME] = servo.stop_time
+    params[K.SUP_VACUUM_DELAY] = vacuum_delay if supervisor else np.inf
+    params[K.SUP_STANDSTILL_SPEED] = standstill_speed
+    params[K.SUP_FEEDFORWARD] = 1.0 if feedforward else 0.0
+    params[K.SUP_ESTOP_AT] = estop_at
+    return params
 
 
 def time_or_none(v):
@@ -47,28 +47,28 @@ def time_or_none(v):
     return None if v is None or not np.isfinite(v) else float(v)
 
 
-def decode_events(inp, ev) -> dict:
-    """The kernel's ``ev`` (NEV,) as a dict: fault_at, detected_at, stopped_at (s or None),
+def decode_events(inp, events) -> dict:
+    """The kernel's ``events`` (EV_SLOTS,) as a dict: fault_at, detected_at, stopped_at (s or None),
     reason (of :data:`REASONS`), reason_target (axis, positioner or "cell"), diverged_at,
     stopped_by ("standstill", "timeout", "brakes" or None)."""
     names = inp.cell.names
     starts = [f.at for f in inp.faults]
-    reason = REASONS[int(ev[K.E_REASON])] if np.isfinite(ev[K.E_REASON]) else None
+    reason = REASONS[int(events[K.EV_REASON])] if np.isfinite(events[K.EV_REASON]) else None
     target = None
     if reason == "following_error":
-        target = f"{names[int(ev[K.E_REASON_I])]}.{'xyz'[int(ev[K.E_REASON_K])]}"
+        target = f"{names[int(events[K.EV_REASON_POSITIONER])]}.{'xyz'[int(events[K.EV_REASON_AXIS])]}"
     elif reason == "vacuum_lost":
-        target = names[int(ev[K.E_REASON_I])]
+        target = names[int(events[K.EV_REASON_POSITIONER])]
     elif reason in ("internal_force", "estop"):
         target = "cell"
     return {
         "fault_at": (min(starts) if starts else None),
-        "detected_at": time_or_none(ev[K.E_DET]),
-        "stopped_at": time_or_none(ev[K.E_STOP]),
+        "detected_at": time_or_none(events[K.EV_DETECTED_AT]),
+        "stopped_at": time_or_none(events[K.EV_STOPPED_AT]),
         "reason": reason,
         "reason_target": target,
-        "diverged_at": (float(ev[K.E_BAD]) if ev[K.E_BAD] > 0 else None),
-        "stopped_by": (None if not np.isfinite(ev[K.E_STOP]) else ("timeout" if ev[K.E_TIMEOUT] > 0 else ("brakes" if reason == "estop" else "standstill"))),
+        "diverged_at": (float(events[K.EV_DIVERGED_AT]) if events[K.EV_DIVERGED_AT] > 0 else None),
+        "stopped_by": (None if not np.isfinite(events[K.EV_STOPPED_AT]) else ("timeout" if events[K.EV_TIMED_OUT] > 0 else ("brakes" if reason == "estop" else "standstill"))),
     }
 
 
