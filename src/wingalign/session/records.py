@@ -1,0 +1,293 @@
+"""The session records database: open (and migrate), store files, verify.
+
+``open_records(url_or_path)`` opens a SQLite file (a plain path, made if missing) or any
+SQLAlchemy URL (``postgresql+psycopg://user@host/db`` works through the same models; only
+SQLite is tested), applies the packaged Alembic migrations up to the newest (no
+alembic.ini needed), and returns :class:`Records`.
+
+SQLite is opened in WAL mode with ``synchronous=FULL`` and foreign keys on: a committed
+step survives ``kill -9`` (and a power cut), readers never block the writer, and several
+processes can write one file (SQLite serialises the writes; each waits up to
+``busy_timeout`` seconds for its turn).
+
+Files (the raw tracker files, the Parquet feedback of executions) live in the folder
+``<database stem>-files/`` next to the database and are referenced by their path relative
+to the database's folder and their SHA-256. A file is written to a temporary name,
+flushed to disk and renamed before its row is committed: a referenced file is always
+complete (a crash can leave an unreferenced file behind, never a referenced half file).
+"""
+from __future__ import annotations
+
+import contextlib
+import hashlib
+import os
+import socket
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+from sqlalchemy import create_engine, event, select
+from sqlalchemy.engine import make_url
+from sqlalchemy.orm import sessionmaker
+
+from wingalign.model.errors import InputError
+from wingalign.session.models import *  # noqa: F401,F403 - the models are part of this module's API
+from wingalign.session.models import Base, File, Session, utcnow
+
+__all__ = ["Records", "RecordsError", "open_records", "sha256_file", "is_alive", "MIGRATIONS", "head_revision",
+           "upgrade", "effective_outcome"]
+
+#: the packaged Alembic script location
+MIGRATIONS = "wingalign.session:migrations"
+
+
+class RecordsError(InputError):
+    """A database that cannot be opened or used (the command line exits 2)."""
+
+
+def sha256_file(path) -> str:
+    """Hex SHA-256 of a file's bytes."""
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for chunk in iter(lambda: fh.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()
+
+
+def is_alive(pid: int | None, host: str | None) -> bool:
+    """Whether process ``pid`` runs on this host (a process of another host is taken as alive)."""
+    if pid is None:
+        return False
+    if host and host != socket.gethostname():
+        return True
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
+def effective_outcome(s: Session) -> str:
+    """A session's outcome as shown: "running" whose owner process is gone is "interrupted"."""
+    if s.outcome == "running" and not is_alive(s.owner_pid, s.owner_host):
+        return "interrupted"
+    return s.outcome
+
+
+def _alembic_config(connection):
+    from alembic.config import Config
+
+    cfg = Config()
+    cfg.set_main_option("script_location", MIGRATIONS)
+    cfg.attributes["connection"] = connection
+    return cfg
+
+
+def head_revision() -> str:
+    """The newest migration's revision id."""
+    from alembic.script import ScriptDirectory
+
+    from alembic.config import Config
+
+    cfg = Config()
+    cfg.set_main_option("script_location", MIGRATIONS)
+    return ScriptDirectory.from_config(cfg).get_current_head()
+
+
+def upgrade(engine, revision: str = "head") -> None:
+    """Apply the packaged migrations to ``engine`` up to ``revision``."""
+    from alembic import command
+
+    with engine.begin() as conn:
+        command.upgrade(_alembic_config(conn), revision)
+
+
+@contextlib.contextmanager
+def _migration_lock(db_path: Path | None):
+    """An exclusive lock (a ``.lock`` file beside a SQLite database) while migrating, so two
+    processes opening a new database at once do not both create it."""
+    if db_path is None:
+        yield
+        return
+    import fcntl
+
+    with open(db_path.with_name(db_path.name + ".lock"), "a+") as fh:
+        fcntl.flock(fh, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(fh, fcntl.LOCK_UN)
+
+
+def _sqlite_pragmas(dbapi_conn, _record):
+    cur = dbapi_conn.cursor()
+    cur.execute("PRAGMA journal_mode=WAL")
+    cur.execute("PRAGMA synchronous=FULL")
+    cur.execute("PRAGMA foreign_keys=ON")
+    cur.close()
+
+
+def _engine_for(url_or_path, busy_timeout: float):
+    """(engine, database path or None) for a path or a URL."""
+    text = str(url_or_path)
+    if "://" in text:
+        url = make_url(text)
+        db = Path(url.database) if url.get_backend_name() == "sqlite" and url.database not in (None, "", ":memory:") else None
+    else:
+        db = Path(text)
+        url = make_url("sqlite://").set(database=str(db))
+    if url.get_backend_name() == "sqlite":
+        if db is not None:
+            if db.exists() and db.is_dir():
+                raise RecordsError(f"--db {text}: is a folder, not a database file")
+            if not db.parent.exists():
+                raise RecordsError(f"--db {text}: the folder {db.parent} does not exist")
+        engine = create_engine(url, connect_args={"timeout": busy_timeout})
+        event.listen(engine, "connect", _sqlite_pragmas)
+    else:
+        engine = create_engine(url, pool_pre_ping=True)
+    return engine, db
+
+
+@dataclass
+class Records:
+    """An open records database.
+
+    engine: the SQLAlchemy engine; session(): a new ORM session (``with rec.session() as
+    s, s.begin(): ...`` commits at the end of the block); path: the SQLite file (None for
+    another database); files_dir: the folder of the referenced files.
+    """
+
+    engine: object
+    factory: sessionmaker
+    path: Path | None
+    files_dir: Path
+    url: str
+
+    def session(self):
+        """A new ORM session (expire_on_commit off: objects stay readable after commit)."""
+        return self.factory()
+
+    def close(self) -> None:
+        self.engine.dispose()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    # -- files ---------------------------------------------------------------------
+
+    def _base(self) -> Path:
+        return self.path.parent if self.path is not None else self.files_dir.parent
+
+    def resolve(self, rel: str) -> Path:
+        """The absolute path of a referenced file (its path is relative to the database's folder)."""
+        return self._base() / rel
+
+    def store_bytes(self, s, data: bytes, name: str, *, kind: str, session_id: int | None) -> File:
+        """Write ``data`` as a new file under files_dir (temporary name, fsync, rename) and
+        add its :class:`File` row to ORM session ``s`` (committed by the caller)."""
+        folder = self.files_dir / (f"session-{session_id}" if session_id is not None else "shared")
+        folder.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(prefix=".tmp-", dir=folder)
+        try:
+            with os.fdopen(fd, "wb") as fh:
+                fh.write(data)
+                fh.flush()
+                os.fsync(fh.fileno())
+            dest = _free_name(folder, name)
+            os.replace(tmp, dest)
+        except BaseException:
+            with contextlib.suppress(FileNotFoundError):
+                os.unlink(tmp)
+            raise
+        _fsync_dir(folder)
+        row = File(session_id=session_id, kind=kind, path=os.path.relpath(dest, self._base()),
+                   sha256=hashlib.sha256(data).hexdigest(), size=len(data), created_at=utcnow())
+        s.add(row)
+        s.flush()
+        return row
+
+    def verify(self, session_id: int | None = None) -> list[dict]:
+        """Check every referenced file (of one session, or all): exists and matches its
+        SHA-256. Returns [{"id", "path", "kind", "session_id", "ok", "problem"}]."""
+        out = []
+        with self.session() as s:
+            q = select(File).order_by(File.id)
+            if session_id is not None:
+                q = q.where(File.session_id == session_id)
+            for f in s.scalars(q):
+                p = self.resolve(f.path)
+                problem = None
+                if not p.is_file():
+                    problem = "missing"
+                elif p.stat().st_size != f.size or sha256_file(p) != f.sha256:
+                    problem = "SHA-256 differs (the file was changed)"
+                out.append({"id": f.id, "path": str(p), "kind": f.kind, "session_id": f.session_id, "ok": problem is None,
+                            "problem": problem})
+        return out
+
+
+def _free_name(folder: Path, name: str) -> Path:
+    dest = folder / name
+    stem, suffix, i = dest.stem, dest.suffix, 1
+    while dest.exists():
+        dest = folder / f"{stem}-{i}{suffix}"
+        i += 1
+    return dest
+
+
+def _fsync_dir(folder: Path) -> None:
+    with contextlib.suppress(OSError):
+        fd = os.open(folder, os.O_RDONLY)
+        try:
+            os.fsync(fd)
+        finally:
+            os.close(fd)
+
+
+def open_records(url_or_path, *, migrate: bool = True, busy_timeout: float = 60.0) -> Records:
+    """Open (create) the records database and bring its schema to the newest migration.
+
+    url_or_path: a file path (SQLite) or an SQLAlchemy URL. busy_timeout: s a writer waits
+    for another's transaction (SQLite). Raises RecordsError for a file that is not a
+    database or a schema newer than this version knows.
+    """
+    from sqlalchemy.exc import DatabaseError
+
+    engine, db = _engine_for(url_or_path, busy_timeout)
+    try:
+        if migrate:
+            with _migration_lock(db):
+                _check_not_newer(engine, url_or_path)
+                upgrade(engine)
+    except DatabaseError as exc:
+        engine.dispose()
+        raise RecordsError(f"--db {url_or_path}: not a wingalign records database ({exc.orig})") from None
+    files_dir = (db.with_name(db.stem + "-files") if db is not None else Path.cwd() / "wingalign-files")
+    return Records(engine=engine, factory=sessionmaker(engine, expire_on_commit=False), path=db, files_dir=files_dir,
+                   url=str(url_or_path))
+
+
+def _check_not_newer(engine, where) -> None:
+    """RecordsError if the database carries a revision this version does not know."""
+    from alembic.runtime.migration import MigrationContext
+    from alembic.script import ScriptDirectory
+    from alembic.config import Config
+
+    with engine.connect() as conn:
+        current = MigrationContext.configure(conn).get_current_heads()
+    cfg = Config()
+    cfg.set_main_option("script_location", MIGRATIONS)
+    known = {r.revision for r in ScriptDirectory.from_config(cfg).walk_revisions()}
+    unknown = [r for r in current if r not in known]
+    if unknown:
+        raise RecordsError(f"--db {where}: made by a newer wingalign (schema revision {', '.join(unknown)}); upgrade wingalign")
+
+
+# keep Base importable from here (tests compare the migrated schema with it)
+metadata = Base.metadata
