@@ -11,3 +11,24 @@ from hypothesis import settings
 settings.register_profile("ci", derandomize=True, print_blob=True)
 if os.environ.get("CI"):
     settings.load_profile("ci")
+
+
+import pytest  # noqa: E402
+
+
+@pytest.fixture(scope="session")
+def limits_cell():
+    """The paper's cell with realistic limits and cups (cells/paper-2009-limits.toml)."""
+    from paths import REPO
+
+    from wingalign.model.cell import load_cell
+
+    return load_cell(REPO / "cells" / "paper-2009-limits.toml")
+
+
+@pytest.fixture(scope="session")
+def limits_program(limits_cell):
+    """The set-point program of that cell's move (wingalign.execute.program)."""
+    from wingalign.execute.program import SetpointProgram
+
+    return SetpointProgram.from_cell(limits_cell)

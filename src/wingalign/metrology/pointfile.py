@@ -29,7 +29,7 @@ from wingalign.model.errors import InputError
 from wingalign.metrology.fit import MAX_CONDITION, collinearity_message, condition_number, sigma_to_cov
 from wingalign.model.units import UnitError, to_si
 
-__all__ = ["PointFileError", "PointSet", "PointPairs", "JointRows", "read_points", "pair_points", "read_joint_rows", "length_unit", "FORMAT_HELP"]
+__all__ = ["PointFileError", "PointSet", "PointPairs", "JointRows", "read_points", "write_points", "pair_points", "read_joint_rows", "length_unit", "FORMAT_HELP"]
 
 FORMAT_HELP = "expected a header line name,x,y,z with optional sigma or sx,sy,sz"
 _ALLOWED = ("name", "x", "y", "z", "sigma", "sx", "sy", "sz")
@@ -190,6 +190,33 @@ def read_points(path, unit: str = "mm") -> PointSet:
         source=str(p),
         unit=unit,
     )
+
+
+def write_points(path, points: PointSet, unit: str = "mm", *, comment: str | None = None) -> Path:
+    """Write ``points`` as a point file that :func:`read_points` reads back (same ``unit``).
+
+    Columns ``name,x,y,z`` and, when the set has sigmas, ``sx,sy,sz`` (1-sigma per axis);
+    numbers with 17 significant digits (a round trip is exact to the unit conversion).
+    comment: optional text written as ``#`` lines first. Names with a comma, a quote or a
+    leading ``#`` are quoted (CSV rules); an empty or space-padded name or one with a line
+    break is refused (PointFileError).
+    Returns the path written.
+    """
+    scale = length_unit(unit)
+    p = Path(path)
+    lines = [f"# {line}" for line in (comment or "").splitlines()]
+    sig = points.sigma
+    lines.append("name,x,y,z" + (",sx,sy,sz" if sig is not None else ""))
+    for k, nm in enumerate(points.names):
+        nm = str(nm)
+        if not nm.strip() or nm != nm.strip() or "\n" in nm or "\r" in nm:
+            raise PointFileError(f"{p}: point name {nm!r} cannot be written (empty, padded with spaces or with a line break)")
+        if nm.startswith("#") or any(c in nm for c in ',"'):  # a leading # would read as a comment
+            nm = '"' + nm.replace('"', '""') + '"'
+        vals = list(points.xyz[k]) + (list(sig[k]) if sig is not None else [])
+        lines.append(",".join([nm] + [f"{v / scale:.17g}" for v in vals]))
+    p.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    return p
 
 
 def pair_points(nominal: PointSet, measured: PointSet, *, allow_missing: bool = False,

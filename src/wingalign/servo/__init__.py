@@ -13,7 +13,10 @@ def __getattr__(name: str):
     if name.startswith("__") or name == "api":
         raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
     import importlib
+    import importlib.util
 
+    if importlib.util.find_spec(f"{__name__}.{name}") is not None:  # a submodule (from wingalign.servo import kernel)
+        return importlib.import_module(f"{__name__}.{name}")
     api = importlib.import_module("wingalign.servo.api")
     try:
         value = getattr(api, name)

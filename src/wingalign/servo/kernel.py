@@ -935,6 +935,21 @@ def _is_finite(x, v):
     return ok
 
 
+# ``step_state`` (STEP_SLOTS,): the scalars of the servo loop kept between calls of
+# advance_kernel (the arrays of its state are arguments of their own)
+STEP_NEXT_TICK = 0  # index of the next tick to run
+STEP_STATE = 1  # supervisor state code (STATE_*)
+STEP_PATH_TIME = 2  # plan time of the next command, s
+STEP_PATH_RATE = 3  # rate r of the path time (1 as planned, 0 stopped)
+STEP_PATH_RATE_SLOPE = 4  # dr/dt, 1/s
+STEP_DETECTED_AT = 5  # the stop began (supervisor trip or commanded), s (inf: not yet)
+STEP_STOPPED_AT = 6  # standstill reached, s (inf: not yet)
+STEP_ESTOPPED = 7  # 1 after an e-stop
+STEP_VACUUM_LOST_AT = 8  # first cup release, s (inf: none)
+STEP_REFINE_UNTIL = 9  # finer integration steps until then, s
+STEP_SLOTS = 10
+
+
 @njit(cache=True, nogil=True)
 def simulate_kernel(axis_params, positioner_params, G, base_origin, rho, cup_normal, inertia, inertia_inv, gravity, scalars, cup_limits, B, plan, axis_faults, release_at, supervisor, position0, rotation0, integrator0, substeps, n_ticks, record, rec_axes, rec_force, rec_scalars, max_error, cup_min, events):
     """Run the servo loop for n_ticks servo periods (rows t = 0, Ts, ..., (n_ticks - 1) Ts).
@@ -957,11 +972,12 @@ def simulate_kernel(axis_params, positioner_params, G, base_origin, rho, cup_nor
     contact forces on the wing in {F}, N, rec_scalars (T, REC_SLOTS). Always: max_error
     (N, 3) peak |following error|, m; cup_min (N, MARGIN_SLOTS) least cup margins, N (NaN:
     unchecked); events (EV_SLOTS,).
+
+    The loop itself is :func:`advance_kernel`, run here from the initial state (at rest)
+    over every tick in one call.
     """
     N = G.shape[0]
     nv = 3 * N + 6
-    Ts = scalars[SCALAR_PERIOD]
-    # plant state: x = [j (3N), Xc, xi], v = [j', Xc', omega], R; drive integrators
     x = position0.copy()
     v = np.zeros(nv)
     R = rotation0.copy()
@@ -971,12 +987,57 @@ def simulate_kernel(axis_params, positioner_params, G, base_origin, rho, cup_nor
     cup_released = np.zeros(N, dtype=np.int64)
     tau = np.zeros((N, 3))
     z_accel_cmd = np.zeros(N)
-    encoder = np.empty((N, 3))
     encoder_prev = np.empty((N, 3))
+    command_history = np.empty((n_ticks, N, 3, HIST_SLOTS))  # CNC commands (j, v, tau_ff) for lagging drives
+    step_state = np.empty(STEP_SLOTS)
+    initial_step_state(step_state)
+    _reset_outputs(events, max_error, cup_min)
+    n_next = advance_kernel(axis_params, positioner_params, G, base_origin, rho, cup_normal, inertia, inertia_inv, gravity, scalars, cup_limits, B, plan,
+                            axis_faults, release_at, supervisor, substeps, n_ticks, record, rec_axes, rec_force, rec_scalars, max_error, cup_min, events,
+                            x, v, R, integrator, locked, braked, cup_released, tau, z_accel_cmd, encoder_prev, command_history, step_state)
+    if record and n_next < n_ticks:  # diverged: the rows after it are NaN
+        _blank_records(n_next, n_ticks, rec_axes, rec_force, rec_scalars)
+
+
+@njit(cache=True)
+def initial_step_state(step_state):
+    """step_state (STEP_SLOTS,) of a loop that has not started: tick 0, running, path time 0
+    at rate 1, nothing detected, stopped, e-stopped, released or refined."""
+    step_state[STEP_NEXT_TICK] = 0.0
+    step_state[STEP_STATE] = STATE_RUN
+    step_state[STEP_PATH_TIME] = 0.0
+    step_state[STEP_PATH_RATE] = 1.0
+    step_state[STEP_PATH_RATE_SLOPE] = 0.0
+    step_state[STEP_DETECTED_AT] = np.inf
+    step_state[STEP_STOPPED_AT] = np.inf
+    step_state[STEP_ESTOPPED] = 0.0
+    step_state[STEP_VACUUM_LOST_AT] = np.inf
+    step_state[STEP_REFINE_UNTIL] = -1.0
+
+
+@njit(cache=True, nogil=True)
+def advance_kernel(axis_params, positioner_params, G, base_origin, rho, cup_normal, inertia, inertia_inv, gravity, scalars, cup_limits, B, plan,
+                   axis_faults, release_at, supervisor, substeps, n_end, record, rec_axes, rec_force, rec_scalars, max_error, cup_min, events,
+                   x, v, R, integrator, locked, braked, cup_released, tau, z_accel_cmd, encoder_prev, command_history, step_state):
+    """Run ticks step_state[STEP_NEXT_TICK] .. n_end - 1 of the servo loop; returns the next tick.
+
+    The inputs and outputs are those of :func:`simulate_kernel` (the records and the
+    events are written at the global tick index, so successive calls fill them as one
+    call would). The loop's state is read on entry and written back on exit: x, v (nv,)
+    the plant's positions and velocities, R (3, 3), integrator (N, 3) N, locked, braked
+    (N, 3) and cup_released (N,) 0/1 int64, tau (N, 3) N m, z_accel_cmd (N,) m/s^2,
+    encoder_prev (N, 3) m, command_history (n_ticks, N, 3, HIST_SLOTS), step_state
+    (STEP_SLOTS,). Between calls a caller may command a controlled stop: step_state
+    STATE_STOPPING with STEP_DETECTED_AT the next tick's time (the path then decelerates
+    as after a supervisor trip, with EV_REASON left as it was). Stops early (returning the
+    tick after it) if the state stops being finite.
+    """
+    N = G.shape[0]
+    Ts = scalars[SCALAR_PERIOD]
+    encoder = np.empty((N, 3))
     joint_cmd = np.empty((N, 3))
     speed_cmd = np.empty((N, 3))
     torque_ff = np.empty((N, 3))
-    command_history = np.empty((n_ticks, N, 3, HIST_SLOTS))  # CNC commands (j, v, tau_ff) for lagging drives
     f = np.empty((N, 3))
     Pi = np.empty((N, 3, 3))
     FM = np.empty(3 * N)
@@ -984,20 +1045,21 @@ def simulate_kernel(axis_params, positioner_params, G, base_origin, rho, cup_nor
     nrm = np.empty(3)
     cup_one = np.empty(CUP_SLOTS)
     # supervisor and path state: the path time tp advances at the rate r (changing at rd)
-    state = STATE_RUN
-    tp = 0.0
-    r = 1.0
-    rd = 0.0
-    t_det = np.inf
-    t_stop = np.inf
+    n0 = int(step_state[STEP_NEXT_TICK])
+    state = int(step_state[STEP_STATE])
+    tp = step_state[STEP_PATH_TIME]
+    r = step_state[STEP_PATH_RATE]
+    rd = step_state[STEP_PATH_RATE_SLOPE]
+    t_det = step_state[STEP_DETECTED_AT]
+    t_stop = step_state[STEP_STOPPED_AT]
+    estopped = step_state[STEP_ESTOPPED] > 0.0
+    vac_t = step_state[STEP_VACUUM_LOST_AT]
+    refine_until = step_state[STEP_REFINE_UNTIL]  # finer steps until then, after a jump of the plant (lock, release)
     estop_t = supervisor[SUP_ESTOP_AT]
-    estopped = False
-    vac_t = np.inf
     ff = supervisor[SUP_FEEDFORWARD]
-    _reset_outputs(events, max_error, cup_min)
     eps = 1e-9 * Ts
-    refine_until = -1.0  # finer steps until then, after a jump of the plant (lock, release)
-    for n in range(n_ticks):
+    n_next = n_end
+    for n in range(n0, n_end):
         t = n * Ts
         # --- faults that start now
         refine_until, vac_t = _start_faults(t, Ts, eps, axis_faults, release_at, locked, v, cup_released, refine_until, vac_t, events)
@@ -1071,8 +1133,18 @@ def simulate_kernel(axis_params, positioner_params, G, base_origin, rho, cup_nor
             ros2_step(x, v, R, hs, tau, z_accel_cmd, locked, axis_params, positioner_params, G, base_origin, rho, cup_normal, inertia, inertia_inv, gravity, scalars, cup_released)
         if not _is_finite(x, v):
             events[EV_DIVERGED_AT] = t + Ts
-            if record:
-                _blank_records(n + 1, n_ticks, rec_axes, rec_force, rec_scalars)
+            n_next = n + 1
             break
+    step_state[STEP_NEXT_TICK] = n_next
+    step_state[STEP_STATE] = state
+    step_state[STEP_PATH_TIME] = tp
+    step_state[STEP_PATH_RATE] = r
+    step_state[STEP_PATH_RATE_SLOPE] = rd
+    step_state[STEP_DETECTED_AT] = t_det
+    step_state[STEP_STOPPED_AT] = t_stop
+    step_state[STEP_ESTOPPED] = 1.0 if estopped else 0.0
+    step_state[STEP_VACUUM_LOST_AT] = vac_t
+    step_state[STEP_REFINE_UNTIL] = refine_until
     events[EV_DETECTED_AT] = t_det
     events[EV_STOPPED_AT] = t_stop
+    return n_next
