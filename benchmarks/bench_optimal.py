@@ -60,7 +60,7 @@ def main(argv=None):
         for rate in (100.0, 1000.0):
             n = cell.move.samples if rate == cell.move.rate else int(round(cell.move.duration * rate)) + 1
             t_full, run = best(lambda: simulate_optimal(cell, rate), args.repeat)
-            sol = run.extra["optimal"]
+            sol = run.optimal
             active = int((sol.lam > 1e-12).any(axis=1).sum())
             rows = [("simulate_optimal (all stages)", t_full, None)]
             t_build, qp = best(lambda: programs(cell, rate), args.repeat)

@@ -112,7 +112,7 @@ def test_paper_case_1khz_matches_numpy(paper, parallel):
     k = kernel.run_kernel(paper, 1000.0, parallel=parallel)
     assert k.joint.shape == (20001, 3, 3)
     assert_runs_agree(k, ref)
-    assert k.extra["engine"] == "numba" and k.extra["friction"] is True
+    assert k.engine == "numba" and k.friction is True
 
 
 @pytest.mark.parametrize("path", ["euler313", "geodesic"])
@@ -213,9 +213,9 @@ def test_random_cells_match_numpy(case):
 
 def test_simulate_uses_kernel_by_default(paper):
     run = simulate(paper)
-    assert run.extra["engine"] == "numba"
+    assert run.engine == "numba"
     ref = simulate(paper, engine="numpy")
-    assert "engine" not in ref.extra or ref.extra["engine"] != "numba"
+    assert ref.engine != "numba"
     assert_runs_agree(run, ref)
 
 

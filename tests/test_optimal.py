@@ -86,7 +86,7 @@ def tight_run():
 
 
 def test_equality_kkt_and_limits_on_the_tight_cell(tight_run):
-    run, sol = tight_run, tight_run.extra["optimal"]
+    run, sol = tight_run, tight_run.optimal
     assert sol.ok and sol.counts() == {"SOLVED": len(run.t)}
     W = dynamics.wrench_matrix(run.cell)
     WF = run.contact_force_wing.reshape(len(run.t), -1) @ W.T
@@ -110,7 +110,7 @@ def active_cell():
 def test_kkt_with_active_cup_limits():
     c = active_cell()
     run = simulate_optimal(c, 20.0)
-    sol = run.extra["optimal"]
+    sol = run.optimal
     assert sol.ok
     active = (sol.lam > 1e-12).sum(axis=1)
     assert (active > 0).sum() > 200  # P3 at its friction limit for most of the move
@@ -241,7 +241,7 @@ def test_simulate_optimal_raises_naming_time_and_limits():
     with pytest.raises(InfeasibleMove, match=r"first at t = 0 s \(INFEASIBLE: P\d no_slip short by"):
         simulate_optimal(c)
     run = simulate_optimal(c, on_infeasible="nan")
-    bad = run.extra["optimal"].status != QPStatus.SOLVED
+    bad = run.optimal.status != QPStatus.SOLVED
     assert bad.any() and np.isnan(run.torque[bad]).all() and np.isfinite(run.torque[~bad]).all()
     res = check_run(run)
     assert not res.feasible and res.infeasible_samples == bad.sum()
@@ -257,7 +257,7 @@ def test_rod_friction_limits_hold_exactly():
     c = parse_cell(d)
     assert np.abs(simulate_numpy(c).force[..., 2]).max() > 2637
     run = simulate_optimal(c)
-    sol = run.extra["optimal"]
+    sol = run.optimal
     assert sol.ok and sol.passes > 1 and (sol.lam > 1e-12).any(axis=1).sum() > 50
     # the run's axial forces come from actuators.py with the exact |h_xy|: the limit holds on them
     assert np.abs(run.force[..., 2]).max() <= 2636 * (1 + 1e-12)
@@ -325,7 +325,7 @@ def test_four_positioners_yawed_bases():
         p["max_force"] = ["800 N", "800 N", "4000 N"]
     c = parse_cell(d)
     run = simulate_optimal(c)
-    sol = run.extra["optimal"]
+    sol = run.optimal
     assert sol.ok and sol.z.shape[1] == 6
     W = dynamics.wrench_matrix(c)
     np.testing.assert_allclose(run.contact_force_wing.reshape(len(run.t), -1) @ W.T, run.wrench, atol=1e-9 * np.abs(run.wrench).max())

@@ -19,9 +19,11 @@ from __future__ import annotations
 
 from wingalign.model.cell import Cell, CellError, load_cell
 from wingalign.model.errors import InputError
-from wingalign.core.simulate import Run, simulate
+from wingalign.core.run import Run
+from wingalign.core.simulate import simulate
+import wingalign.check  # noqa: E402,F401  registers the "optimal" distribution of simulate()
 
-__version__ = "0.1.0"
+from wingalign._version import __version__  # noqa: E402
 
 __all__ = ["Cell", "CellError", "InputError", "Run", "load_cell", "simulate", "simulate_many", "__version__"]
 

@@ -1,6 +1,6 @@
 """Check a planned move against the cell's limits, before the wing moves.
 
-``check_run(run)`` evaluates a :class:`~wingalign.core.simulate.Run` against every limit the
+``check_run(run)`` evaluates a :class:`~wingalign.core.run.Run` against every limit the
 cell sets (any limit may be missing: it is then *unchecked*, and listed so):
 
 per axis (positioner i, axis x/y/z)
@@ -167,7 +167,7 @@ def _forces_for_check(run):
     """Contact forces, axial forces and torques to check: the run's, except at infeasible
     optimal samples, where the relaxed (least-violating) forces stand in."""
     F, Fa, tau = run.contact_force_wing, run.force, run.torque
-    sol = run.extra.get("optimal") if run.extra else None
+    sol = run.optimal
     if sol is None:
         return F, Fa, tau
     bad = np.isnan(F).any(axis=(1, 2)) & np.isfinite(sol.relaxed).all(axis=(1, 2))
@@ -176,7 +176,7 @@ def _forces_for_check(run):
     F, Fa, tau = F.copy(), Fa.copy(), tau.copy()
     R = run.motion.R[bad]
     h = kinematics.to_joint(run.cell, np.einsum("tij,tnj->tni", R, sol.relaxed[bad]), vector=True)
-    fric = run.extra.get("friction", True)
+    fric = run.friction
     Fa[bad] = actuators.axis_forces(run.cell, h, run.velocity[bad], run.acceleration[bad], friction=fric)
     tau[bad] = actuators.motor_torques(run.cell, Fa[bad], run.acceleration[bad])
     F[bad] = sol.relaxed[bad]
@@ -195,8 +195,8 @@ def _run_at(run, times):
     cell, mv = run.cell, run.cell.move
     ts, inv = np.unique(np.clip(times, 0.0, mv.duration), return_inverse=True)
     motion = trajectory.plan(mv.start, mv.target, mv.duration, ts, path=mv.path)
-    fric = run.extra.get("friction", True)
-    sol = run.extra.get("optimal")
+    fric = run.friction
+    sol = run.optimal
     if run.distribution == "optimal" and sol is not None:
         from wingalign.check.optimal import run_optimal
 
@@ -337,7 +337,7 @@ def _collect(run, series, refined, tau):
 
 
 def check_run(run, *, refine: bool = True) -> CheckResult:
-    """Check a :class:`~wingalign.core.simulate.Run` against the limits of ``run.cell``.
+    """Check a :class:`~wingalign.core.run.Run` against the limits of ``run.cell``.
 
     refine: search the peaks between samples on the analytic pipeline (needs the run's
     planned move; keyword only). Returns a :class:`CheckResult`.
@@ -357,7 +357,7 @@ def check_run(run, *, refine: bool = True) -> CheckResult:
     violations.sort(key=lambda d: d["margin_pct"])
     infeasible = 0
     saved = []
-    sol = run.extra.get("optimal") if run.extra else None
+    sol = run.optimal
     if run.distribution == "optimal" and sol is not None:
         from wingalign.check.optimal import QPStatus
 
@@ -402,7 +402,7 @@ def _redundancy(run, sol, best_opt):
     cell = run.cell
     F0 = sol.min_norm
     h = kinematics.to_joint(cell, np.einsum("tij,tnj->tni", run.motion.R, F0), vector=True)
-    Fa = actuators.axis_forces(cell, h, run.velocity, run.acceleration, friction=run.extra.get("friction", True))
+    Fa = actuators.axis_forces(cell, h, run.velocity, run.acceleration, friction=run.friction)
     tau = actuators.motor_torques(cell, Fa, run.acceleration)
     series = {k: v for k, v in evaluate_margins(cell, run.joint, run.velocity, run.acceleration, Fa, tau, F0).items() if k in FORCE_QUANTITIES}
     best_mn = _collect(run, series, {}, tau)

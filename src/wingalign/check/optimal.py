@@ -53,6 +53,7 @@ from enum import IntEnum
 import numpy as np
 
 from wingalign.core import actuators, distribution, dynamics, kinematics, trajectory
+from wingalign.core.simulate import register_distribution, run_from_forces
 from wingalign.model.errors import InputError
 from wingalign.core.rotations import rz
 
@@ -425,6 +426,11 @@ class OptimalForces:
         vals, cnt = np.unique(self.status, return_counts=True)
         return {QPStatus(int(v)).name: int(c) for v, c in zip(vals, cnt)}
 
+    def info(self) -> dict:
+        """How it was solved (summary.json's "optimal"): solver, cone, faces, passes, status counts."""
+        return {"solver": self.solver, "cone": self.cone, "faces": self.faces if self.cone == "pyramid" else None,
+                "passes": self.passes, "status": self.counts()}
+
 
 def _row_violation(qp, z):
     """Largest excess over the rows (and cones) of z (T, nz): (T,) N; NaN z gives NaN."""
@@ -657,10 +663,8 @@ def run_optimal(cell, motion, *, friction: bool = True, faces: int = 16, cone: s
 
     on_infeasible: "raise" (:class:`InfeasibleMove`, naming the first infeasible time and
     the conflicting limits) or "nan" (NaN forces and torques at those samples).
-    Returns a :class:`~wingalign.core.simulate.Run` with ``extra["optimal"]`` the solution.
+    Returns a :class:`~wingalign.core.run.Run` with ``optimal`` the solution.
     """
-    from wingalign.core.simulate import run_from_forces
-
     if on_infeasible not in ("raise", "nan"):
         raise ValueError(f"run_optimal: on_infeasible must be 'raise' or 'nan', got {on_infeasible!r}")
     jm = kinematics.inverse_kinematics(cell, motion)
@@ -669,9 +673,7 @@ def run_optimal(cell, motion, *, friction: bool = True, faces: int = 16, cone: s
     if on_infeasible == "raise" and not sol.ok:
         raise InfeasibleMove(f"{cell.source or cell.name}: optimal distribution: {describe_infeasible(cell, motion.t, sol)}; "
                              "`wingalign check --distribution optimal` reports every limit")
-    info = {"solver": solver, "cone": cone, "faces": faces if cone == "pyramid" else None, "passes": sol.passes, "status": sol.counts()}
-    return run_from_forces(cell, motion, jm, P, sol.F, distribution_name="optimal", W=sol.qp.program.W, friction=friction,
-                           extra={"optimal": sol, "summary": {"optimal": info}})
+    return run_from_forces(cell, motion, jm, P, sol.F, distribution_name="optimal", W=sol.qp.program.W, friction=friction, optimal=sol)
 
 
 def simulate_optimal(cell, rate: float | None = None, *, friction: bool = True, faces: int = 16, cone: str = "pyramid",
@@ -682,3 +684,6 @@ def simulate_optimal(cell, rate: float | None = None, *, friction: bool = True, 
     """
     motion = trajectory.plan_move(cell.move, rate)
     return run_optimal(cell, motion, friction=friction, faces=faces, cone=cone, solver=solver, on_infeasible=on_infeasible)
+
+
+register_distribution("optimal", simulate_optimal)  # simulate(cell, distribution="optimal") calls it

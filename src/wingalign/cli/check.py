@@ -15,7 +15,7 @@ from rich.table import Table
 
 from wingalign.cli.common import CellArg, DurationOpt, PathOpt, RateOpt, app, console, fail, handles_input_errors, load_cell_arg
 from wingalign.check.limits import FORCE_QUANTITIES
-from wingalign.cli.simulate import apply_move_options
+from wingalign.cli.runs import apply_move_options
 
 __all__ = ["check_cmd", "print_check", "DISPLAY"]
 

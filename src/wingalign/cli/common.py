@@ -67,7 +67,7 @@ def is_tty() -> bool:
 
 def _version(value: bool):
     if value:
-        from wingalign import __version__
+        from wingalign._version import __version__
 
         console.print(f"wingalign {__version__}")
         raise typer.Exit(0)

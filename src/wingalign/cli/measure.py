@@ -399,7 +399,7 @@ def plan_cmd(
     from wingalign.metrology import fit as metrology
     from wingalign.metrology.pointfile import pair_points, read_points
     from wingalign.io.results import write_json
-    from wingalign.cli.simulate import apply_move_options, run_and_write
+    from wingalign.cli.runs import apply_move_options, run_and_write
 
     c = load_cell_arg(cell)
     if target_posture is not None and target is not None:

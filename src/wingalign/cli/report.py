@@ -1,8 +1,8 @@
 """``wingalign report``: simulate the cell's move and write DIR/report.html with the results.
 
 The page is written in the same atomic folder write as ``simulate``'s files (via
-:func:`~wingalign.cli.simulate.run_and_write`); ``simulate --report`` and ``plan --report``
-do the same through :func:`report_files`.
+:func:`~wingalign.cli.runs.run_and_write`); ``simulate --report`` and ``plan --report``
+do the same through :func:`~wingalign.cli.runs.report_files`.
 """
 from __future__ import annotations
 
@@ -11,40 +11,11 @@ from pathlib import Path
 from typing import Optional
 
 import typer
-from rich.progress import BarColumn, Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
 
 from wingalign.cli.common import CellArg, DistributionOpt, DurationOpt, PathOpt, RateOpt, app, console, fail, handles_input_errors, load_cell_arg
+from wingalign.cli.runs import apply_move_options, report_files, run_and_write  # noqa: F401  (report_files: re-exported)
 
 __all__ = ["report_cmd", "report_files"]
-
-_STEPS = 6  # the progress callbacks of wingalign.report.page.write_report
-
-
-def report_files(run, out, extra_files=None, **options):
-    """A callable(tmp_folder) for :func:`~wingalign.io.results.write_run`: runs ``extra_files`` first
-    (e.g. the plan's measurement.json), then writes report.html with a rich progress bar.
-
-    options: keyword options of :func:`wingalign.report.page.build_report` (frames, exaggerate...).
-    """
-
-    from wingalign.report.page import load_cell_mesh, write_report
-
-    if "mesh" not in options:
-        options["mesh"] = load_cell_mesh(run.cell)  # a bad mesh fails before anything is written
-
-    def write(tmp: Path) -> None:
-        if extra_files is not None:
-            extra_files(tmp)
-        with Progress(SpinnerColumn(), TextColumn("report: {task.description}"), BarColumn(), TimeElapsedColumn(), console=console, transient=False) as prog:
-            task = prog.add_task("starting", total=_STEPS)
-
-            def step(description: str) -> None:
-                prog.update(task, description=description, advance=1)
-
-            write_report(run, tmp, out=out, progress=step, **options)
-            prog.update(task, description="done", completed=_STEPS)
-
-    return write
 
 
 @app.command("report")
@@ -65,8 +36,6 @@ def report_cmd(
         fail(f"--frames = {frames!r}: need at least 2 frames")
     if not (math.isfinite(exaggerate) and exaggerate > 0):
         fail(f"--exaggerate = {exaggerate!r}: must be a positive factor")
-    from wingalign.cli.simulate import apply_move_options, run_and_write
-
     c = load_cell_arg(cell)
     c = apply_move_options(c, rate=rate, duration=duration, path=path)
     run_and_write(c, out, distribution=distribution, figures=figures, report=True, report_options={"frames": frames, "exaggerate": exaggerate})

@@ -87,7 +87,7 @@ def servo_cmd(
 ):
     """Simulate the move through the 3N servo drives holding the wing on stiff contacts; with faults, a supervisor, Monte Carlo."""
     from wingalign.servo import api as S
-    from wingalign.cli.simulate import apply_move_options
+    from wingalign.cli.runs import apply_move_options
 
     c = load_cell_arg(cell)
     c = apply_move_options(c, duration=duration)

@@ -20,7 +20,7 @@ per-sample loop :func:`_samples`; the ``parallel=True`` driver splits the sample
 range per thread (numba ``prange``) and runs the same loop on each. Compiled
 functions are cached on disk (``cache=True``, in ``__pycache__`` next to this file).
 
-Public functions: :func:`run_kernel` (one move, returns a :class:`~wingalign.core.simulate.Run`)
+Public functions: :func:`run_kernel` (one move, returns a :class:`~wingalign.core.run.Run`)
 and :func:`simulate_many` (many different moves at once, returns a :class:`MoveBatch`).
 """
 from __future__ import annotations
@@ -34,6 +34,7 @@ from numba import njit, prange
 
 from wingalign.core import distribution, dynamics, trajectory
 from wingalign.core.actuators import SPEED_DEADBAND
+from wingalign.core.run import Run
 from wingalign.model.errors import InputError
 from wingalign.core.rotations import euler313_to_matrix, matrix_to_rotvec
 
@@ -413,11 +414,9 @@ def run_kernel(cell, rate: float | None = None, *, friction: bool = True, parall
     quiet 2-core machine it saves about a third, but when another process holds a core
     the threaded run waits for it and is several times slower than the serial one, see
     docs/sections/performance.md).
-    Returns a :class:`~wingalign.core.simulate.Run` equal (to roundoff) to
+    Returns a :class:`~wingalign.core.run.Run` equal (to roundoff) to
     :func:`~wingalign.core.simulate.simulate_numpy`; every array is a view into one block.
     """
-    from wingalign.core.simulate import Run  # late: simulate.py imports this module (lazily, for now)
-
     move = cell.move
     r = move.rate if rate is None else float(rate)
     if not r > 0:
@@ -474,7 +473,8 @@ def run_kernel(cell, rate: float | None = None, *, friction: bool = True, parall
         wrench=v["P"],
         distribution="min-norm",
         motion=motion,
-        extra={"friction": bool(friction), "engine": "numba"},
+        friction=bool(friction),
+        engine="numba",
     )
 
 

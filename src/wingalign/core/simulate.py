@@ -5,86 +5,40 @@
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from typing import Callable
 
 import numpy as np
 
 from wingalign.core import actuators, distribution, dynamics, kinematics, trajectory
 from wingalign.core.kinematics import to_joint
+from wingalign.core.run import COLUMN_QUANTITIES, ForceSolution, Run
+from wingalign.model.cell import Cell
 
-__all__ = ["Run", "simulate", "simulate_numpy", "run_from_forces", "COLUMN_QUANTITIES"]
+__all__ = ["Run", "simulate", "simulate_numpy", "run_from_forces", "register_distribution", "distributions", "COLUMN_QUANTITIES"]
 
-#: per-axis quantities in trajectory.csv, in column order, with the Run attribute each reads
-COLUMN_QUANTITIES = (("q", "joint"), ("s", "displacement"), ("v", "velocity"), ("a", "acceleration"), ("force", "force"), ("torque", "torque"))
-
-
-@dataclass(frozen=True)
-class Run:
-    """Result of the inverse pipeline over T samples for a cell of N positioners.
-
-    t: (T,) s. U: (T, 6) posture (m, rad), Euler 313.
-    joint, displacement: (T, N, 3) m, positioner axes. velocity: (T, N, 3) m/s.
-    acceleration: (T, N, 3) m/s^2. force: (T, N, 3) axial actuator force, N.
-    torque: (T, N, 3) motor torque, N m.
-    contact_force: (T, N, 3) force of each end-effector on the wing in {F}, N.
-    contact_force_wing: (T, N, 3) the same in {M} (f_i of the paper), N.
-    internal_force: (T,) magnitude of the null-space part of the contact forces, N.
-    wrench: (T, 6) P, the required wrench in {M} about the centre of mass (N, N m).
-    distribution: "min-norm" or "optimal".
-    """
-
-    cell: object
-    t: np.ndarray
-    U: np.ndarray
-    joint: np.ndarray
-    displacement: np.ndarray
-    velocity: np.ndarray
-    acceleration: np.ndarray
-    force: np.ndarray
-    torque: np.ndarray
-    contact_force: np.ndarray
-    contact_force_wing: np.ndarray
-    internal_force: np.ndarray
-    wrench: np.ndarray
-    distribution: str = "min-norm"
-    motion: object = field(default=None, repr=False)
-    extra: dict = field(default_factory=dict, repr=False)
-
-    @property
-    def columns(self) -> list[str]:
-        """Column names of :meth:`to_table`, in the trajectory.csv order."""
-        cols = ["t", "px", "py", "pz", "phi", "theta", "psi"]
-        for name in self.cell.names:
-            for ax in "xyz":
-                cols += [f"{name}_{ax}_{suffix}" for suffix, _ in COLUMN_QUANTITIES]
-        for name in self.cell.names:
-            cols += [f"{name}_fx", f"{name}_fy", f"{name}_fz"]
-        cols.append("internal")
-        return cols
-
-    def to_table(self) -> tuple[list[str], np.ndarray]:
-        """(column names, (T, C) array) in SI, the layout of trajectory.csv."""
-        T, N = self.joint.shape[:2]
-        per_axis = np.stack([getattr(self, attr) for _, attr in COLUMN_QUANTITIES], axis=-1)  # (T, N, 3, 6)
-        data = np.concatenate(
-            [self.t[:, None], self.U, per_axis.reshape(T, -1), self.contact_force.reshape(T, -1), self.internal_force[:, None]], axis=1
-        )
-        return self.columns, data
-
-    def to_frame(self):
-        """The table as a pandas DataFrame (needs pandas installed)."""
-        try:
-            import pandas as pd
-        except ImportError as exc:  # pragma: no cover - depends on the environment
-            raise ImportError("Run.to_frame needs pandas: pip install pandas (or use Run.to_table())") from exc
-        cols, data = self.to_table()
-        return pd.DataFrame(data, columns=cols)
+#: distribution name -> callable(cell, rate, *, friction) -> Run, for the distributions
+#: other than "min-norm" (which this module computes itself). The packages above core
+#: register theirs (:mod:`wingalign.check` registers "optimal"), so core never imports them.
+_DISTRIBUTIONS: dict[str, Callable[..., Run]] = {}
 
 
-def run_from_forces(cell, motion, jm, P, F_wing, *, distribution_name="min-norm", W=None, friction=True, extra=None) -> Run:
+def register_distribution(name: str, simulate_fn: Callable[..., Run]) -> None:
+    """Make ``simulate(cell, distribution=name)`` call ``simulate_fn(cell, rate, friction=...)``."""
+    if name == "min-norm":
+        raise ValueError("register_distribution: 'min-norm' is the pipeline's own distribution")
+    _DISTRIBUTIONS[name] = simulate_fn
+
+
+def distributions() -> tuple[str, ...]:
+    """The names ``simulate`` accepts for ``distribution``."""
+    return ("min-norm", *_DISTRIBUTIONS)
+
+def run_from_forces(cell: Cell, motion: trajectory.WingMotion, jm: kinematics.JointMotion, P, F_wing, *, distribution_name="min-norm",
+                    W=None, friction=True, optimal: ForceSolution | None = None) -> Run:
     """Assemble a :class:`Run` from planned motion, joint motion and contact forces in {M}.
 
-    P: (T, 6) required wrench; F_wing: (T, N, 3) contact forces in {M}, N.
+    P: (T, 6) required wrench; F_wing: (T, N, 3) contact forces in {M}, N. optimal: the
+    distribution's solution when it is not min-norm (kept on ``Run.optimal``).
     """
     W = dynamics.wrench_matrix(cell) if W is None else W
     h_F = np.einsum("tij,tnj->tni", motion.R, F_wing)  # force on the wing in {F}
@@ -107,11 +61,13 @@ def run_from_forces(cell, motion, jm, P, F_wing, *, distribution_name="min-norm"
         wrench=P,
         distribution=distribution_name,
         motion=motion,
-        extra={"friction": bool(friction), **(extra or {})},  # checks re-evaluate with the same model
+        friction=bool(friction),  # checks re-evaluate with the same model
+        engine="numpy",
+        optimal=optimal,
     )
 
 
-def simulate_numpy(cell, rate: float | None = None, *, friction: bool = True) -> Run:
+def simulate_numpy(cell: Cell, rate: float | None = None, *, friction: bool = True) -> Run:
     """The reference pipeline in plain numpy (the oracle of the compiled kernel)."""
     motion = trajectory.plan_move(cell.move, rate)
     jm = kinematics.inverse_kinematics(cell, motion)
@@ -121,12 +77,13 @@ def simulate_numpy(cell, rate: float | None = None, *, friction: bool = True) ->
     return run_from_forces(cell, motion, jm, P, F_wing, W=W, friction=friction)
 
 
-def simulate(cell, rate: float | None = None, *, distribution: str = "min-norm", friction: bool = True, engine: str = "numba") -> Run:
+def simulate(cell: Cell, rate: float | None = None, *, distribution: str = "min-norm", friction: bool = True, engine: str = "numba") -> Run:
     """Plan the cell's move and solve inverse kinematics and dynamics at every sample.
 
     cell: a :class:`~wingalign.model.cell.Cell`. rate: samples per second, Hz (default the
-    cell's ``move.rate``). distribution: "min-norm" (the paper, F = W+ P) or "optimal"
-    (torque-minimising QP with cup limits, see :mod:`wingalign.check.optimal`).
+    cell's ``move.rate``). distribution: "min-norm" (the paper, F = W+ P) or a registered
+    one (:func:`register_distribution`): "optimal", the torque-minimising QP with cup
+    limits that :mod:`wingalign.check.optimal` registers.
     engine: for "min-norm", "numba" (the fused compiled kernel, :mod:`wingalign.core.kernel`)
     or "numpy" (the reference pipeline :func:`simulate_numpy`); equal to roundoff.
     """
@@ -138,8 +95,7 @@ def simulate(cell, rate: float | None = None, *, distribution: str = "min-norm",
 
             return run_kernel(cell, rate, friction=friction)
         return simulate_numpy(cell, rate, friction=friction)
-    if distribution == "optimal":
-        from wingalign.check.optimal import simulate_optimal
-
-        return simulate_optimal(cell, rate, friction=friction)
-    raise ValueError(f"simulate: distribution must be 'min-norm' or 'optimal', got {distribution!r}")
+    if distribution in _DISTRIBUTIONS:
+        return _DISTRIBUTIONS[distribution](cell, rate, friction=friction)
+    names = " or ".join(repr(n) for n in distributions())
+    raise ValueError(f"simulate: distribution must be {names}, got {distribution!r}")

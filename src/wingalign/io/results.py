@@ -5,7 +5,8 @@ exception the temporary folder (holding the files already in ``out`` that were n
 rewritten, plus the new ones) replaces ``out`` by renames. An interrupted or failed run
 leaves ``out`` as it was.
 
-The trajectory.csv / summary.json contract of ``simulate`` is written here.
+The trajectory.csv / summary.json contract of ``simulate`` is written here (the peaks
+themselves are :func:`wingalign.core.run.summary`, re-exported as ``summary``).
 """
 from __future__ import annotations
 
@@ -18,6 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
+from wingalign.core.run import Run, summary
 from wingalign.io.jsonplain import to_plain
 
 __all__ = ["atomic_folder", "write_csv", "write_json", "summary", "write_run"]
@@ -68,70 +70,11 @@ def write_json(path: Path, obj) -> None:
         fh.write("\n")
 
 
-def _peak(t, x):
-    """(max |x|, time of it) over the leading time axis; x: (T, ...)."""
-    a = np.abs(x)
-    k = np.argmax(a, axis=0)
-    return np.take_along_axis(a, k[None], 0)[0], t[k]
-
-
-def summary(run) -> dict:
-    """Peaks of a :class:`~wingalign.core.simulate.Run`, SI units.
-
-    Per axis: peak |force| and |torque| with their times, stroke used (max - min of the
-    joint coordinate), joint range, peak |speed| and |acceleration| with times. Per
-    positioner: peak contact-force magnitude with its time. Plus the peak internal force.
-    """
-    cell, t = run.cell, run.t
-    fpk, ft = _peak(t, run.force)
-    tpk, tt = _peak(t, run.torque)
-    vpk, vt = _peak(t, run.velocity)
-    apk, at = _peak(t, run.acceleration)
-    lo, hi = run.joint.min(0), run.joint.max(0)
-    cmag = np.linalg.norm(run.contact_force, axis=-1)
-    axes = {}
-    for i, name in enumerate(cell.names):
-        for k, ax in enumerate("xyz"):
-            axes[f"{name}.{ax}"] = {
-                "positioner": name,
-                "axis": ax,
-                "peak_force_N": fpk[i, k],
-                "peak_force_time_s": ft[i, k],
-                "peak_torque_Nm": tpk[i, k],
-                "peak_torque_time_s": tt[i, k],
-                "stroke_used_m": hi[i, k] - lo[i, k],
-                "joint_min_m": lo[i, k],
-                "joint_max_m": hi[i, k],
-                "final_displacement_m": run.displacement[-1, i, k],
-                "peak_speed_m_s": vpk[i, k],
-                "peak_speed_time_s": vt[i, k],
-                "peak_accel_m_s2": apk[i, k],
-                "peak_accel_time_s": at[i, k],
-            }
-    pos = {}
-    for i, name in enumerate(cell.names):
-        k = int(np.argmax(cmag[:, i]))
-        pos[name] = {"peak_contact_force_N": cmag[k, i], "peak_contact_force_time_s": t[k], "contact_force_t0_N": run.contact_force[0, i]}
-    ki = int(np.argmax(run.internal_force))
-    return {
-        "cell": cell.name,
-        "distribution": run.distribution,
-        "samples": len(t),
-        "duration_s": t[-1] - t[0],
-        "rate_Hz": (len(t) - 1) / (t[-1] - t[0]) if len(t) > 1 else None,
-        "start": run.U[0],
-        "target": run.U[-1],
-        "path": getattr(cell.move, "path", "euler313"),
-        "axes": axes,
-        "positioners": pos,
-        "peak_internal_force_N": run.internal_force[ki],
-        "peak_internal_force_time_s": t[ki],
-    }
-
-
-def write_run(run, out: str | Path, *, figures: bool = True, extra_files=None) -> Path:
+def write_run(run: Run, out: str | Path, *, figures: bool = True, extra_files=None, extra_summary: dict | None = None) -> Path:
     """Write trajectory.csv, summary.json and (figures=True) displacement.png, torque.png.
 
+    summary.json: :func:`~wingalign.core.run.summary` of the run, with "optimal" (how the
+    optimal distribution was solved) for an optimal run, updated by ``extra_summary``.
     extra_files: optional callable(tmp_folder) writing more files into the same atomic
     folder (e.g. a report). Returns the output folder.
     """
@@ -140,7 +83,9 @@ def write_run(run, out: str | Path, *, figures: bool = True, extra_files=None) -
         cols, data = run.to_table()
         write_csv(tmp / "trajectory.csv", cols, data)
         s = summary(run)
-        s.update(run.extra.get("summary", {}))
+        if run.optimal is not None:
+            s["optimal"] = run.optimal.info()
+        s.update(extra_summary or {})
         write_json(tmp / "summary.json", s)
         if figures:
             from wingalign.report import plots

@@ -2,5 +2,6 @@
 
 The self-contained HTML report (page), its plotly figures, wing meshes, and the static
 matplotlib plots of results folders. May import model, core, metrology, check, servo
-and io.jsonplain; nothing imports it but io (lazily, for figures) and cli.
+and io.jsonplain (never the rest of io: io draws its figures through report, so
+report <- io <- cli). Imported by io (lazily, for figures) and cli.
 """

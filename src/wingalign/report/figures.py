@@ -198,7 +198,7 @@ def _axes_points(origin, R, length):
 def scene_figure(run, *, frames: int = 100, mesh=None, exaggerate: float = 1.0, max_mesh_points: int = 250_000) -> dict:
     """The 3D view with its animation, as a plotly.js figure dict.
 
-    run: a :class:`~wingalign.core.simulate.Run`. frames: number of animation frames (the
+    run: a :class:`~wingalign.core.run.Run`. frames: number of animation frames (the
     samples are subsampled evenly, both ends kept). mesh: optional
     :class:`~wingalign.report.mesh.Mesh` of the wing in {M}, m. exaggerate: factor on the
     posture's departure from the target, for display only (1 = true motion); the joints

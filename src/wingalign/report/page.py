@@ -190,7 +190,7 @@ def provenance(cell) -> dict:
 
     import plotly
 
-    from wingalign import __version__
+    from wingalign._version import __version__
 
     epoch = os.environ.get("SOURCE_DATE_EPOCH")
     now = _dt.datetime.fromtimestamp(int(epoch), _dt.timezone.utc) if epoch and epoch.isdigit() else _dt.datetime.now(_dt.timezone.utc)
@@ -528,7 +528,7 @@ def build_report(run, *, folders=(), frames: int = 100, exaggerate: float = 1.0,
     """
     from plotly.offline import get_plotlyjs
 
-    from wingalign.io.results import summary
+    from wingalign.core.run import summary
 
     step = progress or (lambda _s: None)
     cell = run.cell

@@ -1,0 +1,107 @@
+"""What several commands share: the move options, simulate-and-write, the peaks table, the report files.
+
+Not a command. ``simulate``, ``plan``, ``report``, ``check``, ``servo`` and ``measure``
+import from here (and not from each other), so the command modules form no circle.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+from rich.progress import BarColumn, Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
+from rich.table import Table
+
+from wingalign.cli.common import console, fail
+
+__all__ = ["apply_move_options", "run_and_write", "print_peaks", "report_files", "REPORT_STEPS"]
+
+REPORT_STEPS = 6  # the progress callbacks of wingalign.report.page.write_report
+
+
+def apply_move_options(c, *, rate=None, duration=None, path=None):
+    """Override the cell's move from command-line options, checking each (exit 2)."""
+    changes = {}
+    if rate is not None:
+        if not np.isfinite(rate) or rate <= 0:
+            fail(f"--rate = {rate!r}: must be a positive number of Hz")
+        changes["rate"] = float(rate)
+    if duration is not None:
+        if not np.isfinite(duration) or duration <= 0:
+            fail(f"--duration = {duration!r}: must be a positive number of seconds")
+        changes["duration"] = float(duration)
+    if path is not None:
+        if path not in ("euler313", "geodesic"):
+            fail(f"--path = {path!r}: must be 'euler313' or 'geodesic'")
+        changes["path"] = path
+    return c.with_move(**changes) if changes else c
+
+
+def run_and_write(c, out: Path, *, distribution: str = "min-norm", figures: bool = True, extra_files=None, extra_summary=None, report=False, report_options=None):
+    """Simulate cell ``c`` and write its results folder atomically; print the peaks.
+
+    Shared by ``simulate`` and ``plan``. extra_files: callable(tmp_folder) that writes
+    more files into the same atomic folder. extra_summary: dict merged into summary.json.
+    report: also write report.html (after extra_files, so it shows what they wrote);
+    report_options: keyword options of :func:`wingalign.report.page.build_report`.
+    Returns the :class:`~wingalign.core.run.Run`.
+    """
+    from wingalign.core.simulate import simulate
+    from wingalign.io.results import write_run
+
+    if distribution not in ("min-norm", "optimal"):
+        fail(f"--distribution = {distribution!r}: must be 'min-norm' or 'optimal'")
+    run = simulate(c, distribution=distribution)
+    if report:
+        extra_files = report_files(run, out, extra_files, **(report_options or {}))
+    write_run(run, out, figures=figures, extra_files=extra_files, extra_summary=extra_summary)
+    print_peaks(run)
+    console.print(f"wrote {out}/")
+    return run
+
+
+def print_peaks(run) -> None:
+    """A rich table of peaks per axis (stroke, speed, force, torque)."""
+    tab = Table(title=f"{run.cell.name}: peaks per axis ({run.distribution} distribution)")
+    for col in ("axis", "stroke used (mm)", "final S (mm)", "peak speed (mm/s)", "peak accel (mm/s²)", "peak force (N)", "peak torque (N mm)"):
+        tab.add_column(col, justify="right")
+    used = run.joint.max(0) - run.joint.min(0)
+    for i, name in enumerate(run.cell.names):
+        for k, ax in enumerate("xyz"):
+            tab.add_row(
+                f"{name}.{ax}",
+                f"{used[i, k] * 1e3:.3f}",
+                f"{run.displacement[-1, i, k] * 1e3:.3f}",
+                f"{np.abs(run.velocity[:, i, k]).max() * 1e3:.4f}",
+                f"{np.abs(run.acceleration[:, i, k]).max() * 1e3:.4f}",
+                f"{np.abs(run.force[:, i, k]).max():.2f}",
+                f"{np.abs(run.torque[:, i, k]).max() * 1e3:.3f}",
+            )
+    console.print(tab)
+    console.print(f"peak internal force: {run.internal_force.max():.3g} N")
+
+
+def report_files(run, out, extra_files=None, **options):
+    """A callable(tmp_folder) for :func:`~wingalign.io.results.write_run`: runs ``extra_files`` first
+    (e.g. the plan's measurement.json), then writes report.html with a rich progress bar.
+
+    options: keyword options of :func:`wingalign.report.page.build_report` (frames, exaggerate...).
+    """
+
+    from wingalign.report.page import load_cell_mesh, write_report
+
+    if "mesh" not in options:
+        options["mesh"] = load_cell_mesh(run.cell)  # a bad mesh fails before anything is written
+
+    def write(tmp: Path) -> None:
+        if extra_files is not None:
+            extra_files(tmp)
+        with Progress(SpinnerColumn(), TextColumn("report: {task.description}"), BarColumn(), TimeElapsedColumn(), console=console, transient=False) as prog:
+            task = prog.add_task("starting", total=REPORT_STEPS)
+
+            def step(description: str) -> None:
+                prog.update(task, description=description, advance=1)
+
+            write_report(run, tmp, out=out, progress=step, **options)
+            prog.update(task, description="done", completed=REPORT_STEPS)
+
+    return write
