@@ -99,9 +99,9 @@ def matrix_to_euler313(R, *, reference=None):
         phi = np.where(neg, phi + np.pi, phi)
         psi = np.where(neg, psi + np.pi, psi)
     # phi = atan2(R20, R21) is as good as R's entries allow (error ~ |dR| / sin(theta)),
-    # and any phi reproduces R to ~sin(theta): so only for sin(theta) < 1e-12 is phi
-    # taken from the reference (or 0), keeping the angles exact for R to ~1e-12
-    singular = st < 1e-12
+    # and any phi (with psi carrying phi + psi) reproduces R to 2 sin(theta): so only for
+    # sin(theta) < 5e-13 is phi taken from the reference (or 0), keeping R exact to 1e-12
+    singular = st < 5e-13
     if reference is not None:
         phi = np.where(singular, ref[..., 0], phi)
     else:
