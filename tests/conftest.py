@@ -2,14 +2,14 @@
 
 Under CI (the CI environment variable set, as `.ci/run` is run) hypothesis draws its
 examples deterministically, so a submission's verdict does not depend on the draw; a
-developer's run (no CI) explores new random examples each time.
+developer's run (no CI) explores new random examples each time. Under CI a test whose
+engine or browser is missing fails instead of skipping (:mod:`needs`).
 """
-import os
-
 from hypothesis import settings
+from needs import under_ci
 
 settings.register_profile("ci", derandomize=True, print_blob=True)
-if os.environ.get("CI"):
+if under_ci():
     settings.load_profile("ci")
 
 

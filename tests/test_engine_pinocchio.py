@@ -26,13 +26,20 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from cells import make_cell, square_cell_dict
+import needs
 
 import wingalign
 from wingalign.core import distribution, dynamics
 from wingalign.core.rotations import rz
 from wingalign.core.simulate import simulate
 
-pin = pytest.importorskip("pinocchio")
+pin = needs.try_import("pinocchio")
+
+
+@pytest.fixture(autouse=True, scope="module")
+def _needs_pinocchio():
+    """Every test here needs pinocchio: skipped without it, failed under CI."""
+    needs.require(pin, "pinocchio", "pip package pin, the engines extra: make venv installs it")
 
 #: measured (41 instants, both cells): <= 4.5e-14 m/s^2 (joints), 5.6e-15 m/s^2 (X''),
 #: 5.5e-15 rad/s^2 (omega'), 7e-16 relative (constraint forces ~2e3 N): the roundoff of a

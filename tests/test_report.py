@@ -29,6 +29,7 @@ from wingalign.report.mesh import Mesh, MeshError, read_mesh, write_stl
 from wingalign.report import page as rp
 from wingalign.report import figures as rf
 
+from needs import missing
 from paths import PAPER_CELL, REPO
 
 CHROMIUM = "/usr/bin/chromium"
@@ -311,7 +312,6 @@ def test_measurement_and_servo_files_are_shown(tmp_path, paper_run):
 
 
 def test_shipped_tight_cell_report_lists_the_checks_violations(tmp_path):
-    pytest.importorskip("wingalign.check.limits")
     from wingalign.check.limits import check_run
 
     cell = wingalign.load_cell(REPO / "cells" / "paper-2009-tight.toml")
@@ -386,18 +386,15 @@ FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-
 
 
 def _browser_or_skip():
-    missing = []
+    missing_parts = []
     if not os.access(CHROMIUM, os.X_OK):
-        missing.append(f"{CHROMIUM} (Debian package chromium; `make test` installs it)")
+        missing_parts.append(f"{CHROMIUM} (Debian package chromium; `make test` installs it)")
     try:
         import playwright.sync_api  # noqa: F401
     except ImportError:
-        missing.append("playwright (pip, the test extra)")
-    if missing:
-        msg = "browser tests need " + " and ".join(missing)
-        if os.environ.get("CI"):
-            pytest.fail(msg)  # in CI the browser tests must run
-        pytest.skip(msg)
+        missing_parts.append("playwright (pip, the test extra)")
+    if missing_parts:
+        missing("the browser: " + " and ".join(missing_parts))  # fails under CI: the browser tests must run
 
 
 @pytest.fixture(scope="module")

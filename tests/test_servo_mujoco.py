@@ -12,14 +12,30 @@ law (its normal load from those forces). The drives run the same law at the same
 servo period in python. A jammed axis is held by projection (its joint reset after each
 step). Not shared with the kernel: kinematics, mass matrices, the wing's rotation and
 gyroscopic terms, the integrator.
+
+Two of the plant's terms barely show in the paper's slow move (the gyroscopic moment
+omega x I omega is ~0.03 N m there, the contact damping ~0.1 N): each has its own case
+where it matters, and a negative control that runs the same comparison with that term
+mutated (the kernel's gyroscopic term off, MuJoCo's contact damping with its sign flipped
+or zero) and requires the agreement to break, so the comparison is shown able to see the
+term it checks.
 """
 from __future__ import annotations
+
+import dataclasses
 
 import numpy as np
 import pytest
 from cells import make_cell
+import needs
 
-mujoco = pytest.importorskip("mujoco")
+mujoco = needs.try_import("mujoco")
+
+
+@pytest.fixture(autouse=True, scope="module")
+def _needs_mujoco():
+    """Every test here needs mujoco: skipped without it, failed under CI."""
+    needs.require(mujoco, "mujoco", "pip package mujoco, the engines extra: make venv installs it")
 
 from wingalign.servo import kernel as K  # noqa: E402
 from wingalign.core.rotations import matrix_to_quaternion  # noqa: E402
@@ -59,8 +75,10 @@ def mjcf(cell, inp, dt):
     return "".join(s)
 
 
-def run_mujoco(cell, inp, dt, n_ticks):
-    """The servo loop on MuJoCo; honours stall and encoder-offset faults (no supervisor)."""
+def run_mujoco(cell, inp, dt, n_ticks, *, contact_damping=None):
+    """The servo loop on MuJoCo; honours stall and encoder-offset faults (no supervisor).
+
+    contact_damping: N s/m, default the kernel's (a negative control passes another)."""
     m = mujoco.MjModel.from_xml_string(mjcf(cell, inp, dt))
     d = mujoco.MjData(m)
     N = cell.n
@@ -76,7 +94,8 @@ def run_mujoco(cell, inp, dt, n_ticks):
     rod = [bid(f"{nm}_z") for nm in cell.names]
     wing = bid("wing")
     ax, fax = inp.axis_params, inp.axis_faults
-    ks, vs, Kc, Cc = ax[..., K.AXIS_SCREW], inp.scalars[K.SCALAR_FRICTION_SPEED], inp.scalars[K.SCALAR_CONTACT_STIFFNESS], inp.scalars[K.SCALAR_CONTACT_DAMPING]
+    ks, vs, Kc = ax[..., K.AXIS_SCREW], inp.scalars[K.SCALAR_FRICTION_SPEED], inp.scalars[K.SCALAR_CONTACT_STIFFNESS]
+    Cc = inp.scalars[K.SCALAR_CONTACT_DAMPING] if contact_damping is None else contact_damping
     pp, g0, G = inp.positioner_params, cell.gravity, inp.base_rotation
     integ = inp.integrator0.copy()
     qprev = None
@@ -183,3 +202,55 @@ def test_faulted_chain_agrees_with_mujoco():
     assert np.abs(mj["f"] - r.contact_force[:T]).max() < 0.01 * fpk
     assert np.abs(mj["internal"] - r.internal_force[:T]).max() < 0.01 * ipk
     assert np.abs(mj["err"] - r.following_error[:T]).max() < 0.02 * np.abs(r.following_error[:T]).max()
+
+
+def _gyroscopic_case():
+    """A fast two-axis turn (phi and theta 0.3 rad in 1.5 s, |omega| up to ~0.5 rad/s) of a
+    wing with unequal principal inertias (200, 1500, 1600 kg m^2): omega has parts along two
+    principal axes, so omega x I omega is ~10^2 N m."""
+    return make_cell(inertia=(200.0, 1500.0, 1600.0), start=(0.0, 0.0, 0.0, 0.3, 0.3, 0.0), duration=1.5)
+
+
+def test_gyroscopic_term_agrees_with_mujoco_and_the_comparison_sees_it():
+    """The kernel's omega x I omega (the only use of ServoInputs.wing_inertia; the angular
+    acceleration uses wing_inertia_inv) against MuJoCo's own free-body dynamics. Dropping
+    the term (wing_inertia = 0, exactly the mutation of deleting it from the kernel) moves
+    the contact forces by ~220 N (and the torques by 0.08 N m); the engines must agree
+    within 5 % of that: 10 N (measured 4.1 N) and 0.004 N m (measured 7e-4 N m), and MuJoCo
+    must disagree with the mutated kernel by more than 100 N (measured 218 N)."""
+    cell = _gyroscopic_case()
+    inp = build_inputs(cell, supervisor=False)
+    r = run_inputs(inp)
+    no_gyro = run_inputs(dataclasses.replace(inp, wing_inertia=np.zeros((3, 3))))
+    mj = run_mujoco(cell, inp, 1e-4, inp.n_ticks)
+    assert np.abs(mj["f"] - r.contact_force).max() < 10.0  # N; 5 % of the term's effect
+    assert np.abs(mj["tau"] - r.torque).max() < 0.004  # N m; measured 7e-4, the term's effect 0.079
+    effect = np.abs(no_gyro.contact_force - r.contact_force).max()
+    assert effect > 200.0  # the case does exercise the term (measured 219 N)
+    assert np.abs(mj["f"] - no_gyro.contact_force).max() > 100.0  # negative control (measured 218 N)
+
+
+def test_contact_damping_agrees_with_mujoco_and_the_comparison_sees_it():
+    """The wing at rest; a 20 um encoder offset on P1.x at 20 ms kicks the drive and the
+    contacts ring (~190 Hz, damping ratio ~0.24, a transient of ~230 N). Over the 80 ms
+    after it the contact forces of the two engines agree within 7 N, 3 % of the transient's
+    peak (measured 1.6 N, MuJoCo at 20 us). Negative controls: MuJoCo with the contact
+    damping's sign flipped (the ringing grows) or with no damping must disagree with the
+    kernel by more than 50 N within 40 ms."""
+    still = (0.0,) * 6
+    cell = make_cell(start=still, target=still, duration=0.1)
+    inp = build_inputs(cell, ["P1.x:offset=20um@0.02s"], supervisor=False)
+    r = run_inputs(inp)
+    dt = 2e-5
+    mj = run_mujoco(cell, inp, dt, inp.n_ticks)
+    assert np.abs(mj["f"] - r.contact_force).max() < 7.0  # N, 3 % of the transient
+    jump = 20  # the tick of the offset
+    transient = np.abs(r.contact_force - r.contact_force[jump - 1]).max()
+    assert transient > 200.0  # the case does ring the contacts (measured 227 N)
+    C = inp.scalars[K.SCALAR_CONTACT_DAMPING]
+    assert C > 0
+    window = 60  # 40 ms after the jump: the flipped run has grown far off but is still finite
+    for label, damping in (("sign flipped", -C), ("zero", 0.0)):
+        bad = run_mujoco(cell, inp, dt, window, contact_damping=damping)
+        assert np.isfinite(bad["f"]).all(), label
+        assert np.abs(bad["f"] - r.contact_force[:window]).max() > 50.0, label  # negative control
