@@ -106,7 +106,7 @@ def test_ball_centres_unidentified_without_the_wing(paper, design):
     res = cal.calibrate(paper, m)
     assert res.unidentified == [f"{n}.attach.{a}" for n in paper.names for a in "xyz"]
     assert np.isnan(res.estimate[~res.identified]).all() and np.isnan(res.sigma[~res.identified]).all()
-    np.testing.assert_array_equal(res.cell.attach, paper.attach)  # nothing measured, nothing changed
+    np.testing.assert_allclose(res.cell.attach, paper.attach, atol=1e-12)  # nothing measured, nothing changed
 
 
 def test_yaw_unidentified_when_a_positioner_never_moves_sideways(paper):

@@ -28,9 +28,9 @@ r_i when the wing never rests on the balls, or always: the deformations of the b
 in {M}, which move no posture, only the internal forces). A parameter whose squared
 share of the null space exceeds ``NULL_SHARE`` is *unidentified*: no number is returned
 for it (NaN) and it is listed. The corrected cell carries the minimum-norm correction:
-the identified combinations applied, (nearly) nothing along the null space, by a faint
-pull towards the nominal values (``PRIOR_WEIGHT``); for an unidentified parameter this is
-not a measurement, it reproduces the data as well as any other value.
+the identified combinations applied, nothing along the design's null directions (rows
+``GAUGE_WEIGHT`` strong pin them to the nominal values); for an unidentified parameter
+this is not a measurement, it reproduces the data as well as any other value.
 The covariance of the others is the pseudo-inverse of the information matrix at the
 solution on the identified subspace (the design's rank) (measurement sigmas as given; without sigmas, unit weights scaled by
 chi^2 / dof).
@@ -59,8 +59,9 @@ __all__ = [
 RCOND = 1e-4
 #: squared share of a parameter in the null space above which it is flagged
 NULL_SHARE = 1e-4
-#: weight of the pull towards the nominal values, relative to the unit-norm data columns
-PRIOR_WEIGHT = 1e-6
+#: weight of the rows that pin the null directions to the nominal values (relative to the
+#: unit-norm data columns: as strong as the best-determined data direction)
+GAUGE_WEIGHT = 1.0
 #: central-difference step, m and rad
 FD_STEP = 1e-6
 #: the 7 parameters of a positioner, in order
@@ -161,8 +162,8 @@ class Identifiability:
 
     identified: (P,) bool. cov: (P, P) pseudo-inverse covariance, NaN rows/columns for the
     unidentified. singular: (P,) relative singular values. rank: int. scale: (P,) the
-    column norms D. row_space: (P, rank) orthonormal basis of the identified directions
-    in scaled coordinates (theta * D).
+    column norms D. row_space: (P, rank) and null_space (P, P - rank): orthonormal bases of
+    the identified and unidentified directions in scaled coordinates (theta * D).
     """
 
     identified: np.ndarray
@@ -171,6 +172,7 @@ class Identifiability:
     rank: int
     scale: np.ndarray
     row_space: np.ndarray
+    null_space: np.ndarray
 
 
 def identifiability(J, *, rcond: float = RCOND, null_share: float = NULL_SHARE, rank: int | None = None) -> Identifiability:
@@ -190,7 +192,7 @@ def identifiability(J, *, rcond: float = RCOND, null_share: float = NULL_SHARE, 
     cov = Cs / np.outer(D, D)
     cov[~identified, :] = np.nan
     cov[:, ~identified] = np.nan
-    return Identifiability(identified, cov, rel, int(keep.sum()), D, V[:, keep])
+    return Identifiability(identified, cov, rel, int(keep.sum()), D, V[:, keep], V[:, ~keep])
 
 
 @dataclass(frozen=True)
@@ -238,25 +240,23 @@ def calibrate(cell, meas: Measurements, *, rcond: float = RCOND, null_share: flo
     if tuple(meas.names) != tuple(cell.names):
         raise ValueError(f"measurements name positioners {list(meas.names)}, the cell has {list(cell.names)}")
     theta0 = pack(cell.base_origin, cell.base_yaw, cell.attach)
-    # a faint pull towards the nominal values (PRIOR_WEIGHT, in column-scaled units) picks,
-    # along what the data cannot see, the solution nearest the cell file (minimum norm on
-    # the curved null space); it moves an identified parameter by < 1e-4 of its correction
-    D0 = np.linalg.norm(_jacobian(theta0, meas), axis=0)
-    D0 = np.where(D0 > 0, D0, 1.0)
+    # what the design can identify is decided at the nominal geometry, where a structural
+    # null direction is exactly null; at the solution the geometry errors make some of them
+    # (e.g. the ball set's deformations) faintly visible through second-order terms: fitting
+    # those would chase the noise metres away, and a covariance from them would be a
+    # linearisation far outside its validity. So the solution is pinned to the nominal
+    # values along the design's null directions (GAUGE_WEIGHT rows, column-scaled units).
+    design = identifiability(_jacobian(theta0, meas), rcond=rcond, null_share=null_share)
+    D0, Vn = design.scale, design.null_space
 
     def fun(th):
-        return np.concatenate([_residual(th, meas), PRIOR_WEIGHT * D0 * (th - theta0)])
+        return np.concatenate([_residual(th, meas), GAUGE_WEIGHT * (Vn.T @ (D0 * (th - theta0)))])
 
     def jac(th):
-        return np.concatenate([_jacobian(th, meas), np.diag(PRIOR_WEIGHT * D0)])
+        return np.concatenate([_jacobian(th, meas), GAUGE_WEIGHT * Vn.T * D0])
 
     sol = least_squares(fun, theta0, jac=jac, method="lm", xtol=1e-14, ftol=1e-14, gtol=1e-14, max_nfev=400)
     theta = sol.x
-    # what the design can identify is decided at the nominal geometry, where a structural
-    # null direction is exactly null; at the solution the geometry errors make some of them
-    # (e.g. the ball set's deformations) faintly visible through second-order terms, and a
-    # covariance from those would be a linearisation far outside its validity
-    design = identifiability(_jacobian(theta0, meas), rcond=rcond, null_share=null_share)
     ident = identifiability(_jacobian(theta, meas), null_share=null_share, rank=design.rank)
     identified = ident.identified & design.identified
     rank = ident.rank

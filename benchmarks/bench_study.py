@@ -1,0 +1,84 @@
+"""Benchmark of ``wingalign study`` (issue 13: a study of a few thousand runs finishes in
+minutes here; the Dask batch size keeps the per-task overhead small).
+
+Run:  .venv/bin/python benchmarks/bench_study.py [--runs 2000] [--workers 2]
+
+Measured, in one process (the machine's cores may be shared: minimum and median):
+  * the Dask anchor: the round trip of an empty task on a LocalCluster of --workers
+    processes (submit, schedule, run, gather), per task, from 400 tasks at once;
+  * one run serially (draw, virtual cell, the whole session: measure, fit, plan, check,
+    execute through the servo model, again until in tolerance), after a warm-up run;
+  * the study of --runs runs on the LocalCluster with the default batching, with its
+    wall time, seconds per run and the overhead share (tasks x anchor / wall).
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from _timing import timeit  # noqa: E402
+
+
+def _empty(cell, spec, seed, indices):
+    return [{"index": i} for i in indices]
+
+
+def dask_overhead(workers: int, tasks: int = 400) -> float:
+    from distributed import Client, LocalCluster, wait
+
+    with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None, silence_logs=40) as cl, Client(cl) as c:
+        wait([c.submit(_empty, None, None, 0, [i], pure=False) for i in range(20)])  # warm
+        t0 = time.perf_counter()
+        futs = [c.submit(_empty, None, None, 0, [i], pure=False) for i in range(tasks)]
+        c.gather(futs)
+        return (time.perf_counter() - t0) / tasks
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--runs", type=int, default=2000)
+    ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--serial-runs", type=int, default=5)
+    a = ap.parse_args()
+    from wingalign.model.cell import load_cell
+    from wingalign.study import runner
+    from wingalign.study.draw import study_cell
+    from wingalign.study.spec import StudySpec
+
+    cell = load_cell()
+    spec = StudySpec()
+    ov = dask_overhead(a.workers)
+    print(f"Dask empty-task round trip (LocalCluster, {a.workers} workers): {ov * 1e3:.2f} ms per task")
+    c = study_cell(cell, spec)
+    t0 = time.perf_counter()
+    runner.run_one(c, spec, 0, 0)
+    print(f"first run (imports, numba cache load): {time.perf_counter() - t0:.2f} s")
+    i = [1]
+
+    def one():
+        runner.run_one(c, spec, 0, i[0])
+        i[0] += 1
+
+    med, mn = timeit(one, a.serial_runs, warm=0)
+    print(f"one run serially: median {med:.3f} s, min {mn:.3f} s  (batch of 25 runs: overhead {ov / (25 * med) * 100:.3f} %,"
+          f" batch of 1: {ov / med * 100:.2f} %)")
+    done = []
+    t0 = time.perf_counter()
+    table = runner.run_study(cell, spec, 0, range(a.runs), scheduler="local", workers=a.workers,
+                             progress=lambda d, n: done.append(d))
+    wall = time.perf_counter() - t0
+    tasks = len(runner.batches(range(a.runs), a.workers))
+    ok = np.asarray(table["in_tolerance"]).mean()
+    print(f"study of {a.runs} runs on {a.workers} workers: {wall:.1f} s wall ({wall / 60:.2f} min), {wall / a.runs * 1e3:.1f} ms per run,"
+          f" {tasks} tasks, Dask overhead ~{tasks * ov / wall * 100:.3f} % of the wall time; {ok * 100:.1f} % in tolerance;"
+          f" {sum(1 for e in table['error'] if e)} errors")
+    print(f"  speed-up over serial: {a.runs * med / wall:.2f}x on {a.workers} workers")
+
+
+if __name__ == "__main__":
+    main()

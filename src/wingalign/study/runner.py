@@ -1,0 +1,223 @@
+"""Running a study: one run (the whole alignment session on a virtual cell, no database),
+batches of runs as Dask tasks, the table of results.
+
+A run (:func:`run_one`): draw (:mod:`wingalign.study.draw`), build the virtual cell (the
+drawn physics, calibration errors from the study's sigmas, the drawn start posture, the
+study's tracker), align it with :func:`wingalign.session.loop.align` through an
+in-process link and an in-memory recorder, every move approved (the study asks what the
+process achieves, not what an operator decides), and keep one row:
+
+=========================  =====================================================
+``index``, ``seed``        the run and the study seed (redo: ``--only INDEX``)
+``cell_seed``              the virtual cell's seed
+``in_tolerance``           the session ended in tolerance
+``iterations``             correcting moves made (0: in tolerance as found)
+``final_deviation_m``      the largest distance of a reference point from its
+                           target at the end, from the wing's *true* posture
+``measured_deviation_m``   the same, as the last measurement judged it
+``peak_internal_force_N``  over every move (the controller's estimate)
+``min_cup_margin``         the least cup margin over every move (NaN: unchecked)
+``max_following_error_m``  over every move
+``peak_torque_<axis>_Nm``  the largest |motor torque| of each axis over every move
+``stopped``, ``stop_reason``  the session stopped (a limit, a stopped move, ...) and why
+``outcome``                in_tolerance / not_reached / stopped
+``error``                  an exception's message (the run is kept, counted, not hidden)
+``calibration_rank``       with ``calibration.calibrate``: the identified rank
+``start_*``                the drawn start posture (m, rad)
+=========================  =====================================================
+
+Batches (:func:`batches`): ``batch`` runs per Dask task; the default keeps at least
+``TASKS_PER_WORKER`` tasks per worker (load balance, a progress bar that moves) and at
+most ``MAX_BATCH`` runs per task; per-task overhead is measured in
+``benchmarks/bench_study.py`` (docs/study.md). Rows are sorted by index: the table does not
+depend on the order tasks finish in, nor on where they ran.
+"""
+from __future__ import annotations
+
+import math
+import os
+import traceback
+
+import numpy as np
+
+from wingalign.study.draw import default_points, draw, study_cell, tracker_station
+
+__all__ = ["run_one", "run_batch", "batches", "run_study", "columns", "TASKS_PER_WORKER", "MAX_BATCH", "START_COLUMNS"]
+
+TASKS_PER_WORKER = 4
+MAX_BATCH = 25
+START_COLUMNS = ("start_x", "start_y", "start_z", "start_phi", "start_theta", "start_psi")
+
+
+def columns(cell) -> list[str]:
+    """The table's columns, in order."""
+    axes = [f"{n}.{a}" for n in cell.names for a in "xyz"]
+    return (["index", "seed", "cell_seed", "outcome", "in_tolerance", "iterations", "final_deviation_m", "measured_deviation_m",
+             "peak_internal_force_N", "min_cup_margin", "max_following_error_m"] + [f"peak_torque_{a}_Nm" for a in axes]
+            + ["stopped", "stop_reason", "error", "calibration_rank"] + list(START_COLUMNS))
+
+
+def _nominal_points(cell, spec):
+    from wingalign.metrology.pointfile import PointSet
+
+    if spec.points is not None:
+        names, pts = spec.point_names, np.asarray(spec.points, float)
+    else:
+        names, pts = default_points(cell)
+    return PointSet(names=tuple(names), xyz=pts, sigma=None, lines=tuple(range(1, len(names) + 1)), source="<study points>", unit="mm")
+
+
+def _true_deviation(vc, nominal, target) -> float:
+    from wingalign.virtual.tracker import points_in_cell
+
+    return float(np.linalg.norm(points_in_cell(nominal.xyz, vc.posture) - points_in_cell(nominal.xyz, target), axis=1).max())
+
+
+def run_one(cell, spec, seed: int, index: int) -> dict:
+    """One run of the study (cell: the nominal cell with the study's cell parameters)."""
+    from wingalign.execute.link import SimLink
+    from wingalign.session.loop import align
+    from wingalign.session.recorder import MemoryRecorder
+    from wingalign.session.steps import PlanOptions, Setup
+    from wingalign.session.tolerance import Tolerance
+    from wingalign.session.tracker import VirtualSource
+    from wingalign.virtual import CalibrationErrors, TrackerSpec, VirtualCell, VirtualTracker, true_cell
+
+    d = draw(cell, spec, seed, index)
+    row = dict.fromkeys(columns(cell))
+    row.update(index=int(index), seed=int(seed), cell_seed=d.cell_seed, stopped=False, stop_reason="", error="",
+               **{c: float(v) for c, v in zip(START_COLUMNS, d.start)})
+    tracker = TrackerSpec(station=tracker_station(cell, spec), mpe_constant=spec.mpe_constant, mpe_per_metre=spec.mpe_per_metre,
+                          dropout=spec.dropout)
+    # the true cell drawn as VirtualCell(physics, seed, errors) draws it, kept apart so that
+    # the session may plan with another model (the calibrated cell)
+    true = true_cell(d.physics, CalibrationErrors(position=spec.position, angle=spec.angle), np.random.default_rng(d.cell_seed))
+    vc = VirtualCell(true, seed=d.cell_seed, start_posture=d.start, tracker=tracker)
+    nominal = _nominal_points(cell, spec)
+    target = np.asarray(cell.move.target, float)
+    model = cell
+    if spec.calibrate:
+        from wingalign.study.calrun import calibrated_cell
+
+        pl = _calibration_design(cell, spec, nominal)
+        model, cres = calibrated_cell(cell, true, pl, nominal.xyz, nominal.names, VirtualTracker(tracker, np.random.default_rng([d.cell_seed, 2])))
+        row["calibration_rank"] = cres.rank
+    setup = Setup(cell=model, nominal=nominal, target=target, tolerance=Tolerance(position=spec.tolerance),
+                  plan=PlanOptions(duration=spec.duration), max_iterations=spec.max_iterations)
+    records = []
+
+    def on_event(kind, info):
+        if kind == "executed":
+            records.append(info["record"])
+
+    recorder = MemoryRecorder()
+    recorder.begin_session({"study": True, "seed": int(seed), "index": int(index)})
+    link = SimLink(vc)
+    try:
+        out = align(setup, VirtualSource(vc), link, recorder, approve=lambda planned, measured: "study", on_event=on_event)
+    except Exception as exc:  # noqa: BLE001 - a run that raises is a result to count, not to hide
+        row.update(outcome="error", in_tolerance=False, iterations=len(records), stopped=True, stop_reason="error",
+                   error=f"{type(exc).__name__}: {exc} | {traceback.format_exc(limit=3).splitlines()[-1]}")
+        _keep_records(row, cell, records)
+        row["final_deviation_m"] = _true_deviation(vc, nominal, target)
+        return row
+    finally:
+        link.close()
+    row.update(outcome=out.outcome, in_tolerance=out.outcome == "in_tolerance", iterations=int(out.moves),
+               stopped=out.outcome == "stopped", stop_reason=(out.reason or "") if out.outcome == "stopped" else "",
+               final_deviation_m=_true_deviation(vc, nominal, target),
+               measured_deviation_m=float(out.last.deviation.max) if out.last is not None else math.nan)
+    _keep_records(row, cell, records)
+    return row
+
+
+_DESIGNS: dict = {}
+
+
+def _calibration_design(cell, spec, nominal):
+    """The calibration plan for this cell and study (computed once per process)."""
+    from wingalign.study.calrun import design
+
+    key = (cell.sha256, cell.name, spec.mpe_constant, spec.spacing, spec.distance, nominal.names)
+    if key not in _DESIGNS:
+        _DESIGNS[key] = design(cell, nominal.xyz, sigma=0.5 * (spec.mpe_constant + spec.mpe_per_metre * 6.0))
+    return _DESIGNS[key]
+
+
+def _keep_records(row, cell, records):
+    axes = [f"{n}.{a}" for n in cell.names for a in "xyz"]
+    row["peak_internal_force_N"] = max((r.peak_internal_force for r in records), default=0.0)
+    margins = [r.min_cup_margin for r in records if r.min_cup_margin is not None]
+    row["min_cup_margin"] = min(margins) if margins else math.nan
+    row["max_following_error_m"] = max((r.max_following_error for r in records), default=0.0)
+    peak = np.zeros(len(axes))
+    for r in records:
+        tq = np.asarray(r.feedback.get("act_torque", np.zeros((0, len(axes)))), float)
+        if tq.size:
+            peak = np.maximum(peak, np.abs(tq).max(axis=0))
+    for a, v in zip(axes, peak):
+        row[f"peak_torque_{a}_Nm"] = float(v)
+
+
+def run_batch(cell, spec, seed: int, indices) -> list[dict]:
+    """The runs ``indices`` in order (one Dask task)."""
+    return [run_one(cell, spec, seed, int(i)) for i in indices]
+
+
+def batches(indices, workers: int, batch: int | None = None) -> list[list[int]]:
+    """Split run indices into tasks of ``batch`` runs (default: see the module text)."""
+    idx = list(indices)
+    if batch is None:
+        batch = max(1, min(MAX_BATCH, math.ceil(len(idx) / (max(1, workers) * TASKS_PER_WORKER))))
+    if batch < 1:
+        raise ValueError(f"batch = {batch}: must be >= 1")
+    return [idx[i:i + batch] for i in range(0, len(idx), batch)]
+
+
+def _table(rows, cell) -> dict:
+    rows = sorted(rows, key=lambda r: r["index"])
+    return {c: [r[c] for r in rows] for c in columns(cell)}
+
+
+def run_study(cell, spec, seed: int, indices, *, scheduler: str = "local", workers: int | None = None, batch: int | None = None,
+              progress=None, task=None) -> dict:
+    """Run the study's runs ``indices``; returns the table (dict of columns, sorted by index).
+
+    cell: the cell file's cell (the study's cell parameters are applied here). scheduler:
+    "serial" (in this process), "local" (a distributed.LocalCluster of ``workers``
+    processes, default this machine's cores) or a scheduler address "tcp://HOST:8786".
+    progress(done, total): called as runs finish. task: the batch function (default
+    :func:`run_batch`; benchmarks pass a cheaper one to measure the overhead).
+    """
+    cell = study_cell(cell, spec)
+    task = run_batch if task is None else task
+    indices = list(indices)
+    tell = progress or (lambda done, total: None)
+    if scheduler == "serial":
+        rows = []
+        for b in batches(indices, 1, batch):
+            rows += task(cell, spec, seed, b)
+            tell(len(rows), len(indices))
+        return _table(rows, cell)
+    from distributed import Client, LocalCluster, as_completed
+
+    cluster = None
+    if scheduler == "local":
+        n = workers or os.cpu_count() or 1
+        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None, silence_logs=40)
+        client = Client(cluster)
+    else:
+        client = Client(scheduler, timeout=30)
+        n = len(client.scheduler_info().get("workers", {})) or 1
+    try:
+        cell_f = client.scatter(cell, broadcast=True)
+        futs = [client.submit(task, cell_f, spec, seed, b, pure=False) for b in batches(indices, n, batch)]
+        rows = []
+        for fut in as_completed(futs):
+            rows += fut.result()
+            tell(len(rows), len(indices))
+        return _table(rows, cell)
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()

@@ -1,0 +1,233 @@
+"""The study file: what each run of a study draws from (TOML, every key optional).
+
+A plain number is SI; a string carries its unit (as in the cell file)::
+
+    [study]
+    max_iterations = 3          # alignment iterations a run may take
+    tolerance = "0.1 mm"        # deviation of every target point for "in tolerance"
+
+    [tracker]                   # the virtual tracker (wingalign.virtual.TrackerSpec)
+    station = ["0 m", "-6 m", "1.5 m"]
+    mpe_constant = "15 um"      # MPE = constant + per_metre * range, taken as 2 sigma
+    mpe_per_metre = 6e-6
+    dropout = 0.0
+
+    [calibration]               # 1-sigma of the true cell about the cell file
+    position = "0.3 mm"         # each base-origin and ball-centre coordinate
+    angle = "0.3 mrad"          # each base yaw
+    calibrate = false           # true: each run first calibrates the cell (12 planned
+                                # configurations measured by the tracker) and the
+                                # session plans with the calibrated cell
+
+    [friction]
+    spread = 0.2                # log-normal sigma of each axis' friction coefficient
+
+    [gains]
+    spread = 0.1                # log-normal sigma of each axis' kp, kv and ki
+
+    [start]                     # start posture: uniform within +- these of move.start
+    half_range = ["20 mm", "20 mm", "10 mm", "5 mrad", "5 mrad", "5 mrad"]
+
+    [points]                    # the wing's reference points measured by the tracker
+    file = "ers.csv"            # point file in {M} (relative to the study file), unit mm;
+                                # default: a point 150 mm above each ball centre and one
+                                # above their centroid
+
+Sweep keys (``--sweep KEY=V1,V2,...``): every number above (``calibration.position``,
+``friction.spread``, ``tracker.mpe_constant``, ``study.tolerance``, ...) and three cell
+parameters: ``tracker.distance`` (m, the station moved along its line of sight to this
+range from the ball centres' centroid), ``layout.spacing`` (factor on the ball centres'
+and base origins' distances from their centroids), ``move.duration`` (s, of every
+correction move).
+"""
+from __future__ import annotations
+
+import dataclasses
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from wingalign.model.errors import InputError
+from wingalign.model.units import UnitError, to_si
+
+__all__ = ["StudySpec", "StudyFileError", "load_spec", "parse_spec", "SWEEP_KEYS", "with_value", "parse_sweep"]
+
+
+class StudyFileError(InputError):
+    """A study file or sweep that cannot be used; names file, key and value."""
+
+
+@dataclass(frozen=True)
+class StudySpec:
+    """Distributions of a study, SI (see the module text for the meaning of each).
+
+    station: (3,) m. start_half_range: (6,) m, m, m, rad, rad, rad. points: (E, 3) m in
+    {M} or None (the default points); point_names: E names. duration: s or None (the
+    session's default move duration). distance, spacing: None or the swept cell parameter.
+    """
+
+    max_iterations: int = 3
+    tolerance: float = 1e-4
+    station: tuple = (0.0, -6.0, 1.5)
+    mpe_constant: float = 15e-6
+    mpe_per_metre: float = 6e-6
+    dropout: float = 0.0
+    position: float = 3e-4
+    angle: float = 3e-4
+    calibrate: bool = False
+    friction_spread: float = 0.2
+    gain_spread: float = 0.1
+    start_half_range: tuple = (0.02, 0.02, 0.01, 0.005, 0.005, 0.005)
+    points: np.ndarray | None = field(default=None, compare=False)
+    point_names: tuple = ()
+    duration: float | None = None
+    distance: float | None = None
+    spacing: float | None = None
+    source: str = "<defaults>"
+
+
+# key -> (field, kind); kind None: plain number
+_SCALARS = {
+    "study.max_iterations": ("max_iterations", "count"),
+    "study.tolerance": ("tolerance", "length"),
+    "tracker.mpe_constant": ("mpe_constant", "length"),
+    "tracker.mpe_per_metre": ("mpe_per_metre", "dimensionless"),
+    "tracker.dropout": ("dropout", "dimensionless"),
+    "calibration.position": ("position", "length"),
+    "calibration.angle": ("angle", "angle"),
+    "friction.spread": ("friction_spread", "dimensionless"),
+    "gains.spread": ("gain_spread", "dimensionless"),
+}
+SWEEP_KEYS = tuple(_SCALARS) + ("tracker.distance", "layout.spacing", "move.duration")
+_SWEEP_FIELDS = {"tracker.distance": ("distance", "length"), "layout.spacing": ("spacing", "dimensionless"),
+                 "move.duration": ("duration", "time")}
+_TABLES = {"study": {"max_iterations", "tolerance"}, "tracker": {"station", "mpe_constant", "mpe_per_metre", "dropout"},
+           "calibration": {"position", "angle", "calibrate"}, "friction": {"spread"}, "gains": {"spread"}, "start": {"half_range"},
+           "points": {"file"}}
+
+
+def _si(source, key, v, kind):
+    if kind == "count":
+        if isinstance(v, bool) or not isinstance(v, int) or v < 1:
+            raise StudyFileError(f"{source}: {key} = {v!r}: must be a whole number >= 1")
+        return v
+    try:
+        x = to_si(v, kind)
+    except UnitError as exc:
+        raise StudyFileError(f"{source}: {key} = {v!r}: {exc}") from None
+    if not np.isfinite(x):
+        raise StudyFileError(f"{source}: {key} = {v!r}: not finite")
+    return x
+
+
+def _check(spec: StudySpec) -> StudySpec:
+    s = spec.source
+    for key, (f, kind) in list(_SCALARS.items()) + list(_SWEEP_FIELDS.items()):
+        v = getattr(spec, f)
+        if v is None:
+            continue
+        positive = f in ("tolerance", "distance", "spacing", "duration")
+        if (positive and not v > 0) or v < 0:
+            raise StudyFileError(f"{s}: {key} = {v!r}: must be {'positive' if positive else '>= 0'}")
+    if not spec.dropout < 1:
+        raise StudyFileError(f"{s}: tracker.dropout = {spec.dropout!r}: must be below 1")
+    if any(not h >= 0 for h in spec.start_half_range):
+        raise StudyFileError(f"{s}: start.half_range = {list(spec.start_half_range)!r}: every half range must be >= 0")
+    return spec
+
+
+def parse_spec(data: dict, *, source: str = "<study>", base: Path | None = None) -> StudySpec:
+    """A :class:`StudySpec` from a parsed study file (unknown keys are errors)."""
+    kw = {}
+    for tab, keys in data.items():
+        if tab not in _TABLES or not isinstance(keys, dict):
+            raise StudyFileError(f"{source}: [{tab}]: unknown table (known: {', '.join(_TABLES)})")
+        for k, v in keys.items():
+            key = f"{tab}.{k}"
+            if k not in _TABLES[tab]:
+                raise StudyFileError(f"{source}: {key}: unknown key (known in [{tab}]: {', '.join(sorted(_TABLES[tab]))})")
+            if key in _SCALARS:
+                f, kind = _SCALARS[key]
+                kw[f] = _si(source, key, v, kind)
+            elif key == "tracker.station":
+                kw["station"] = _vector(source, key, v, ["length"] * 3)
+            elif key == "start.half_range":
+                kw["start_half_range"] = _vector(source, key, v, ["length"] * 3 + ["angle"] * 3)
+            elif key == "calibration.calibrate":
+                if not isinstance(v, bool):
+                    raise StudyFileError(f"{source}: {key} = {v!r}: must be true or false")
+                kw["calibrate"] = v
+            elif key == "points.file":
+                kw.update(_points(source, v, base))
+    return _check(StudySpec(source=source, **kw))
+
+
+def _vector(source, key, v, kinds):
+    if not isinstance(v, list) or len(v) != len(kinds):
+        raise StudyFileError(f"{source}: {key} = {v!r}: expected {len(kinds)} values")
+    return tuple(_si(source, f"{key}[{i}]", x, k) for i, (x, k) in enumerate(zip(v, kinds)))
+
+
+def _points(source, v, base):
+    from wingalign.metrology.pointfile import read_points
+
+    p = Path(v)
+    if base is not None and not p.is_absolute():
+        p = base / p
+    ps = read_points(p)
+    return {"points": ps.xyz, "point_names": ps.names}
+
+
+def load_spec(path: str | Path | None) -> StudySpec:
+    """Read a study file (None: the defaults)."""
+    if path is None:
+        return StudySpec()
+    p = Path(path)
+    try:
+        data = tomllib.loads(p.read_text(encoding="utf-8"))
+    except OSError as exc:
+        raise StudyFileError(f"{p}: cannot read the study file ({exc.strerror or exc})") from None
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
+        raise StudyFileError(f"{p}: not a valid TOML file ({exc})") from None
+    return parse_spec(data, source=str(p), base=p.parent)
+
+
+def with_value(spec: StudySpec, key: str, value: float) -> StudySpec:
+    """The spec with one sweep key set (SI value)."""
+    if key in _SCALARS:
+        f, kind = _SCALARS[key]
+        value = int(value) if kind == "count" else float(value)
+    elif key in _SWEEP_FIELDS:
+        f = _SWEEP_FIELDS[key][0]
+    else:
+        raise StudyFileError(f"--sweep {key}: unknown key (choose from {', '.join(SWEEP_KEYS)})")
+    return _check(dataclasses.replace(spec, **{f: value}))
+
+
+def parse_sweep(text: str) -> tuple[str, list[float]]:
+    """``"tracker.distance=3 m,6 m,9 m"`` -> (key, SI values)."""
+    key, eq, vals = text.partition("=")
+    key = key.strip()
+    if not eq or not vals.strip():
+        raise StudyFileError(f"--sweep {text!r}: expected KEY=V1,V2,... (keys: {', '.join(SWEEP_KEYS)})")
+    if key in _SCALARS:
+        kind = _SCALARS[key][1]
+    elif key in _SWEEP_FIELDS:
+        kind = _SWEEP_FIELDS[key][1]
+    else:
+        raise StudyFileError(f"--sweep {key}: unknown key (choose from {', '.join(SWEEP_KEYS)})")
+    out = []
+    for item in vals.split(","):
+        item = item.strip()
+        if kind == "count":
+            try:
+                out.append(int(item))
+            except ValueError:
+                raise StudyFileError(f"--sweep {key}: {item!r} is not a whole number") from None
+        else:
+            out.append(_si("--sweep", key, item, kind))
+    if len(set(out)) != len(out):
+        raise StudyFileError(f"--sweep {key}: a value appears twice ({vals.strip()})")
+    return key, out
