@@ -29,7 +29,8 @@ from _timing import best  # noqa: E402
 from wingalign.core import dynamics, kinematics, trajectory  # noqa: E402
 from wingalign.model.cell import load_cell, parse_cell  # noqa: E402
 from wingalign.check.limits import check_cell  # noqa: E402
-from wingalign.check.optimal import _solve_clarabel, _solve_daqp, build_qp, simulate_optimal  # noqa: E402
+from wingalign.check.optimal import build_qp, simulate_optimal  # noqa: E402
+from wingalign.check.qp_solve import _solve_clarabel, _solve_daqp  # noqa: E402
 
 
 def cells():

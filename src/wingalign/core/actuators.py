@@ -17,13 +17,14 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["SPEED_DEADBAND", "axis_forces", "motor_torques", "motor_speeds", "screw_ratio"]
+__all__ = ["SPEED_DEADBAND", "axis_forces", "friction_sign", "motor_torques", "motor_speeds", "screw_ratio"]
 
 #: speeds at or below this (m/s) count as standstill for Coulomb friction
 SPEED_DEADBAND = 1e-12
 
 
-def _sign(v):
+def friction_sign(v):
+    """sign(v) of the Coulomb terms, 0 at standstill (|v| <= SPEED_DEADBAND); v any shape, m/s."""
     return np.where(np.abs(v) > SPEED_DEADBAND, np.sign(v), 0.0)
 
 
@@ -47,9 +48,9 @@ def axis_forces(cell, h, velocity, acceleration, *, friction: bool = True) -> np
         mu = cell.friction
         Nx = m123 * g0 + hz + m3 * a[..., 2]
         Ny = m23 * g0 + hz + m3 * a[..., 2]
-        F[..., 0] += mu[:, 0] * _sign(v[..., 0]) * Nx
-        F[..., 1] += mu[:, 1] * _sign(v[..., 1]) * Ny
-        F[..., 2] += mu[:, 2] * _sign(v[..., 2]) * np.hypot(hx, hy)
+        F[..., 0] += mu[:, 0] * friction_sign(v[..., 0]) * Nx
+        F[..., 1] += mu[:, 1] * friction_sign(v[..., 1]) * Ny
+        F[..., 2] += mu[:, 2] * friction_sign(v[..., 2]) * np.hypot(hx, hy)
     return F
 
 

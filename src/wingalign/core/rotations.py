@@ -20,6 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 __all__ = [
+    "wrap_angle",
     "euler313_to_matrix",
     "matrix_to_euler313",
     "euler313_rates_to_body_omega",
@@ -111,15 +112,16 @@ def matrix_to_euler313(R, *, reference=None):
     diff = np.arctan2(R[..., 1, 0] + R[..., 0, 1], R[..., 0, 0] - R[..., 1, 1])
     near = st < 1e-2
     psi = np.where(near & (R[..., 2, 2] > 0), total - phi, np.where(near, phi + diff, psi))
-    phi = _wrap(phi)
-    psi = _wrap(psi)
+    phi = wrap_angle(phi)
+    psi = wrap_angle(psi)
     if reference is not None:
-        phi = ref[..., 0] + _wrap(phi - ref[..., 0])
-        psi = ref[..., 2] + _wrap(psi - ref[..., 2])
+        phi = ref[..., 0] + wrap_angle(phi - ref[..., 0])
+        psi = ref[..., 2] + wrap_angle(psi - ref[..., 2])
     return np.stack([phi, theta, psi], -1)
 
 
-def _wrap(a):
+def wrap_angle(a):
+    """Angles (...) rad wrapped to [-pi, pi) (one home: trajectory and metrology use it)."""
     return (a + np.pi) % (2 * np.pi) - np.pi
 
 

@@ -24,6 +24,7 @@ from wingalign.core.rotations import (
     matrix_to_euler313,
     matrix_to_rotvec,
     rotvec_to_matrix,
+    wrap_angle,
 )
 
 __all__ = [
@@ -202,15 +203,15 @@ def continuous_euler313(angles):
         phi = a[prev, 0]
         psi = np.where(up, keep - phi, keep + phi)
         a[i, 0] = phi
-        a[i, 2] = a[prev, 2] + (psi - a[prev, 2] + np.pi) % (2 * np.pi) - np.pi
+        a[i, 2] = a[prev, 2] + wrap_angle(psi - a[prev, 2])
     return a
 
 
 def _branch_gap(a, b):
     """Squared distance of Euler angles (..., 3) with phi, psi differences wrapped."""
     d = b - a
-    d[..., 0] = (d[..., 0] + np.pi) % (2 * np.pi) - np.pi
-    d[..., 2] = (d[..., 2] + np.pi) % (2 * np.pi) - np.pi
+    d[..., 0] = wrap_angle(d[..., 0])
+    d[..., 2] = wrap_angle(d[..., 2])
     return (d**2).sum(-1)
 
 

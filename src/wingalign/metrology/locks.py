@@ -26,6 +26,7 @@ from wingalign.core.rotations import (
     matrix_to_rotvec,
     rotvec_to_matrix,
     skew,
+    wrap_angle,
 )
 
 __all__ = [
@@ -57,11 +58,6 @@ _EULER = ("phi", "theta", "psi")
 # ---------------------------------------------------------------------------
 # Euler-313 branches
 # ---------------------------------------------------------------------------
-
-
-def wrap_angle(a):
-    """Angles (...) rad wrapped to [-pi, pi)."""
-    return (a + np.pi) % (2 * np.pi) - np.pi
 
 
 def wrap_angles(a):

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from wingalign.core.actuators import screw_ratio
 from wingalign.model.errors import InputError
 
 __all__ = ["ServoError", "Gains", "axis_inertia", "tune_gains", "resolve_gains", "check_gains", "TUNING_DAMPING", "TUNING_INTEGRAL"]
@@ -35,7 +36,7 @@ def axis_inertia(cell, *, load: bool = True) -> np.ndarray:
     """
     m = cell.masses
     carriage = np.stack([m.sum(1), m[:, 1] + m[:, 2], m[:, 2]], axis=1)
-    k = cell.lead * cell.reduction / (2 * np.pi)
+    k = screw_ratio(cell)
     M = carriage + cell.rotor_inertia / k**2
     if load:
         M = M + cell.mass / cell.n

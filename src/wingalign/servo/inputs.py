@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from wingalign.core import distribution, dynamics, kinematics
+from wingalign.core.actuators import screw_ratio  # k_s = l eta / 2 pi (one home)
 from wingalign.servo import kernel as K
 from wingalign.servo.axes import Gains, ServoError, axis_inertia, check_gains, resolve_gains
 from wingalign.servo.faults import parse_faults
@@ -252,11 +253,6 @@ def _check_options(substeps, tail, friction_speed) -> None:
         raise ServoError(f"tail = {tail!r} s must be >= 0")
     if not friction_speed > 0:
         raise ServoError(f"friction_speed = {friction_speed!r} m/s must be positive")
-
-
-def screw_ratio(cell) -> np.ndarray:
-    """k_s = l eta / 2 pi, metres of axis travel per radian of motor: (N, 3) m."""
-    return cell.lead * cell.reduction / (2 * np.pi)
 
 
 def axis_table(cell, g: Gains) -> np.ndarray:
