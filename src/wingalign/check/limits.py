@@ -41,7 +41,7 @@ import numpy as np
 from wingalign.core import actuators, distribution, dynamics, kinematics, trajectory
 from wingalign.io.jsonplain import to_plain
 
-__all__ = ["CheckStatus", "CheckResult", "check_run", "check_cell", "QUANTITIES", "TOL", "evaluate_margins"]
+__all__ = ["CheckStatus", "CheckResult", "check_run", "check_cell", "QUANTITIES", "TOL", "broken", "evaluate_margins", "run_margins"]
 
 #: quantity -> (cell key, SI unit, per "axis" or per "contact")
 QUANTITIES = {
@@ -183,7 +183,13 @@ def _forces_for_check(run):
     return F, Fa, tau
 
 
-def _run_margins(run) -> dict:
+def broken(margin):
+    """True where a margin (fraction, any shape) breaks its limit: the one definition of "broken"."""
+    return np.asarray(margin) < -TOL
+
+
+def run_margins(run) -> dict:
+    """:func:`evaluate_margins` of a run's samples (the relaxed forces at infeasible optimal samples)."""
     F, Fa, tau = _forces_for_check(run)
     return evaluate_margins(run.cell, run.joint, run.velocity, run.acceleration, Fa, tau, F)
 
@@ -206,7 +212,7 @@ def _run_at(run, times):
         P = dynamics.required_wrench(cell, motion)
         W = dynamics.wrench_matrix(cell)
         r = run_from_forces(cell, motion, jm, P, distribution.min_norm_forces(W, P), W=W, friction=fric)
-    return {k: tuple(a[inv] for a in v) for k, v in _run_margins(r).items()}
+    return {k: tuple(a[inv] for a in v) for k, v in run_margins(r).items()}
 
 
 def _refine(run, series, n_best=2, steps=_GOLDEN_STEPS):
@@ -352,7 +358,7 @@ def check_run(run, *, refine: bool = True) -> CheckResult:
     for (pos, axis, q), (m, v, lim, tm) in best.items():
         unit = QUANTITIES[q][1]
         margins.setdefault(pos, {}).setdefault(axis, {})[q] = {"value": v, "limit": lim, "margin_pct": 100.0 * m, "time": tm, "unit": unit}
-        if m < -TOL:
+        if broken(m):
             violations.append({"positioner": pos, "axis": axis, "quantity": q, "limit": lim, "worst": v, "time": tm, "unit": unit, "margin_pct": 100.0 * m})
     violations.sort(key=lambda d: d["margin_pct"])
     infeasible = 0
@@ -408,7 +414,7 @@ def _redundancy(run, sol, best_opt):
     best_mn = _collect(run, series, {}, tau)
     out = []
     for key, (m, v, lim, tm) in sorted(best_mn.items(), key=lambda kv: kv[1][0]):
-        if key[2] in FORCE_QUANTITIES and m < -TOL and key in best_opt and best_opt[key][0] >= -TOL:
+        if key[2] in FORCE_QUANTITIES and broken(m) and key in best_opt and not broken(best_opt[key][0]):
             out.append({"positioner": key[0], "axis": key[1], "quantity": key[2], "min_norm_worst": v, "limit": lim, "time": tm,
                         "min_norm_margin_pct": 100.0 * m, "optimal_margin_pct": 100.0 * best_opt[key][0]})
     return out
