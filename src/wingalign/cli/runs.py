@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 from rich.progress import BarColumn, Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
+from rich.markup import escape
 from rich.table import Table
 
 from wingalign.cli.common import console, fail
@@ -61,14 +62,14 @@ def run_and_write(c, out: Path, *, distribution: str = "min-norm", figures: bool
 
 def print_peaks(run) -> None:
     """A rich table of peaks per axis (stroke, speed, force, torque)."""
-    tab = Table(title=f"{run.cell.name}: peaks per axis ({run.distribution} distribution)")
+    tab = Table(title=escape(f"{run.cell.name}: peaks per axis ({run.distribution} distribution)"))
     for col in ("axis", "stroke used (mm)", "final S (mm)", "peak speed (mm/s)", "peak accel (mm/s²)", "peak force (N)", "peak torque (N mm)"):
         tab.add_column(col, justify="right")
     used = run.joint.max(0) - run.joint.min(0)
     for i, name in enumerate(run.cell.names):
         for k, ax in enumerate("xyz"):
             tab.add_row(
-                f"{name}.{ax}",
+                escape(f"{name}.{ax}"),
                 f"{used[i, k] * 1e3:.3f}",
                 f"{run.displacement[-1, i, k] * 1e3:.3f}",
                 f"{np.abs(run.velocity[:, i, k]).max() * 1e3:.4f}",
