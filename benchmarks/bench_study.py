@@ -9,7 +9,10 @@ Measured, in one process (the machine's cores may be shared: minimum and median)
   * one run serially (draw, virtual cell, the whole session: measure, fit, plan, check,
     execute through the servo model, again until in tolerance), after a warm-up run;
   * the study of --runs runs on the LocalCluster with the default batching, with its
-    wall time, seconds per run and the overhead share (tasks x anchor / wall).
+    wall time, seconds per run and the overhead share (tasks x anchor / wall);
+  * --calibration N: the same N runs (0.5 mm / 0.5 mrad calibration errors, 50 um
+    tolerance) planned with the cell file and with each virtual cell calibrated first:
+    correcting moves needed, P(in tolerance after 1 and 2 moves).
 """
 from __future__ import annotations
 
@@ -31,7 +34,7 @@ def _empty(cell, spec, seed, indices):
 def dask_overhead(workers: int, tasks: int = 400) -> float:
     from distributed import Client, LocalCluster, wait
 
-    with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None, silence_logs=40) as cl, Client(cl) as c:
+    with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=":0", silence_logs=40) as cl, Client(cl) as c:
         wait([c.submit(_empty, None, None, 0, [i], pure=False) for i in range(20)])  # warm
         t0 = time.perf_counter()
         futs = [c.submit(_empty, None, None, 0, [i], pure=False) for i in range(tasks)]
@@ -39,11 +42,35 @@ def dask_overhead(workers: int, tasks: int = 400) -> float:
         return (time.perf_counter() - t0) / tasks
 
 
+def calibration_effect(cell, runs: int, workers: int) -> None:
+    import dataclasses
+
+    from wingalign.study import runner
+    from wingalign.study.spec import StudySpec
+
+    base = StudySpec(position=5e-4, angle=5e-4, tolerance=5e-5, max_iterations=5)
+    out = {}
+    for label, spec in (("cell file", base), ("calibrated", dataclasses.replace(base, calibrate=True))):
+        t0 = time.perf_counter()
+        t = runner.run_study(cell, spec, 11, range(runs), scheduler="local", workers=workers)
+        it = np.array(t["iterations"], float)
+        ok = np.array(t["in_tolerance"], bool)
+        out[label] = it
+        print(f"  {label:>10s}: {runs} runs, correcting moves mean {it.mean():.2f} (median {np.median(it):.0f}),"
+              f" P(tol after 1) {np.mean(ok & (it <= 1)):.2f}, after 2 {np.mean(ok & (it <= 2)):.2f}, in tolerance {ok.mean():.2f};"
+              f" {time.perf_counter() - t0:.0f} s")
+    d = out["cell file"] - out["calibrated"]
+    print(f"  paired: calibration saves {d.mean():.2f} moves per run (sd {d.std(ddof=1):.2f}, {np.mean(d > 0) * 100:.0f} % of runs fewer,"
+          f" {np.mean(d < 0) * 100:.0f} % more)")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--runs", type=int, default=2000)
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--serial-runs", type=int, default=5)
+    ap.add_argument("--calibration", type=int, default=0, help="runs of the calibrated-vs-nominal comparison (0: skip)")
+    ap.add_argument("--skip-study", action="store_true")
     a = ap.parse_args()
     from wingalign.model.cell import load_cell
     from wingalign.study import runner
@@ -67,6 +94,10 @@ def main():
     med, mn = timeit(one, a.serial_runs, warm=0)
     print(f"one run serially: median {med:.3f} s, min {mn:.3f} s  (batch of 25 runs: overhead {ov / (25 * med) * 100:.3f} %,"
           f" batch of 1: {ov / med * 100:.2f} %)")
+    if a.calibration:
+        calibration_effect(cell, a.calibration, a.workers)
+    if a.skip_study:
+        return
     done = []
     t0 = time.perf_counter()
     table = runner.run_study(cell, spec, 0, range(a.runs), scheduler="local", workers=a.workers,

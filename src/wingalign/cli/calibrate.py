@@ -44,12 +44,20 @@ def _json_text(obj) -> str:
 
 
 def _length(text: Optional[str], unit: str, what: str) -> Optional[float]:
+    """A positive length: a plain number in ``unit`` or a string with its unit ("0.2 m")."""
     if text is None:
         return None
-    from wingalign.cli.measure import _value
+    from wingalign.metrology.pointfile import length_unit
+    from wingalign.model.units import UnitError, to_si
 
-    v = _value(text, "length", unit, what)
-    if not v > 0:
+    try:
+        v = float(text) * length_unit(unit)
+    except ValueError:
+        try:
+            v = to_si(text, "length")
+        except UnitError as exc:
+            raise InputError(f"{what} = {text!r}: {exc}") from None
+    if not (np.isfinite(v) and v > 0):
         raise InputError(f"{what} = {text!r}: must be a positive length")
     return v
 

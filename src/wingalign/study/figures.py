@@ -43,7 +43,8 @@ def histograms(table: dict, title: str, path: Path, tolerance: float | None = No
         if key == "__torque__":
             names = [mathtext_escape(c.removeprefix("peak_torque_").removesuffix("_Nm")) for c in torque_cols]
             data = [np.asarray(table[c], float) for c in torque_cols]
-            ax.boxplot([d[np.isfinite(d)] for d in data], labels=names)
+            ax.boxplot([d[np.isfinite(d)] for d in data])
+            ax.set_xticks(np.arange(1, len(names) + 1), names)
             ax.tick_params(axis="x", labelrotation=90, labelsize=7)
         else:
             x = np.asarray(table[key], float) * scale

@@ -204,7 +204,7 @@ def run_study(cell, spec, seed: int, indices, *, scheduler: str = "local", worke
     cluster = None
     if scheduler == "local":
         n = workers or os.cpu_count() or 1
-        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None, silence_logs=40)
+        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0", silence_logs=40)
         client = Client(cluster)
     else:
         client = Client(scheduler, timeout=30)

@@ -13,8 +13,8 @@ A plain number is SI; a string carries its unit (as in the cell file)::
     dropout = 0.0
 
     [calibration]               # 1-sigma of the true cell about the cell file
-    position = "0.3 mm"         # each base-origin and ball-centre coordinate
-    angle = "0.3 mrad"          # each base yaw
+    position = "0.1 mm"         # each base-origin and ball-centre coordinate
+    angle = "0.1 mrad"          # each base yaw
     calibrate = false           # true: each run first calibrates the cell (12 planned
                                 # configurations measured by the tracker) and the
                                 # session plans with the calibrated cell
@@ -27,6 +27,10 @@ A plain number is SI; a string carries its unit (as in the cell file)::
 
     [start]                     # start posture: uniform within +- these of move.start
     half_range = ["20 mm", "20 mm", "10 mm", "5 mrad", "5 mrad", "5 mrad"]
+
+    [move]
+    duration = "2 s"            # of each correcting move (corrections are millimetres;
+                                # the cell's own move.duration is for the big move)
 
     [points]                    # the wing's reference points measured by the tracker
     file = "ers.csv"            # point file in {M} (relative to the study file), unit mm;
@@ -74,15 +78,15 @@ class StudySpec:
     mpe_constant: float = 15e-6
     mpe_per_metre: float = 6e-6
     dropout: float = 0.0
-    position: float = 3e-4
-    angle: float = 3e-4
+    position: float = 1e-4
+    angle: float = 1e-4
     calibrate: bool = False
     friction_spread: float = 0.2
     gain_spread: float = 0.1
     start_half_range: tuple = (0.02, 0.02, 0.01, 0.005, 0.005, 0.005)
     points: np.ndarray | None = field(default=None, compare=False)
     point_names: tuple = ()
-    duration: float | None = None
+    duration: float | None = 2.0
     distance: float | None = None
     spacing: float | None = None
     source: str = "<defaults>"
@@ -105,7 +109,7 @@ _SWEEP_FIELDS = {"tracker.distance": ("distance", "length"), "layout.spacing": (
                  "move.duration": ("duration", "time")}
 _TABLES = {"study": {"max_iterations", "tolerance"}, "tracker": {"station", "mpe_constant", "mpe_per_metre", "dropout"},
            "calibration": {"position", "angle", "calibrate"}, "friction": {"spread"}, "gains": {"spread"}, "start": {"half_range"},
-           "points": {"file"}}
+           "points": {"file"}, "move": {"duration"}}
 
 
 def _si(source, key, v, kind):
@@ -159,6 +163,8 @@ def parse_spec(data: dict, *, source: str = "<study>", base: Path | None = None)
                 if not isinstance(v, bool):
                     raise StudyFileError(f"{source}: {key} = {v!r}: must be true or false")
                 kw["calibrate"] = v
+            elif key == "move.duration":
+                kw["duration"] = _si(source, key, v, "time")
             elif key == "points.file":
                 kw.update(_points(source, v, base))
     return _check(StudySpec(source=source, **kw))
