@@ -41,12 +41,14 @@ LAYERS = {
 }
 #: single modules that sit at another layer than their subpackage:
 #: _version and io.jsonplain (plain JSON values, no files) are leaves every layer may use;
-#: servo.api is the servo's public names, its writers (io.servo_output) included;
+#: servo.api is the servo's public names, its writers (io.servo_output) included, and
+#: the servo package's __init__ resolves those names from it on first use;
 #: the package's own __init__ (load_cell, simulate, Run) is the API above everything but cli.
 MODULE_LAYERS = {
     "wingalign._version": 0,
     "wingalign.io.jsonplain": 0,
     "wingalign.servo.api": LAYERS["io"],
+    "wingalign.servo": LAYERS["io"],
     "wingalign": LAYERS["cli"] - 0.5,
 }
 MATH = ("model", "core", "metrology", "check", "servo")
@@ -89,6 +91,14 @@ def _is_toplevel(node, parents) -> bool:
     return True
 
 
+def _is_import_module_call(node) -> bool:
+    """``importlib.import_module("literal")`` or ``import_module("literal")``."""
+    if not (isinstance(node, ast.Call) and node.args and isinstance(node.args[0], ast.Constant) and isinstance(node.args[0].value, str)):
+        return False
+    f = node.func
+    return (isinstance(f, ast.Attribute) and f.attr == "import_module") or (isinstance(f, ast.Name) and f.id == "import_module")
+
+
 def read_imports(modules: dict[str, Path]):
     """({module: {(imported package module, at load)}}, {module: {(third-party top name, at load)}})."""
     internal, external = {}, {}
@@ -101,6 +111,8 @@ def read_imports(modules: dict[str, Path]):
         for node in ast.walk(tree):
             if isinstance(node, ast.Import):
                 names = [a.name for a in node.names]
+            elif _is_import_module_call(node):
+                names = [node.args[0].value]  # importlib.import_module("wingalign.x"): an import by name
             elif isinstance(node, ast.ImportFrom):
                 if node.level:
                     base = here
@@ -290,6 +302,15 @@ def test_control_upward_import_and_relative_import(tmp_path):
     internal, _ = read_imports(mods)
     bad = upward_imports(internal)
     assert len(bad) == 2 and bad[0].startswith("wingalign.core.sim") and bad[1].startswith("wingalign.model.cell"), bad
+
+
+def test_control_import_by_name(tmp_path):
+    mods = _write(tmp_path, {
+        "core/a.py": "import importlib\ndef f():\n    return importlib.import_module('wingalign.report.page')\n",
+        "report/page.py": "",
+    })
+    internal, _ = read_imports(mods)
+    assert upward_imports(internal) == ["wingalign.core.a (layer 1) -> wingalign.report.page (layer 3)"]
 
 
 def test_control_math_importing_plotting_directly_or_at_load(tmp_path):

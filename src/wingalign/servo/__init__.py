@@ -4,7 +4,9 @@
 supervisor; the compiled kernel (:mod:`wingalign.servo.kernel`, one file so that numba's
 disk cache keys on it) and its numpy reference. The public names are those of
 :mod:`wingalign.servo.api`, loaded on first use (the kernel needs numba). May import
-model, core, check and io.jsonplain; never plotting or terminal output.
+model, core, check and io.jsonplain; never plotting or terminal output. Only
+:mod:`wingalign.servo.api`, the public facade, sits at the io layer and re-exports the
+writers of :mod:`wingalign.io.servo_output` (docs/layers.md); no other servo module imports it.
 """
 from __future__ import annotations
 
