@@ -43,13 +43,15 @@ LAYERS = {
 #: _version and io.jsonplain (plain JSON values, no files) are leaves every layer may use;
 #: servo.api is the servo's public names, its writers (io.servo_output) included, and
 #: the servo package's __init__ resolves those names from it on first use;
-#: the package's own __init__ (load_cell, simulate, Run) is the API above everything but cli.
+#: the package's own __init__ (load_cell, simulate, Run) is the API above everything but cli;
+#: __main__ (python -m wingalign) is the command line.
 MODULE_LAYERS = {
     "wingalign._version": 0,
     "wingalign.io.jsonplain": 0,
     "wingalign.servo.api": LAYERS["io"],
     "wingalign.servo": LAYERS["io"],
     "wingalign": LAYERS["cli"] - 0.5,
+    "wingalign.__main__": LAYERS["cli"],  # python -m wingalign: the command line
 }
 MATH = ("model", "core", "metrology", "check", "servo")
 #: third-party packages the math modules must never import

@@ -17,6 +17,7 @@ import typer
 from rich.markup import escape
 from rich.table import Table
 
+from wingalign.cli.runs import parse_posture, parse_value as _value  # noqa: F401 (parse_posture: part of this module's API)
 from wingalign.cli.common import CellArg, DistributionOpt, DurationOpt, RateOpt, app, console, err_console, handles_input_errors, load_cell_arg
 from wingalign.metrology.measurement import input_files, measure_files, measurement_dict  # noqa: F401  (re-exported)
 from wingalign.model.errors import InputError
@@ -29,27 +30,6 @@ _LENGTH_DOF = ("x", "y", "z")
 # ---------------------------------------------------------------------------
 # Parsing command-line values
 # ---------------------------------------------------------------------------
-
-
-def _value(text: str, kind: str, unit: str, what: str) -> float:
-    """A number (in ``unit`` for lengths, rad for angles) or a string with its own unit."""
-    from wingalign.model.units import UnitError, to_si
-
-    s = text.strip()
-    try:
-        x = float(s)
-    except ValueError:
-        try:
-            return to_si(s, kind)
-        except UnitError as exc:
-            raise InputError(f"{what} = {text!r}: {exc}") from None
-    if not np.isfinite(x):
-        raise InputError(f"{what} = {text!r}: not a finite number")
-    if kind == "length":
-        from wingalign.metrology.pointfile import length_unit
-
-        return x * length_unit(unit)
-    return x
 
 
 def parse_lock(text: Optional[str], unit: str = "mm") -> dict:
@@ -74,24 +54,15 @@ def parse_lock(text: Optional[str], unit: str = "mm") -> dict:
     return out
 
 
-def parse_posture(text: str, unit: str = "mm") -> np.ndarray:
-    """``"x,y,z,phi,theta,psi"`` (lengths in ``unit``, angles in rad) -> (6,) SI posture."""
-    parts = [p for p in text.split(",")]
-    if len(parts) != 6:
-        raise InputError(f"--target-posture {text!r}: expected 6 comma-separated values x,y,z,phi,theta,psi, got {len(parts)}")
-    names = ("x", "y", "z", "phi", "theta", "psi")
-    return np.array([_value(p, "length" if i < 3 else "angle", unit, f"--target-posture {names[i]}") for i, p in enumerate(parts)])
+# ---------------------------------------------------------------------------
+# Printing (the computation is in wingalign.metrology.measurement and .joints)
+# ---------------------------------------------------------------------------
 
 
 def _json_text(obj) -> str:
     from wingalign.io.jsonplain import to_plain
 
     return json.dumps(to_plain(obj), indent=1, allow_nan=False)
-
-
-# ---------------------------------------------------------------------------
-# Printing (the computation is in wingalign.metrology.measurement and .joints)
-# ---------------------------------------------------------------------------
 
 
 def _warn_measurement(fit, reg, pairs, mpairs) -> None:

@@ -1,7 +1,7 @@
 """What several commands share: the move options, simulate-and-write, the peaks table, the report files.
 
-Not a command. ``simulate``, ``plan``, ``report``, ``check``, ``servo`` and ``measure``
-import from here (and not from each other), so the command modules form no circle.
+Not a command. ``simulate``, ``plan``, ``report``, ``check``, ``servo``, ``measure``,
+``controller`` and ``execute`` import from here (and not from each other), so the command modules form no circle.
 """
 from __future__ import annotations
 
@@ -13,8 +13,9 @@ from rich.markup import escape
 from rich.table import Table
 
 from wingalign.cli.common import console, fail
+from wingalign.model.errors import InputError
 
-__all__ = ["apply_move_options", "run_and_write", "print_peaks", "report_files", "REPORT_STEPS"]
+__all__ = ["apply_move_options", "run_and_write", "print_peaks", "report_files", "REPORT_STEPS", "parse_value", "parse_posture", "read_password"]
 
 REPORT_STEPS = 6  # the progress callbacks of wingalign.report.page.write_report
 
@@ -106,3 +107,50 @@ def report_files(run, out, extra_files=None, **options):
             prog.update(task, description="done", completed=REPORT_STEPS)
 
     return write
+
+
+def parse_value(text: str, kind: str, unit: str, what: str) -> float:
+    """A number (in ``unit`` for lengths, rad for angles) or a string with its own unit."""
+    from wingalign.model.units import UnitError, to_si
+
+    s = text.strip()
+    try:
+        x = float(s)
+    except ValueError:
+        try:
+            return to_si(s, kind)
+        except UnitError as exc:
+            raise InputError(f"{what} = {text!r}: {exc}") from None
+    if not np.isfinite(x):
+        raise InputError(f"{what} = {text!r}: not a finite number")
+    if kind == "length":
+        from wingalign.metrology.pointfile import length_unit
+
+        return x * length_unit(unit)
+    return x
+
+
+def parse_posture(text: str, unit: str = "mm", option: str = "--target-posture") -> np.ndarray:
+    """``"x,y,z,phi,theta,psi"`` (lengths in ``unit``, angles in rad) -> (6,) SI posture.
+    option: the option's name in error messages."""
+    parts = [p for p in text.split(",")]
+    if len(parts) != 6:
+        raise InputError(f"{option} {text!r}: expected 6 comma-separated values x,y,z,phi,theta,psi, got {len(parts)}")
+    names = ("x", "y", "z", "phi", "theta", "psi")
+    return np.array([parse_value(p, "length" if i < 3 else "angle", unit, f"{option} {names[i]}") for i, p in enumerate(parts)])
+
+
+def read_password(user: str) -> str:
+    """The password of ``user``: the WINGALIGN_PASSWORD environment variable, else a prompt
+    (never a command-line argument: it would show in the process list)."""
+    import os
+    import sys
+
+    import typer
+
+    pw = os.environ.get("WINGALIGN_PASSWORD")
+    if pw is None:
+        if not sys.stdin.isatty():
+            fail(f"--user {user}: no password (set WINGALIGN_PASSWORD or run on a terminal to be asked)")
+        pw = typer.prompt(f"password of {user}", hide_input=True)
+    return pw

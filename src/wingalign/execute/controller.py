@@ -71,6 +71,7 @@ class Controller:
         self.stopped_at: float | None = None
         self.completed = False
         self.program: SetpointProgram | None = None
+        self._prepared = None
         self.stepper = None
         self.samples: list[dict] = []
         self.events: list[dict] = []
@@ -78,6 +79,19 @@ class Controller:
         self.heartbeat_count = 0
         self._wall0 = 0.0
         self._set_state("idle")
+
+    def warm_up(self) -> float:
+        """Load the compiled servo kernel (numba's cache) on a throwaway two-tick move, so
+        that the first real start does not stall the controller. Returns seconds spent."""
+        from wingalign.servo.inputs import build_inputs
+        from wingalign.servo.stepper import ServoStepper
+
+        t0 = time.perf_counter()
+        c = self.vcell.true_cell
+        st = ServoStepper(build_inputs(c.with_move(target=c.move.start, duration=2 * self.period)))
+        st.advance(2)
+        st.row()
+        return time.perf_counter() - t0
 
     # ------------------------------------------------------------------ states
     def _set_state(self, state: str, reason: str | None = None) -> None:
@@ -109,6 +123,7 @@ class Controller:
         if abs(d[j]) > self.max_start_offset:
             raise ProgramError(f"the program's first set-point is {d[j] * 1e3:+.3f} mm from the actual position of {self.axes[j]} "
                                f"(the controller accepts {self.max_start_offset * 1e3:g} mm)")
+        self._prepared = self.vcell.prepare_move(program)  # the heavy part, so that start is immediate
         self.program = program
         self.completed = False
         return program.n_samples
@@ -117,7 +132,8 @@ class Controller:
         """Start the loaded program (state idle)."""
         if self.state != "idle" or self.program is None:
             raise ProgramError("no program loaded" if self.program is None else f"cannot start in state {self.state}")
-        self.stepper = self.vcell.start_move(self.program)
+        self.stepper = self.vcell.start_move(self.program, prepared=self._prepared)
+        self._prepared = None
         self.samples = []
         self.stop_reason = None
         self.stopped_at = None
@@ -142,6 +158,7 @@ class Controller:
         if self.state in ("running", "stopping"):
             raise ProgramError(f"cannot reset in state {self.state} (stop first)")
         self.program = None
+        self._prepared = None
         self.stop_reason = None
         self._set_state("idle")
 
@@ -175,26 +192,41 @@ class Controller:
         return int((wall - self._wall0) * self.speed / self.period) + 1
 
     def _run_to(self, target: int, limit: int | None) -> int:
-        """Advance the stepper to tick ``target`` (at most ``limit``), sampling the feedback."""
+        """Advance the stepper to tick ``target`` (at most ``limit``) in one call, then take
+        the feedback samples (every ``fb_ticks``) from the rows it recorded."""
         st = self.stepper
         if limit is not None:
             target = min(target, limit)
-        ran = 0
-        while st.tick < target and not st.finished:
-            nxt = -(-st.tick // self.fb_ticks) * self.fb_ticks  # the next sampled tick
-            ran += st.advance(min(target, nxt + 1) - st.tick)
-            if (st.tick - 1) % self.fb_ticks == 0 or st.finished:
-                self._sample()
+        if st.tick >= target or st.finished:
+            return 0
+        n0 = st.tick
+        ran = st.advance(target - n0)
+        self._sample_rows(n0, st.tick)
         return ran
 
-    def _sample(self) -> None:
+    def _sample_rows(self, n0: int, n1: int) -> None:
+        """Samples of rows n0 .. n1 - 1 at multiples of fb_ticks, and the last row of a
+        finished move; none after the row where the axes came to standstill."""
         st = self.stepper
-        r = st.row()
-        if self.samples and self.samples[-1]["t"] == r["t"]:
+        first = -(-n0 // self.fb_ticks) * self.fb_ticks
+        ticks = list(range(first, n1, self.fb_ticks))
+        if st.finished and (not ticks or ticks[-1] != n1 - 1):
+            ticks.append(n1 - 1)
+        for n in ticks:
+            r = st.row(n)
+            self._sample(r)
+            if r["state"] == "stopped":
+                break
+
+    #: the servo's row state as the controller's (stopped/fault is set when the move ends)
+    _ROW_STATE = {"run": "running", "stopping": "stopping", "stopped": "stopping"}
+
+    def _sample(self, r) -> None:
+        if self.samples and self.samples[-1]["t"] >= r["t"]:
             return
         self.samples.append({
             "t": r["t"], "act_pos": r["act_pos"].ravel(), "cmd_pos": r["cmd_pos"].ravel(), "following_error": r["following_error"].ravel(),
-            "act_torque": r["act_torque"].ravel(), "act_speed": r["act_speed"].ravel(), "state": self.state,
+            "act_torque": r["act_torque"].ravel(), "act_speed": r["act_speed"].ravel(), "state": self._ROW_STATE[r["state"]],
         })
 
     def _follow_stepper(self) -> None:

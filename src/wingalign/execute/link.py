@@ -94,11 +94,12 @@ class Port(Protocol):
 
 def run_program(port: Port, program: SetpointProgram, cell, *, on_feedback=None, should_stop=None, supervision: Supervision | None = None,
                 max_start_offset: float = MAX_START_OFFSET, link_timeout: float = WATCHDOG * 4, poll_period: float = POLL_PERIOD,
-                record: ExecutionRecord | None = None, clock=time.monotonic) -> ExecutionRecord:
+                record: ExecutionRecord | None = None, clock=time.monotonic, on_link_lost=None) -> ExecutionRecord:
     """Execute ``program`` through ``port`` (see the module docstring); returns the record.
 
     cell: the nominal cell (axis names, the supervision's model). supervision: None = the
-    cell's limits. link_timeout: s of wall time without new feedback while moving that
+    cell's limits. on_link_lost(message): called as soon as the link is declared lost
+    (before the caller writes anything). link_timeout: s of wall time without new feedback while moving that
     count as a lost link. record: an :class:`ExecutionRecord` to fill (e.g. with a journal).
     A :class:`~wingalign.execute.program.ProgramError` (start offset, axes, refused by the
     controller) propagates before anything moves.
@@ -111,6 +112,8 @@ def run_program(port: Port, program: SetpointProgram, cell, *, on_feedback=None,
     except LinkLost as exc:
         rec.link_lost_at = 0.0
         rec.note(f"link lost before the start: {exc}")
+        if on_link_lost is not None:
+            on_link_lost(str(exc))
         return rec
     rec.state_change(st.state, None)
     prog = program.start_at(st.joint, max_start_offset)
@@ -124,6 +127,8 @@ def run_program(port: Port, program: SetpointProgram, cell, *, on_feedback=None,
     except LinkLost as exc:
         rec.link_lost_at = rec.last_t if rec.last_t is not None else 0.0
         rec.note(f"link lost: {exc}")
+        if on_link_lost is not None:
+            on_link_lost(str(exc))
     return rec
 
 
@@ -131,6 +136,8 @@ def _follow(port, rec, cell, sup, on_feedback, should_stop, link_timeout, poll_p
     """The loop of :func:`run_program` from the start to the end of the move."""
     last_new = clock()
     stop_sent = False
+    drained = False
+    client_trip = None
     state = "running"
     while True:
         port.heartbeat()
@@ -149,7 +156,7 @@ def _follow(port, rec, cell, sup, on_feedback, should_stop, link_timeout, poll_p
                 rec.note(f"the station's supervision tripped at t = {s['t']:.3f} s: {trip}")
                 port.stop()
                 stop_sent = True
-                rec.stop_reason = f"client: {trip}"
+                client_trip = f"client: {trip}"
             if on_feedback is not None:
                 on_feedback(s)
         rec.state_change(state, info.get("t"), reason)
@@ -157,18 +164,24 @@ def _follow(port, rec, cell, sup, on_feedback, should_stop, link_timeout, poll_p
             rec.command("stop", info.get("t"), reason="operator")
             port.stop()
             stop_sent = True
-            rec.stop_reason = "operator"
+            client_trip = "operator"
         if state not in MOVING:
-            break
+            if drained:
+                break
+            drained = True  # one more poll: the samples written between this poll's two reads
+            continue
         if now - last_new > link_timeout:
             raise LinkLost(f"no feedback for {now - last_new:.2f} s (limit {link_timeout:g} s)")
         port.wait(poll_period)
     # the move has ended
     rec.completed = bool(info.get("completed")) and state == "idle"
-    if not rec.completed and rec.stop_reason is None:
-        rec.stop_reason = reason
-    elif not rec.completed and reason and rec.stop_reason != reason:
-        rec.controller["stop_reason"] = reason
+    if not rec.completed:
+        # the controller's own reason when it stopped by itself (its supervisor, its
+        # watchdog), else the station's (its trip, the operator)
+        own = reason not in (None, "stop_command")
+        rec.stop_reason = reason if own else (client_trip or reason)
+    rec.controller["stop_reason"] = reason
+    rec.controller["station_stop"] = client_trip
     rec.stopped_at = info.get("stopped_at")
     rec.min_cup_margin = info.get("min_cup_margin")
 

@@ -157,7 +157,7 @@ class ExecutionRecord:
         """(columns, numbers (K, C - 1), states (K,)) of execution.csv."""
         fb = self.feedback
         K = len(fb["t"])
-        per = np.stack([fb["act_pos"], fb["cmd_pos"], fb["following_error"], fb["act_torque"]], axis=-1).reshape(K, -1)
+        per = np.stack([fb["act_pos"], fb["cmd_pos"], fb["following_error"], fb["act_torque"]], axis=-1).reshape(K, 4 * len(self.axes))
         data = np.concatenate([fb["t"][:, None], per, fb["internal_force"][:, None]], axis=1)
         return feedback_columns(self.axes), data, fb["state"]
 

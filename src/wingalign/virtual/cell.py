@@ -116,15 +116,12 @@ class VirtualCell:
         return self.tracker.measure_set(nominal, self.posture)
 
     # ------------------------------------------------------------------ moves
-    def start_move(self, program, *, faults=None) -> ServoStepper:
-        """A :class:`ServoStepper` running ``program`` (a SetpointProgram for this cell's
-        axes, at its servo period) on the true cell from the actual state; ``faults``
-        (default the cell's) with times from the move's start. Call :meth:`end_move` when
-        the stepper is finished (or abandoned)."""
+    def prepare_move(self, program, *, faults=None):
+        """The servo inputs of ``program`` (a SetpointProgram for this cell's axes, at its
+        servo period) on the true cell, ``faults`` (default the cell's) with times from the
+        move's start. The heavy part of a start; the initial state is set by :meth:`start_move`."""
         from wingalign.execute.program import ProgramError, axis_names
 
-        if self.active is not None:
-            raise RuntimeError("a move is already running on the virtual cell")
         program.check_axes(axis_names(self.cell.names))
         Ts = float(self.true_cell.servo.period)
         if abs(program.period - Ts) > 1e-12 * Ts:
@@ -132,7 +129,15 @@ class VirtualCell:
         tc = self.true_cell.with_move(duration=program.duration)
         tail = STOP_TAIL_FACTOR * tc.servo.stop_time + 5 * Ts
         fl = self.faults if faults is None else faults
-        inp = build_inputs(tc, fl, plan=program.servo_plan(), tail=tail, seed=self.seed)
+        return build_inputs(tc, fl, plan=program.servo_plan(), tail=tail, seed=self.seed)
+
+    def start_move(self, program, *, faults=None, prepared=None) -> ServoStepper:
+        """A :class:`ServoStepper` running ``program`` from the actual state (``prepared``:
+        the inputs of :meth:`prepare_move`, else made now). Call :meth:`end_move` when the
+        stepper is finished (or abandoned)."""
+        if self.active is not None:
+            raise RuntimeError("a move is already running on the virtual cell")
+        inp = self.prepare_move(program, faults=faults) if prepared is None else prepared
         inp.position0[:] = self._x
         inp.rotation0[:] = self._R
         if self._integ is not None:

@@ -13,8 +13,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from wingalign.model.errors import InputError
+from wingalign.model.units import UnitError, to_si
 
-__all__ = ["CalibrationErrors", "true_cell", "geometry_deviation"]
+__all__ = ["CalibrationErrors", "parse_calibration_errors", "true_cell", "geometry_deviation"]
 
 
 @dataclass(frozen=True)
@@ -74,3 +75,16 @@ def geometry_deviation(nominal, true) -> dict:
         "max_ball_centre_m": float(np.abs(da).max()),
         "max_base_yaw_rad": float(np.abs(dy).max()),
     }
+
+
+def parse_calibration_errors(text: str | None) -> CalibrationErrors:
+    """``"0.2mm,0.002deg"`` (position sigma, angle sigma; units required) -> CalibrationErrors."""
+    if not text:
+        return CalibrationErrors()
+    parts = [p.strip() for p in text.split(",")]
+    if len(parts) != 2:
+        raise InputError(f"--errors {text!r}: expected two sigmas POSITION,ANGLE with units, e.g. 0.2mm,0.002deg")
+    try:
+        return CalibrationErrors(position=to_si(parts[0], "length"), angle=to_si(parts[1], "angle"))
+    except UnitError as exc:
+        raise InputError(f"--errors {text!r}: {exc}") from None
