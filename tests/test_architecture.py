@@ -270,6 +270,21 @@ def test_core_never_imports_check(package):
     assert [(m, t) for m, ts in internal.items() for t, _ in ts if subpackage(m) == "core" and subpackage(t) != "core" and subpackage(t) != "model"] == []
 
 
+#: the cli modules every command may import; commands never import one another
+CLI_SHARED = ("wingalign.cli.common", "wingalign.cli.runs")
+
+
+def cli_cross_imports(internal) -> list[str]:
+    """'a -> b' for a cli command module importing another command module."""
+    return [f"{m} -> {t}" for m, ts in sorted(internal.items()) for t, _ in sorted(ts)
+            if m.startswith("wingalign.cli.") and t.startswith("wingalign.cli.") and t not in CLI_SHARED and m not in CLI_SHARED]
+
+
+def test_cli_commands_do_not_import_one_another(package):
+    internal, _ = package
+    assert cli_cross_imports(internal) == []
+
+
 # ---------------------------------------------------------------------------
 # negative controls: the checks see what they are meant to see
 # ---------------------------------------------------------------------------
@@ -304,6 +319,16 @@ def test_control_upward_import_and_relative_import(tmp_path):
     internal, _ = read_imports(mods)
     bad = upward_imports(internal)
     assert len(bad) == 2 and bad[0].startswith("wingalign.core.sim") and bad[1].startswith("wingalign.model.cell"), bad
+
+
+def test_control_cli_cross_import(tmp_path):
+    mods = _write(tmp_path, {
+        "cli/common.py": "", "cli/runs.py": "from wingalign.cli.common import app\n",
+        "cli/simulate.py": "from wingalign.cli.runs import run_and_write\n",
+        "cli/report.py": "def f():\n    from wingalign.cli.simulate import simulate_cmd\n",
+    })
+    internal, _ = read_imports(mods)
+    assert cli_cross_imports(internal) == ["wingalign.cli.report -> wingalign.cli.simulate"]
 
 
 def test_control_import_by_name(tmp_path):
