@@ -10,13 +10,14 @@ Measured, in one process (the machine's cores may be shared: minimum and median)
     execute through the servo model, again until in tolerance), after a warm-up run;
   * the study of --runs runs on the LocalCluster with the default batching, with its
     wall time, seconds per run and the overhead share (tasks x anchor / wall);
-  * --calibration N: the same N runs (0.5 mm / 0.5 mrad calibration errors, 50 um
-    tolerance) planned with the cell file and with each virtual cell calibrated first:
-    correcting moves needed, P(in tolerance after 1 and 2 moves).
+  * --calibration N: the same N runs (0.3 mm / 0.3 mrad calibration errors) planned with
+    the cell file and with each virtual cell calibrated first: moves until in tolerance,
+    P(in tolerance after 1, 2, 3 moves), stops.
 """
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import time
 from pathlib import Path
@@ -43,25 +44,29 @@ def dask_overhead(workers: int, tasks: int = 400) -> float:
 
 
 def calibration_effect(cell, runs: int, workers: int) -> None:
+    """The same true cells planned with the cell file and calibrated first: moves until in
+    tolerance (a run that never gets there counts max + 1), stops, P(tolerance)."""
     import dataclasses
 
     from wingalign.study import runner
     from wingalign.study.spec import StudySpec
 
-    base = StudySpec(position=5e-4, angle=5e-4, tolerance=5e-5, max_iterations=5)
+    base = StudySpec(position=3e-4, angle=3e-4, max_iterations=3)
     out = {}
     for label, spec in (("cell file", base), ("calibrated", dataclasses.replace(base, calibrate=True))):
         t0 = time.perf_counter()
         t = runner.run_study(cell, spec, 11, range(runs), scheduler="local", workers=workers)
         it = np.array(t["iterations"], float)
         ok = np.array(t["in_tolerance"], bool)
-        out[label] = it
-        print(f"  {label:>10s}: {runs} runs, correcting moves mean {it.mean():.2f} (median {np.median(it):.0f}),"
-              f" P(tol after 1) {np.mean(ok & (it <= 1)):.2f}, after 2 {np.mean(ok & (it <= 2)):.2f}, in tolerance {ok.mean():.2f};"
-              f" {time.perf_counter() - t0:.0f} s")
+        moves = np.where(ok, it, base.max_iterations + 1)
+        out[label] = moves
+        print(f"  {label:>10s}: {runs} runs (0.3 mm, 0.3 mrad errors), moves to tolerance mean {moves.mean():.2f}"
+              f" (max + 1 = {base.max_iterations + 1} when never), P(tol after 1) {np.mean(ok & (it <= 1)):.2f},"
+              f" after 2 {np.mean(ok & (it <= 2)):.2f}, after 3 {np.mean(ok & (it <= 3)):.2f}; stopped {int(np.sum(t['stopped']))}"
+              f" ({time.perf_counter() - t0:.0f} s)")
     d = out["cell file"] - out["calibrated"]
-    print(f"  paired: calibration saves {d.mean():.2f} moves per run (sd {d.std(ddof=1):.2f}, {np.mean(d > 0) * 100:.0f} % of runs fewer,"
-          f" {np.mean(d < 0) * 100:.0f} % more)")
+    print(f"  paired: calibration saves {d.mean():.2f} moves per run (sd {d.std(ddof=1):.2f}; fewer in {np.mean(d > 0) * 100:.0f} %"
+          f" of runs, more in {np.mean(d < 0) * 100:.0f} %)")
 
 
 def main():
@@ -77,7 +82,8 @@ def main():
     from wingalign.study.draw import study_cell
     from wingalign.study.spec import StudySpec
 
-    cell = load_cell()
+    # the paper's cell with its limits: the session sends no move that nothing checked
+    cell = load_cell(Path(__file__).resolve().parents[1] / "cells" / "paper-2009-limits.toml")
     spec = StudySpec()
     ov = dask_overhead(a.workers)
     print(f"Dask empty-task round trip (LocalCluster, {a.workers} workers): {ov * 1e3:.2f} ms per task")
@@ -91,9 +97,13 @@ def main():
         runner.run_one(c, spec, 0, i[0])
         i[0] += 1
 
+    c0 = time.process_time()
     med, mn = timeit(one, a.serial_runs, warm=0)
-    print(f"one run serially: median {med:.3f} s, min {mn:.3f} s  (batch of 25 runs: overhead {ov / (25 * med) * 100:.3f} %,"
-          f" batch of 1: {ov / med * 100:.2f} %)")
+    cpu = (time.process_time() - c0) / a.serial_runs
+    print(f"one run serially: wall median {med:.3f} s, min {mn:.3f} s; CPU {cpu:.3f} s per run (the cost on an idle core)"
+          f"  (Dask share at 25 runs per task: {ov / (25 * med) * 100:.3f} %, at 1 run per task: {ov / med * 100:.2f} %)")
+    print(f"  load average now {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores: {a.runs} runs on {a.workers} idle cores would take"
+          f" ~{a.runs * cpu / a.workers / 60:.1f} min")
     if a.calibration:
         calibration_effect(cell, a.calibration, a.workers)
     if a.skip_study:

@@ -77,7 +77,7 @@ def tolerance_figure(summary: dict, title: str, path: Path) -> None:
     lo = np.array([q["ci_low"] for q in tp])
     hi = np.array([q["ci_high"] for q in tp])
     fig, ax = plt.subplots(figsize=(5, 3.5))
-    ax.errorbar(k, p, yerr=[p - lo, hi - p], marker="o", capsize=4)
+    ax.errorbar(k, p, yerr=[np.maximum(p - lo, 0), np.maximum(hi - p, 0)], marker="o", capsize=4)
     ax.set_xticks(k)
     ax.set_ylim(-0.02, 1.02)
     ax.set_xlabel("correcting moves")
@@ -107,7 +107,7 @@ def sweep_figure(points: list, keys: list, title: str, path: Path) -> None:
             y = np.array([t["probability"] for t in tp])
             lo = np.array([t["ci_low"] for t in tp])
             hi = np.array([t["ci_high"] for t in tp])
-            ax.errorbar(x, y, yerr=[y - lo, hi - y], marker="o", capsize=3, label=mathtext_escape(label) or None)
+            ax.errorbar(x, y, yerr=[np.maximum(y - lo, 0), np.maximum(hi - y, 0)], marker="o", capsize=3, label=mathtext_escape(label) or None)
         moves = points[0]["summary"]["tolerance_probability"][which]["iterations"]
         ax.set_title(f"P(in tolerance) after {moves} move{'s' if moves > 1 else ''}", fontsize=9)
         ax.set_xlabel(mathtext_escape(f"{k0} (SI)"))

@@ -37,6 +37,7 @@ from __future__ import annotations
 import math
 import os
 import traceback
+from pathlib import Path
 
 import numpy as np
 
@@ -75,6 +76,24 @@ def _true_deviation(vc, nominal, target) -> float:
 
 def run_one(cell, spec, seed: int, index: int) -> dict:
     """One run of the study (cell: the nominal cell with the study's cell parameters)."""
+    d = draw(cell, spec, seed, index)
+    row = dict.fromkeys(columns(cell))
+    row.update(index=int(index), seed=int(seed), cell_seed=d.cell_seed, stopped=False, stop_reason="", error="",
+               **{c: float(v) for c, v in zip(START_COLUMNS, d.start)})
+    records = []
+    try:
+        _session(cell, spec, d, row, records)
+    except Exception as exc:  # noqa: BLE001 - a run that raises is a result to count, not to hide
+        where = traceback.extract_tb(exc.__traceback__)[-1]
+        row.update(outcome="error", in_tolerance=False, iterations=len(records), stopped=True, stop_reason="error",
+                   error=f"{type(exc).__name__}: {exc} (at {Path(where.filename).name}:{where.lineno})")
+    _keep_records(row, cell, records)
+    return row
+
+
+def _session(cell, spec, d, row, records) -> None:
+    """The virtual cell of draw ``d`` aligned by the session loop; fills ``row``; the
+    execution records go into ``records`` as they come."""
     from wingalign.execute.link import SimLink
     from wingalign.session.loop import align
     from wingalign.session.recorder import MemoryRecorder
@@ -83,10 +102,6 @@ def run_one(cell, spec, seed: int, index: int) -> dict:
     from wingalign.session.tracker import VirtualSource
     from wingalign.virtual import CalibrationErrors, TrackerSpec, VirtualCell, VirtualTracker, true_cell
 
-    d = draw(cell, spec, seed, index)
-    row = dict.fromkeys(columns(cell))
-    row.update(index=int(index), seed=int(seed), cell_seed=d.cell_seed, stopped=False, stop_reason="", error="",
-               **{c: float(v) for c, v in zip(START_COLUMNS, d.start)})
     tracker = TrackerSpec(station=tracker_station(cell, spec), mpe_constant=spec.mpe_constant, mpe_per_metre=spec.mpe_per_metre,
                           dropout=spec.dropout)
     # the true cell drawn as VirtualCell(physics, seed, errors) draws it, kept apart so that
@@ -104,31 +119,22 @@ def run_one(cell, spec, seed: int, index: int) -> dict:
         row["calibration_rank"] = cres.rank
     setup = Setup(cell=model, nominal=nominal, target=target, tolerance=Tolerance(position=spec.tolerance),
                   plan=PlanOptions(duration=spec.duration), max_iterations=spec.max_iterations)
-    records = []
 
     def on_event(kind, info):
         if kind == "executed":
             records.append(info["record"])
 
     recorder = MemoryRecorder()
-    recorder.begin_session({"study": True, "seed": int(seed), "index": int(index)})
+    recorder.begin_session({"study": True, "seed": row["seed"], "index": row["index"]})
     link = SimLink(vc)
     try:
         out = align(setup, VirtualSource(vc), link, recorder, approve=lambda planned, measured: "study", on_event=on_event)
-    except Exception as exc:  # noqa: BLE001 - a run that raises is a result to count, not to hide
-        row.update(outcome="error", in_tolerance=False, iterations=len(records), stopped=True, stop_reason="error",
-                   error=f"{type(exc).__name__}: {exc} | {traceback.format_exc(limit=3).splitlines()[-1]}")
-        _keep_records(row, cell, records)
-        row["final_deviation_m"] = _true_deviation(vc, nominal, target)
-        return row
     finally:
         link.close()
+        row["final_deviation_m"] = _true_deviation(vc, nominal, target)
     row.update(outcome=out.outcome, in_tolerance=out.outcome == "in_tolerance", iterations=int(out.moves),
                stopped=out.outcome == "stopped", stop_reason=(out.reason or "") if out.outcome == "stopped" else "",
-               final_deviation_m=_true_deviation(vc, nominal, target),
                measured_deviation_m=float(out.last.deviation.max) if out.last is not None else math.nan)
-    _keep_records(row, cell, records)
-    return row
 
 
 _DESIGNS: dict = {}

@@ -233,7 +233,11 @@ def parse_sweep(text: str) -> tuple[str, list[float]]:
             except ValueError:
                 raise StudyFileError(f"--sweep {key}: {item!r} is not a whole number") from None
         else:
-            out.append(_si("--sweep", key, item, kind))
+            try:
+                value = float(item)  # a plain number is SI, as in the files
+            except ValueError:
+                value = item
+            out.append(_si("--sweep", key, value, kind))
     if len(set(out)) != len(out):
         raise StudyFileError(f"--sweep {key}: a value appears twice ({vals.strip()})")
     return key, out
