@@ -44,12 +44,10 @@ def prealloc_args(cell, rate):
     """The kernel's arguments with every output preallocated (compute-only timing)."""
     move = cell.move
     t = trajectory.sample_times(move.duration, rate)
-    T, N = len(t), cell.n
-    _, Wp, B, body, pos = kernel._cell_constants(cell)
-    mv = kernel._move_rows(move.start[None], move.target[None], np.array([move.duration]), move.path == "geodesic")[0]
-    outs = [np.empty((T, 6)) for _ in range(3)] + [np.empty((T, 3, 3)), np.empty((T, 3)), np.empty((T, 3)), np.empty((T, 6))]
-    outs += [np.empty((T, N, 3)) for _ in range(8)] + [np.empty(T)]
-    return (t, mv, body, pos, Wp, B, move.path == "geodesic", True, *outs)
+    _, Wp, body, pos = kernel._cell_constants(cell)
+    move_row = kernel._move_rows(move.start[None], move.target[None], np.array([move.duration]), move.path == "geodesic")[0]
+    views = kernel._output_views(len(t), cell.n)
+    return (t, move_row, body, pos, Wp, move.path == "geodesic", True, *(views[name] for name in kernel._OUTPUTS))
 
 
 def output_bytes_per_sample(n: int) -> int:

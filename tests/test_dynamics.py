@@ -242,3 +242,23 @@ def test_mirror_symmetric_cell_gives_mirror_symmetric_forces(path):
     np.testing.assert_allclose(run.joint[:, 1], M * run.joint[:, 0], atol=1e-12)
     np.testing.assert_allclose(run.force[:, 1], M * run.force[:, 0], atol=1e-8)
     np.testing.assert_allclose(run.torque[:, 1], M * run.torque[:, 0], atol=1e-10)
+
+
+def test_internal_part_equals_the_null_space_projection():
+    """The O(N) form F - W+ (W F) against the projector onto an orthonormal basis of
+    null(W) from the SVD (B B^T F), for forces with a large internal part, N = 3..40."""
+    rng = np.random.default_rng(11)
+    for n in (3, 7, 40):
+        W = np.vstack([np.tile(np.eye(3), (1, n)), np.zeros((3, 3 * n))])
+        r = rng.normal(size=(n, 3)) * 2.0
+        for i in range(n):  # moment rows: r_i x f_i
+            x, y, z = r[i]
+            W[3:, 3 * i:3 * i + 3] = [[0, -z, y], [z, 0, -x], [-y, x, 0]]
+        B = null_space(W)
+        F = rng.normal(size=(20, n, 3)) * 300
+        ref = (F.reshape(20, -1) @ B @ B.T).reshape(F.shape)
+        scale = np.abs(F).max()
+        np.testing.assert_allclose(internal_part(W, F), ref, atol=1e-12 * scale * n)
+        np.testing.assert_allclose(internal_magnitude(W, F), np.linalg.norm(ref.reshape(20, -1), axis=1), rtol=1e-10)
+        F0 = min_norm_forces(W, rng.normal(size=(20, 6)))
+        assert internal_magnitude(W, F0).max() <= 1e-12 * np.abs(F0).max() * n

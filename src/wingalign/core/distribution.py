@@ -39,21 +39,26 @@ def min_norm_forces(W, P) -> np.ndarray:
 
 
 def internal_part(W, F) -> np.ndarray:
-    """(I - W+ W) F: the null-space (internal) part of contact forces.
+    """(I - W+ W) F = F - W+ (W F): the null-space (internal) part of contact forces.
 
-    F: (..., N, 3) in {M}. Returns the same shape, N.
+    F: (..., N, 3) in {M}. Returns the same shape, N. O(N) per sample (two products with
+    6 x 3N matrices, never the 3N x 3N projector or the null-space basis).
     """
     F = np.asarray(F, dtype=float)
+    W = np.asarray(W, dtype=float)
     flat = F.reshape(F.shape[:-2] + (-1,))
-    B = null_space(W)
-    return ((flat @ B) @ B.T).reshape(F.shape)
+    return (flat - (flat @ W.T) @ pseudoinverse(W).T).reshape(F.shape)
 
 
 def internal_magnitude(W, F) -> np.ndarray:
-    """|(I - W+ W) F|: (...,) Euclidean norm of the internal part over all 3N components, N."""
+    """|(I - W+ W) F|: (...,) Euclidean norm of the internal part over all 3N components, N.
+
+    O(N) per sample (see :func:`internal_part`). For the minimum-norm forces F = W+ P it
+    is zero up to round-off.
+    """
     F = np.asarray(F, dtype=float)
-    flat = F.reshape(F.shape[:-2] + (-1,))
-    return np.linalg.norm(flat @ null_space(W), axis=-1)
+    part = internal_part(W, F)
+    return np.linalg.norm(part.reshape(F.shape[:-2] + (-1,)), axis=-1)
 
 
 def distribute(W, P, e=None) -> np.ndarray:
@@ -68,5 +73,4 @@ def distribute(W, P, e=None) -> np.ndarray:
     e = np.asarray(e, dtype=float)
     if e.ndim >= 2 and e.shape[-2:] == F.shape[-2:]:
         e = e.reshape(e.shape[:-2] + (-1,))
-    B = null_space(W)
-    return F + ((e @ B) @ B.T).reshape(F.shape)
+    return F + internal_part(W, e.reshape(F.shape))

@@ -10,15 +10,28 @@ nothing but the outputs touches memory:
 * inverse kinematics q_i = R r_i + X and its derivatives, in each positioner's yawed
   axes (j_i = Rz(gamma_i)^T (q_i - b_i));
 * the required wrench P about the centre of mass (Eq. 18/23, com anywhere, full 3x3
-  inertia) and the minimum-norm distribution F = W+ P (Eq. 25); W+ and the null-space
-  basis of W are constant for a cell and computed once in numpy;
+  inertia) and the minimum-norm distribution F = W+ P (Eq. 25); W+ is constant for a
+  cell and computed once in numpy;
 * the axis forces (Eq. 22, with rail and rod friction) and the motor torques (Eq. 26).
+
+Cost is linear in the number of positioners N: every per-sample step is O(1) or O(N).
+The internal (null-space) part of the contact forces, F - W+ W F, is not computed here:
+F = W+ P lies in the row space of W, so its internal part is zero by construction (the
+numpy reference computes it and finds round-off); the kernel writes 0. Where the
+distribution is not the minimum-norm one, :func:`wingalign.core.distribution.internal_magnitude`
+computes it in O(N).
 
 All outputs of one run are views into a single preallocated float64 block (memory
 linear in samples, one allocation per call). The serial path is one call of the
 per-sample loop :func:`_samples`; the ``parallel=True`` driver splits the samples into one
 range per thread (numba ``prange``) and runs the same loop on each. Compiled
-functions are cached on disk (``cache=True``, in ``__pycache__`` next to this file).
+functions are cached on disk (``cache=True``, in ``__pycache__`` next to this file); each
+compiles for exactly one signature (the integer arguments are always int64, the flags
+bool), so the first run compiles each function once.
+
+The constant inputs travel as three float64 rows whose slots are named below
+(``MOVE_*``, ``BODY_*``, ``POS_*``): numba freezes module constants at compile time, so
+the names cost nothing in the loop.
 
 Public functions: :func:`run_kernel` (one move, returns a :class:`~wingalign.core.run.Run`)
 and :func:`simulate_many` (many different moves at once, returns a :class:`MoveBatch`).
@@ -43,17 +56,38 @@ __all__ = ["run_kernel", "simulate_many", "MoveBatch", "BATCH_OUTPUTS", "warm_up
 #: quantities :func:`simulate_many` can return, each (M, T, N, 3)
 BATCH_OUTPUTS = ("joint", "displacement", "velocity", "acceleration", "force", "torque", "contact_force")
 
-# Layout of the per-move parameter row ``mv`` (float64):
-#   0: tf, 1..6: U0, 7..12: dU = Uf - U0, 13..21: R0 (row-major), 22..24: w (geodesic axis*angle, {M})
-_MV_LEN = 25
-# Layout of the body row ``body``: 0: m_B, 1: g0, 2..4: c (com in {M}), 5..13: I_B row-major,
-#   14: the friction speed deadband (an argument, not a global: numba freezes globals into
-#   the on-disk cache, which only notices edits of this file)
-_BODY_LEN = 15
-# Layout of the per-positioner rows ``pos`` (N, 20):
-#   0..2 r_i (attach in {M}), 3..5 b_i, 6 cos(gamma), 7 sin(gamma), 8 m1+m2+m3, 9 m2+m3,
-#   10 m3, 11..13 mu, 14..16 k = l eta / 2 pi, 17..19 J / k
-_POS_LEN = 20
+# Slots of the move row (float64, one per move)
+MOVE_DURATION = 0  # tf, s
+MOVE_START = 1  # 6 slots: U0 = [X0 (m), phi, theta, psi (rad)]
+MOVE_DELTA = 7  # 6 slots: Uf - U0
+MOVE_R0 = 13  # 9 slots: R(U0), row-major (geodesic path only)
+MOVE_AXIS_ANGLE = 22  # 3 slots: w, the geodesic's rotation vector in {M} (axis * angle, rad)
+MOVE_LEN = 25
+
+# Slots of the body row (float64)
+BODY_MASS = 0  # m_B, kg
+BODY_GRAVITY = 1  # g0, m/s^2
+BODY_COM = 2  # 3 slots: c, the centre of mass in {M}, m
+BODY_INERTIA = 5  # 9 slots: I_B about the com in {M}, row-major, kg m^2
+# the friction speed deadband, m/s (an argument, not a global: numba freezes globals into
+# the on-disk cache, which only notices edits of this file)
+BODY_DEADBAND = 14
+BODY_LEN = 15
+
+# Slots of the positioner rows (N, POS_LEN) float64
+POS_ATTACH = 0  # 3 slots: r_i, the attachment point in {M}, m
+POS_BASE = 3  # 3 slots: b_i, the base origin in {F}, m
+POS_COS_YAW = 6  # cos(gamma_i)
+POS_SIN_YAW = 7  # sin(gamma_i)
+POS_MASS_X = 8  # m1 + m2 + m3: the mass the x axis moves, kg
+POS_MASS_Y = 9  # m2 + m3: the mass the y axis moves, kg
+POS_MASS_Z = 10  # m3: the mass the z axis moves, kg
+POS_FRICTION = 11  # 3 slots: mu of the x, y rails and of the z rod
+POS_SCREW = 14  # 3 slots: k = l eta / 2 pi, the screw ratio, m/rad
+POS_ROTOR_OVER_SCREW = 17  # 3 slots: J / k, rotor inertia over the screw ratio, kg m
+POS_LEN = 20
+
+_JIT = dict(cache=True, error_model="numpy")  # numpy's error model: no zero-division checks in the loop
 
 
 # ---------------------------------------------------------------------------
@@ -61,97 +95,106 @@ _POS_LEN = 20
 # ---------------------------------------------------------------------------
 
 
-@njit(cache=True)
-def _sgn(v, db):
-    """sign(v) with a deadband: 0 for |v| <= db (as actuators._sign, db = SPEED_DEADBAND)."""
-    if v > db:
+@njit(**_JIT)
+def _sgn(v, deadband):
+    """sign(v) with a deadband: 0 for |v| <= deadband (as actuators._sign, SPEED_DEADBAND)."""
+    if v > deadband:
         return 1.0
-    if v < -db:
+    if v < -deadband:
         return -1.0
     return 0.0
 
 
-@njit(cache=True)
-def _samples(lo, hi, t, mv, body, pos, Wp, B, geodesic, friction,
-             U, Ud, Udd, R, om, omd, P, joint, disp, vel, acc, force, torque, hF, fM, internal):
+@njit(**_JIT)
+def _samples(lo, hi, t, move, body, pos, Wp, geodesic, friction,
+             U, Ud, Udd, R, omega, omegad, P, joint, disp, vel, acc, force, torque, hF, fM, internal):
     """Evaluate the whole pipeline at samples lo..hi-1 (times t, s) and write those rows of
     every output. The displacement reads joint[0]: sample 0 must be done first (or be in
     this range). The per-sample code is written inline in the loop on purpose: a called
     (or numba-inlined) function taking the arrays costs an atomic reference-count update
     per array per sample, which doubled the run time.
+
+    Symbols as in the paper: X (position of {M}), R (its rotation), omega and omega' (its
+    angular velocity and acceleration in {M}), P the required wrench, f_n = (W+ P)_n the
+    contact forces in {M}, h_n the same in {F}, j_n the joint coordinates.
     """
-    db = body[14]
+    deadband = body[BODY_DEADBAND]
+    tf = move[MOVE_DURATION]
+    m_B, g0 = body[BODY_MASS], body[BODY_GRAVITY]
+    c0, c1, c2 = body[BODY_COM], body[BODY_COM + 1], body[BODY_COM + 2]
+    I00, I01, I02 = body[BODY_INERTIA], body[BODY_INERTIA + 1], body[BODY_INERTIA + 2]
+    I10, I11, I12 = body[BODY_INERTIA + 3], body[BODY_INERTIA + 4], body[BODY_INERTIA + 5]
+    I20, I21, I22 = body[BODY_INERTIA + 6], body[BODY_INERTIA + 7], body[BODY_INERTIA + 8]
+    N = pos.shape[0]
     for i in range(lo, hi):
-        tk = t[i]
-        tf = mv[0]
-        # --- time law (trajectory.quintic) ---
-        s = tk / tf
+        # --- time law (trajectory.quintic): sigma(s), s = t / tf, and its time derivatives ---
+        s = t[i] / tf
         s2 = s * s
-        sig = s2 * s * (10.0 - 15.0 * s + 6.0 * s2)
-        d1 = 30.0 * s2 * (1.0 - 2.0 * s + s2)
-        d2 = 60.0 * s * (1.0 - 3.0 * s + 2.0 * s2)
-        v1 = d1 / tf
-        v2 = d2 / tf**2
+        sigma = s2 * s * (10.0 - 15.0 * s + 6.0 * s2)
+        sigma_t = 30.0 * s2 * (1.0 - 2.0 * s + s2) / tf
+        sigma_tt = 60.0 * s * (1.0 - 3.0 * s + 2.0 * s2) / (tf * tf)
         for k in range(6):
-            dUk = mv[7 + k]
-            U[i, k] = mv[1 + k] + sig * dUk
-            Ud[i, k] = v1 * dUk
-            Udd[i, k] = v2 * dUk
+            delta = move[MOVE_DELTA + k]
+            U[i, k] = move[MOVE_START + k] + sigma * delta
+            Ud[i, k] = sigma_t * delta
+            Udd[i, k] = sigma_tt * delta
         X0, X1, X2 = U[i, 0], U[i, 1], U[i, 2]
         Xd0, Xd1, Xd2 = Ud[i, 0], Ud[i, 1], Ud[i, 2]
         Xdd0, Xdd1, Xdd2 = Udd[i, 0], Udd[i, 1], Udd[i, 2]
-        # --- orientation ---
+        # --- orientation: R, omega, omega' (in {M}) ---
         if not geodesic:
-            ph, th, ps = U[i, 3], U[i, 4], U[i, 5]
-            fd, td, pd = Ud[i, 3], Ud[i, 4], Ud[i, 5]
-            fdd, tdd, pdd = Udd[i, 3], Udd[i, 4], Udd[i, 5]
-            cf, sf = math.cos(ph), math.sin(ph)
-            ct, st = math.cos(th), math.sin(th)
-            cp, sp = math.cos(ps), math.sin(ps)
-            R00 = cp * cf - sp * ct * sf
-            R01 = -cp * sf - sp * ct * cf
-            R02 = sp * st
-            R10 = sp * cf + cp * ct * sf
-            R11 = -sp * sf + cp * ct * cf
-            R12 = -cp * st
-            R20 = st * sf
-            R21 = st * cf
-            R22 = ct
-            w0 = pd * st * sf + td * cf
-            w1 = pd * st * cf - td * sf
-            w2 = pd * ct + fd
-            wd0 = pdd * st * sf + pd * (td * ct * sf + fd * st * cf) + tdd * cf - td * fd * sf
-            wd1 = pdd * st * cf + pd * (td * ct * cf - fd * st * sf) - tdd * sf - td * fd * cf
-            wd2 = pdd * ct - pd * td * st + fdd
+            phi, theta, psi = U[i, 3], U[i, 4], U[i, 5]
+            phi_d, theta_d, psi_d = Ud[i, 3], Ud[i, 4], Ud[i, 5]
+            phi_dd, theta_dd, psi_dd = Udd[i, 3], Udd[i, 4], Udd[i, 5]
+            cos_phi, sin_phi = math.cos(phi), math.sin(phi)
+            cos_th, sin_th = math.cos(theta), math.sin(theta)
+            cos_psi, sin_psi = math.cos(psi), math.sin(psi)
+            R00 = cos_psi * cos_phi - sin_psi * cos_th * sin_phi
+            R01 = -cos_psi * sin_phi - sin_psi * cos_th * cos_phi
+            R02 = sin_psi * sin_th
+            R10 = sin_psi * cos_phi + cos_psi * cos_th * sin_phi
+            R11 = -sin_psi * sin_phi + cos_psi * cos_th * cos_phi
+            R12 = -cos_psi * sin_th
+            R20 = sin_th * sin_phi
+            R21 = sin_th * cos_phi
+            R22 = cos_th
+            w0 = psi_d * sin_th * sin_phi + theta_d * cos_phi
+            w1 = psi_d * sin_th * cos_phi - theta_d * sin_phi
+            w2 = psi_d * cos_th + phi_d
+            wd0 = (psi_dd * sin_th * sin_phi + psi_d * (theta_d * cos_th * sin_phi + phi_d * sin_th * cos_phi)
+                   + theta_dd * cos_phi - theta_d * phi_d * sin_phi)
+            wd1 = (psi_dd * sin_th * cos_phi + psi_d * (theta_d * cos_th * cos_phi - phi_d * sin_th * sin_phi)
+                   - theta_dd * sin_phi - theta_d * phi_d * cos_phi)
+            wd2 = psi_dd * cos_th - psi_d * theta_d * sin_th + phi_dd
         else:
-            g0_, g1_, g2_ = mv[22], mv[23], mv[24]
-            a0, a1, a2 = sig * g0_, sig * g1_, sig * g2_
-            ang = math.sqrt(a0 * a0 + a1 * a1 + a2 * a2)
-            if ang < 1e-8:
-                ca = 1.0 - ang**2 / 6
-                cb = 0.5 - ang**2 / 24
+            w_0, w_1, w_2 = move[MOVE_AXIS_ANGLE], move[MOVE_AXIS_ANGLE + 1], move[MOVE_AXIS_ANGLE + 2]
+            a0, a1, a2 = sigma * w_0, sigma * w_1, sigma * w_2  # the rotation vector so far
+            angle = math.sqrt(a0 * a0 + a1 * a1 + a2 * a2)
+            if angle < 1e-8:
+                sin_over = 1.0 - angle**2 / 6  # sin(a) / a
+                vers_over = 0.5 - angle**2 / 24  # (1 - cos a) / a^2
             else:
-                ca = math.sin(ang) / ang
-                cb = (1 - math.cos(ang)) / ang**2
-            # K = [a]x ; K^2 = a a^T - |a|^2 I
-            KK00 = -(a1 * a1 + a2 * a2)
-            KK11 = -(a0 * a0 + a2 * a2)
-            KK22 = -(a0 * a0 + a1 * a1)
-            KK01 = a0 * a1
-            KK02 = a0 * a2
-            KK12 = a1 * a2
-            E00 = 1.0 + cb * KK00
-            E01 = -ca * a2 + cb * KK01
-            E02 = ca * a1 + cb * KK02
-            E10 = ca * a2 + cb * KK01
-            E11 = 1.0 + cb * KK11
-            E12 = -ca * a0 + cb * KK12
-            E20 = -ca * a1 + cb * KK02
-            E21 = ca * a0 + cb * KK12
-            E22 = 1.0 + cb * KK22
-            Q00, Q01, Q02 = mv[13], mv[14], mv[15]
-            Q10, Q11, Q12 = mv[16], mv[17], mv[18]
-            Q20, Q21, Q22 = mv[19], mv[20], mv[21]
+                sin_over = math.sin(angle) / angle
+                vers_over = (1 - math.cos(angle)) / angle**2
+            # exp([a]x) = I + sin_over [a]x + vers_over [a]x^2, with [a]x^2 = a a^T - |a|^2 I
+            K00 = -(a1 * a1 + a2 * a2)
+            K11 = -(a0 * a0 + a2 * a2)
+            K22 = -(a0 * a0 + a1 * a1)
+            K01 = a0 * a1
+            K02 = a0 * a2
+            K12 = a1 * a2
+            E00 = 1.0 + vers_over * K00
+            E01 = -sin_over * a2 + vers_over * K01
+            E02 = sin_over * a1 + vers_over * K02
+            E10 = sin_over * a2 + vers_over * K01
+            E11 = 1.0 + vers_over * K11
+            E12 = -sin_over * a0 + vers_over * K12
+            E20 = -sin_over * a1 + vers_over * K02
+            E21 = sin_over * a0 + vers_over * K12
+            E22 = 1.0 + vers_over * K22
+            Q00, Q01, Q02 = move[MOVE_R0], move[MOVE_R0 + 1], move[MOVE_R0 + 2]  # R0
+            Q10, Q11, Q12 = move[MOVE_R0 + 3], move[MOVE_R0 + 4], move[MOVE_R0 + 5]
+            Q20, Q21, Q22 = move[MOVE_R0 + 6], move[MOVE_R0 + 7], move[MOVE_R0 + 8]
             R00 = Q00 * E00 + Q01 * E10 + Q02 * E20
             R01 = Q00 * E01 + Q01 * E11 + Q02 * E21
             R02 = Q00 * E02 + Q01 * E12 + Q02 * E22
@@ -161,31 +204,26 @@ def _samples(lo, hi, t, mv, body, pos, Wp, B, geodesic, friction,
             R20 = Q20 * E00 + Q21 * E10 + Q22 * E20
             R21 = Q20 * E01 + Q21 * E11 + Q22 * E21
             R22 = Q20 * E02 + Q21 * E12 + Q22 * E22
-            w0, w1, w2 = v1 * g0_, v1 * g1_, v1 * g2_
-            wd0, wd1, wd2 = v2 * g0_, v2 * g1_, v2 * g2_
+            w0, w1, w2 = sigma_t * w_0, sigma_t * w_1, sigma_t * w_2
+            wd0, wd1, wd2 = sigma_tt * w_0, sigma_tt * w_1, sigma_tt * w_2
         R[i, 0, 0], R[i, 0, 1], R[i, 0, 2] = R00, R01, R02
         R[i, 1, 0], R[i, 1, 1], R[i, 1, 2] = R10, R11, R12
         R[i, 2, 0], R[i, 2, 1], R[i, 2, 2] = R20, R21, R22
-        om[i, 0], om[i, 1], om[i, 2] = w0, w1, w2
-        omd[i, 0], omd[i, 1], omd[i, 2] = wd0, wd1, wd2
+        omega[i, 0], omega[i, 1], omega[i, 2] = w0, w1, w2
+        omegad[i, 0], omegad[i, 1], omegad[i, 2] = wd0, wd1, wd2
         # --- required wrench P about the centre of mass, in {M} (dynamics.required_wrench) ---
-        mB, g0 = body[0], body[1]
-        c0, c1, c2 = body[2], body[3], body[4]
-        wc0 = w1 * c2 - w2 * c1
+        wc0 = w1 * c2 - w2 * c1  # omega x c
         wc1 = w2 * c0 - w0 * c2
         wc2 = w0 * c1 - w1 * c0
-        b0 = (wd1 * c2 - wd2 * c1) + (w1 * wc2 - w2 * wc1)
+        b0 = (wd1 * c2 - wd2 * c1) + (w1 * wc2 - w2 * wc1)  # omega' x c + omega x (omega x c)
         b1 = (wd2 * c0 - wd0 * c2) + (w2 * wc0 - w0 * wc2)
         b2 = (wd0 * c1 - wd1 * c0) + (w0 * wc1 - w1 * wc0)
-        ac0 = Xdd0 + (R00 * b0 + R01 * b1 + R02 * b2)
+        ac0 = Xdd0 + (R00 * b0 + R01 * b1 + R02 * b2)  # acceleration of the com plus g, in {F}
         ac1 = Xdd1 + (R10 * b0 + R11 * b1 + R12 * b2)
         ac2 = Xdd2 + (R20 * b0 + R21 * b1 + R22 * b2) + g0
-        P0 = mB * (R00 * ac0 + R10 * ac1 + R20 * ac2)
-        P1 = mB * (R01 * ac0 + R11 * ac1 + R21 * ac2)
-        P2 = mB * (R02 * ac0 + R12 * ac1 + R22 * ac2)
-        I00, I01, I02 = body[5], body[6], body[7]
-        I10, I11, I12 = body[8], body[9], body[10]
-        I20, I21, I22 = body[11], body[12], body[13]
+        P0 = m_B * (R00 * ac0 + R10 * ac1 + R20 * ac2)
+        P1 = m_B * (R01 * ac0 + R11 * ac1 + R21 * ac2)
+        P2 = m_B * (R02 * ac0 + R12 * ac1 + R22 * ac2)
         Iw0 = I00 * w0 + I01 * w1 + I02 * w2
         Iw1 = I10 * w0 + I11 * w1 + I12 * w2
         Iw2 = I20 * w0 + I21 * w1 + I22 * w2
@@ -193,81 +231,75 @@ def _samples(lo, hi, t, mv, body, pos, Wp, B, geodesic, friction,
         P4 = (I10 * wd0 + I11 * wd1 + I12 * wd2) + (w2 * Iw0 - w0 * Iw2)
         P5 = (I20 * wd0 + I21 * wd1 + I22 * wd2) + (w0 * Iw1 - w1 * Iw0)
         P[i, 0], P[i, 1], P[i, 2], P[i, 3], P[i, 4], P[i, 5] = P0, P1, P2, P3, P4, P5
-        # --- per positioner: kinematics, F = W+ P, axis forces, torques ---
-        N = pos.shape[0]
+        # --- per positioner: kinematics, f = (W+ P)_n, axis forces, torques ---
         for n in range(N):
-            rx, ry, rz = pos[n, 0], pos[n, 1], pos[n, 2]
-            cg, sg = pos[n, 6], pos[n, 7]
-            # body-frame velocity and acceleration of the attachment point
+            rx, ry, rz = pos[n, POS_ATTACH], pos[n, POS_ATTACH + 1], pos[n, POS_ATTACH + 2]
+            cos_yaw, sin_yaw = pos[n, POS_COS_YAW], pos[n, POS_SIN_YAW]
+            # velocity and acceleration of the attachment point relative to X, in {M}
             vx = w1 * rz - w2 * ry
             vy = w2 * rx - w0 * rz
             vz = w0 * ry - w1 * rx
-            ax_ = (wd1 * rz - wd2 * ry) + (w1 * vz - w2 * vy)
-            ay_ = (wd2 * rx - wd0 * rz) + (w2 * vx - w0 * vz)
-            az_ = (wd0 * ry - wd1 * rx) + (w0 * vy - w1 * vx)
-            qx = R00 * rx + R01 * ry + R02 * rz + X0 - pos[n, 3]
-            qy = R10 * rx + R11 * ry + R12 * rz + X1 - pos[n, 4]
-            qz = R20 * rx + R21 * ry + R22 * rz + X2 - pos[n, 5]
+            ax = (wd1 * rz - wd2 * ry) + (w1 * vz - w2 * vy)
+            ay = (wd2 * rx - wd0 * rz) + (w2 * vx - w0 * vz)
+            az = (wd0 * ry - wd1 * rx) + (w0 * vy - w1 * vx)
+            # q_n - b_n and its time derivatives, in {F}
+            qx = R00 * rx + R01 * ry + R02 * rz + X0 - pos[n, POS_BASE]
+            qy = R10 * rx + R11 * ry + R12 * rz + X1 - pos[n, POS_BASE + 1]
+            qz = R20 * rx + R21 * ry + R22 * rz + X2 - pos[n, POS_BASE + 2]
             qdx = R00 * vx + R01 * vy + R02 * vz + Xd0
             qdy = R10 * vx + R11 * vy + R12 * vz + Xd1
             qdz = R20 * vx + R21 * vy + R22 * vz + Xd2
-            qax = R00 * ax_ + R01 * ay_ + R02 * az_ + Xdd0
-            qay = R10 * ax_ + R11 * ay_ + R12 * az_ + Xdd1
-            qaz = R20 * ax_ + R21 * ay_ + R22 * az_ + Xdd2
-            jx = cg * qx + sg * qy
-            jy = -sg * qx + cg * qy
+            qddx = R00 * ax + R01 * ay + R02 * az + Xdd0
+            qddy = R10 * ax + R11 * ay + R12 * az + Xdd1
+            qddz = R20 * ax + R21 * ay + R22 * az + Xdd2
+            # in the positioner's yawed axes
+            jx = cos_yaw * qx + sin_yaw * qy
+            jy = -sin_yaw * qx + cos_yaw * qy
             joint[i, n, 0], joint[i, n, 1], joint[i, n, 2] = jx, jy, qz
             disp[i, n, 0] = jx - joint[0, n, 0]
             disp[i, n, 1] = jy - joint[0, n, 1]
             disp[i, n, 2] = qz - joint[0, n, 2]
-            jvx = cg * qdx + sg * qdy
-            jvy = -sg * qdx + cg * qdy
+            jvx = cos_yaw * qdx + sin_yaw * qdy
+            jvy = -sin_yaw * qdx + cos_yaw * qdy
             jvz = qdz
             vel[i, n, 0], vel[i, n, 1], vel[i, n, 2] = jvx, jvy, jvz
-            jax = cg * qax + sg * qay
-            jay = -sg * qax + cg * qay
-            jaz = qaz
+            jax = cos_yaw * qddx + sin_yaw * qddy
+            jay = -sin_yaw * qddx + cos_yaw * qddy
+            jaz = qddz
             acc[i, n, 0], acc[i, n, 1], acc[i, n, 2] = jax, jay, jaz
-            # contact force f_n = (W+ P)[3n:3n+3] in {M}, then in {F} and in the positioner's axes
-            r0 = 3 * n
+            # contact force f_n = (W+ P)[3n:3n+3] in {M}, then h_n in {F} and in the positioner's axes
+            r0, r1, r2 = 3 * n, 3 * n + 1, 3 * n + 2
             f0 = Wp[r0, 0] * P0 + Wp[r0, 1] * P1 + Wp[r0, 2] * P2 + Wp[r0, 3] * P3 + Wp[r0, 4] * P4 + Wp[r0, 5] * P5
-            f1 = Wp[r0 + 1, 0] * P0 + Wp[r0 + 1, 1] * P1 + Wp[r0 + 1, 2] * P2 + Wp[r0 + 1, 3] * P3 + Wp[r0 + 1, 4] * P4 + Wp[r0 + 1, 5] * P5
-            f2 = Wp[r0 + 2, 0] * P0 + Wp[r0 + 2, 1] * P1 + Wp[r0 + 2, 2] * P2 + Wp[r0 + 2, 3] * P3 + Wp[r0 + 2, 4] * P4 + Wp[r0 + 2, 5] * P5
+            f1 = Wp[r1, 0] * P0 + Wp[r1, 1] * P1 + Wp[r1, 2] * P2 + Wp[r1, 3] * P3 + Wp[r1, 4] * P4 + Wp[r1, 5] * P5
+            f2 = Wp[r2, 0] * P0 + Wp[r2, 1] * P1 + Wp[r2, 2] * P2 + Wp[r2, 3] * P3 + Wp[r2, 4] * P4 + Wp[r2, 5] * P5
             fM[i, n, 0], fM[i, n, 1], fM[i, n, 2] = f0, f1, f2
             h0 = R00 * f0 + R01 * f1 + R02 * f2
             h1 = R10 * f0 + R11 * f1 + R12 * f2
             h2 = R20 * f0 + R21 * f1 + R22 * f2
             hF[i, n, 0], hF[i, n, 1], hF[i, n, 2] = h0, h1, h2
-            hx = cg * h0 + sg * h1
-            hy = -sg * h0 + cg * h1
+            hx = cos_yaw * h0 + sin_yaw * h1
+            hy = -sin_yaw * h0 + cos_yaw * h1
             hz = h2
             # axis forces (Eq. 22)
-            m123, m23, m3 = pos[n, 8], pos[n, 9], pos[n, 10]
-            Fx = m123 * jax + hx
-            Fy = m23 * jay + hy
-            Fz = m3 * jaz + hz + m3 * g0
+            m_x, m_y, m_z = pos[n, POS_MASS_X], pos[n, POS_MASS_Y], pos[n, POS_MASS_Z]
+            Fx = m_x * jax + hx
+            Fy = m_y * jay + hy
+            Fz = m_z * jaz + hz + m_z * g0
             if friction:
-                Nx = m123 * g0 + hz + m3 * jaz
-                Ny = m23 * g0 + hz + m3 * jaz
-                Fx += pos[n, 11] * _sgn(jvx, db) * Nx
-                Fy += pos[n, 12] * _sgn(jvy, db) * Ny
-                muz = pos[n, 13] * _sgn(jvz, db)
-                if muz != 0.0:  # (the side load's sqrt is the costliest term; 0 * it adds nothing)
-                    Fz += muz * math.sqrt(hx * hx + hy * hy)
+                normal_x = m_x * g0 + hz + m_z * jaz
+                normal_y = m_y * g0 + hz + m_z * jaz
+                Fx += pos[n, POS_FRICTION] * _sgn(jvx, deadband) * normal_x
+                Fy += pos[n, POS_FRICTION + 1] * _sgn(jvy, deadband) * normal_y
+                mu_z = pos[n, POS_FRICTION + 2] * _sgn(jvz, deadband)
+                if mu_z != 0.0:  # (the side load's sqrt is the costliest term; 0 * it adds nothing)
+                    Fz += mu_z * math.sqrt(hx * hx + hy * hy)
             force[i, n, 0], force[i, n, 1], force[i, n, 2] = Fx, Fy, Fz
             # motor torques (Eq. 26)
-            torque[i, n, 0] = pos[n, 14] * Fx + pos[n, 17] * jax
-            torque[i, n, 1] = pos[n, 15] * Fy + pos[n, 18] * jay
-            torque[i, n, 2] = pos[n, 16] * Fz + pos[n, 19] * jaz
-        # --- internal (null-space) part of F: |B^T F| (roundoff for the min-norm solution) ---
-        nb = B.shape[1]
-        ss = 0.0
-        for c in range(nb):
-            acc_c = 0.0
-            for n in range(N):
-                acc_c += B[3 * n, c] * fM[i, n, 0] + B[3 * n + 1, c] * fM[i, n, 1] + B[3 * n + 2, c] * fM[i, n, 2]
-            ss += acc_c * acc_c
-        internal[i] = math.sqrt(ss)
+            torque[i, n, 0] = pos[n, POS_SCREW] * Fx + pos[n, POS_ROTOR_OVER_SCREW] * jax
+            torque[i, n, 1] = pos[n, POS_SCREW + 1] * Fy + pos[n, POS_ROTOR_OVER_SCREW + 1] * jay
+            torque[i, n, 2] = pos[n, POS_SCREW + 2] * Fz + pos[n, POS_ROTOR_OVER_SCREW + 2] * jaz
+        # --- internal (null-space) part of F = W+ P: zero by construction (see the module doc) ---
+        internal[i] = 0.0
 
 
 # ---------------------------------------------------------------------------
@@ -275,33 +307,33 @@ def _samples(lo, hi, t, mv, body, pos, Wp, B, geodesic, friction,
 # ---------------------------------------------------------------------------
 
 
-@njit(cache=True, parallel=True)
-def _drive_parallel(nchunks, t, mv, body, pos, Wp, B, geodesic, friction,
-                    U, Ud, Udd, R, om, omd, P, joint, disp, vel, acc, force, torque, hF, fM, internal):
+@njit(cache=True, error_model="numpy", parallel=True)
+def _drive_parallel(nchunks, t, move, body, pos, Wp, geodesic, friction,
+                    U, Ud, Udd, R, omega, omegad, P, joint, disp, vel, acc, force, torque, hF, fM, internal):
     T = t.shape[0]
     # sample 0 first: every other sample's displacement reads joint[0]. (np.int64: a
     # literal 0 would compile one more specialization of _samples)
-    _samples(np.int64(0), np.int64(1), t, mv, body, pos, Wp, B, geodesic, friction,
-             U, Ud, Udd, R, om, omd, P, joint, disp, vel, acc, force, torque, hF, fM, internal)
+    _samples(np.int64(0), np.int64(1), t, move, body, pos, Wp, geodesic, friction,
+             U, Ud, Udd, R, omega, omegad, P, joint, disp, vel, acc, force, torque, hF, fM, internal)
     for c in prange(nchunks):
         lo = 1 + (c * (T - 1)) // nchunks
         hi = 1 + ((c + 1) * (T - 1)) // nchunks
-        _samples(lo, hi, t, mv, body, pos, Wp, B, geodesic, friction,
-                 U, Ud, Udd, R, om, omd, P, joint, disp, vel, acc, force, torque, hF, fM, internal)
+        _samples(lo, hi, t, move, body, pos, Wp, geodesic, friction,
+                 U, Ud, Udd, R, omega, omegad, P, joint, disp, vel, acc, force, torque, hF, fM, internal)
 
 
-@njit(cache=True)
-def _batch_chunk(lo, hi, T, mvs, body, pos, Wp, B, geodesic, friction,
+@njit(**_JIT)
+def _batch_chunk(lo, hi, T, moves, body, pos, Wp, geodesic, friction,
                  want, o_joint, o_disp, o_vel, o_acc, o_force, o_torque, o_hF):
-    """Moves lo..hi-1 of a batch; requested outputs are written in place, the others go
-    to scratch rows reused from move to move."""
+    """Moves lo..hi-1 of a batch; requested outputs (``want``, in BATCH_OUTPUTS order) are
+    written in place, the others go to scratch rows reused from move to move."""
     N = pos.shape[0]
     U = np.empty((T, 6))
     Ud = np.empty((T, 6))
     Udd = np.empty((T, 6))
     R = np.empty((T, 3, 3))
-    om = np.empty((T, 3))
-    omd = np.empty((T, 3))
+    omega = np.empty((T, 3))
+    omegad = np.empty((T, 3))
     P = np.empty((T, 6))
     s_joint = np.empty((T, N, 3))
     s_disp = np.empty((T, N, 3))
@@ -314,7 +346,7 @@ def _batch_chunk(lo, hi, T, mvs, body, pos, Wp, B, geodesic, friction,
     internal = np.empty(T)
     t = np.empty(T)
     for m in range(lo, hi):
-        mv = mvs[m]
+        move = moves[m]
         joint = o_joint[m] if want[0] else s_joint
         disp = o_disp[m] if want[1] else s_disp
         vel = o_vel[m] if want[2] else s_vel
@@ -323,22 +355,22 @@ def _batch_chunk(lo, hi, T, mvs, body, pos, Wp, B, geodesic, friction,
         torque = o_torque[m] if want[5] else s_torque
         hF = o_hF[m] if want[6] else s_hF
         # t = linspace(0, tf, T), as numpy computes it
-        step = mv[0] / (T - 1)
+        step = move[MOVE_DURATION] / (T - 1)
         for k in range(T - 1):
             t[k] = k * step
-        t[T - 1] = mv[0]
-        _samples(np.int64(0), T, t, mv, body, pos, Wp, B, geodesic, friction,
-                 U, Ud, Udd, R, om, omd, P, joint, disp, vel, acc, force, torque, hF, fM, internal)
+        t[T - 1] = move[MOVE_DURATION]
+        _samples(np.int64(0), T, t, move, body, pos, Wp, geodesic, friction,
+                 U, Ud, Udd, R, omega, omegad, P, joint, disp, vel, acc, force, torque, hF, fM, internal)
 
 
-@njit(cache=True, parallel=True)
-def _batch_parallel(nchunks, T, mvs, body, pos, Wp, B, geodesic, friction,
+@njit(cache=True, error_model="numpy", parallel=True)
+def _batch_parallel(nchunks, T, moves, body, pos, Wp, geodesic, friction,
                     want, o_joint, o_disp, o_vel, o_acc, o_force, o_torque, o_hF):
-    M = mvs.shape[0]
+    M = moves.shape[0]
     for c in prange(nchunks):
         lo = (c * M) // nchunks
         hi = ((c + 1) * M) // nchunks
-        _batch_chunk(lo, hi, T, mvs, body, pos, Wp, B, geodesic, friction,
+        _batch_chunk(lo, hi, T, moves, body, pos, Wp, geodesic, friction,
                      want, o_joint, o_disp, o_vel, o_acc, o_force, o_torque, o_hF)
 
 
@@ -348,61 +380,78 @@ def _batch_parallel(nchunks, T, mvs, body, pos, Wp, B, geodesic, friction,
 
 
 def _body_row(cell) -> np.ndarray:
-    body = np.empty(_BODY_LEN)
-    body[0] = cell.mass
-    body[1] = cell.gravity
-    body[2:5] = cell.com
-    body[5:14] = np.asarray(cell.inertia, dtype=float).reshape(9)
-    body[14] = SPEED_DEADBAND
+    body = np.empty(BODY_LEN)
+    body[BODY_MASS] = cell.mass
+    body[BODY_GRAVITY] = cell.gravity
+    body[BODY_COM:BODY_COM + 3] = cell.com
+    body[BODY_INERTIA:BODY_INERTIA + 9] = np.asarray(cell.inertia, dtype=float).reshape(9)
+    body[BODY_DEADBAND] = SPEED_DEADBAND
     return body
 
 
 def _pos_rows(cell) -> np.ndarray:
-    N = cell.n
-    pos = np.empty((N, _POS_LEN))
+    pos = np.empty((cell.n, POS_LEN))
     m = np.asarray(cell.masses, dtype=float)
     k = np.asarray(cell.lead, dtype=float) * np.asarray(cell.reduction, dtype=float) / (2.0 * np.pi)
-    pos[:, 0:3] = cell.attach
-    pos[:, 3:6] = cell.base_origin
-    pos[:, 6] = np.cos(cell.base_yaw)
-    pos[:, 7] = np.sin(cell.base_yaw)
-    pos[:, 8] = m[:, 0] + m[:, 1] + m[:, 2]
-    pos[:, 9] = m[:, 1] + m[:, 2]
-    pos[:, 10] = m[:, 2]
-    pos[:, 11:14] = cell.friction
-    pos[:, 14:17] = k
-    pos[:, 17:20] = np.asarray(cell.rotor_inertia, dtype=float) / k
+    pos[:, POS_ATTACH:POS_ATTACH + 3] = cell.attach
+    pos[:, POS_BASE:POS_BASE + 3] = cell.base_origin
+    pos[:, POS_COS_YAW] = np.cos(cell.base_yaw)
+    pos[:, POS_SIN_YAW] = np.sin(cell.base_yaw)
+    pos[:, POS_MASS_X] = m[:, 0] + m[:, 1] + m[:, 2]
+    pos[:, POS_MASS_Y] = m[:, 1] + m[:, 2]
+    pos[:, POS_MASS_Z] = m[:, 2]
+    pos[:, POS_FRICTION:POS_FRICTION + 3] = cell.friction
+    pos[:, POS_SCREW:POS_SCREW + 3] = k
+    pos[:, POS_ROTOR_OVER_SCREW:POS_ROTOR_OVER_SCREW + 3] = np.asarray(cell.rotor_inertia, dtype=float) / k
     return pos
 
 
 def _move_rows(starts, targets, durations, geodesic: bool) -> np.ndarray:
-    """(M, 25) parameter rows: tf, U0, dU, R0, w (see the layout above)."""
+    """(M, MOVE_LEN) move rows: duration, start, target - start, R0, w (the MOVE_* slots)."""
     starts = np.asarray(starts, dtype=float)
     targets = np.asarray(targets, dtype=float)
     M = starts.shape[0]
-    mv = np.zeros((M, _MV_LEN))
-    mv[:, 0] = durations
-    mv[:, 1:7] = starts
-    mv[:, 7:13] = targets - starts
+    rows = np.zeros((M, MOVE_LEN))
+    rows[:, MOVE_DURATION] = durations
+    rows[:, MOVE_START:MOVE_START + 6] = starts
+    rows[:, MOVE_DELTA:MOVE_DELTA + 6] = targets - starts
     if geodesic:
         R0 = euler313_to_matrix(starts[:, 3:])
         Rf = euler313_to_matrix(targets[:, 3:])
-        mv[:, 13:22] = R0.reshape(M, 9)
-        mv[:, 22:25] = matrix_to_rotvec(np.swapaxes(R0, -1, -2) @ Rf)
-    return mv
+        rows[:, MOVE_R0:MOVE_R0 + 9] = R0.reshape(M, 9)
+        rows[:, MOVE_AXIS_ANGLE:MOVE_AXIS_ANGLE + 3] = matrix_to_rotvec(np.swapaxes(R0, -1, -2) @ Rf)
+    return rows
 
 
 def _cell_constants(cell):
-    """(W (6, 3N), W+ (3N, 6), null-space basis B (3N, 3N-6), body row, positioner rows)."""
+    """(W (6, 3N), W+ (3N, 6), body row, positioner rows): O(N) to build."""
     W = dynamics.wrench_matrix(cell)
     Wp = np.ascontiguousarray(distribution.pseudoinverse(W))
-    B = np.ascontiguousarray(distribution.null_space(W))
-    return W, Wp, B, _body_row(cell), _pos_rows(cell)
+    return W, Wp, _body_row(cell), _pos_rows(cell)
 
 
 # ---------------------------------------------------------------------------
 # One move -> Run
 # ---------------------------------------------------------------------------
+
+
+#: the kernel's outputs in argument order, with each one's shape after the sample axis
+_OUTPUTS = {"U": (6,), "Ud": (6,), "Udd": (6,), "R": (3, 3), "omega": (3,), "omegad": (3,), "P": (6,),
+            "joint": None, "disp": None, "vel": None, "acc": None, "force": None, "torque": None, "hF": None, "fM": None,
+            "internal": ()}
+
+
+def _output_views(T: int, N: int) -> dict:
+    """Every output of one run as a C-contiguous (T, ...) view into one float64 block
+    (None in :data:`_OUTPUTS`: per positioner and axis, (T, N, 3))."""
+    shapes = {name: ((N, 3) if tail is None else tail) for name, tail in _OUTPUTS.items()}
+    sizes = {name: int(np.prod(shape)) * T for name, shape in shapes.items()}
+    block = np.empty(sum(sizes.values()))
+    views, off = {}, 0
+    for name, shape in shapes.items():
+        views[name] = block[off:off + sizes[name]].reshape((T,) + shape)
+        off += sizes[name]
+    return views
 
 
 def run_kernel(cell, rate: float | None = None, *, friction: bool = True, parallel: bool = False):
@@ -426,27 +475,10 @@ def run_kernel(cell, rate: float | None = None, *, friction: bool = True, parall
     geodesic = move.path == "geodesic"
     t = trajectory.sample_times(move.duration, r)
     T, N = t.shape[0], cell.n
-    W, Wp, B, body, pos = _cell_constants(cell)
-    mv = _move_rows(move.start[None], move.target[None], np.array([move.duration]), geodesic)[0]
-
-    # one block for every output: (T,) + 4 x (T, 6) + (T, 3, 3) + 2 x (T, 3) + 8 x (T, N, 3) + (T,)
-    sizes = {"U": 6, "Ud": 6, "Udd": 6, "P": 6, "R": 9, "om": 3, "omd": 3, "internal": 1}
-    per_axis = ("joint", "disp", "vel", "acc", "force", "torque", "hF", "fM")
-    width = sum(sizes.values()) + 3 * N * len(per_axis)
-    block = np.empty(width * T)
-    views, off = {}, 0
-    for name, w in sizes.items():
-        views[name] = block[off:off + w * T].reshape((T, w))
-        off += w * T
-    for name in per_axis:
-        views[name] = block[off:off + 3 * N * T].reshape((T, N, 3))
-        off += 3 * N * T
-    views["R"] = views["R"].reshape((T, 3, 3))
-    internal = views["internal"].reshape(T)
-    v = views
-    args = (t, mv, body, pos, Wp, B, geodesic, bool(friction),
-            v["U"], v["Ud"], v["Udd"], v["R"], v["om"], v["omd"], v["P"],
-            v["joint"], v["disp"], v["vel"], v["acc"], v["force"], v["torque"], v["hF"], v["fM"], internal)
+    _, Wp, body, pos = _cell_constants(cell)
+    move_row = _move_rows(move.start[None], move.target[None], np.array([move.duration]), geodesic)[0]
+    v = _output_views(T, N)
+    args = (t, move_row, body, pos, Wp, geodesic, bool(friction), *(v[name] for name in _OUTPUTS))
     if parallel and T > 1:
         _drive_parallel(numba.get_num_threads(), *args)
     else:
@@ -456,7 +488,7 @@ def run_kernel(cell, rate: float | None = None, *, friction: bool = True, parall
         # the Euler-313 output (I/O only) of the kernel's R, exactly as trajectory.plan makes it;
         # on entry U's angle columns hold the quintic's angles
         U[:, 3:], Ud[:, 3:], Udd[:, 3:] = trajectory._geodesic_euler313(v["R"], t, move.start[3:], move.target[3:])
-    motion = trajectory.WingMotion(t, U, Ud, Udd, U[:, :3], Ud[:, :3], Udd[:, :3], v["R"], v["om"], v["omd"])
+    motion = trajectory.WingMotion(t, U, Ud, Udd, U[:, :3], Ud[:, :3], Udd[:, :3], v["R"], v["omega"], v["omegad"])
     return Run(
         cell=cell,
         t=t,
@@ -469,7 +501,7 @@ def run_kernel(cell, rate: float | None = None, *, friction: bool = True, parall
         torque=v["torque"],
         contact_force=v["hF"],
         contact_force_wing=v["fM"],
-        internal_force=internal,
+        internal_force=v["internal"],
         wrench=v["P"],
         distribution="min-norm",
         motion=motion,
@@ -544,17 +576,17 @@ def simulate_many(cell, starts, targets, durations, samples: int, *, path: str |
     if path not in ("euler313", "geodesic"):
         raise InputError(f"simulate_many: path = {path!r}: must be 'euler313' or 'geodesic'")
     N = cell.n
-    _, Wp, B, body, pos = _cell_constants(cell)
-    mvs = _move_rows(starts, targets, durations, path == "geodesic")
+    _, Wp, body, pos = _cell_constants(cell)
+    moves = _move_rows(starts, targets, durations, path == "geodesic")
     want = np.array([o in outputs for o in BATCH_OUTPUTS])
     dummy = np.empty((0, T, N, 3))
     arrays = [np.empty((M, T, N, 3)) if w else dummy for w in want]
     if M:
         if parallel:
             nchunks = min(M, 8 * numba.get_num_threads())
-            _batch_parallel(nchunks, T, mvs, body, pos, Wp, B, path == "geodesic", bool(friction), want, *arrays)
+            _batch_parallel(nchunks, T, moves, body, pos, Wp, path == "geodesic", bool(friction), want, *arrays)
         else:
-            _batch_chunk(0, M, T, mvs, body, pos, Wp, B, path == "geodesic", bool(friction), want, *arrays)
+            _batch_chunk(0, M, T, moves, body, pos, Wp, path == "geodesic", bool(friction), want, *arrays)
     t = np.linspace(0.0, durations, T, axis=1) if M else np.empty((0, T))
     return MoveBatch(t=t, **{name: (a if w else None) for name, a, w in zip(BATCH_OUTPUTS, arrays, want)})
 
