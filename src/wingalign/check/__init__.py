@@ -5,7 +5,8 @@ distribution (a QP per sample, DAQP) and the fastest feasible duration. May impo
 :mod:`wingalign.model`, :mod:`wingalign.core` and :mod:`wingalign.io.jsonplain`.
 
 Importing it registers the "optimal" distribution with
-:func:`wingalign.core.simulate.register_distribution` (``import wingalign`` does), so
-``simulate(cell, distribution="optimal")`` works while core never imports check.
+:func:`wingalign.core.registry.register_distribution` (``import wingalign`` registers it by
+path, loaded on first use), so ``simulate(cell, distribution="optimal")`` works while core
+never imports check.
 """
 from wingalign.check import optimal as _optimal  # noqa: F401  (registers "optimal")

@@ -11,11 +11,9 @@ from pathlib import Path
 from typing import Optional
 
 import typer
-from rich.table import Table
 
 from wingalign.cli.common import CellArg, DurationOpt, PathOpt, RateOpt, app, console, fail, handles_input_errors, load_cell_arg
-from wingalign.check.limits import FORCE_QUANTITIES
-from wingalign.cli.runs import apply_move_options
+from wingalign.cli.runs import check_distribution, move_changes
 
 __all__ = ["check_cmd", "print_check", "DISPLAY"]
 
@@ -42,6 +40,8 @@ def print_check(res, *, limit_rows: int | None = None) -> None:
             for q, e in qs.items():
                 rows.append((e["margin_pct"], pos, axis, q, e))
     rows.sort(key=lambda r: r[0])
+    from rich.table import Table
+
     tab = Table(title=f"{res.cell}: check of the move ({res.distribution} distribution, {res.duration:.6g} s, {res.samples} samples)")
     for col in ("axis", "quantity", "value", "limit", "unit", "margin %", "t (s)"):
         tab.add_column(col, justify="left" if col in ("axis", "quantity", "unit") else "right", no_wrap=True)
@@ -78,6 +78,8 @@ def _print_fastest(fr, cell_arg, distribution) -> None:
     if fr.status == "NO_DURATION":
         what = ", ".join(f"{v['positioner']} {v['axis']} {v['quantity']}" for v in fr.broken_at_rest[:5])
         console.print(f"[bold red]fastest: no duration meets the limits[/]: broken even at standstill: {what}", highlight=False, soft_wrap=True)
+        from wingalign.check.limits import FORCE_QUANTITIES
+
         if distribution == "min-norm" and any(v["quantity"] in FORCE_QUANTITIES for v in fr.broken_at_rest):
             console.print("the internal forces may save it: try --distribution optimal", soft_wrap=True)
         return
@@ -85,6 +87,8 @@ def _print_fastest(fr, cell_arg, distribution) -> None:
     console.print(f"[bold]fastest duration: {fr.duration:.6f} s[/] (root {fr.exact:.10g} s; binding: {t['positioner']} {t['axis']} "
                   f"{t['quantity']}, margin {t['margin_pct']:.2g} %)", highlight=False, soft_wrap=True)
     if fr.per_limit:
+        from rich.table import Table
+
         tab = Table(title="the duration each limit alone allows (largest first)")
         for col in ("positioner", "axis", "quantity", "duration (s)"):
             tab.add_column(col, justify="right" if col.startswith("duration") else "left")
@@ -110,13 +114,13 @@ def check_cmd(
     all_rows: bool = typer.Option(False, "--all", help="Show every margin (default: the 25 worst)."),
 ):
     """Check the move against every limit of the cell: strokes, speeds, forces, torques, cups."""
-    from wingalign.check.limits import check_cell
+    check_distribution(distribution)
+    changes = move_changes(rate=rate, duration=duration, path=path)  # bad options refused before the math loads
     from wingalign.check.fastest import fastest_duration
+    from wingalign.check.limits import check_cell
 
-    if distribution not in ("min-norm", "optimal"):
-        fail(f"--distribution = {distribution!r}: must be 'min-norm' or 'optimal'")
     c = load_cell_arg(cell)
-    c = apply_move_options(c, rate=rate, duration=duration, path=path)
+    c = c.with_move(**changes) if changes else c
     fr = None
     if fastest:
         fr = fastest_duration(c, distribution=distribution)

@@ -12,17 +12,24 @@ import json
 from pathlib import Path
 from typing import Optional, Tuple
 
-import numpy as np
 import typer
 from rich.markup import escape
-from rich.table import Table
 
 from wingalign.cli.runs import parse_posture, parse_value as _value  # noqa: F401 (parse_posture: part of this module's API)
 from wingalign.cli.common import CellArg, DistributionOpt, DurationOpt, RateOpt, app, console, err_console, handles_input_errors, load_cell_arg
-from wingalign.metrology.measurement import input_files, measure_files, measurement_dict  # noqa: F401  (re-exported)
 from wingalign.model.errors import InputError
 
 __all__ = ["measure_cmd", "fk_cmd", "plan_cmd", "measure_files", "measurement_dict", "parse_lock", "parse_posture"]
+
+_REEXPORTED = ("input_files", "measure_files", "measurement_dict")  # wingalign.metrology.measurement's, loaded on first use
+
+
+def __getattr__(name: str):
+    if name in _REEXPORTED:
+        from wingalign.metrology import measurement
+
+        return getattr(measurement, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 _LENGTH_DOF = ("x", "y", "z")
 
@@ -75,6 +82,8 @@ def _warn_measurement(fit, reg, pairs, mpairs) -> None:
 
 
 def _warn_fit(fit, label="") -> None:
+    import numpy as np
+
     for n, z, dist in zip(fit.names, fit.normalized, fit.distance):
         if np.isfinite(z) and z > fit.k:
             err_console.print(
@@ -98,6 +107,9 @@ def _warn_missing(pairs, label=""):
 
 
 def _residual_table(fit, title) -> Table:
+    import numpy as np
+    from rich.table import Table
+
     tab = Table(title=title)
     for col in ("point", "dx (mm)", "dy (mm)", "dz (mm)", "|e| (mm)", "score (sigma)", ""):
         tab.add_column(col, justify="right")
@@ -108,6 +120,8 @@ def _residual_table(fit, title) -> Table:
 
 
 def _print_fit(fit, reg=None) -> None:
+    import numpy as np
+
     if reg is not None:
         mf = reg.monuments
         console.print(_residual_table(mf, "tracker registration: monument residuals ({T})"))
@@ -156,6 +170,8 @@ def measure_cmd(
     allow_missing: bool = _MISSING,
 ):
     """The wing posture from laser-tracker points: weighted rigid fit, residuals, covariance."""
+    from wingalign.metrology.measurement import input_files, measure_files, measurement_dict
+
     locks = parse_lock(lock, unit)
     fit, reg, pairs, mpairs = measure_files(nominal, measured, unit=unit, lock=locks, k=k, reject=reject,
                                             max_reject=max_reject, frame=frame, allow_missing=allow_missing)
@@ -177,6 +193,9 @@ def fk_cmd(
     as_json: bool = _JSON,
 ):
     """The posture from joint readings, with each row's rigidity residual (exit 1 if a row is flagged)."""
+    import numpy as np
+    from rich.table import Table
+
     from wingalign.metrology.joints import postures_from_joints
     from wingalign.metrology.pointfile import read_joint_rows
 
@@ -232,9 +251,11 @@ def plan_cmd(
     allow_missing: bool = _MISSING,
 ):
     """Plan the move from the measured posture to a target, then write everything simulate writes."""
+    import numpy as np
+
     from wingalign.cli.runs import apply_move_options, run_and_write
     from wingalign.io.results import write_json
-    from wingalign.metrology.measurement import TARGET_RIGID_TOL, fit_target, plan_start
+    from wingalign.metrology.measurement import TARGET_RIGID_TOL, fit_target, input_files, measure_files, plan_start
 
     c = load_cell_arg(cell)
     if target_posture is not None and target is not None:

@@ -13,7 +13,7 @@ from typing import Optional
 import typer
 
 from wingalign.cli.common import CellArg, DistributionOpt, DurationOpt, PathOpt, RateOpt, app, console, fail, handles_input_errors, load_cell_arg
-from wingalign.cli.runs import apply_move_options, report_files, run_and_write  # noqa: F401  (report_files: re-exported)
+from wingalign.cli.runs import check_distribution, move_changes, report_files, run_and_write  # noqa: F401  (report_files: re-exported)
 
 __all__ = ["report_cmd", "report_files"]
 
@@ -36,7 +36,8 @@ def report_cmd(
         fail(f"--frames = {frames!r}: need at least 2 frames")
     if not (math.isfinite(exaggerate) and exaggerate > 0):
         fail(f"--exaggerate = {exaggerate!r}: must be a positive factor")
+    changes = move_changes(rate=rate, duration=duration, path=path)
+    check_distribution(distribution)
     c = load_cell_arg(cell)
-    c = apply_move_options(c, rate=rate, duration=duration, path=path)
-    run_and_write(c, out, distribution=distribution, figures=figures, report=True, report_options={"frames": frames, "exaggerate": exaggerate})
+    run_and_write(c.with_move(**changes) if changes else c, out, distribution=distribution, figures=figures, report=True, report_options={"frames": frames, "exaggerate": exaggerate})
     console.print(f"report: {out / 'report.html'}")

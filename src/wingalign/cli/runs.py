@@ -5,36 +5,48 @@ Not a command. ``simulate``, ``plan``, ``report``, ``check``, ``servo``, ``measu
 """
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
-import numpy as np
-from rich.progress import BarColumn, Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
 from rich.markup import escape
-from rich.table import Table
 
 from wingalign.cli.common import console, fail
 from wingalign.model.errors import InputError
 
-__all__ = ["apply_move_options", "run_and_write", "print_peaks", "report_files", "REPORT_STEPS", "parse_value", "parse_posture", "read_password"]
+__all__ = ["move_changes", "check_distribution", "apply_move_options", "run_and_write", "print_peaks", "report_files", "REPORT_STEPS",
+           "parse_value", "parse_posture", "read_password"]
 
 REPORT_STEPS = 6  # the progress callbacks of wingalign.report.page.write_report
 
 
-def apply_move_options(c, *, rate=None, duration=None, path=None):
-    """Override the cell's move from command-line options, checking each (exit 2)."""
+def move_changes(*, rate=None, duration=None, path=None) -> dict:
+    """The move overrides given on the command line, each checked (exit 2): a dict for
+    ``Cell.with_move``. Plain Python: commands call it before the cell (and numpy) loads."""
     changes = {}
     if rate is not None:
-        if not np.isfinite(rate) or rate <= 0:
+        if not math.isfinite(rate) or rate <= 0:
             fail(f"--rate = {rate!r}: must be a positive number of Hz")
         changes["rate"] = float(rate)
     if duration is not None:
-        if not np.isfinite(duration) or duration <= 0:
+        if not math.isfinite(duration) or duration <= 0:
             fail(f"--duration = {duration!r}: must be a positive number of seconds")
         changes["duration"] = float(duration)
     if path is not None:
         if path not in ("euler313", "geodesic"):
             fail(f"--path = {path!r}: must be 'euler313' or 'geodesic'")
         changes["path"] = path
+    return changes
+
+
+def check_distribution(distribution: str) -> None:
+    """Exit 2 unless ``--distribution`` names a known force distribution."""
+    if distribution not in ("min-norm", "optimal"):
+        fail(f"--distribution = {distribution!r}: must be 'min-norm' or 'optimal'")
+
+
+def apply_move_options(c, *, rate=None, duration=None, path=None):
+    """Override the cell's move from command-line options, checking each (exit 2)."""
+    changes = move_changes(rate=rate, duration=duration, path=path)
     return c.with_move(**changes) if changes else c
 
 
@@ -50,8 +62,7 @@ def run_and_write(c, out: Path, *, distribution: str = "min-norm", figures: bool
     from wingalign.core.simulate import simulate
     from wingalign.io.results import write_run
 
-    if distribution not in ("min-norm", "optimal"):
-        fail(f"--distribution = {distribution!r}: must be 'min-norm' or 'optimal'")
+    check_distribution(distribution)
     run = simulate(c, distribution=distribution)
     if report:
         extra_files = report_files(run, out, extra_files, **(report_options or {}))
@@ -63,6 +74,9 @@ def run_and_write(c, out: Path, *, distribution: str = "min-norm", figures: bool
 
 def print_peaks(run) -> None:
     """A rich table of peaks per axis (stroke, speed, force, torque)."""
+    import numpy as np
+    from rich.table import Table
+
     tab = Table(title=escape(f"{run.cell.name}: peaks per axis ({run.distribution} distribution)"))
     for col in ("axis", "stroke used (mm)", "final S (mm)", "peak speed (mm/s)", "peak accel (mm/s²)", "peak force (N)", "peak torque (N mm)"):
         tab.add_column(col, justify="right")
@@ -88,6 +102,7 @@ def report_files(run, out, extra_files=None, **options):
 
     options: keyword options of :func:`wingalign.report.page.build_report` (frames, exaggerate...).
     """
+    from rich.progress import BarColumn, Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
 
     from wingalign.report.page import load_cell_mesh, write_report
 
@@ -111,6 +126,8 @@ def report_files(run, out, extra_files=None, **options):
 
 def parse_value(text: str, kind: str, unit: str, what: str) -> float:
     """A number (in ``unit`` for lengths, rad for angles) or a string with its own unit."""
+    import numpy as np
+
     from wingalign.model.units import UnitError, to_si
 
     s = text.strip()
@@ -133,6 +150,8 @@ def parse_value(text: str, kind: str, unit: str, what: str) -> float:
 def parse_posture(text: str, unit: str = "mm", option: str = "--target-posture") -> np.ndarray:
     """``"x,y,z,phi,theta,psi"`` (lengths in ``unit``, angles in rad) -> (6,) SI posture.
     option: the option's name in error messages."""
+    import numpy as np
+
     parts = [p for p in text.split(",")]
     if len(parts) != 6:
         raise InputError(f"{option} {text!r}: expected 6 comma-separated values x,y,z,phi,theta,psi, got {len(parts)}")

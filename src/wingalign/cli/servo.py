@@ -1,12 +1,11 @@
 """``wingalign servo``: simulate the move through the servo drives, with faults and a supervisor."""
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import List, Optional
 
-import numpy as np
 import typer
-from rich.table import Table
 
 from wingalign.cli.common import CellArg, app, console, fail, handles_input_errors, load_cell_arg
 
@@ -19,6 +18,8 @@ def _t(v):
 
 def print_servo(run) -> None:
     """Rich summary: per-axis peaks, then the supervisor's story."""
+    from rich.table import Table
+
     s = run.summary()
     cell = run.cell
     tab = Table(title=f"{cell.name}: servo simulation, {s['duration_s']:g} s at {s['period_s'] * 1e3:g} ms ({'feed-forward on' if s['feedforward'] else 'no feed-forward'})")
@@ -56,6 +57,8 @@ def print_servo(run) -> None:
 
 
 def print_monte_carlo(mc) -> None:
+    from rich.table import Table
+
     s = mc.summary()
     tab = Table(title=f"{mc.runs} Monte Carlo runs")
     for col in ("quantity", "mean", "p50", "p95", "max"):
@@ -86,20 +89,22 @@ def servo_cmd(
     figures: bool = typer.Option(True, help="Write servo.png, servo_errors.png, servo_torque.png (and monte_carlo.png)."),
 ):
     """Simulate the move through the 3N servo drives holding the wing on stiff contacts; with faults, a supervisor, Monte Carlo."""
-    from wingalign.servo import api as S
-    from wingalign.cli.runs import apply_move_options
+    from wingalign.cli.runs import move_changes
 
-    c = load_cell_arg(cell)
-    c = apply_move_options(c, duration=duration)
+    changes = move_changes(duration=duration)  # bad options refused before the math loads
     if monte_carlo < 0:
         fail(f"--monte-carlo = {monte_carlo}: must be >= 0")
     if substeps < 1:
         fail(f"--substeps = {substeps}: must be a positive integer")
-    if not np.isfinite(tail) or tail < 0:
+    if not math.isfinite(tail) or tail < 0:
         fail(f"--tail = {tail!r}: must be >= 0 seconds")
-    for opt, v, hi in (("--gain-spread", gain_spread, 1.0), ("--friction-spread", friction_spread, 1.0), ("--offset-spread", offset_spread, np.inf)):
+    for opt, v, hi in (("--gain-spread", gain_spread, 1.0), ("--friction-spread", friction_spread, 1.0), ("--offset-spread", offset_spread, math.inf)):
         if not (0 <= v < hi):
-            fail(f"{opt} = {v!r}: must be in [0, {hi:g})" + ("" if hi < np.inf else " m"))
+            fail(f"{opt} = {v!r}: must be in [0, {hi:g})" + ("" if hi < math.inf else " m"))
+    from wingalign.servo import api as S
+
+    c = load_cell_arg(cell)
+    c = c.with_move(**changes) if changes else c
     opts = dict(feedforward=feedforward, substeps=substeps, tail=tail, seed=seed, supervisor=supervisor)
     inp = S.build_inputs(c, fault, **opts)  # parses the faults first: a bad one exits 2 before any work
     run = S.run_inputs(inp)

@@ -7,7 +7,7 @@ from typing import Optional
 import typer
 
 from wingalign.cli.common import CellArg, DistributionOpt, DurationOpt, PathOpt, RateOpt, app, handles_input_errors, load_cell_arg
-from wingalign.cli.runs import apply_move_options, print_peaks, run_and_write  # noqa: F401  (print_peaks: re-exported)
+from wingalign.cli.runs import apply_move_options, check_distribution, move_changes, print_peaks, run_and_write  # noqa: F401  (re-exported)
 
 __all__ = ["simulate_cmd", "print_peaks", "apply_move_options", "run_and_write"]
 
@@ -25,6 +25,7 @@ def simulate_cmd(
     report: bool = typer.Option(False, "--report", help="Also write report.html (plots, 3D animation, summary)."),
 ):
     """Plan the move, solve inverse kinematics and dynamics at every sample, write the results."""
+    changes = move_changes(rate=rate, duration=duration, path=path)  # bad options refused before the math loads
+    check_distribution(distribution)
     c = load_cell_arg(cell)
-    c = apply_move_options(c, rate=rate, duration=duration, path=path)
-    run_and_write(c, out, distribution=distribution, figures=figures, report=report)
+    run_and_write(c.with_move(**changes) if changes else c, out, distribution=distribution, figures=figures, report=report)

@@ -5,33 +5,16 @@
 """
 from __future__ import annotations
 
-from typing import Callable
-
 import numpy as np
 
 from wingalign.core import actuators, distribution, dynamics, kinematics, trajectory
 from wingalign.core.kinematics import to_joint
+from wingalign.core.registry import distribution_function, distributions, register_distribution
 from wingalign.core.run import COLUMN_QUANTITIES, ForceSolution, Run
 from wingalign.model.cell import Cell
 
 __all__ = ["Run", "simulate", "simulate_numpy", "run_from_forces", "register_distribution", "distributions", "COLUMN_QUANTITIES"]
 
-#: distribution name -> callable(cell, rate, *, friction) -> Run, for the distributions
-#: other than "min-norm" (which this module computes itself). The packages above core
-#: register theirs (:mod:`wingalign.check` registers "optimal"), so core never imports them.
-_DISTRIBUTIONS: dict[str, Callable[..., Run]] = {}
-
-
-def register_distribution(name: str, simulate_fn: Callable[..., Run]) -> None:
-    """Make ``simulate(cell, distribution=name)`` call ``simulate_fn(cell, rate, friction=...)``."""
-    if name == "min-norm":
-        raise ValueError("register_distribution: 'min-norm' is the pipeline's own distribution")
-    _DISTRIBUTIONS[name] = simulate_fn
-
-
-def distributions() -> tuple[str, ...]:
-    """The names ``simulate`` accepts for ``distribution``."""
-    return ("min-norm", *_DISTRIBUTIONS)
 
 def run_from_forces(cell: Cell, motion: trajectory.WingMotion, jm: kinematics.JointMotion, P, F_wing, *, distribution_name="min-norm",
                     W=None, friction=True, optimal: ForceSolution | None = None) -> Run:
@@ -95,7 +78,8 @@ def simulate(cell: Cell, rate: float | None = None, *, distribution: str = "min-
 
             return run_kernel(cell, rate, friction=friction)
         return simulate_numpy(cell, rate, friction=friction)
-    if distribution in _DISTRIBUTIONS:
-        return _DISTRIBUTIONS[distribution](cell, rate, friction=friction)
+    registered = distribution_function(distribution)
+    if registered is not None:
+        return registered(cell, rate, friction=friction)
     names = " or ".join(repr(n) for n in distributions())
     raise ValueError(f"simulate: distribution must be {names}, got {distribution!r}")
