@@ -22,6 +22,7 @@ import re
 import numpy as np
 
 from wingalign.core.rotations import rz
+from wingalign.report.envelope import envelope_indices
 
 __all__ = [
     "QUANTITIES",
@@ -337,19 +338,11 @@ def scene_figure(run, *, frames: int = 100, mesh=None, exaggerate: float = 1.0, 
 
 
 def _decimate(t, y, max_points: int):
-    """Indices keeping at most about ``max_points`` samples of y(t), with each bucket's min and max
-    (so no peak is lost). t: (T,); y: (T,). Returns sorted indices."""
-    T = len(t)
-    if T <= max_points:
-        return np.arange(T)
-    nb = max(max_points // 2, 1)
-    edges = np.linspace(0, T, nb + 1).astype(int)
-    keep = [0, T - 1]
-    for a, b in zip(edges[:-1], edges[1:]):
-        if b > a:
-            seg = y[a:b]
-            keep += [a + int(np.argmin(seg)), a + int(np.argmax(seg))]
-    return np.unique(keep)
+    """Indices keeping at most about ``max_points`` samples of y(t): each bucket's min and
+    max (so no peak is lost), see :mod:`wingalign.report.envelope`. t: (T,); y: (T,) or
+    (T, K) (one pass over every column). Returns sorted indices, (M,) or (M, K)."""
+    idx = envelope_indices(y, max(max_points // 2 - 1, 1))
+    return np.unique(idx) if idx.ndim == 1 else idx
 
 
 def _time_axis(t, keep) -> dict:
@@ -412,11 +405,12 @@ def axis_figure(run, quantity: str, *, violations=(), max_points: int = 4000) ->
     lims = axis_limits(run, quantity)
     data = []
     shown = set()
+    kept = _decimate(t, vals.reshape(len(t), -1), max_points)  # (M, 3N): every line in one pass
     for i in range(N):
         for k in range(3):
             n = i * 3 + k + 1
             ref = {"xaxis": "x" if n == 1 else f"x{n}", "yaxis": "y" if n == 1 else f"y{n}"}
-            keep = _decimate(t, vals[:, i, k], max_points)
+            keep = kept[:, n - 1]
             data.append({"type": "scatter", "mode": "lines", "name": f"{cell.names[i]}.{'xyz'[k]}", **_time_axis(t, keep), "y": typed(vals[keep, i, k]),
                          "line": {"color": PALETTE[i % len(PALETTE)], "width": 1.6, "simplify": False}, "showlegend": False,
                          "hovertemplate": f"%{{y:.4g}} {unit} at %{{x:.3f}} s<extra>{cell.names[i]}.{'xyz'[k]}</extra>", **ref})
@@ -456,9 +450,10 @@ def servo_figure(table: dict, *, names=(), events=None, max_points: int = 3000) 
         keep = _decimate(t, y, max_points)
         data.append({"type": "scatter", "mode": "lines", "name": "wing position error", **_time_axis(t, keep), "y": typed(y[keep]),
                      "line": {"width": 2, "color": "#222222"}, "xaxis": "x", "yaxis": "y"})
+    err = np.stack([np.asarray(table[c], dtype=float) * 1e3 for c in errs], axis=1) if errs else np.empty((len(t), 0))
+    kept = _decimate(t, np.abs(err), max_points)  # every error line in one pass
     for n, c in enumerate(errs):
-        y = np.asarray(table[c], dtype=float) * 1e3
-        keep = _decimate(t, np.abs(y), max_points)
+        y, keep = err[:, n], kept[:, n]
         data.append({"type": "scatter", "mode": "lines", "name": c.removesuffix("_err").replace("_", "."), **_time_axis(t, keep), "y": typed(y[keep]),
                      "line": {"width": 1.2, "color": PALETTE[(n // 3) % len(PALETTE)], "dash": ("solid", "dot", "dash")[n % 3]}, "xaxis": "x", "yaxis": "y"})
     if "internal" in table:

@@ -1,5 +1,11 @@
 """Static figures (matplotlib, Agg): the paper's Fig. 4 (displacements) and Fig. 5 (torques).
 
+Drawn from what the eye can see: each line is thinned to the min/max envelope of its
+samples per pixel column (:mod:`wingalign.report.envelope`, no peak lost), the grid has
+fixed margins in inches (no ``tight_layout`` pass, which lays every tick label out once
+more) and the subplot titles sit at a fixed height. A figure costs about the same for
+2,000 samples as for 200,000.
+
 Never imported by the math modules.
 """
 from __future__ import annotations
@@ -8,7 +14,15 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["axis_grid", "displacement_figure", "torque_figure"]
+from wingalign.report.envelope import envelope
+
+__all__ = ["axis_grid", "figure_grid", "draw_series", "save", "displacement_figure", "torque_figure"]
+
+#: margins of a figure grid, inches: room for the tick labels, the axis labels and the titles
+_LEFT, _RIGHT, _BOTTOM, _TOP = 0.75, 0.2, 0.5, 0.55
+#: PNG compression: zlib level 3 writes the figures about twice as fast as matplotlib's 6
+#: for files a few percent larger
+_PNG = {"compress_level": 3}
 
 
 def _mpl():
@@ -20,24 +34,56 @@ def _mpl():
     return plt
 
 
-def axis_grid(t, values, names, *, title: str, ylabel: str, path: Path, limits=None, color="C0"):
+def figure_grid(rows: int, cols: int, *, width: float = 11.0, row_height: float = 2.3, sharex: bool = True, dpi: int = 110):
+    """A figure of rows x cols axes with fixed margins (inches): (fig, axes (rows, cols)).
+
+    dpi: the resolution it will be saved at (the lines are thinned to its pixel columns)."""
+    plt = _mpl()
+    height = row_height * rows + 0.8
+    fig, axs = plt.subplots(rows, cols, figsize=(width, height), sharex=sharex, squeeze=False, dpi=dpi)
+    fig.subplots_adjust(left=_LEFT / width, right=1 - _RIGHT / width, bottom=_BOTTOM / height, top=1 - _TOP / height,
+                        wspace=0.22 if cols > 1 else 0.2, hspace=0.32)
+    return fig, axs
+
+
+def _columns(ax) -> int:
+    """Pixel columns of an axes at the figure's dpi (its data span is at most that wide)."""
+    return max(int(ax.get_window_extent().width), 16)
+
+
+def draw_series(ax, t, y, **style):
+    """Plot y(t) on ``ax`` thinned to its min/max envelope per pixel column. t, y: (T,)."""
+    tt, yy = envelope(t, y, _columns(ax))
+    return ax.plot(tt, yy, **style)
+
+
+def save(fig, path: Path) -> None:
+    """Write ``fig`` as PNG at its own dpi and close it."""
+    plt = _mpl()
+    fig.savefig(path, dpi=fig.dpi, pil_kwargs=_PNG)
+    plt.close(fig)
+
+
+def axis_grid(t, values, names, *, title: str, ylabel: str, path: Path, limits=None, color="C0", reference=None, dpi: int = 110):
     """An N x 3 grid (positioner rows, axis columns) of time series.
 
     t: (T,) s. values: (T, N, 3) in display units. limits: optional (N, 3, 2) lines to
-    draw (NaN = none).
+    draw (NaN = none). reference: optional (T, N, 3) in the same units, drawn dashed
+    black over the values (e.g. the inverse dynamics' torque).
     """
-    plt = _mpl()
     T, N, _ = values.shape
-    fig, axs = plt.subplots(N, 3, figsize=(11, 2.3 * N + 0.8), sharex=True, squeeze=False)
+    fig, axs = figure_grid(N, 3, dpi=dpi)
     for i in range(N):
         for k, ax_name in enumerate("xyz"):
             ax = axs[i, k]
-            ax.plot(t, values[:, i, k], color=color, lw=1.4)
+            draw_series(ax, t, values[:, i, k], color=color, lw=1.4 if reference is None else 1.2)
+            if reference is not None:
+                draw_series(ax, t, reference[:, i, k], color="k", lw=0.7, ls="--")
             if limits is not None:
                 for b in limits[i, k]:
                     if np.isfinite(b):
                         ax.axhline(b, color="C3", ls="--", lw=1)
-            ax.set_title(f"{names[i]} {ax_name} axis", fontsize=9)
+            ax.set_title(f"{names[i]} {ax_name} axis", fontsize=9, y=1.0, pad=4)  # fixed y: no title placement pass
             ax.grid(True, alpha=0.3)
             if k == 0:
                 ax.set_ylabel(ylabel, fontsize=8)
@@ -45,9 +91,7 @@ def axis_grid(t, values, names, *, title: str, ylabel: str, path: Path, limits=N
                 ax.set_xlabel("time (s)", fontsize=8)
             ax.tick_params(labelsize=7)
     fig.suptitle(title)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save(fig, path)
 
 
 def displacement_figure(run, path: Path) -> None:

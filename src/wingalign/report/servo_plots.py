@@ -1,11 +1,15 @@
-"""Figures of the servo simulation (matplotlib, Agg). Never imported by the math modules."""
+"""Figures of the servo simulation (matplotlib, Agg). Never imported by the math modules.
+
+Lines are thinned to their min/max envelope per pixel column and the grids have fixed
+margins, as in :mod:`wingalign.report.plots`.
+"""
 from __future__ import annotations
 
 from pathlib import Path
 
 import numpy as np
 
-from wingalign.report.plots import _mpl, axis_grid
+from wingalign.report.plots import _mpl, axis_grid, draw_series, figure_grid, save
 
 __all__ = ["overview_figure", "error_figure", "torque_figure", "monte_carlo_figure"]
 
@@ -20,14 +24,14 @@ def _events(ax, run):
 
 def overview_figure(run, path: Path) -> None:
     """Following errors, contact forces, internal force and pose error against time."""
-    plt = _mpl()
     cell, t = run.cell, run.t
     s = cell.servo
-    fig, axs = plt.subplots(4, 1, figsize=(11, 11), sharex=True)
+    fig, axs = figure_grid(4, 1, row_height=2.55, dpi=100)
+    axs = axs[:, 0]
     ax = axs[0]
     for i, name in enumerate(cell.names):
         for k, a in enumerate("xyz"):
-            ax.plot(t, run.following_error[:, i, k] * 1e6, lw=1, label=f"{name}.{a}")
+            draw_series(ax, t, run.following_error[:, i, k] * 1e6, lw=1, label=f"{name}.{a}")
     ax.axhline(s.max_following_error * 1e6, color="C3", ls="--", lw=1)
     ax.axhline(-s.max_following_error * 1e6, color="C3", ls="--", lw=1)
     lim = np.nanmax(np.abs(run.following_error)) * 1e6
@@ -38,17 +42,17 @@ def overview_figure(run, path: Path) -> None:
     fmag = np.linalg.norm(run.contact_force, axis=-1)
     plan = np.linalg.norm(run.plan_contact_force(), axis=-1)
     for i, name in enumerate(cell.names):
-        ax.plot(t, fmag[:, i], lw=1.2, color=f"C{i}", label=f"{name} |f|")
-        ax.plot(t, plan[:, i], lw=0.8, ls="--", color=f"C{i}", alpha=0.7)
+        draw_series(ax, t, fmag[:, i], lw=1.2, color=f"C{i}", label=f"{name} |f|")
+        draw_series(ax, t, plan[:, i], lw=0.8, ls="--", color=f"C{i}", alpha=0.7)
     ax.set_ylabel("contact force (N)")
     ax.legend(fontsize=7, loc="upper left", title="dashed: inverse dynamics", title_fontsize=7)
     ax = axs[2]
-    ax.plot(t, run.internal_force, color="C4", lw=1.2, label="internal (null space)")
+    draw_series(ax, t, run.internal_force, color="C4", lw=1.2, label="internal (null space)")
     ax.axhline(s.max_internal_force, color="C3", ls="--", lw=1, label="limit")
     ax.set_ylabel("internal force (N)")
     ax.legend(fontsize=7, loc="upper left")
     ax = axs[3]
-    ax.plot(t, run.pose_error * 1e6, color="C5", lw=1.2)
+    draw_series(ax, t, run.pose_error * 1e6, color="C5", lw=1.2)
     ax.set_ylabel("wing pose error (µm)")
     ax.set_xlabel("time (s)")
     for a in axs:
@@ -60,48 +64,25 @@ def overview_figure(run, path: Path) -> None:
     faults = ", ".join(f.spec for f in run.inputs.faults) or "no fault"
     ev = run.events
     fig.suptitle(f"{cell.name}: servo simulation ({faults}); stop: {ev['reason'] or 'none'}")
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
+    save(fig, path)
 
 
 def error_figure(run, path: Path) -> None:
     """Following error per axis (µm), positioner rows, axis columns."""
     lim = run.cell.servo.max_following_error * 1e6
     limits = np.broadcast_to(np.array([-lim, lim]), (run.cell.n, 3, 2))
-    axis_grid(run.t, run.following_error * 1e6, run.cell.names, title=f"{run.cell.name}: following error (command - encoder)", ylabel="error (µm)", path=path, limits=limits)
+    axis_grid(run.t, run.following_error * 1e6, run.cell.names, title=f"{run.cell.name}: following error (command - encoder)", ylabel="error (µm)", path=path, limits=limits, dpi=100)
 
 
 def torque_figure(run, path: Path) -> None:
     """Motor torque per axis (N mm) with the inverse-dynamics torque dashed."""
-    plt = _mpl()
-    cell, t = run.cell, run.t
-    N = cell.n
+    cell = run.cell
     plan = run.inputs.plan_run
-    Ts = run.inputs.period
-    u = np.clip(np.round(run.path_time / Ts).astype(int), 0, len(plan.t) - 1)
-    ff = plan.torque[u]
-    fig, axs = plt.subplots(N, 3, figsize=(11, 2.3 * N + 0.8), sharex=True, squeeze=False)
+    u = np.clip(np.round(run.path_time / run.inputs.period).astype(int), 0, len(plan.t) - 1)
     mt = cell.limits.max_torque
-    for i in range(N):
-        for k, a in enumerate("xyz"):
-            ax = axs[i, k]
-            ax.plot(t, run.torque[:, i, k] * 1e3, color="C1", lw=1.2)
-            ax.plot(t, ff[:, i, k] * 1e3, color="k", lw=0.7, ls="--")
-            if np.isfinite(mt[i, k]):
-                ax.axhline(mt[i, k] * 1e3, color="C3", ls="--", lw=1)
-                ax.axhline(-mt[i, k] * 1e3, color="C3", ls="--", lw=1)
-            ax.set_title(f"{cell.names[i]} {a} axis", fontsize=9)
-            ax.grid(True, alpha=0.3)
-            ax.tick_params(labelsize=7)
-            if k == 0:
-                ax.set_ylabel("torque (N mm)", fontsize=8)
-            if i == N - 1:
-                ax.set_xlabel("time (s)", fontsize=8)
-    fig.suptitle(f"{cell.name}: motor torque (dashed: inverse dynamics)")
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
+    limits = np.stack([-mt, mt], axis=-1) * 1e3
+    axis_grid(run.t, run.torque * 1e3, cell.names, title=f"{cell.name}: motor torque (dashed: inverse dynamics)", ylabel="torque (N mm)",
+              path=path, limits=limits, color="C1", reference=plan.torque[u] * 1e3, dpi=100)
 
 
 def monte_carlo_figure(mc, path: Path) -> None:
@@ -120,5 +101,4 @@ def monte_carlo_figure(mc, path: Path) -> None:
     st = mc.settings
     fig.suptitle(f"{mc.cell.name}: {mc.runs} Monte Carlo runs (gains ±{st['gain_spread']:.0%}, offsets ±{st['offset_spread_m'] * 1e6:g} µm, friction ±{st['friction_spread']:.0%})")
     fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
+    save(fig, path)
