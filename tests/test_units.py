@@ -27,3 +27,41 @@ def test_converts_to_si(text, kind, si):
 def test_rejects_wrong_kind_or_angle_free_units(text, kind):
     with pytest.raises(UnitError, match=repr(text).replace("*", r"\*")):
         to_si(text, kind)
+
+
+def test_known_units_equal_pint_to_the_last_bit():
+    """The table of common units (read without pint) against pint's own conversion:
+    the same float for plain, signed, exponent and many random magnitudes."""
+    import random
+
+    import pint
+
+    from wingalign.model.units import FACTORS, KINDS, _known
+
+    ureg = pint.UnitRegistry(autoconvert_offset_to_baseunit=True)
+    rnd = random.Random(5)
+    numbers = ["0", "1", "-3", "+2.5", "1200", ".5", "5.", "1e-6", "2E3", "-0.035", "1.5e3"]
+    numbers += [repr(rnd.uniform(-1, 1) * 10 ** rnd.randint(-8, 8)) for _ in range(200)]
+    for kind, table in FACTORS.items():
+        for unit in table:
+            for x in numbers:
+                text = f"{x} {unit}"
+                want = float(ureg.Quantity(text).to(KINDS[kind]).magnitude)
+                assert _known(text, kind) == want, (text, kind)
+            if unit[0].isalpha():  # written without the space
+                assert _known(f"7{unit}", kind) == float(ureg.Quantity(f"7{unit}").to(KINDS[kind]).magnitude)
+
+
+@pytest.mark.parametrize("text, kind, si", [("2 ft", "length", 0.6096), ("1 kg m^2", "inertia", 1.0), ("10 kgf", "force", 98.0665),
+                                            ("3 mN*m", "torque", 0.003), ("1 deg", "angle", math.pi / 180)])
+def test_other_units_still_go_to_pint(text, kind, si):
+    assert to_si(text, kind) == pytest.approx(si, rel=1e-12)
+
+
+def test_reading_the_paper_cell_does_not_import_pint():
+    import subprocess
+    import sys
+
+    code = "import sys, wingalign; wingalign.load_cell(None); print('pint' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120, check=True).stdout
+    assert out.strip() == "False"

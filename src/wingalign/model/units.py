@@ -3,15 +3,19 @@
 A plain number in a file is taken as SI; a string carries its own unit
 (``"1200 mm"``, ``"0.5 deg"``, ``"780 kg*m^2"``, ``"3000 rpm"``) and is converted to
 the SI unit of the expected kind. A unit of the wrong kind is an error.
+
+The common units of cell files ("1200 mm", "35 kg", "0.5 deg", "3000 rpm", ...) are read
+from :data:`FACTORS`, pint's own conversion factors written out (a test checks each
+against pint, to the last bit), so that reading a cell does not import pint (about 0.6 s
+of CPU with its registry); any other string goes to pint, which also words every error.
 """
 from __future__ import annotations
 
 import math
+import re
 from functools import lru_cache
 
-import pint
-
-__all__ = ["KINDS", "to_si", "UnitError", "registry"]
+__all__ = ["KINDS", "FACTORS", "to_si", "UnitError", "registry"]
 
 
 class UnitError(ValueError):
@@ -38,14 +42,58 @@ KINDS: dict[str, str] = {
 }
 
 
+#: kind -> {unit as written: factor to the kind's SI unit}: value = number * factor, exactly
+#: as pint converts it (tests/test_units.py compares every entry with pint)
+FACTORS: dict[str, dict[str, float]] = {
+    "length": {"m": 1.0, "mm": 0.001, "cm": 0.01, "um": 1e-06, "µm": 1e-06, "km": 1000.0},
+    "angle": {"rad": 1.0, "mrad": 0.001, "deg": 0.017453292519943295, "degree": 0.017453292519943295},
+    "mass": {"kg": 1.0, "g": 0.001, "t": 1000.0},
+    "inertia": {"kg*m^2": 1.0, "kg*mm^2": 1e-06, "kg*cm^2": 0.0001, "g*mm^2": 1e-09},
+    "time": {"s": 1.0, "ms": 0.001, "min": 60.0},
+    "frequency": {"Hz": 1.0, "kHz": 1000.0},
+    "rate": {"1/s": 1.0, "Hz": 1.0},
+    "speed": {"m/s": 1.0, "mm/s": 0.001, "mm/min": 1.6666666666666667e-05, "m/min": 0.016666666666666666},
+    "acceleration": {"m/s^2": 1.0, "mm/s^2": 0.001},
+    "force": {"N": 1.0, "kN": 1000.0},
+    "torque": {"N*m": 1.0, "N*mm": 0.001, "kN*m": 1000.0},
+    "angular_speed": {"rad/s": 1.0, "rpm": 0.10471975511965977, "deg/s": 0.017453292519943295},
+    "stiffness": {"N/m": 1.0, "N/mm": 1000.0, "kN/mm": 1000000.0},
+    "damping": {"N*s/m": 1.0, "N*s/mm": 1000.0},
+    "dimensionless": {},
+}
+
+#: a plain decimal number, then (optionally) a unit
+_NUMBER_UNIT = re.compile(r"([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(\S*)")
+
+
 @lru_cache(maxsize=1)
-def registry() -> pint.UnitRegistry:
+def registry():
+    """pint's unit registry (imported and built on first use)."""
+    import pint
+
     ureg = pint.UnitRegistry(autoconvert_offset_to_baseunit=True)
     return ureg
 
 
+def _known(text: str, kind: str) -> float | None:
+    """``text`` in SI if it is a plain number or a number with a unit of :data:`FACTORS`, else None."""
+    m = _NUMBER_UNIT.fullmatch(text)
+    if m is None:
+        return None
+    number, unit = m.groups()
+    if not unit:
+        return float(number)  # a plain number is SI (as pint reads it)
+    factor = FACTORS[kind].get(unit)
+    return None if factor is None else float(number) * factor
+
+
 @lru_cache(maxsize=4096)
 def _parse(text: str, kind: str) -> float:
+    known = _known(text, kind)
+    if known is not None:
+        return known
+    import pint
+
     ureg = registry()
     try:
         q = ureg.Quantity(text)
