@@ -1,10 +1,12 @@
 """Static figures (matplotlib, Agg): the paper's Fig. 4 (displacements) and Fig. 5 (torques).
 
 Drawn from what the eye can see: each line is thinned to the min/max envelope of its
-samples per pixel column (:mod:`wingalign.report.envelope`, no peak lost), the grid has
-fixed margins in inches (no ``tight_layout`` pass, which lays every tick label out once
-more) and the subplot titles sit at a fixed height. A figure costs about the same for
-2,000 samples as for 200,000.
+samples per pixel column (:mod:`wingalign.report.envelope`, no peak lost), so a figure
+costs about the same for 2,000 samples as for 200,000. The rest of a figure's cost is its
+artists: the grid has fixed margins in inches (no ``tight_layout`` pass, which lays every
+tick label out once more), the subplot titles sit at a fixed height, each axis has at most
+six ticks, and the N x 3 grid of one cell is made once and reused by the next figure
+(torque.png after displacement.png).
 
 Never imported by the math modules.
 """
@@ -16,7 +18,7 @@ import numpy as np
 
 from wingalign.report.envelope import envelope
 
-__all__ = ["axis_grid", "figure_grid", "draw_series", "save", "displacement_figure", "torque_figure"]
+__all__ = ["axis_grid", "axis_grids", "figure_grid", "draw_series", "save", "displacement_figure", "torque_figure"]
 
 #: margins of a figure grid, inches: room for the tick labels, the axis labels and the titles
 _LEFT, _RIGHT, _BOTTOM, _TOP = 0.75, 0.2, 0.5, 0.55
@@ -43,6 +45,11 @@ def figure_grid(rows: int, cols: int, *, width: float = 11.0, row_height: float 
     fig, axs = plt.subplots(rows, cols, figsize=(width, height), sharex=sharex, squeeze=False, dpi=dpi)
     fig.subplots_adjust(left=_LEFT / width, right=1 - _RIGHT / width, bottom=_BOTTOM / height, top=1 - _TOP / height,
                         wspace=0.22 if cols > 1 else 0.2, hspace=0.32)
+    from matplotlib.ticker import MaxNLocator
+
+    for ax in axs.flat:  # at most 6 ticks, at matplotlib's usual steps: ticks are the costliest artists
+        for axis in (ax.xaxis, ax.yaxis):
+            axis.set_major_locator(MaxNLocator(nbins=5, steps=[1, 2, 2.5, 5, 10]))
     return fig, axs
 
 
@@ -71,54 +78,91 @@ def axis_grid(t, values, names, *, title: str, ylabel: str, path: Path, limits=N
     draw (NaN = none). reference: optional (T, N, 3) in the same units, drawn dashed
     black over the values (e.g. the inverse dynamics' torque).
     """
-    T, N, _ = values.shape
+    axis_grids(t, names, [dict(values=values, title=title, ylabel=ylabel, path=path, limits=limits, color=color, reference=reference)], dpi=dpi)
+
+
+#: the last N x 3 grid drawn, kept for the next figure of the same shape: {(names, dpi): (fig, axes)}
+_LAST_GRID: dict = {}
+
+
+def _names_grid(names, dpi: int):
+    """The N x 3 axes grid of ``names`` (titles, labels, ticks set up), made once and reused
+    by the next figure of the same names and dpi (e.g. torque.png after displacement.png):
+    the axes, their ticks and labels are the larger part of a figure's cost."""
+    key = (tuple(names), int(dpi))
+    if key in _LAST_GRID:
+        return _LAST_GRID[key]
+    for fig, _ in _LAST_GRID.values():
+        _mpl().close(fig)
+    _LAST_GRID.clear()
+    N = len(names)
     fig, axs = figure_grid(N, 3, dpi=dpi)
     for i in range(N):
         for k, ax_name in enumerate("xyz"):
             ax = axs[i, k]
-            draw_series(ax, t, values[:, i, k], color=color, lw=1.4 if reference is None else 1.2)
-            if reference is not None:
-                draw_series(ax, t, reference[:, i, k], color="k", lw=0.7, ls="--")
-            if limits is not None:
-                for b in limits[i, k]:
-                    if np.isfinite(b):
-                        ax.axhline(b, color="C3", ls="--", lw=1)
             ax.set_title(f"{names[i]} {ax_name} axis", fontsize=9, y=1.0, pad=4)  # fixed y: no title placement pass
             ax.grid(True, alpha=0.3)
-            if k == 0:
-                ax.set_ylabel(ylabel, fontsize=8)
             if i == N - 1:
                 ax.set_xlabel("time (s)", fontsize=8)
             ax.tick_params(labelsize=7)
-    fig.suptitle(title)
-    save(fig, path)
+    _LAST_GRID[key] = (fig, axs)
+    return fig, axs
+
+
+def axis_grids(t, names, pages, *, dpi: int = 110) -> None:
+    """N x 3 grids of time series on the same times, drawn in turn on one reused figure.
+
+    pages: dicts with the keyword arguments of :func:`axis_grid` (values, title, ylabel,
+    path, and optionally limits, color, reference). Each page's lines are removed once it
+    is saved; the axes stay for the next page or call (see :func:`_names_grid`).
+    """
+    N = len(names)
+    fig, axs = _names_grid(names, dpi)
+    for page in pages:
+        values, reference, limits = page["values"], page.get("reference"), page.get("limits")
+        color = page.get("color", "C0")
+        drawn = []
+        try:
+            for i in range(N):
+                for k in range(3):
+                    ax = axs[i, k]
+                    drawn += draw_series(ax, t, values[:, i, k], color=color, lw=1.4 if reference is None else 1.2)
+                    if reference is not None:
+                        drawn += draw_series(ax, t, reference[:, i, k], color="k", lw=0.7, ls="--")
+                    if limits is not None:
+                        drawn += [ax.axhline(b, color="C3", ls="--", lw=1) for b in limits[i, k] if np.isfinite(b)]
+                    if k == 0:
+                        ax.set_ylabel(page["ylabel"], fontsize=8)
+                    ax.relim()
+                    ax.autoscale_view()
+            fig.suptitle(page["title"])
+            fig.savefig(page["path"], dpi=fig.dpi, pil_kwargs=_PNG)
+        finally:
+            for artist in drawn:
+                artist.remove()
+
+
+def _limit_lines(max_values) -> np.ndarray | None:
+    """(N, 3, 2) [-m, m] lines of per-axis limits ``max_values`` (N, 3), or None if none is finite."""
+    m = np.asarray(max_values, dtype=float)
+    return np.stack([-m, m], axis=-1) if np.isfinite(m).any() else None
+
+
+def _displacement_page(run, path: Path) -> dict:
+    return dict(values=run.displacement * 1e3, title=f"{run.cell.name}: joint displacement from the start", ylabel="displacement (mm)", path=path)
+
+
+def _torque_page(run, path: Path) -> dict:
+    limits = _limit_lines(run.cell.limits.max_torque)
+    return dict(values=run.torque * 1e3, title=f"{run.cell.name}: motor torque ({run.distribution} distribution)", ylabel="torque (N mm)",
+                path=path, limits=None if limits is None else limits * 1e3, color="C1")
 
 
 def displacement_figure(run, path: Path) -> None:
     """Joint displacements S(t) in mm, like the paper's Fig. 4."""
-    axis_grid(
-        run.t,
-        run.displacement * 1e3,
-        run.cell.names,
-        title=f"{run.cell.name}: joint displacement from the start",
-        ylabel="displacement (mm)",
-        path=path,
-    )
+    axis_grids(run.t, run.cell.names, [_displacement_page(run, path)])
 
 
 def torque_figure(run, path: Path) -> None:
     """Motor torques in N mm, like the paper's Fig. 5."""
-    limits = None
-    mt = run.cell.limits.max_torque
-    if np.isfinite(mt).any():
-        limits = np.stack([-mt, mt], axis=-1) * 1e3
-    axis_grid(
-        run.t,
-        run.torque * 1e3,
-        run.cell.names,
-        title=f"{run.cell.name}: motor torque ({run.distribution} distribution)",
-        ylabel="torque (N mm)",
-        path=path,
-        limits=limits,
-        color="C1",
-    )
+    axis_grids(run.t, run.cell.names, [_torque_page(run, path)])

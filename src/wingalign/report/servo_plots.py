@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
-from wingalign.report.plots import _mpl, axis_grid, draw_series, figure_grid, save
+from wingalign.report.plots import _mpl, axis_grids, draw_series, figure_grid, save
 
 __all__ = ["overview_figure", "error_figure", "torque_figure", "monte_carlo_figure"]
 
@@ -67,22 +67,28 @@ def overview_figure(run, path: Path) -> None:
     save(fig, path)
 
 
+def _error_page(run, path: Path) -> dict:
+    lim = run.cell.servo.max_following_error * 1e6
+    return dict(values=run.following_error * 1e6, title=f"{run.cell.name}: following error (command - encoder)", ylabel="error (µm)", path=path,
+                limits=np.broadcast_to(np.array([-lim, lim]), (run.cell.n, 3, 2)))
+
+
+def _torque_page(run, path: Path) -> dict:
+    cell, plan = run.cell, run.inputs.plan_run
+    u = np.clip(np.round(run.path_time / run.inputs.period).astype(int), 0, len(plan.t) - 1)
+    mt = cell.limits.max_torque
+    return dict(values=run.torque * 1e3, title=f"{cell.name}: motor torque (dashed: inverse dynamics)", ylabel="torque (N mm)", path=path,
+                limits=np.stack([-mt, mt], axis=-1) * 1e3, color="C1", reference=plan.torque[u] * 1e3)
+
+
 def error_figure(run, path: Path) -> None:
     """Following error per axis (µm), positioner rows, axis columns."""
-    lim = run.cell.servo.max_following_error * 1e6
-    limits = np.broadcast_to(np.array([-lim, lim]), (run.cell.n, 3, 2))
-    axis_grid(run.t, run.following_error * 1e6, run.cell.names, title=f"{run.cell.name}: following error (command - encoder)", ylabel="error (µm)", path=path, limits=limits, dpi=100)
+    axis_grids(run.t, run.cell.names, [_error_page(run, path)], dpi=100)
 
 
 def torque_figure(run, path: Path) -> None:
     """Motor torque per axis (N mm) with the inverse-dynamics torque dashed."""
-    cell = run.cell
-    plan = run.inputs.plan_run
-    u = np.clip(np.round(run.path_time / run.inputs.period).astype(int), 0, len(plan.t) - 1)
-    mt = cell.limits.max_torque
-    limits = np.stack([-mt, mt], axis=-1) * 1e3
-    axis_grid(run.t, run.torque * 1e3, cell.names, title=f"{cell.name}: motor torque (dashed: inverse dynamics)", ylabel="torque (N mm)",
-              path=path, limits=limits, color="C1", reference=plan.torque[u] * 1e3, dpi=100)
+    axis_grids(run.t, run.cell.names, [_torque_page(run, path)], dpi=100)
 
 
 def monte_carlo_figure(mc, path: Path) -> None:
