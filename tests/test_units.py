@@ -42,6 +42,9 @@ def test_known_units_equal_pint_to_the_last_bit():
     rnd = random.Random(5)
     numbers = ["0", "1", "-3", "+2.5", "1200", ".5", "5.", "1e-6", "2E3", "-0.035", "1.5e3"]
     numbers += [repr(rnd.uniform(-1, 1) * 10 ** rnd.randint(-8, 8)) for _ in range(200)]
+    for kind in KINDS:  # a bare number string is left to pint (dimensionless there: an angle takes it, a length not)
+        for x in numbers[:11]:
+            assert _known(x, kind) is None
     for kind, table in FACTORS.items():
         for unit in table:
             for x in numbers:

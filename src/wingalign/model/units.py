@@ -76,13 +76,13 @@ def registry():
 
 
 def _known(text: str, kind: str) -> float | None:
-    """``text`` in SI if it is a plain number or a number with a unit of :data:`FACTORS`, else None."""
+    """``text`` in SI if it is a number with a unit of :data:`FACTORS` for ``kind``, else None."""
     m = _NUMBER_UNIT.fullmatch(text)
     if m is None:
         return None
     number, unit = m.groups()
-    if not unit:
-        return float(number)  # a plain number is SI (as pint reads it)
+    if not unit:  # a bare number string: pint decides (dimensionless; an angle takes it, a length does not)
+        return None
     factor = FACTORS[kind].get(unit)
     return None if factor is None else float(number) * factor
 
