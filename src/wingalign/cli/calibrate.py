@@ -9,10 +9,8 @@ import tempfile
 from pathlib import Path
 from typing import Optional
 
-import numpy as np
 import typer
 from rich.markup import escape
-from rich.table import Table
 
 from wingalign.cli.common import CellArg, app, console, err_console, handles_input_errors, load_cell_arg
 from wingalign.model.errors import InputError
@@ -131,6 +129,9 @@ def _identify(c, measurements, out, nom, unit, report):
 
 
 def _print_result(res, meas):
+    import numpy as np
+    from rich.table import Table
+
     t = Table(title="calibration (mm, mrad; correction = estimate - nominal)")
     for col in ("parameter", "nominal", "estimate", "correction", "1-sigma"):
         t.add_column(col, justify="left" if col == "parameter" else "right")
@@ -148,6 +149,8 @@ def _print_result(res, meas):
 
 
 def _plan(c, out, nom, unit, configs, ball, sigma, span, shift, tilt, seed, report):
+    from rich.table import Table
+
     from wingalign.study.calplan import plan
 
     p = plan(c, configs=configs, ball=ball, wing_points=None if nom is None else nom.xyz, sigma=sigma, span=span,
