@@ -4,6 +4,7 @@ to measure. The computation is :mod:`wingalign.study.calibration` / ``calplan``.
 from __future__ import annotations
 
 import json
+import math
 import os
 import tempfile
 from pathlib import Path
@@ -55,7 +56,7 @@ def _length(text: Optional[str], unit: str, what: str) -> Optional[float]:
             v = to_si(text, "length")
         except UnitError as exc:
             raise InputError(f"{what} = {text!r}: {exc}") from None
-    if not (np.isfinite(v) and v > 0):
+    if not (math.isfinite(v) and v > 0):
         raise InputError(f"{what} = {text!r}: must be a positive length")
     return v
 
