@@ -93,8 +93,56 @@ def main(argv=None):
         t, _ = best(lambda: check_cell(c, distribution=dist), args.repeat)
         print(f"{'check_cell ' + dist:38s} {100:6.0f} {c.move.samples:6d} {'simulate + check + refinement':34s} {t:9.4f}")
         res["rows"].append({"cell": c.name, "rate_Hz": 100.0, "stage": f"check_cell {dist}", "time_s": t})
+    share = daqp_share(c, args.repeat)
+    print(f"{'check_cell optimal: DAQP share':38s} {100:6.0f} {c.move.samples:6d} "
+          f"check {share['check_s']:.4f} s, of it in daqp.solve {share['in_daqp_s']:.4f} s ({100 * share['share']:.1f} %) over "
+          f"{share['programs']} programs; anchor: a bare daqp.solve loop on the same programs {share['bare_s']:.4f} s")
+    res["daqp_share"] = share
     if args.json:
         args.json.write_text(json.dumps(res, indent=1))
+
+
+def daqp_share(cell, repeat: int) -> dict:
+    """How much of ``check_cell(cell, distribution="optimal")`` is DAQP's own solve.
+
+    Every daqp.solve call the check makes (the move's samples and the refinement between
+    them) is timed and its programs kept; the anchor is a bare loop of daqp.solve over
+    exactly those programs, timed in the same run (best of ``repeat``)."""
+    import time
+
+    import daqp
+
+    real = daqp.solve
+    calls, spent = [], [0.0]
+
+    def timed_solve(*a, **kw):
+        t0 = time.perf_counter()
+        out = real(*a, **kw)
+        spent[0] += time.perf_counter() - t0
+        calls.append((a, kw))
+        return out
+
+    best_check, best_in = np.inf, np.inf
+    for _ in range(repeat):
+        calls.clear()
+        spent[0] = 0.0
+        daqp.solve = timed_solve
+        try:
+            t0 = time.perf_counter()
+            check_cell(cell, distribution="optimal")
+            total = time.perf_counter() - t0
+        finally:
+            daqp.solve = real
+        if total < best_check:
+            best_check, best_in = total, spent[0]
+    programs = list(calls)
+
+    def bare():
+        for a, kw in programs:
+            real(*a, **kw)
+
+    t_bare, _ = best(bare, repeat)
+    return {"check_s": best_check, "in_daqp_s": best_in, "share": best_in / best_check, "programs": len(programs), "bare_s": t_bare}
 
 
 def _slice(qp, k):

@@ -50,6 +50,19 @@ def prealloc_args(cell, rate):
     return (t, move_row, body, pos, Wp, move.path == "geodesic", True, *(views[name] for name in kernel._OUTPUTS))
 
 
+def cpu_median(f, repeat: int) -> float:
+    """Median CPU seconds (time.process_time) of f() over ``repeat`` calls after one excluded."""
+    import time
+
+    f()
+    ts = []
+    for _ in range(repeat):
+        t0 = time.process_time()
+        f()
+        ts.append(time.process_time() - t0)
+    return float(np.median(ts))
+
+
 def output_bytes_per_sample(n: int) -> int:
     # t, U, Ud, Udd, P (6 each), R (9), omega, omegad (3 each), internal, 8 x (N, 3)
     return 8 * (1 + 4 * 6 + 9 + 2 * 3 + 1 + 8 * 3 * n)
@@ -92,6 +105,12 @@ def main() -> None:
     kernel.warm_up()
     print(f"  {'':<52s} {'median ms':>10s} {'min ms':>10s}")
 
+    # CPU time first: on a shared machine it does not count the time other processes hold
+    # the core, so this ratio is the steadier one (both engines run on one thread)
+    cpu_numpy = cpu_median(lambda: simulate_numpy(cell, rate), 15)
+    cpu_kernel = cpu_median(lambda: kernel.run_kernel(cell, rate, parallel=False), 200)
+    print(f"  median CPU time: numpy reference {cpu_numpy * 1e3:.2f} ms, kernel serial {cpu_kernel * 1e3:.3f} ms: "
+          f"the kernel is {cpu_numpy / cpu_kernel:.1f}x the numpy version (target >= 20x)")
     med, mn = timeit(lambda: simulate_numpy(cell, rate), 15)
     row("numpy reference (simulate_numpy)", med, mn, f"{T / med / 1e6:.2f} M samples/s")
     numpy_med = med

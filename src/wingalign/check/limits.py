@@ -206,7 +206,9 @@ def _run_at(run, times):
     if run.distribution == "optimal" and sol is not None:
         from wingalign.check.optimal import run_optimal
 
-        r = run_optimal(cell, motion, friction=fric, faces=sol.faces, cone=sol.cone, solver=sol.solver, on_infeasible="nan")
+        # the run's own program: the per-cell constraint setup is built once per check, not per refinement step
+        r = run_optimal(cell, motion, friction=fric, faces=sol.faces, cone=sol.cone, solver=sol.solver, on_infeasible="nan",
+                        program=sol.qp.program)
     else:
         jm = kinematics.inverse_kinematics(cell, motion)
         P = dynamics.required_wrench(cell, motion)

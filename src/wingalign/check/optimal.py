@@ -91,20 +91,22 @@ def _side_direction(cell, R, F):
 
 
 def distribute_optimal(cell, R, velocity, acceleration, P, *, friction: bool = True, faces: int = 16, cone: str = "pyramid",
-                       solver: str = "daqp", max_passes: int = 4) -> OptimalForces:
+                       solver: str = "daqp", max_passes: int = 4, program: ForceProgram | None = None) -> OptimalForces:
     """Torque-optimal contact forces for T samples (or one: unbatched inputs).
 
     R: (T, 3, 3) {M} -> {F}. velocity, acceleration: (T, N, 3) planned joint speeds (m/s)
     and accelerations (m/s^2). P: (T, 6) required wrench in {M} (N, N m).
+    program: the cell's :class:`ForceProgram` for these faces, cone and friction, if it is
+    already built (the check's refinement between samples reuses its run's); None: built here.
     Returns :class:`OptimalForces` (F in {M}, N). With rod friction (mu_z s_z != 0) the
     side-load direction is re-linearised until it moves less than 1e-12 (``max_passes``).
     """
     R = np.asarray(R, float)
     if R.ndim == 2:
         sol = distribute_optimal(cell, R[None], np.asarray(velocity)[None], np.asarray(acceleration)[None], np.asarray(P)[None],
-                                 friction=friction, faces=faces, cone=cone, solver=solver, max_passes=max_passes)
+                                 friction=friction, faces=faces, cone=cone, solver=solver, max_passes=max_passes, program=program)
         return sol
-    prog = force_program(cell, faces=faces, cone=cone, friction=friction)
+    prog = force_program(cell, faces=faces, cone=cone, friction=friction) if program is None else program
     rod = friction and bool(np.any(cell.friction[:, 2] > 0)) and bool(np.any(friction_sign(velocity[..., 2]) != 0))
     side = None
     if rod:
@@ -137,18 +139,20 @@ def describe_infeasible(cell, t, sol: OptimalForces, limit: int = 3) -> str:
 
 
 def run_optimal(cell, motion, *, friction: bool = True, faces: int = 16, cone: str = "pyramid", solver: str = "daqp",
-                on_infeasible: str = "raise"):
+                on_infeasible: str = "raise", program: ForceProgram | None = None):
     """The inverse pipeline with the optimal distribution over a planned ``motion``.
 
     on_infeasible: "raise" (:class:`InfeasibleMove`, naming the first infeasible time and
     the conflicting limits) or "nan" (NaN forces and torques at those samples).
+    program: the cell's prebuilt :class:`ForceProgram` (see :func:`distribute_optimal`).
     Returns a :class:`~wingalign.core.run.Run` with ``optimal`` the solution.
     """
     if on_infeasible not in ("raise", "nan"):
         raise ValueError(f"run_optimal: on_infeasible must be 'raise' or 'nan', got {on_infeasible!r}")
     jm = kinematics.inverse_kinematics(cell, motion)
     P = dynamics.required_wrench(cell, motion)
-    sol = distribute_optimal(cell, motion.R, jm.velocity, jm.acceleration, P, friction=friction, faces=faces, cone=cone, solver=solver)
+    sol = distribute_optimal(cell, motion.R, jm.velocity, jm.acceleration, P, friction=friction, faces=faces, cone=cone, solver=solver,
+                             program=program)
     if on_infeasible == "raise" and not sol.ok:
         raise InfeasibleMove(f"{cell.source or cell.name}: optimal distribution: {describe_infeasible(cell, motion.t, sol)}; "
                              "`wingalign check --distribution optimal` reports every limit")
