@@ -1,0 +1,158 @@
+"""What the API and the pages both do: log in and out, create, approve, execute, stop.
+
+Each action writes its audit event (who, when) to the records. Errors are HTTP errors
+the two front ends render their own way (JSON or a page).
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from fastapi import HTTPException, Request
+
+from wingalign.station import users as us
+from wingalign.station.deps import COOKIE, Station
+from wingalign.station.moves import MoveBusy
+from wingalign.station.security import LoginSession
+
+__all__ = ["NewSession", "FieldError", "Conflict", "log_in", "set_cookie", "log_out", "detail_or_404", "create", "approve",
+           "execute", "stop", "safe_filename", "field_error"]
+
+
+@dataclass(frozen=True)
+class NewSession:
+    """The settings of a new session as typed: target posture (x, y, z mm; phi, theta, psi
+    deg, Euler 313), tolerance (mm; angle deg or None), the point files' unit."""
+
+    cell: str
+    target_mm_deg: tuple
+    tolerance_mm: float
+    angle_tolerance_deg: float | None
+    unit: str
+
+
+class FieldError(Exception):
+    """Bad input in one field (422 naming it)."""
+
+    def __init__(self, field: str, message: str):
+        super().__init__(message)
+        self.field, self.message = field, message
+
+
+class Conflict(Exception):
+    """The session is not in the state the action needs (409)."""
+
+
+def field_error(field: str, message: str) -> HTTPException:
+    return HTTPException(422, [{"loc": ["body", field], "msg": message, "type": "value_error"}])
+
+
+def _audit(st: Station, actor: str, kind: str, session_id: int | None = None, **detail) -> None:
+    with st.records.session() as s, s.begin():
+        us.record_event(s, actor, kind, session_id, **detail)
+
+
+def _client(request: Request) -> str:
+    return request.client.host if request.client else "?"
+
+
+def log_in(st: Station, request: Request, name: str, password: str) -> LoginSession:
+    """A new log-in session, or 401 (wrong name or password) / 429 (too many failures)."""
+    keys = ("user:" + name.lower(), "addr:" + _client(request))
+    wait = st.limiter.retry_after(*keys)
+    if wait > 0:
+        raise HTTPException(429, f"too many failed log-ins: try again in {wait:.0f} s", headers={"Retry-After": f"{wait:.0f}"})
+    user = us.authenticate(st.records, name, password)
+    if user is None:
+        st.limiter.failed(*keys)
+        _audit(st, name[:64], "login_failed", address=_client(request))
+        raise HTTPException(401, "wrong user name or password")
+    st.limiter.succeeded(keys[0])
+    s = st.logins.create(user.id, user.name, user.role)
+    _audit(st, user.name, "login", address=_client(request), role=user.role)
+    return s
+
+
+def set_cookie(st: Station, response, s: LoginSession) -> None:
+    response.set_cookie(COOKIE, s.token, httponly=True, samesite="strict", secure=st.settings.secure_cookies, path="/",
+                        max_age=int(st.settings.session_lifetime))
+
+
+def log_out(st: Station, who: LoginSession) -> None:
+    st.logins.end(who.token)
+    _audit(st, who.user, "logout")
+
+
+def detail_or_404(st: Station, session_id: int) -> dict:
+    d = st.service.detail(session_id)
+    if d is None:
+        raise HTTPException(404, f"no session {session_id}")
+    return d
+
+
+_UNSAFE = re.compile(r"[^A-Za-z0-9._-]+")
+
+
+def safe_filename(name: str | None, default: str) -> str:
+    """A file name safe to store: the last path component, only ``A-Za-z0-9._-``, no
+    leading dots, at most 80 characters (``default`` if nothing is left)."""
+    base = re.split(r"[\\/]", name or "")[-1]
+    base = _UNSAFE.sub("_", base).lstrip(".")[:80]
+    return base or default
+
+
+async def _read_upload(st: Station, field: str, upload) -> tuple[str, bytes]:
+    if upload is None or not getattr(upload, "filename", None):
+        raise field_error(field, "no file chosen")
+    data = await upload.read(st.settings.max_upload + 1)
+    if len(data) > st.settings.max_upload:
+        raise HTTPException(413, f"{field}: the file is over {st.settings.max_upload} bytes")
+    return safe_filename(upload.filename, f"{field}.csv"), data
+
+
+async def create(st: Station, who: LoginSession, form: NewSession, nominal, measured, *, api: bool) -> int:
+    """Fit, plan and check a new session from the uploaded files; its id (422 naming the field on bad input)."""
+    files = {"nominal": await _read_upload(st, "nominal", nominal), "measured": await _read_upload(st, "measured", measured)}
+    try:
+        sid = st.service.create(who.user, form, files)
+    except FieldError as exc:
+        raise field_error(exc.field, exc.message) from None
+    _audit(st, who.user, "session_created", sid, cell=form.cell, files={k: v[0] for k, v in files.items()})
+    return sid
+
+
+def _conflict(exc: Exception) -> HTTPException:
+    return HTTPException(409, str(exc))
+
+
+def approve(st: Station, who: LoginSession, session_id: int) -> None:
+    detail_or_404(st, session_id)
+    try:
+        plan_id = st.service.approve(who.user, session_id)
+    except Conflict as exc:
+        raise _conflict(exc) from None
+    _audit(st, who.user, "approve", session_id, plan_id=plan_id)
+
+
+def execute(st: Station, who: LoginSession, session_id: int) -> None:
+    """Start the approved plan's move in the background (409 if not approved or busy)."""
+    detail_or_404(st, session_id)
+    try:
+        run, on_stop, plan_id = st.service.execution(who.user, session_id)
+        _audit(st, who.user, "execute", session_id, plan_id=plan_id)
+        job = st.moves.start(session_id, who.user, run, on_stop=on_stop)
+    except (Conflict, MoveBusy) as exc:
+        raise _conflict(exc) from None
+
+
+def stop(st: Station, who: LoginSession, session_id: int | None = None) -> str:
+    """Stop the move (of ``session_id``, or whatever moves; allowed to every role):
+    "stopping", or "not moving" (the controller is told to stop all the same)."""
+    job = st.moves.running() if session_id is None else st.moves.get(session_id)
+    moving = job is not None and job.running
+    if moving:
+        job.request_stop(f"stop pressed by {who.user}")
+    else:
+        st.service.stop_cell()
+    _audit(st, who.user, "stop", job.session_id if moving else session_id, moving=moving)
+    return "stopping" if moving else "not moving"

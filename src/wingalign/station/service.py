@@ -1,0 +1,220 @@
+"""The alignment steps the station drives, over :mod:`wingalign.session` (the records
+and the loop) and :mod:`wingalign.execute` (the link to the controller).
+
+Reading: :meth:`Service.list_sessions`, :meth:`Service.detail` (plain dicts, SI, the
+same for the pages and the JSON API). Acting: :meth:`Service.create` (fit, plan, check:
+the plan then waits), :meth:`Service.approve`, :meth:`Service.execution` (the move to
+run in the background), :meth:`Service.stop_cell`.
+"""
+from __future__ import annotations
+
+import datetime as dt
+import math
+
+import numpy as np
+from sqlalchemy import func, select
+
+from wingalign.session import records as rec
+from wingalign.station.actions import Conflict, FieldError
+from wingalign.station.state import session_state
+
+__all__ = ["Service"]
+
+
+def _sigma(cov) -> list | None:
+    if cov is None:
+        return None
+    d = np.diag(np.asarray(cov, dtype=float))
+    return [float(math.sqrt(v)) if v >= 0 else None for v in d]
+
+
+def _fit(f) -> dict | None:
+    if f is None:
+        return None
+    return {"posture": list(f.posture), "sigma": _sigma(f.covariance), "rms": f.rms, "deviations": dict(f.deviations),
+            "deviation_max": f.deviation_max, "angle_deviation": f.angle_deviation, "in_tolerance": f.in_tolerance,
+            "confidence": f.confidence, "rejected": list(f.rejected), "flagged": list(f.flagged), "at": f.at}
+
+
+def _plan(p) -> dict | None:
+    if p is None:
+        return None
+    return {"id": p.id, "verdict": p.verdict, "violations": [_violation_text(v) for v in p.violations],
+            "parameters": dict(p.parameters), "plan_hash": p.plan_hash, "start": list(p.start), "target": list(p.target),
+            "approved_by": p.approved_by, "approved_at": p.approved_at, "at": p.at}
+
+
+def _violation_text(v) -> str:
+    if isinstance(v, dict):
+        return v.get("message") or ", ".join(f"{k}={v[k]}" for k in v)
+    return str(v)
+
+
+def _execution(e) -> dict | None:
+    if e is None:
+        return None
+    return {"id": e.id, "started_at": e.started_at, "ended_at": e.ended_at, "controller": e.controller,
+            "approved_by": e.approved_by, "completed": e.completed, "state": e.state, "stop_reason": e.stop_reason,
+            "stopped_at": e.stopped_at, "link_lost_at": e.link_lost_at, "max_following_error": e.max_following_error,
+            "peak_internal_force": e.peak_internal_force, "min_cup_margin": e.min_cup_margin,
+            "final_joint": e.final_joint, "commands": len(e.commands),
+            "state_changes": [{"from_state": c.from_state, "to_state": c.to_state, "reason": c.reason,
+                               "controller_time": c.controller_time} for c in e.state_changes]}
+
+
+def _iteration(it) -> dict:
+    return {"number": it.number, "step": it.step, "started_at": it.started_at, "ended_at": it.ended_at,
+            "fit": _fit(it.fits[-1] if it.fits else None), "plan": _plan(it.plans[-1] if it.plans else None),
+            "execution": _execution(it.executions[-1] if it.executions else None)}
+
+
+def _deviation_rows(iterations: list[dict], names) -> list[dict]:
+    """Per target point: the deviation measured first (before any move) and last (after)."""
+    fits = [it["fit"] for it in iterations if it["fit"] is not None]
+    first = fits[0]["deviations"] if fits else {}
+    moved = any(it["execution"] is not None for it in iterations)
+    last = fits[-1]["deviations"] if fits and moved and len(fits) > 1 else {}
+    return [{"name": n, "before": first.get(n), "after": last.get(n)} for n in names]
+
+
+class Service:
+    """The station's view of the records and its hands on the loop."""
+
+    def __init__(self, records, settings):
+        from wingalign.station.plots import PlanRuns
+
+        self.records, self.settings = records, settings
+        self.runs = PlanRuns()
+
+    # -- reading ----------------------------------------------------------------------
+
+    def list_sessions(self, *, cell=None, since: dt.date | None = None, until: dt.date | None = None) -> list[dict]:
+        """Sessions, newest first; ``cell`` by name, ``since``/``until`` dates (UTC, inclusive)."""
+        q = select(rec.Session).order_by(rec.Session.id.desc())
+        if cell:
+            q = q.where(rec.Session.cell_name == cell)
+        if since:
+            q = q.where(rec.Session.started_at >= dt.datetime.combine(since, dt.time(), dt.timezone.utc))
+        if until:
+            q = q.where(rec.Session.started_at < dt.datetime.combine(until + dt.timedelta(days=1), dt.time(), dt.timezone.utc))
+        with self.records.session() as s:
+            out = []
+            for row in s.scalars(q.limit(1000)):
+                last = row.iterations[-1] if row.iterations else None
+                out.append({"id": row.id, "cell": row.cell_name, "started_at": row.started_at, "operator": row.operator,
+                            "outcome": rec.effective_outcome(row), "step": row.last_step,
+                            "deviation_max": last.deviation_max if last else None,
+                            "in_tolerance": last.in_tolerance if last else None})
+            return out
+
+    def detail(self, session_id: int) -> dict | None:
+        """Everything about one session, or None."""
+        from wingalign.station.users import list_events
+
+        with self.records.session() as s:
+            row = s.get(rec.Session, session_id)
+            if row is None:
+                return None
+            its = [_iteration(it) for it in row.iterations]
+            names = list((row.nominal or {}).get("names", []))
+            with_plan = [it for it in its if it["plan"] is not None]
+            with_exec = [it for it in its if it["execution"] is not None]
+            fits = [it["fit"] for it in its if it["fit"] is not None]
+            d = {"id": row.id, "cell": row.cell_name, "started_at": row.started_at, "ended_at": row.ended_at,
+                 "operator": row.operator, "outcome": rec.effective_outcome(row), "stop_reason": row.stop_reason,
+                 "last_step": row.last_step, "target": list(row.target), "tolerance": dict(row.tolerance),
+                 "controller": row.controller, "points": names, "iterations": its,
+                 "deviations": _deviation_rows(its, names), "fit": fits[-1] if fits else None,
+                 "plan": with_plan[-1]["plan"] if with_plan else None,
+                 "execution": with_exec[-1]["execution"] if with_exec else None}
+        d["events"] = list_events(self.records, session_id=session_id, limit=200)
+        job = self.moves_job(session_id)
+        d["state"] = session_state(d, job)
+        d["verdict"] = _verdict(d)
+        d["report"] = d["plan"] is not None
+        return d
+
+    def cell_names(self) -> list[str]:
+        return list(self.settings.cells) or ["paper-2009"]
+
+    def load_cell(self, name: str):
+        """The cell offered under ``name`` (FieldError "cell" if none)."""
+        from wingalign.model.cell import load_cell
+
+        if name not in self.cell_names():
+            raise FieldError("cell", f"{name!r} is not a cell of this station ({', '.join(self.cell_names())})")
+        return load_cell(self.settings.cells.get(name))
+
+    def defaults(self) -> dict:
+        """The new-session form's defaults: the first cell's move target (mm, deg) and 0.1 mm."""
+        cell = self.load_cell(self.cell_names()[0])
+        U = np.asarray(cell.move.target, dtype=float)
+        return {"target": [round(v, 6) for v in [*(U[:3] * 1e3), *np.degrees(U[3:])]], "tolerance": 0.1}
+
+    def state(self, session_id: int) -> str:
+        d = self.detail(session_id)
+        return d["state"] if d else "unknown"
+
+    def _plan_run(self, session_id: int):
+        """(run, plan dict) of the session's last plan, or (None, None)."""
+        d = self.detail(session_id)
+        if d is None or d["plan"] is None:
+            return None, None
+        with self.records.session() as s:
+            row = s.get(rec.Session, session_id)
+            text, source = row.cell_text, row.cell_source or row.cell_name
+        return self.runs.run(d["plan"], text, source), d["plan"]
+
+    def figures(self, session_id: int) -> dict:
+        """The plan's figures (3D view, per-axis plots) as plotly dicts; {} without a plan."""
+        from wingalign.station.plots import figures_of
+
+        run, _ = self._plan_run(session_id)
+        return {} if run is None else figures_of(run)
+
+    def report_html(self, session_id: int) -> str | None:
+        """The plan's self-contained HTML report (plotly inlined), or None without a plan."""
+        from wingalign.report.page import build_report
+
+        run, plan = self._plan_run(session_id)
+        if run is None:
+            return None
+        return build_report(run, mesh=None, title=f"session {session_id}: plan {plan['id']} ({plan['verdict']})")
+
+    def outcome_of(self, session_id: int, job) -> dict:
+        """The ``done`` event of the live stream: how the move ended and the verdict."""
+        d = self.detail(session_id) or {}
+        v = d.get("verdict") or {}
+        ex = d.get("execution") or {}
+        return {"completed": bool(ex.get("completed")), "stop_reason": job.stop_reason or ex.get("stop_reason"),
+                "error": job.error, "verdict": v.get("text") or (job.error or "no verdict"),
+                "in_tolerance": v.get("kind") == "ok", "state": d.get("state")}
+
+    def moves_job(self, session_id: int):
+        return None if self.moves is None else self.moves.get(session_id)
+
+    moves = None  # set by create_app (the station's Moves)
+    link = None  # the link of the move running (or last run)
+
+    def stop_cell(self) -> None:
+        """Tell the controller to stop (the stop button with no move of ours running)."""
+        link = self.link
+        if link is not None:
+            link.stop()
+
+
+def _verdict(d: dict) -> dict | None:
+    """The verdict after the last move: {kind: ok|bad, text}, or None before any move."""
+    if d["execution"] is None:
+        return None
+    fit, tol = d["fit"], d["tolerance"]
+    if d["outcome"] == "in_tolerance" or (fit and fit["in_tolerance"] and d["iterations"][-1]["fit"] is fit):
+        return {"kind": "ok", "text": f"in tolerance: largest deviation {fit['deviation_max'] * 1e3:.3f} mm "
+                                      f"<= {tol['position'] * 1e3:.3f} mm"}
+    ex = d["execution"]
+    if not ex["completed"]:
+        return {"kind": "bad", "text": f"move stopped: {ex['stop_reason'] or ex['state'] or 'unknown reason'}"}
+    if fit is not None:
+        return {"kind": "bad", "text": f"not in tolerance: largest deviation {fit['deviation_max'] * 1e3:.3f} mm "
+                                       f"> {tol['position'] * 1e3:.3f} mm"}
+    return {"kind": "bad", "text": "not measured after the move"}

@@ -1,0 +1,108 @@
+"""Shared pieces of the station tests: a records file with one user per role, a client
+logged in as a role, a server on a free loopback port, the browser."""
+from __future__ import annotations
+
+import os
+import socket
+import threading
+import time
+from contextlib import contextmanager
+
+import pytest
+
+from paths import REPO
+
+ROLES = ("viewer", "operator", "engineer", "admin")
+PASSWORD = {r: f"pw-{r}-2026!" for r in ROLES}
+EXAMPLES = REPO / "examples"
+CHROMIUM = "/usr/bin/chromium"
+FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-background-networking",
+         "--disable-component-update", "--disable-sync", "--disable-quic", "--disable-dev-shm-usage"]
+
+
+def make_records(tmp_path):
+    """A new records database with the users viewer, operator, engineer, admin (one of each role)."""
+    from wingalign.session.records import open_records
+    from wingalign.station import users as us
+
+    records = open_records(tmp_path / "records.db")
+    for r in ROLES:
+        us.add_user(records, r, r, PASSWORD[r], actor="test")
+    return records
+
+
+def client(app):
+    from fastapi.testclient import TestClient
+
+    return TestClient(app, base_url="http://127.0.0.1")
+
+
+def log_in(c, role: str) -> str:
+    """Log ``c`` in as the user of ``role``; returns the CSRF token."""
+    r = c.post("/api/login", json={"user": role, "password": PASSWORD[role]})
+    assert r.status_code == 200, r.text
+    return r.json()["csrf"]
+
+
+def example_files():
+    """The example point files as (name, bytes): nominal, measured."""
+    return {"nominal": ("wing-nominal.csv", (EXAMPLES / "wing-nominal.csv").read_bytes()),
+            "measured": ("wing-measured.csv", (EXAMPLES / "wing-measured.csv").read_bytes())}
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@contextmanager
+def serving(app, timeout: float = 30.0):
+    """Run ``app`` with uvicorn on a free loopback port in a thread; yields the base URL."""
+    import uvicorn
+
+    port = free_port()
+    server = uvicorn.Server(uvicorn.Config(app, host="127.0.0.1", port=port, log_level="warning",
+                                           timeout_graceful_shutdown=2, lifespan="on"))
+    th = threading.Thread(target=server.run, daemon=True)
+    th.start()
+    t_end = time.monotonic() + timeout
+    while not server.started:
+        if time.monotonic() > t_end or not th.is_alive():
+            raise RuntimeError("uvicorn did not start")
+        time.sleep(0.05)
+    try:
+        yield f"http://127.0.0.1:{port}"
+    finally:
+        server.should_exit = True
+        th.join(timeout)
+
+
+def browser_or_fail():
+    """Skip (or, under CI, fail) when chromium or playwright is missing."""
+    missing = []
+    if not os.access(CHROMIUM, os.X_OK):
+        missing.append(f"{CHROMIUM} (Debian package chromium; `make test` installs it)")
+    try:
+        import playwright.sync_api  # noqa: F401
+    except ImportError:
+        missing.append("playwright (pip, the test extra)")
+    if missing:
+        msg = "browser tests need " + " and ".join(missing)
+        if os.environ.get("CI"):
+            pytest.fail(msg)
+        pytest.skip(msg)
+
+
+@contextmanager
+def browser():
+    """A headless chromium (Debian's, via playwright's driver)."""
+    browser_or_fail()
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as pw:
+        b = pw.chromium.launch(executable_path=CHROMIUM, headless=True, args=FLAGS)
+        try:
+            yield b
+        finally:
+            b.close()
