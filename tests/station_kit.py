@@ -15,6 +15,9 @@ from paths import REPO
 ROLES = ("viewer", "operator", "engineer", "admin")
 PASSWORD = {r: f"pw-{r}-2026!" for r in ROLES}
 EXAMPLES = REPO / "examples"
+#: the cells the test stations offer: the paper case with limits (a cell without limits
+#: is never sent: the session steps make its plans no-go)
+CELLS = {"paper-2009-limits": REPO / "cells" / "paper-2009-limits.toml", "paper-2009": REPO / "cells" / "paper-2009.toml"}
 CHROMIUM = "/usr/bin/chromium"
 FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-background-networking",
          "--disable-component-update", "--disable-sync", "--disable-quic", "--disable-dev-shm-usage"]

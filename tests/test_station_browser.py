@@ -8,15 +8,17 @@ offline). Under CI (CI=true) a missing chromium or playwright fails these tests.
 from __future__ import annotations
 
 import re
+import time
 from urllib.parse import urlparse
 
 import pytest
 
-from station_kit import EXAMPLES, PASSWORD, browser, make_records, serving
+from station_kit import CELLS, EXAMPLES, PASSWORD, browser, make_records, serving
 from wingalign.station.app import create_app
 from wingalign.station.settings import StationSettings
 
 TIMEOUT = 60_000  # ms, every wait
+SPEED = 2.0  # simulated seconds per wall second: the paper cell's 20 s correction takes 10 s
 
 
 @pytest.fixture(scope="module")
@@ -28,7 +30,7 @@ def chromium():
 @pytest.fixture
 def station(tmp_path):
     records = make_records(tmp_path)
-    app = create_app(records, StationSettings(speed=1.0, deadman=3.0, start_grace=10.0))
+    app = create_app(records, StationSettings(cells=CELLS, speed=SPEED, deadman=3.0, start_grace=10.0))
     with serving(app) as base:
         yield base, app, records
     records.close()
@@ -48,9 +50,28 @@ class Tab:
         self.page.on("pageerror", lambda e: self.errors.append(str(e)))
         self.page.on("console", lambda m: self.errors.append(m.text) if m.type == "error" else None)
 
+    def wait(self, condition: str, timeout: float = TIMEOUT):
+        """Poll a JS expression until it is true (Playwright's wait_for_function polls with
+        eval inside the page, which the station's Content-Security-Policy forbids)."""
+        t_end = time.monotonic() + timeout / 1000
+        while True:
+            try:
+                if self.page.evaluate(f"() => {{ try {{ return Boolean({condition}); }} catch (e) {{ return false; }} }}"):
+                    return
+            except Exception as exc:  # noqa: BLE001 - a navigation in between: try again
+                if "navigat" not in str(exc) and "context was destroyed" not in str(exc):
+                    raise
+            if time.monotonic() > t_end:
+                raise AssertionError(f"timed out waiting for {condition} on {self.page.url}")
+            time.sleep(0.1)
+
+    def ready(self):
+        self.page.wait_for_load_state("load")
+        self.wait("document.body && document.body.getAttribute('data-ready') === '1'")
+
     def go(self, path: str):
         self.page.goto(self.base + path)
-        self.page.wait_for_function("document.body.getAttribute('data-ready') === '1'", timeout=TIMEOUT)
+        self.ready()
 
     def log_in(self, role: str):
         self.go("/login")
@@ -58,14 +79,17 @@ class Tab:
         self.page.fill("input[name=password]", PASSWORD[role])
         self.page.click("#login-form button[type=submit]")
         self.page.wait_for_url(re.compile(r".*/sessions$"))
-        self.page.wait_for_function("document.body.getAttribute('data-ready') === '1'")
+        self.ready()
 
     def offsite(self) -> list[str]:
         """Requests to anywhere but this server on 127.0.0.1 (data: URLs are local)."""
         return [u for u in self.requests if not u.startswith("data:") and urlparse(u).hostname != "127.0.0.1"]
 
     def close(self):
-        self.ctx.close()
+        try:
+            self.ctx.close()
+        except Exception:  # noqa: BLE001 - closed already (the dead-browser test)
+            pass
 
 
 @pytest.fixture
@@ -101,3 +125,147 @@ def test_login_page_and_stop_button_everywhere_offline(tabs):
     assert "POST /api/sessions/{session_id}/approve" in t.page.text_content("main")
     assert t.offsite() == [], t.offsite()
     assert t.errors == []
+
+
+def _create_session(t: Tab, tolerance: str = "1.0") -> int:
+    """As the engineer on ``t``: the new-session form with the example files; the session id."""
+    t.go("/sessions/new")
+    t.page.select_option("#cell", "paper-2009-limits")
+    t.page.set_input_files("#nominal", str(EXAMPLES / "wing-nominal.csv"))
+    t.page.set_input_files("#measured", str(EXAMPLES / "wing-measured.csv"))
+    t.page.fill("#tolerance", tolerance)
+    t.page.click("#create")
+    t.page.wait_for_url(re.compile(r".*/sessions/\d+$"), timeout=TIMEOUT)
+    t.ready()
+    return int(t.page.url.rsplit("/", 1)[1])
+
+
+def _plotted(t: Tab, div: str) -> int:
+    return t.page.evaluate(f"() => {{ const d = document.getElementById('{div}'); return d && d.data ? d.data.length : 0; }}")
+
+
+def _approve(t: Tab, sid: int):
+    t.go(f"/sessions/{sid}")
+    t.page.click("#approve")
+    t.wait("document.getElementById('state').textContent === 'approved'")
+
+
+def _start(t: Tab, sid: int):
+    t.go(f"/sessions/{sid}")
+    t.page.click("#execute")
+    t.ready()
+    t.wait("window.waLive && window.waLive.samples > 0")
+
+
+def test_engineer_prepares_operator_executes_and_sees_the_verdict(tabs, station):
+    _, app, records = station
+    eng = tabs()
+    eng.log_in("engineer")
+    sid = _create_session(eng)
+    assert eng.page.text_content("#state") == "awaiting_approval"
+    assert eng.page.text_content("#plan-verdict") == "go"
+    assert _plotted(eng, "fig-scene") > 3 and _plotted(eng, "fig-displacement") >= 9  # 3D view, 9 axes
+    assert eng.page.locator("#execute").count() == 0  # an engineer approves, never starts
+    rows = eng.page.locator("#deviations tbody tr")
+    assert rows.count() >= 3
+    eng.page.click("#approve")
+    eng.wait("document.getElementById('state').textContent === 'approved'")
+    assert "Approved by engineer" in eng.page.text_content("#approved-note")
+
+    op = tabs()
+    op.log_in("operator")
+    op.go(f"/sessions/{sid}")
+    assert op.page.locator("#approve").count() == 0
+    op.page.click("#execute")
+    op.ready()
+    op.wait("window.waLive && window.waLive.samples >= 5")
+    first = op.page.evaluate("() => [window.waLive.last.t, document.getElementById('live-joint').data[0].x.length]")
+    op.wait(f"window.waLive.last.t > {first[0] + 1.0} && "
+                              f"document.getElementById('live-joint').data[0].x.length > {first[1]}")
+    assert op.page.text_content("#live-state") == "running"
+    assert "µm" in op.page.text_content("#live-ferr") and " N" in op.page.text_content("#live-force")
+    # the move ends, the wing is measured again, the page shows the verdict
+    op.wait("document.getElementById('execution') !== null", timeout=120_000)
+    op.wait("document.body.getAttribute('data-ready') === '1'")
+    verdict = op.page.text_content("#verdict")
+    assert "tolerance" in verdict, verdict
+    d = app.state.station.service.detail(sid)
+    assert d["execution"]["completed"] is True and d["execution"]["commands"] >= 2
+    assert [it["number"] for it in d["iterations"]][:2] == [0, 1]
+    assert all(row["after"] is not None for row in d["deviations"])
+    assert d["fit"]["in_tolerance"] == ("in tolerance" in verdict and "not in" not in verdict)
+    kinds = [(e["kind"], e["actor"]) for e in reversed(d["events"])]
+    assert ("approve", "engineer") in kinds and ("execute", "operator") in kinds
+    for t in (eng, op):
+        assert t.offsite() == [], t.offsite()
+        assert t.errors == [], t.errors
+
+
+def test_viewer_sees_no_controls_and_a_forged_request_is_403(tabs, station):
+    eng = tabs()
+    eng.log_in("engineer")
+    waiting = _create_session(eng)
+    approved = _create_session(eng)
+    _approve(eng, approved)
+    v = tabs()
+    v.log_in("viewer")
+    for sid in (waiting, approved):
+        v.go(f"/sessions/{sid}")
+        assert v.page.locator("#approve").count() == 0 and v.page.locator("#execute").count() == 0
+        assert v.page.is_visible("#stop-button")
+    v.go(f"/sessions/{approved}")
+    forged = v.page.evaluate("""async (sid) => {
+        const csrf = document.querySelector('input[name=csrf]').value;
+        const a = await fetch('/api/sessions/' + sid + '/execute', {method: 'POST', headers: {'X-CSRF-Token': csrf}});
+        const b = await fetch('/api/sessions/' + sid + '/approve', {method: 'POST', headers: {'X-CSRF-Token': csrf}});
+        const f = new FormData(); f.append('csrf', csrf);
+        const c = await fetch('/sessions/' + sid + '/execute', {method: 'POST', body: f, redirect: 'manual'});
+        const d = await fetch('/api/sessions/' + sid + '/execute', {method: 'POST'});
+        return [a.status, b.status, c.status, d.status]; }""", approved)
+    assert forged == [403, 403, 403, 403]
+    v.go(f"/sessions/{approved}")
+    assert v.page.text_content("#state") == "approved"  # nothing moved
+    assert v.offsite() == []
+
+
+def test_the_stop_button_stops_a_running_move(tabs, station):
+    _, app, _ = station
+    eng = tabs()
+    eng.log_in("engineer")
+    sid = _create_session(eng)
+    _approve(eng, sid)
+    op = tabs()
+    op.log_in("operator")
+    _start(op, sid)
+    op.wait("window.waLive.last.t > 1.0")
+    v = tabs()
+    v.log_in("viewer")  # every role may stop; the viewer presses the bar's button
+    v.go("/sessions")
+    assert "moving" in v.page.text_content("#stop-button")
+    v.page.click("#stop-button")
+    v.page.wait_for_url(re.compile(rf".*/sessions/{sid}#live$"))
+    op.wait("document.getElementById('execution') !== null", timeout=60_000)
+    d = app.state.station.service.detail(sid)
+    ex = d["execution"]
+    assert ex["completed"] is False and ex["stopped_at"] is not None and ex["stopped_at"] < 19.0
+    assert d["outcome"] == "stopped" and "stopped" in op.page.text_content("#verdict")
+    assert any(e["kind"] == "stop" and e["actor"] == "viewer" and e["detail"].get("moving") for e in d["events"])
+    assert op.offsite() == [] and v.offsite() == []
+
+
+def test_a_dead_browser_stops_the_move(tabs, station):
+    _, app, _ = station
+    eng = tabs()
+    eng.log_in("engineer")
+    sid = _create_session(eng)
+    _approve(eng, sid)
+    op = tabs()
+    op.log_in("operator")
+    _start(op, sid)
+    op.wait("window.waLive.last.t > 0.5")
+    op.ctx.close()  # the operator's browser dies; nobody else watches
+    job = app.state.station.moves.get(sid)
+    assert job.done.wait(60), "the move went on unwatched"
+    assert "no live view watched the move" in job.stop_reason
+    ex = app.state.station.service.detail(sid)["execution"]
+    assert ex["completed"] is False and ex["stopped_at"] < 19.0

@@ -16,15 +16,16 @@ __all__ = ["serve_cmd", "parse_cells"]
 
 
 def parse_cells(items: list[str]) -> dict[str, Path]:
-    """``--cell NAME=FILE`` or ``--cell FILE`` (named by its stem) -> {name: path}; exit 2 if missing."""
+    """``--cell NAME=FILE`` or ``--cell FILE`` (named by the cell's own name) -> {name: path};
+    a cell file that cannot be read is an InputError (exit 2)."""
     from wingalign.model.cell import load_cell
 
     out: dict[str, Path] = {}
     for item in items:
         name, _, path = item.rpartition("=") if "=" in item else ("", "", item)
         p = Path(path)
-        load_cell(p)  # a bad cell file fails now, with its message, not when a session is made
-        out[name or p.stem] = p
+        cell = load_cell(p)  # a bad cell file fails now, with its message, not when a session is made
+        out[name or cell.name] = p
     return out
 
 
@@ -33,7 +34,7 @@ def parse_cells(items: list[str]) -> dict[str, Path]:
 def serve_cmd(db: Path = typer.Option(..., "--db", help="The records database (SQLite file; made if missing)."),
               host: str = typer.Option("127.0.0.1", help="Address to listen on (default loopback only)."),
               port: int = typer.Option(8000, help="TCP port."),
-              cell: List[str] = typer.Option([], "--cell", help="A cell offered for new sessions: NAME=FILE or FILE (repeat). "
+              cell: List[str] = typer.Option([], "--cell", help="A cell offered for new sessions: NAME=FILE or FILE (named by its [cell] name; repeat). "
                                                                 "Default: the built-in paper-2009 case."),
               controller: str = typer.Option("virtual", help="'virtual' (the virtual cell) or an OPC UA endpoint opc.tcp://..."),
               seed: int = typer.Option(0, help="Seed of the virtual cell (its calibration errors and tracker noise)."),

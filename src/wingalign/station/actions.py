@@ -128,10 +128,9 @@ def _conflict(exc: Exception) -> HTTPException:
 def approve(st: Station, who: LoginSession, session_id: int) -> None:
     detail_or_404(st, session_id)
     try:
-        plan_id = st.service.approve(who.user, session_id)
+        st.service.approve(who.user, session_id)  # the recorder writes the "approve" event (who, when, plan hash)
     except Conflict as exc:
         raise _conflict(exc) from None
-    _audit(st, who.user, "approve", session_id, plan_id=plan_id)
 
 
 def execute(st: Station, who: LoginSession, session_id: int) -> None:
@@ -140,9 +139,17 @@ def execute(st: Station, who: LoginSession, session_id: int) -> None:
     try:
         run, on_stop, plan_id = st.service.execution(who.user, session_id)
         _audit(st, who.user, "execute", session_id, plan_id=plan_id)
-        job = st.moves.start(session_id, who.user, run, on_stop=on_stop)
+        st.moves.start(session_id, who.user, run, on_stop=on_stop, on_end=lambda job: _ended(st, job))
     except (Conflict, MoveBusy) as exc:
         raise _conflict(exc) from None
+
+
+def _ended(st: Station, job) -> None:
+    """The audit event of a move's end: why the station stopped it (a user, the dead-man,
+    the shutdown), or that it ran to its end; actor "station"."""
+    result = job.result if isinstance(job.result, dict) else {}
+    _audit(st, "station", "move_ended", job.session_id, started_by=job.started_by, stop_reason=job.stop_reason,
+           completed=bool(result.get("completed")), error=job.error)
 
 
 def stop(st: Station, who: LoginSession, session_id: int | None = None) -> str:

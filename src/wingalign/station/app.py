@@ -128,6 +128,6 @@ def create_app(records, settings: StationSettings | None = None, *, service=None
 
 
 def _version() -> str:
-    from wingalign import __version__
+    from wingalign._version import __version__
 
     return __version__

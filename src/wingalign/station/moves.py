@@ -100,8 +100,9 @@ class Moves:
         with self._lock:
             return self._jobs.get(session_id)
 
-    def start(self, session_id: int, actor: str, run, *, on_stop=None) -> MoveJob:
-        """Start ``run(on_feedback, should_stop)`` in a thread; MoveBusy if one is running."""
+    def start(self, session_id: int, actor: str, run, *, on_stop=None, on_end=None) -> MoveJob:
+        """Start ``run(on_feedback, should_stop)`` in a thread; MoveBusy if one is running.
+        on_stop(): called once when a stop is asked; on_end(job): when the move has ended."""
         with self._lock:
             busy = next((j for j in self._jobs.values() if j.running), None)
             if busy is not None:
@@ -117,6 +118,11 @@ class Moves:
                 job.error = f"{type(exc).__name__}: {exc}"
                 job.traceback = traceback.format_exc()
             finally:
+                if on_end is not None:
+                    try:
+                        on_end(job)
+                    except Exception as exc:  # noqa: BLE001 - the move is over; say why the record failed
+                        job.error = job.error or f"recording the end failed: {exc}"
                 job.done.set()
 
         threading.Thread(target=body, name=f"wingalign-move-{session_id}", daemon=True).start()

@@ -83,7 +83,7 @@ def logout_post(who: LoginSession = Depends(may("read")), st: Station = Depends(
 def sessions_page(request: Request, cell: Optional[str] = None, since: Optional[dt.date] = None,
                   until: Optional[dt.date] = None, who: LoginSession = Depends(login), st: Station = Depends(station)):
     rows = st.service.list_sessions(cell=cell or None, since=since, until=until)
-    return _page(st, request, "sessions.html", who, rows=rows, cells=st.service.cell_names(),
+    return _page(st, request, "sessions.html", who, rows=rows, cells=st.service.recorded_cells(),
                  filters={"cell": cell or "", "since": since or "", "until": until or ""})
 
 

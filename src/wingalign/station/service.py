@@ -83,8 +83,11 @@ class Service:
     def __init__(self, records, settings):
         from wingalign.station.plots import PlanRuns
 
+        from wingalign.station.alignment import Alignments
+
         self.records, self.settings = records, settings
         self.runs = PlanRuns()
+        self.alignments = Alignments(records, settings)
 
     # -- reading ----------------------------------------------------------------------
 
@@ -129,13 +132,21 @@ class Service:
                  "execution": with_exec[-1]["execution"] if with_exec else None}
         d["events"] = list_events(self.records, session_id=session_id, limit=200)
         job = self.moves_job(session_id)
-        d["state"] = session_state(d, job)
+        p = self.alignments.pending(session_id)
+        d["state"] = session_state(d, job, None if p is None else ("approved" if p.approved_by else "awaiting_approval"))
         d["verdict"] = _verdict(d)
         d["report"] = d["plan"] is not None
         return d
 
     def cell_names(self) -> list[str]:
+        """The cells offered for new sessions."""
         return list(self.settings.cells) or ["paper-2009"]
+
+    def recorded_cells(self) -> list[str]:
+        """Every cell name in the records and the cells offered (the list page's filter)."""
+        with self.records.session() as s:
+            names = set(s.scalars(select(rec.Session.cell_name).distinct()))
+        return sorted(names | set(self.cell_names()))
 
     def load_cell(self, name: str):
         """The cell offered under ``name`` (FieldError "cell" if none)."""
@@ -194,13 +205,23 @@ class Service:
         return None if self.moves is None else self.moves.get(session_id)
 
     moves = None  # set by create_app (the station's Moves)
-    link = None  # the link of the move running (or last run)
+
+    # -- acting -----------------------------------------------------------------------
+
+    def create(self, actor: str, form, files: dict) -> int:
+        """A new session from the uploaded files (``files``: field -> (safe name, bytes)):
+        fitted, planned, checked; its id. FieldError naming the field on bad input."""
+        return self.alignments.create(actor, self.load_cell(form.cell), form, files)
+
+    def approve(self, actor: str, session_id: int) -> int:
+        return self.alignments.approve(actor, session_id)
+
+    def execution(self, actor: str, session_id: int):
+        return self.alignments.execution(actor, session_id)
 
     def stop_cell(self) -> None:
         """Tell the controller to stop (the stop button with no move of ours running)."""
-        link = self.link
-        if link is not None:
-            link.stop()
+        self.alignments.stop_all()
 
 
 def _verdict(d: dict) -> dict | None:

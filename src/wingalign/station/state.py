@@ -2,30 +2,29 @@
 
 awaiting_approval (a go plan nobody approved), approved (waiting for an operator),
 moving, no_go (the plan breaks a limit: nothing to approve), in_tolerance (no move
-needed or the last measurement is in tolerance), done (moved; see the verdict),
-failed (a step was refused: see the problems), or the session's outcome.
+needed or the last measurement is in tolerance), done (moved; see the verdict), or the
+session's outcome (stopped, not_reached, interrupted: a server that held it stopped).
 """
 from __future__ import annotations
 
 __all__ = ["session_state", "STATES"]
 
-STATES = ("awaiting_approval", "approved", "moving", "no_go", "in_tolerance", "done", "failed")
+STATES = ("awaiting_approval", "approved", "moving", "no_go", "in_tolerance", "done")
 
 
-def session_state(d: dict, job) -> str:
+def session_state(d: dict, job, waiting: str | None) -> str:
+    """d: the session's detail; job: its move (or None); waiting: "awaiting_approval" or
+    "approved" when this server holds its plan, else None."""
     if job is not None and job.running:
         return "moving"
+    if waiting is not None:
+        return waiting
+    if d["outcome"] == "in_tolerance":
+        return "in_tolerance"
     its = d["iterations"]
     last = its[-1] if its else None
-    if last is None:
-        return d["outcome"]
-    plan, ex, fit = last["plan"], last["execution"], last["fit"]
-    if plan is not None and ex is None:
-        if plan["verdict"] != "go":
-            return "no_go"
-        return "approved" if plan["approved_by"] else "awaiting_approval"
-    if ex is not None or any(it["execution"] is not None for it in its):
+    if last is not None and last["plan"] is not None and last["plan"]["verdict"] != "go":
+        return "no_go"
+    if any(it["execution"] is not None for it in its):
         return "done"
-    if fit is not None and fit["in_tolerance"]:
-        return "in_tolerance"
     return d["outcome"]

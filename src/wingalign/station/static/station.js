@@ -27,7 +27,10 @@
     const el = function (s) { return document.getElementById(s); };
     let plotted = false, count = 0, names = [];
     const src = new EventSource("/api/sessions/" + encodeURIComponent(id) + "/live");
-    window.waLive = {samples: 0, done: null, last: null, source: src};
+    window.waLive = {samples: 0, done: null, last: null, source: src, events: []};
+    ["open", "error", "idle", "done"].forEach(function (k) {
+      src.addEventListener(k, function () { window.waLive.events.push(k + "@" + Math.round(performance.now())); });
+    });
     function init(sample) {
       names = Object.keys(sample.joint);
       if (window.Plotly) {
