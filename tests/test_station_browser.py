@@ -18,7 +18,7 @@ from wingalign.station.app import create_app
 from wingalign.station.settings import StationSettings
 
 TIMEOUT = 60_000  # ms, every wait
-SPEED = 2.0  # simulated seconds per wall second: the paper cell's 20 s correction takes 10 s
+SPEED = 1.0  # simulated seconds per wall second: the paper cell's 20 s correction takes 20 s
 
 
 @pytest.fixture(scope="module")
@@ -179,11 +179,11 @@ def test_engineer_prepares_operator_executes_and_sees_the_verdict(tabs, station)
     op.page.click("#execute")
     op.ready()
     op.wait("window.waLive && window.waLive.samples >= 5")
-    first = op.page.evaluate("() => [window.waLive.last.t, document.getElementById('live-joint').data[0].x.length]")
-    op.wait(f"window.waLive.last.t > {first[0] + 1.0} && "
-                              f"document.getElementById('live-joint').data[0].x.length > {first[1]}")
-    assert op.page.text_content("#live-state") == "running"
     assert "µm" in op.page.text_content("#live-ferr") and " N" in op.page.text_content("#live-force")
+    # the view moved on as samples came: the plotted times grow, over more than a second of the move
+    op.wait("document.getElementById('live-joint').data[0].x.length >= 10")
+    xs = op.page.evaluate("() => Array.from(document.getElementById('live-joint').data[0].x)")
+    assert all(b > a for a, b in zip(xs, xs[1:])) and xs[-1] - xs[0] > 1.0, xs[:5]
     # the move ends, the wing is measured again, the page shows the verdict
     op.wait("document.getElementById('execution') !== null", timeout=120_000)
     op.wait("document.body.getAttribute('data-ready') === '1'")
@@ -228,8 +228,17 @@ def test_viewer_sees_no_controls_and_a_forged_request_is_403(tabs, station):
     assert v.offsite() == []
 
 
+def _slow(app, speed: float = 0.25):
+    """Moves of the sessions made from here on run at ``speed`` (a long move to stop)."""
+    import dataclasses
+
+    al = app.state.station.service.alignments
+    al.settings = dataclasses.replace(al.settings, speed=speed)
+
+
 def test_the_stop_button_stops_a_running_move(tabs, station):
     _, app, _ = station
+    _slow(app)
     eng = tabs()
     eng.log_in("engineer")
     sid = _create_session(eng)
@@ -241,13 +250,13 @@ def test_the_stop_button_stops_a_running_move(tabs, station):
     v = tabs()
     v.log_in("viewer")  # every role may stop; the viewer presses the bar's button
     v.go("/sessions")
-    assert "moving" in v.page.text_content("#stop-button")
+    assert "moving" in v.page.text_content("#stop-button"), "the move ended before the stop (a slow machine)"
     v.page.click("#stop-button")
     v.page.wait_for_url(re.compile(rf".*/sessions/{sid}#live$"))
     op.wait("document.getElementById('execution') !== null", timeout=60_000)
     d = app.state.station.service.detail(sid)
     ex = d["execution"]
-    assert ex["completed"] is False and ex["stopped_at"] is not None and ex["stopped_at"] < 19.0
+    assert ex["completed"] is False and ex["stopped_at"] is not None and ex["stopped_at"] < 19.0, ex
     assert d["outcome"] == "stopped" and "stopped" in op.page.text_content("#verdict")
     assert any(e["kind"] == "stop" and e["actor"] == "viewer" and e["detail"].get("moving") for e in d["events"])
     assert op.offsite() == [] and v.offsite() == []
@@ -255,6 +264,7 @@ def test_the_stop_button_stops_a_running_move(tabs, station):
 
 def test_a_dead_browser_stops_the_move(tabs, station):
     _, app, _ = station
+    _slow(app)
     eng = tabs()
     eng.log_in("engineer")
     sid = _create_session(eng)

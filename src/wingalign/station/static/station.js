@@ -77,9 +77,14 @@
   }
 
   document.addEventListener("DOMContentLoaded", function () {
-    drawFigures();
+    // the live stream first: a move must be watched (and shown) without waiting for the plots
     const live = document.getElementById("live");
     if (live) startLive(live);
-    document.body.setAttribute("data-ready", "1");
+    // while a move runs the page shows the live plots only (the plan's plots come back with
+    // the page reloaded at the end): the browser's time goes to the stream
+    setTimeout(function () {
+      if (!live || live.dataset.watch !== "1") drawFigures();
+      document.body.setAttribute("data-ready", "1");
+    }, 0);
   });
 })();
