@@ -8,6 +8,8 @@ The runs are 4 s moves of the paper's cell with supervisor limits tightened in i
 """
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 from cells import cell_dict, make_cell
@@ -206,3 +208,56 @@ def test_cup_limits_are_reported():
     fb = r.cup["first_break"]
     assert fb["positioner"] in NAMES and fb["condition"] in ("hold", "press", "slip") and fb["time_s"] > 1.0
     _ = _cup_cell
+
+
+def test_supervisor_trips_before_a_cup_slips():
+    """The paper's cell with cups (cells/paper-2009-limits.toml), no internal-force limit in
+    the file: the limit is derived from the cups' no-slip capacity, and under lag and
+    offset faults the supervisor stops the cell before any cup's slip margin (with its
+    safety factor) is used up; without the supervisor the same faults break it."""
+    from paths import REPO
+
+    from wingalign.model.cell import load_cell
+    from wingalign.servo.supervisor import cup_margins, internal_force_limit
+
+    cell = load_cell(REPO / "cells" / "paper-2009-limits.toml")
+    lim = internal_force_limit(cell)
+    # independent: the least slip margin of the cups at the static min-norm forces of the start
+    from wingalign.core.simulate import simulate
+
+    F0 = simulate(cell.with_move(target=cell.move.start, duration=1.0), rate=10).contact_force_wing[0]
+    assert lim == pytest.approx(np.nanmin(cup_margins(cell, F0)[2]), rel=1e-6) and 100 < lim < 5000
+    base = build_inputs(cell)
+    plan = (base.plan_run, base.plan_run_nofriction)
+    for spec in ("P1.x:lag=0.5mm", "P3.y:offset=0.2mm"):
+        free = simulate_servo(cell, [spec], plan=plan, supervisor=False)
+        assert free.cup["broken"], spec
+        r = simulate_servo(cell, [spec], plan=plan)
+        assert r.events["reason"] in ("internal_force", "cup_margin") and not r.cup["broken"], spec
+        assert r.events["detected_at"] < free.cup["first_break"]["time_s"], spec
+
+
+def test_cup_margin_trip_names_the_positioner():
+    """A cell whose internal-force limit is set high: the cup-margin trip alone catches the
+    offset fault when the slip margin (with its safety factor) is used up, names the
+    positioner, and the cup never slips."""
+    from paths import REPO
+
+    from wingalign.model.cell import load_cell
+
+    cell = load_cell(REPO / "cells" / "paper-2009-limits.toml")
+    cell = cell.replace(servo=dataclasses.replace(cell.servo, max_internal_force=1e6))
+    r = simulate_servo(cell, ["P3.y:offset=0.2mm"])
+    assert r.events["reason"] == "cup_margin" and r.events["reason_target"] in cell.names
+    free = simulate_servo(cell, ["P3.y:offset=0.2mm"], supervisor=False)
+    assert r.events["detected_at"] <= free.cup["first_break"]["time_s"] + cell.servo.period
+    # the margins carry the safety factor (2): the trip comes before the cup would slip,
+    # |f_t| <= mu (f_n + hold) without it, all along the stop
+    c = cell.contact
+    F = r.contact_force_wing
+    fn = np.einsum("tni,ni->tn", F, c.normal)
+    ft = np.linalg.norm(F - fn[..., None] * c.normal, axis=-1)
+    assert (ft <= c.static_friction * (fn + c.vacuum_hold)).all()
+    Ff = free.contact_force_wing
+    fnf = np.einsum("tni,ni->tn", Ff, c.normal)
+    assert (np.linalg.norm(Ff - fnf[..., None] * c.normal, axis=-1) > c.static_friction * (fnf + c.vacuum_hold)).any()  # without the trip it would

@@ -78,7 +78,9 @@ class Supervision:
         if self.max_following_error is None:
             self.max_following_error = float(s.max_following_error)
         if self.max_internal_force is None:
-            self.max_internal_force = float(s.max_internal_force)
+            from wingalign.servo.supervisor import internal_force_limit
+
+            self.max_internal_force = internal_force_limit(self.cell)
         self._axes = [f"{n}.{a}" for n in self.cell.names for a in "xyz"]
         self._B = None
 

@@ -176,7 +176,7 @@ def _servo(s, P) -> ServoSettings:
         bandwidth=s.bandwidth,
         feedforward=s.feedforward,
         max_following_error=s.max_following_error,
-        max_internal_force=s.max_internal_force,
+        max_internal_force=(float("nan") if s.max_internal_force is None else s.max_internal_force),
         stop_time=s.stop_time,
         kp=_per_axis(P, lambda p: p.servo.kp),
         kv=_per_axis(P, lambda p: p.servo.kv),

@@ -96,7 +96,9 @@ class ServoSettings:
     period: servo period, s. contact_stiffness N/m, contact_damping N s/m: the 3D
     spring-damper joining each end-effector to the wing. bandwidth: Hz, of the gains
     tuned by ``wingalign.servo.api.tune_gains``. feedforward: velocity and torque
-    feed-forward on. max_following_error m, max_internal_force N: supervisor limits.
+    feed-forward on. max_following_error m, max_internal_force N: supervisor limits
+    (max_internal_force NaN: not set, the servo derives it from the cups' no-slip capacity,
+    ``wingalign.servo.supervisor.internal_force_limit``).
     stop_time: s, duration of the supervisor's controlled stop.
     kp (1/s), kv (N s/m), ki (N/m): (N, 3) drive gains, NaN = tuned. viscous: (N, 3)
     N s/m. encoder_resolution: (N, 3) m (default lead * reduction / 2^20).

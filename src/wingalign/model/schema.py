@@ -125,7 +125,7 @@ class _Servo(_Strict):
     bandwidth: Frequency = 10.0  # of the tuned axes (wingalign.servo.api.tune_gains)
     feedforward: bool = True
     max_following_error: Length = 1e-3
-    max_internal_force: Force = 5000.0
+    max_internal_force: Force | None = None  # missing: derived from the cups' no-slip capacity (wingalign.servo.supervisor.internal_force_limit)
     stop_time: Time = 0.2
 
 

@@ -173,6 +173,8 @@ def _servo(cell) -> Iterator[Problem]:
     s = cell.servo
     for key in _SERVO_POSITIVE:
         v = getattr(s, key)
+        if key == "max_internal_force" and np.isnan(v):  # not set: derived from the cups by the servo
+            continue
         if not v > 0:
             yield Problem(("servo", key), f"servo.{key}", v, "must be positive")
     if not s.contact_damping >= 0:

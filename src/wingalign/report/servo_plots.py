@@ -48,7 +48,9 @@ def overview_figure(run, path: Path) -> None:
     ax.legend(fontsize=7, loc="upper left", title="dashed: inverse dynamics", title_fontsize=7)
     ax = axs[2]
     draw_series(ax, t, run.internal_force, color="C4", lw=1.2, label="internal (null space)")
-    ax.axhline(s.max_internal_force, color="C3", ls="--", lw=1, label="limit")
+    from wingalign.servo.supervisor import internal_force_limit
+
+    ax.axhline(internal_force_limit(run.cell), color="C3", ls="--", lw=1, label="limit")
     ax.set_ylabel("internal force (N)")
     ax.legend(fontsize=7, loc="upper left")
     ax = axs[3]

@@ -19,7 +19,7 @@ from wingalign.core.actuators import screw_ratio  # k_s = l eta / 2 pi (one home
 from wingalign.servo import kernel as K
 from wingalign.servo.axes import Gains, ServoError, axis_inertia, check_gains, resolve_gains
 from wingalign.servo.faults import parse_faults
-from wingalign.servo.supervisor import STANDSTILL_SPEED, VACUUM_SWITCH_DELAY, supervisor_settings
+from wingalign.servo.supervisor import STANDSTILL_SPEED, VACUUM_SWITCH_DELAY, internal_force_limit, supervisor_settings
 
 __all__ = ["ServoInputs", "FRICTION_SPEED", "build_inputs", "servo_plan", "initial_wing_pose"]
 
@@ -211,7 +211,8 @@ def build_inputs(
     ff = s.feedforward if feedforward is None else bool(feedforward)
     axis_params = axis_table(cell, g)
     axis_faults, release_at, estop_t = fault_tables(cell, faults, run, Ts, seed)
-    supervisor_params = supervisor_settings(s, supervisor=supervisor, vacuum_delay=vacuum_delay, standstill_speed=standstill_speed, feedforward=ff, estop_at=estop_t)
+    supervisor_params = supervisor_settings(s, supervisor=supervisor, vacuum_delay=vacuum_delay, standstill_speed=standstill_speed, feedforward=ff, estop_at=estop_t,
+                                            max_internal_force=internal_force_limit(cell))
     position0, rotation0, integrator0 = initial_state(cell, run, run_nf, ff)
     W = dynamics.wrench_matrix(cell)
     return ServoInputs(

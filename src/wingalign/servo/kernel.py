@@ -104,7 +104,8 @@ SUP_VACUUM_DELAY = 3  # a released cup is seen this long after, s (inf: unchecke
 SUP_STANDSTILL_SPEED = 4  # all axes slower: standstill, m/s
 SUP_FEEDFORWARD = 5  # 1: velocity and torque feed-forward on, 0: off
 SUP_ESTOP_AT = 6  # e-stop time, s (inf: none)
-SUP_SLOTS = 7
+SUP_CUP_MARGIN = 7  # 1: trip when a held cup's margin (hold, press, slip, with its safety factor) goes below 0
+SUP_SLOTS = 8
 
 # ``cup_limits`` (N, CUP_SLOTS); the check flags are 0/1
 CUP_HOLD = 0  # vacuum hold force, N
@@ -173,6 +174,7 @@ REASON_FOLLOWING_ERROR = 1
 REASON_INTERNAL_FORCE = 2
 REASON_VACUUM = 3
 REASON_ESTOP = 4
+REASON_CUP_MARGIN = 5
 # supervisor states (:data:`wingalign.servo.supervisor.STATES` names them)
 STATE_RUN = 0
 STATE_STOPPING = 1
@@ -781,7 +783,10 @@ def _pose_error(tp, Ts, x, R, rho, plan):
 def _update_cup_minima(FM, cup_normal, cup_limits, cup_released, fm, nrm, cup_one, cup_min):
     """cup_min (N, 3) = the least cup margins (hold, press, slip) so far, N, given the
     forces FM (3N,) on the wing in {M}; unchecked margins leave NaN. fm (3,), nrm (3,),
-    cup_one (CUP_SLOTS,): scratch."""
+    cup_one (CUP_SLOTS,): scratch. Returns (the least margin now of a held cup, N (inf:
+    none checked), its positioner): a released cup is the vacuum switch's to report."""
+    least = np.inf
+    least_i = -1
     for i in range(cup_min.shape[0]):
         for a in range(3):
             fm[a] = FM[3 * i + a]
@@ -792,6 +797,10 @@ def _update_cup_minima(FM, cup_normal, cup_limits, cup_released, fm, nrm, cup_on
         for c in range(MARGIN_SLOTS):
             if not math.isnan(mm[c]) and (math.isnan(cup_min[i, c]) or mm[c] < cup_min[i, c]):
                 cup_min[i, c] = mm[c]
+            if cup_released[i] == 0 and not math.isnan(mm[c]) and mm[c] < least:
+                least = mm[c]
+                least_i = i
+    return least, least_i
 
 
 @njit(cache=True, inline="always")
@@ -811,10 +820,12 @@ def _following_errors(joint_cmd, encoder, max_error):
 
 
 @njit(cache=True, inline="always")
-def _trip(t, eps, worst, wi, wk, fint, vac_t, supervisor, events):
+def _trip(t, eps, worst, wi, wk, fint, vac_t, cup_least, cup_i, supervisor, events):
     """The supervisor's check in state run: the reason code that trips now (REASON_NONE if
-    none), in order following error, internal force, vacuum switch; writes the culprit to
-    events[EV_REASON_POSITIONER], events[EV_REASON_AXIS]."""
+    none), in order following error, internal force, vacuum switch, cup margin (a held
+    cup's least margin cup_least N below 0, with the safety factor of the check: the cup
+    has not slipped yet); writes the culprit to events[EV_REASON_POSITIONER],
+    events[EV_REASON_AXIS]."""
     trig = REASON_NONE
     if worst > supervisor[SUP_MAX_FOLLOWING_ERROR]:
         trig = REASON_FOLLOWING_ERROR
@@ -825,6 +836,9 @@ def _trip(t, eps, worst, wi, wk, fint, vac_t, supervisor, events):
     elif t >= vac_t + supervisor[SUP_VACUUM_DELAY] - eps:
         trig = REASON_VACUUM
         events[EV_REASON_POSITIONER] = events[EV_VACUUM_POSITIONER]
+    elif supervisor[SUP_CUP_MARGIN] > 0.0 and cup_least < 0.0:
+        trig = REASON_CUP_MARGIN
+        events[EV_REASON_POSITIONER] = cup_i
     return trig
 
 
@@ -1085,7 +1099,7 @@ def advance_kernel(axis_params, positioner_params, G, base_origin, rho, cup_norm
         contact_forces(x, v, R, G, base_origin, rho, cup_normal, positioner_params, scalars, cup_released, f, Pi)
         fint = _internal_force(R, f, B, FM)
         pose = _pose_error(tp, Ts, x, R, rho, plan)
-        _update_cup_minima(FM, cup_normal, cup_limits, cup_released, fm, nrm, cup_one, cup_min)
+        cup_least, cup_i = _update_cup_minima(FM, cup_normal, cup_limits, cup_released, fm, nrm, cup_one, cup_min)
         # --- supervisor
         worst, wi, wk = _following_errors(joint_cmd, encoder, max_error)
         if fint > events[EV_MAX_INTERNAL_FORCE]:
@@ -1094,7 +1108,7 @@ def advance_kernel(axis_params, positioner_params, G, base_origin, rho, cup_norm
         if pose > events[EV_MAX_POSE_ERROR]:
             events[EV_MAX_POSE_ERROR] = pose
         if state == STATE_RUN:
-            trig = _trip(t, eps, worst, wi, wk, fint, vac_t, supervisor, events)
+            trig = _trip(t, eps, worst, wi, wk, fint, vac_t, cup_least, cup_i, supervisor, events)
             if trig != REASON_NONE:
                 state = STATE_STOPPING
                 t_det = t

@@ -17,7 +17,7 @@ import numpy as np
 from wingalign.servo import kernel as K
 from wingalign.servo.axes import Gains, ServoError, axis_inertia, resolve_gains
 from wingalign.servo.inputs import ServoInputs, build_inputs
-from wingalign.servo.supervisor import STATES, cup_report, decode_events
+from wingalign.servo.supervisor import STATES, cup_report, decode_events, internal_force_limit
 
 __all__ = ["ServoRun", "run_inputs", "simulate_servo", "step_response"]
 
@@ -115,7 +115,7 @@ def _summary_settings(run: ServoRun) -> dict:
         "saturated_samples": int(run.stats.get("saturated", 0)),
         "gains": _gains_table(cell, inp.gains),
         "faults": [{"spec": f.spec, "kind": f.kind, "target": f.target(names), "at_s": f.at, "value": f.value, "value_unit": f.value_unit} for f in inp.faults],
-        "limits": {"max_following_error_m": cell.servo.max_following_error, "max_internal_force_N": cell.servo.max_internal_force, "stop_time_s": cell.servo.stop_time, "vacuum_switch_delay_s": inp.options["vacuum_delay"], "standstill_speed_m_s": inp.options["standstill_speed"]},
+        "limits": {"max_following_error_m": cell.servo.max_following_error, "max_internal_force_N": float(inp.supervisor[K.SUP_MAX_INTERNAL_FORCE]) if inp.options["supervisor"] else internal_force_limit(cell), "stop_time_s": cell.servo.stop_time, "vacuum_switch_delay_s": inp.options["vacuum_delay"], "standstill_speed_m_s": inp.options["standstill_speed"]},
     }
 
 

@@ -2,7 +2,9 @@
 
 The supervisor itself runs in the compiled kernel (:mod:`wingalign.servo.kernel`): it
 watches the following errors (``servo.max_following_error``), the internal force
-(``servo.max_internal_force``) and the cups' vacuum switches; when one trips, it stops all
+(:func:`internal_force_limit`), the cups' vacuum switches and the held cups' margins
+(the cup conditions of ``check`` with their safety factor: a trip before a cup slips);
+when one trips, it stops all
 axes along the planned path within ``servo.stop_time`` (state run -> stopping -> stopped).
 This module fills its settings for the kernel, decodes the events the kernel reports,
 and checks the cup limits (hold, press, slip) over a run.
@@ -13,27 +15,56 @@ import numpy as np
 
 from wingalign.servo import kernel as K
 
-__all__ = ["STATES", "REASONS", "VACUUM_SWITCH_DELAY", "STANDSTILL_SPEED", "supervisor_settings", "decode_events", "cup_margins", "cup_report"]
+__all__ = ["STATES", "REASONS", "VACUUM_SWITCH_DELAY", "STANDSTILL_SPEED", "supervisor_settings", "decode_events", "cup_margins", "cup_report",
+           "internal_force_limit", "NO_CUP_INTERNAL_FORCE"]
 
 #: supervisor states, by code
 STATES = ("run", "stopping", "stopped")
 #: why the supervisor stopped the cell, by code
-REASONS = (None, "following_error", "internal_force", "vacuum_lost", "estop")
+REASONS = (None, "following_error", "internal_force", "vacuum_lost", "estop", "cup_margin")
+#: internal-force limit of a cell without cups (nothing to derive it from), N
+NO_CUP_INTERNAL_FORCE = 5000.0
 #: delay of a cup's vacuum switch, s (a released cup is seen this long after)
 VACUUM_SWITCH_DELAY = 0.02
 #: all axes slower than this: standstill, m/s
 STANDSTILL_SPEED = 1e-5
 
 
-def supervisor_settings(servo, *, supervisor: bool, vacuum_delay: float, standstill_speed: float, feedforward: bool, estop_at: float) -> np.ndarray:
+def internal_force_limit(cell) -> float:
+    """The supervisor's internal-force limit, N: ``servo.max_internal_force`` when the cell
+    file sets it; else derived from the cups' no-slip capacity: the least, over the cups
+    with a friction coefficient, of mu (f_n + vacuum_hold) / safety_factor - abs(f_t) at
+    the static load of the move's start (the tangential force an internal force could
+    still add to one cup before its slip margin is used up); a cell without such cups:
+    :data:`NO_CUP_INTERNAL_FORCE`."""
+    v = cell.servo.max_internal_force
+    if v is not None and np.isfinite(v):
+        return float(v)
+    c = cell.contact
+    if not (c.present & np.isfinite(c.static_friction)).any():
+        return NO_CUP_INTERNAL_FORCE
+    from wingalign.core import distribution, dynamics, trajectory
+
+    U = np.asarray(cell.move.start, dtype=float)
+    motion = trajectory.plan(U, U, 1.0, np.array([0.0]))
+    F = distribution.min_norm_forces(dynamics.wrench_matrix(cell), dynamics.required_wrench(cell, motion))[0]
+    _, _, slip = cup_margins(cell, F)
+    return float(np.nanmin(slip))
+
+
+def supervisor_settings(servo, *, supervisor: bool, vacuum_delay: float, standstill_speed: float, feedforward: bool, estop_at: float,
+                        max_internal_force: float | None = None) -> np.ndarray:
     """The kernel's ``supervisor`` (SUP_SLOTS,) from the cell's servo settings.
 
-    supervisor: False disables the limit checks (infinite limits). estop_at: time of the
-    e-stop, s (inf: none).
+    supervisor: False disables the limit checks (infinite limits, no cup-margin trip).
+    estop_at: time of the e-stop, s (inf: none). max_internal_force: N, the limit
+    (:func:`internal_force_limit`; default ``servo.max_internal_force``).
     """
     params = np.zeros(K.SUP_SLOTS)
     params[K.SUP_MAX_FOLLOWING_ERROR] = servo.max_following_error if supervisor else np.inf
-    params[K.SUP_MAX_INTERNAL_FORCE] = servo.max_internal_force if supervisor else np.inf
+    fi = servo.max_internal_force if max_internal_force is None else max_internal_force
+    params[K.SUP_MAX_INTERNAL_FORCE] = fi if supervisor else np.inf
+    params[K.SUP_CUP_MARGIN] = 1.0 if supervisor else 0.0
     params[K.SUP_STOP_TIME] = servo.stop_time
     params[K.SUP_VACUUM_DELAY] = vacuum_delay if supervisor else np.inf
     params[K.SUP_STANDSTILL_SPEED] = standstill_speed
@@ -57,7 +88,7 @@ def decode_events(inp, events) -> dict:
     target = None
     if reason == "following_error":
         target = f"{names[int(events[K.EV_REASON_POSITIONER])]}.{'xyz'[int(events[K.EV_REASON_AXIS])]}"
-    elif reason == "vacuum_lost":
+    elif reason in ("vacuum_lost", "cup_margin"):
         target = names[int(events[K.EV_REASON_POSITIONER])]
     elif reason in ("internal_force", "estop"):
         target = "cell"
