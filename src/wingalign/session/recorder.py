@@ -116,9 +116,39 @@ class DatabaseRecorder:
             row.owner_pid, row.owner_host = os.getpid(), socket.gethostname()
             row.resumed_count = (row.resumed_count or 0) + 1
             row.last_step = f"resumed ({row.resumed_count})"
+            self.session_id = session_id
+            self._close_interrupted(s, row)
             s.add(m.Event(at=utcnow(), actor=actor, kind="session_resume", session_id=session_id, detail={}))
         self.session_id = session_id
         return row
+
+    def _close_interrupted(self, s, row) -> None:
+        """Iterations and executions a killed process left open: closed as interrupted; an
+        execution's commands and state changes are taken from its journal."""
+        import json
+
+        for it in row.iterations:
+            for ex in it.executions:
+                if ex.ended_at is not None:
+                    continue
+                journal = (ex.detail or {}).get("journal")
+                events = []
+                if journal and self.records.resolve(journal).is_file():
+                    for line in self.records.resolve(journal).read_text(encoding="utf-8", errors="replace").splitlines():
+                        try:
+                            events.append(json.loads(line))
+                        except ValueError:  # a line torn by the kill
+                            continue
+                    self.records.register_file(s, self.records.resolve(journal), kind="journal", session_id=self.session_id)
+                cmds = [e for e in events if e.get("event") == "command"]
+                ex.commands = [m.Command(seq=i, **_timed(c), name=str(c.get("command", "?")),
+                                         arguments=_plain({k: v for k, v in c.items() if k not in _TIME_KEYS | {"command", "event"}}))
+                               for i, c in enumerate(cmds)]
+                ex.state_changes = _state_changes([e for e in events if e.get("event") == "state"])
+                ex.ended_at, ex.completed = utcnow(), False
+                ex.stop_reason = "interrupted: the process ended during the execution (resumed later)"
+            if it.ended_at is None:
+                it.ended_at, it.step = utcnow(), f"interrupted ({it.step})"
 
     def _step(self, s, text: str) -> None:
         s.get(m.Session, self.session_id).last_step = text
@@ -212,10 +242,20 @@ class DatabaseRecorder:
             self._step(s, f"iteration {it.number}: executing")
             return row.id
 
+    def journal_path(self, execution: int):
+        """The journal file of an execution (every command and state change, fsync'ed as
+        they happen); its path is committed with the execution before anything is sent."""
+        p = self.records.session_folder(self.session_id) / f"execution-{execution}-journal.jsonl"
+        with self._tx() as s:
+            row = s.get(m.Execution, execution)
+            row.detail = {**(row.detail or {}), "journal": os.path.relpath(p, self.records.resolve("."))}
+        return p
+
     def end_execution(self, execution: int, record) -> None:
         """record: a :class:`wingalign.execute.ExecutionRecord` (duck-typed)."""
         with self._tx() as s:
             row = s.get(m.Execution, execution)
+            journal = (row.detail or {}).get("journal")
             fb = getattr(record, "feedback", None)
             if fb is not None and len(fb):
                 f = self.records.store_bytes(s, feedback_parquet(fb), f"execution-{execution}-feedback.parquet",
@@ -227,14 +267,13 @@ class DatabaseRecorder:
                 val = getattr(record, attr, None)
                 setattr(row, attr, None if val is None else (str(val) if attr in ("state", "stop_reason") else _plain(val)))
             row.final_joint = _joint_dict(getattr(record, "final_joint", None))
-            row.detail = _plain(_execution_detail(record))
+            row.detail = _plain({**_execution_detail(record), **({"journal": journal} if journal else {})})
+            if journal and self.records.resolve(journal).is_file():
+                self.records.register_file(s, self.records.resolve(journal), kind="journal", session_id=self.session_id)
             row.commands = [m.Command(seq=i, **_timed(c), name=str(c.get("name", c.get("command", "?"))),
                                       arguments=_plain({k: v for k, v in c.items() if k not in _TIME_KEYS | {"name", "command"}}))
                             for i, c in enumerate(_dicts(getattr(record, "commands", ())))]
-            row.state_changes = [m.StateChange(seq=i, **_timed(c), from_state=_str(c.get("from", c.get("from_state"))),
-                                               to_state=str(c.get("to", c.get("to_state", c.get("state", "?")))),
-                                               reason=_str(c.get("reason")))
-                                 for i, c in enumerate(_dicts(getattr(record, "state_changes", ())))]
+            row.state_changes = _state_changes(_dicts(getattr(record, "state_changes", ())))
             it = s.get(m.Iteration, row.iteration_id)
             it.step = "executed"
             s.add(m.Event(at=utcnow(), actor=row.approved_by or "", kind="stop" if not row.completed else "complete",
@@ -285,6 +324,17 @@ def _dicts(items):
     return out
 
 
+def _state_changes(items) -> list:
+    """StateChange rows of {"state" (or "to"), "from" (default: the previous state), "t", "wall", "reason"}."""
+    out, prev = [], None
+    for i, c in enumerate(items):
+        to = str(c.get("to", c.get("to_state", c.get("state", "?"))))
+        out.append(m.StateChange(seq=i, **_timed(c), from_state=_str(c.get("from", c.get("from_state", prev))), to_state=to,
+                                 reason=_str(c.get("reason"))))
+        prev = to
+    return out
+
+
 def _str(x):
     return None if x is None else str(x)
 
@@ -307,7 +357,7 @@ def _execution_detail(record) -> dict:
     skip = {"feedback", "commands", "state_changes", "final_joint", "completed", "state", "stop_reason", "stopped_at",
             "link_lost_at", "max_following_error", "peak_internal_force", "min_cup_margin"}
     fields = getattr(record, "__dataclass_fields__", None) or {}
-    return {k: getattr(record, k) for k in fields if k not in skip}
+    return {k: getattr(record, k) for k in fields if k not in skip and not k.startswith("_")}
 
 
 class MemoryRecorder:

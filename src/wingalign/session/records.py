@@ -191,8 +191,7 @@ class Records:
     def store_bytes(self, s, data: bytes, name: str, *, kind: str, session_id: int | None) -> File:
         """Write ``data`` as a new file under files_dir (temporary name, fsync, rename) and
         add its :class:`File` row to ORM session ``s`` (committed by the caller)."""
-        folder = self.files_dir / (f"session-{session_id}" if session_id is not None else "shared")
-        folder.mkdir(parents=True, exist_ok=True)
+        folder = self.session_folder(session_id)
         fd, tmp = tempfile.mkstemp(prefix=".tmp-", dir=folder)
         try:
             with os.fdopen(fd, "wb") as fh:
@@ -211,6 +210,24 @@ class Records:
         s.add(row)
         s.flush()
         return row
+
+    def register_file(self, s, path, *, kind: str, session_id: int | None) -> File:
+        """Add the :class:`File` row of an existing file (written completely and closed) to
+        ORM session ``s``; it is flushed to disk first."""
+        p = Path(path)
+        with open(p, "rb") as fh:
+            os.fsync(fh.fileno())
+        row = File(session_id=session_id, kind=kind, path=os.path.relpath(p, self._base()), sha256=sha256_file(p),
+                   size=p.stat().st_size, created_at=utcnow())
+        s.add(row)
+        s.flush()
+        return row
+
+    def session_folder(self, session_id: int | None) -> Path:
+        """The folder of a session's files (made if missing)."""
+        folder = self.files_dir / (f"session-{session_id}" if session_id is not None else "shared")
+        folder.mkdir(parents=True, exist_ok=True)
+        return folder
 
     def verify(self, session_id: int | None = None) -> list[dict]:
         """Check every referenced file (of one session, or all): exists and matches its

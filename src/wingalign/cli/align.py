@@ -1,0 +1,330 @@
+"""``wingalign align``: measure, correct and re-measure until the wing is in tolerance, on record.
+
+Parsing and printing only; the loop is :mod:`wingalign.session`.
+"""
+from __future__ import annotations
+
+import getpass
+import math
+import os
+from pathlib import Path
+from typing import Optional
+
+import numpy as np
+import typer
+from rich.live import Live
+from rich.markup import escape
+from rich.table import Table
+
+from wingalign.cli.common import CellArg, app, console, err_console, handles_input_errors, load_cell_arg
+from wingalign.cli.measure import _K, _LOCK, _MAXREJ, _MISSING, _REJECT, _UNIT, _value, parse_lock, parse_posture
+from wingalign.model.errors import InputError
+
+__all__ = ["align_cmd", "parse_tolerance", "parse_errors", "parse_noise"]
+
+
+def parse_tolerance(text: str, unit: str, confidence: float):
+    """``"0.05 mm"`` or ``"0.05 mm, 0.01 deg"`` -> Tolerance (position m, angle rad or None)."""
+    from wingalign.session.tolerance import Tolerance
+
+    parts = [p.strip() for p in text.split(",") if p.strip()]
+    if not 1 <= len(parts) <= 2:
+        raise InputError(f"--tolerance {text!r}: expected a length, optionally then an angle ('0.05 mm' or '0.05 mm, 0.01 deg')")
+    pos = _value(parts[0], "length", unit, "--tolerance position")
+    ang = _value(parts[1], "angle", unit, "--tolerance angle") if len(parts) == 2 else None
+    if not pos > 0 or (ang is not None and not ang > 0):
+        raise InputError(f"--tolerance {text!r}: must be positive")
+    if not 0 < confidence < 1:
+        raise InputError(f"--confidence {confidence!r}: a probability strictly between 0 and 1")
+    return Tolerance(position=pos, angle=ang, confidence=confidence)
+
+
+def parse_errors(text: str, unit: str) -> tuple:
+    """``--sim-errors "0.2 mm, 0.002 deg"`` (or "0") -> (position m, angle rad)."""
+    parts = [p.strip() for p in text.split(",") if p.strip()]
+    if parts == ["0"]:
+        return (0.0, 0.0)
+    if len(parts) != 2:
+        raise InputError(f"--sim-errors {text!r}: expected 'POSITION, ANGLE' sigmas (e.g. '0.2 mm, 0.002 deg') or 0")
+    pos, ang = _value(parts[0], "length", unit, "--sim-errors position"), _value(parts[1], "angle", unit, "--sim-errors angle")
+    if pos < 0 or ang < 0:
+        raise InputError(f"--sim-errors {text!r}: sigmas must be >= 0")
+    return (pos, ang)
+
+
+def parse_noise(text: str, unit: str) -> tuple:
+    """``--sim-noise "15 um, 6 um"`` (MPE constant, MPE per metre of range; or "0") -> (m, m/m)."""
+    parts = [p.strip() for p in text.split(",") if p.strip()]
+    if parts == ["0"]:
+        return (0.0, 0.0)
+    if len(parts) != 2:
+        raise InputError(f"--sim-noise {text!r}: expected 'CONSTANT, PER_METRE' of the tracker's MPE (e.g. '15 um, 6 um' "
+                         "meaning 15 um + 6 um per metre of range) or 0")
+    a, b = (_value(p, "length", unit, "--sim-noise") for p in parts)
+    if a < 0 or b < 0:
+        raise InputError(f"--sim-noise {text!r}: must be >= 0")
+    return (a, b)
+
+
+class _Display:
+    """The live view of the iterations (deviation shrinking) and the current move."""
+
+    def __init__(self, live: bool):
+        self.rows: list = []
+        self.status = ""
+        self.live = Live(self._table(), console=console, refresh_per_second=4, transient=False) if live else None
+
+    def _table(self) -> Table:
+        t = Table(title="alignment session" + (f": {escape(self.status)}" if self.status else ""))
+        for c in ("iteration", "largest deviation (mm)", "angle (mrad)", "confidence", "in tolerance", "plan", "move"):
+            t.add_column(c, justify="right")
+        for r in self.rows:
+            t.add_row(*[escape(str(v)) for v in r])
+        return t
+
+    def event(self, kind: str, info: dict) -> None:
+        if kind == "measured":
+            d = info["measured"].deviation
+            self.rows.append([info["number"], f"{d.max * 1e3:.4f}", f"{d.angle * 1e3:.4f}", f"{d.confidence:.3f}",
+                              "yes" if d.in_tolerance else "no", "", ""])
+            self.status = f"iteration {info['number']} measured"
+        elif kind == "planned":
+            self.rows[-1][5] = info["planned"].verdict
+            self.status = f"iteration {info['number']} planned"
+        elif kind == "executing":
+            self.rows[-1][6] = "moving"
+            self.status = f"iteration {info['number']}: moving"
+        elif kind == "executed":
+            rec = info["record"]
+            self.rows[-1][6] = "done" if rec.completed else f"stopped: {rec.stop_reason}"
+        elif kind == "refused":
+            err_console.print(f"[yellow]refused:[/] {escape(info['message'])}", highlight=False, soft_wrap=True)
+        if self.live is not None:
+            self.live.update(self._table())
+        elif kind in ("measured", "executed"):
+            r = self.rows[-1]
+            console.print(f"iteration {r[0]}: largest deviation {r[1]} mm, confidence {r[3]}, in tolerance {r[4]}"
+                          + (f"; move {r[6]}" if kind == "executed" else ""), highlight=False)
+
+    def __enter__(self):
+        if self.live is not None:
+            self.live.__enter__()
+        return self
+
+    def __exit__(self, *exc):
+        if self.live is not None:
+            self.live.__exit__(*exc)
+
+
+def _approver(mode_approve: bool, operator: str):
+    """approve(planned, measured) -> name or None: asks on the terminal when ``mode_approve``."""
+    def approve(planned, measured):
+        if not mode_approve:
+            return operator
+        tight = planned.check.tightest or {}
+        console.print(f"plan: move {measured.deviation.max * 1e3:.4f} mm worst point to the target in "
+                      f"{planned.parameters['duration']:g} s; verdict [bold]{planned.verdict}[/]; tightest margin "
+                      f"{tight.get('margin_pct', float('nan')):.1f} % ({escape(str(tight.get('positioner', '-')))} "
+                      f"{escape(str(tight.get('quantity', '-')))})", highlight=False)
+        return operator if typer.confirm("send this move to the controller?", default=False) else None
+    return approve
+
+
+def _sim_settings(unit, seed, errors, noise, start, faults, speed):
+    from wingalign.session.connect import SimSettings
+
+    sp = None if start is None else tuple(parse_posture(start, unit).tolist())
+    return SimSettings(seed=seed, errors=parse_errors(errors, unit), noise=parse_noise(noise, unit), start_posture=sp,
+                       faults=tuple(f for f in (faults or []) if f and f != "none"), speed=math.inf if speed <= 0 else speed)
+
+
+@app.command("align")
+@handles_input_errors
+def align_cmd(
+    cell: Optional[Path] = CellArg,
+    nominal: Optional[Path] = typer.Option(None, "--nominal", help="Nominal points of the wing in {M} (point file); the target points."),
+    target_posture: Optional[str] = typer.Option(None, "--target-posture", help="Target posture 'x,y,z,phi,theta,psi' (lengths in --unit, angles rad unless a unit is given). Default: the cell's move target."),
+    db: Optional[Path] = typer.Option(None, "--db", help="Records database (SQLite file, or an SQLAlchemy URL). Default: wingalign.db beside the cell."),
+    tracker: str = typer.Option("sim", "--tracker", help="'sim' (the virtual tracker) or the folder a real tracker drops its point files into."),
+    tracker_timeout: float = typer.Option(600.0, "--tracker-timeout", help="Seconds to wait for a new point file in the tracker folder."),
+    controller: str = typer.Option("sim", "--controller", help="'sim' (the virtual cell, in process) or an OPC UA endpoint opc.tcp://host:port."),
+    user: Optional[str] = typer.Option(None, "--user", help="OPC UA user name."),
+    password_env: str = typer.Option("WINGALIGN_PASSWORD", "--password-env", help="Environment variable holding the OPC UA password."),
+    sim_start_posture: Optional[str] = typer.Option(None, "--sim-start-posture", help="The virtual wing's true start posture, six values in the units of --target-posture. Default: the cell's move start."),
+    sim_seed: int = typer.Option(0, "--sim-seed", help="Seed of the virtual cell's calibration errors and tracker noise."),
+    sim_errors: str = typer.Option("0.2 mm, 0.002 deg", "--sim-errors", help="Calibration sigmas of the virtual cell: 'POSITION, ANGLE', or 0."),
+    sim_noise: str = typer.Option("15 um, 6 um", "--sim-noise", help="Virtual tracker MPE: 'CONSTANT, PER_METRE' (ASME B89.4.19 style, MPE = 2 sigma), or 0."),
+    sim_fault: Optional[list[str]] = typer.Option(None, "--sim-fault", help="Servo fault of the virtual cell on every move (as 'wingalign servo --fault'), repeatable; 'none' clears the recorded ones on --resume."),
+    sim_speed: float = typer.Option(0.0, "--sim-speed", help="Simulated seconds per wall second (0: as fast as possible)."),
+    tolerance: str = typer.Option("0.1 mm", "--tolerance", help="Tolerance on the position of every target point, optionally then an angle: '0.05 mm' or '0.05 mm, 0.01 deg'."),
+    confidence: float = typer.Option(0.95, "--confidence", help="Probability (from the fit's covariance) with which the wing must be shown in tolerance."),
+    max_iterations: int = typer.Option(5, "--max-iterations", min=0, help="Most correcting moves."),
+    approve: Optional[bool] = typer.Option(None, "--approve/--yes", help="Ask before each move, showing the plan's verdict (default for a real controller), or not (default for sim)."),
+    operator: Optional[str] = typer.Option(None, "--operator", help="Operator name recorded (default: the login name)."),
+    resume: Optional[int] = typer.Option(None, "--resume", help="Continue session ID (it measures first: the wing may have moved)."),
+    duration: Optional[float] = typer.Option(None, "--duration", help="Duration of a correcting move, s (default the cell's move.duration)."),
+    rate: Optional[float] = typer.Option(None, "--rate", help="Samples per second of the check (default the cell's move.rate)."),
+    path: str = typer.Option("geodesic", "--path", help="Orientation path of a correction: geodesic or euler313."),
+    distribution: str = typer.Option("min-norm", "--distribution", help="Force distribution checked: min-norm or optimal."),
+    unit: str = _UNIT,
+    lock: Optional[str] = _LOCK,
+    reject: bool = _REJECT,
+    max_reject: int = _MAXREJ,
+    k: float = _K,
+    allow_missing: bool = _MISSING,
+):
+    """Measure, fit, plan, check, execute and re-measure until the wing is in tolerance; every step on record.
+
+    Exit 0 in tolerance; 1 not reached within --max-iterations, or stopped; 2 bad input; 3 link lost.
+    """
+    from wingalign.session.records import open_records
+
+    if db is None:
+        db = (Path(cell).parent if cell is not None else Path.cwd()) / "wingalign.db"
+    password = os.environ.get(password_env)
+    if resume is not None:
+        with open_records(db) as rec:
+            code = _resume(rec, resume, approve=approve, operator=operator, sim_fault=sim_fault, user=user, password=password,
+                           tracker_timeout=tracker_timeout)
+        raise typer.Exit(code)
+    if nominal is None:
+        raise InputError("--nominal NOMINAL.csv is required (the wing's points in {M}), unless --resume")
+    # everything is read and checked before the database is opened: bad input leaves nothing behind
+    setup, sim = _new_setup(cell, nominal, target_posture, tolerance, confidence, max_iterations, duration, rate, path,
+                            distribution, unit, lock, reject, max_reject, k, allow_missing, controller, sim_start_posture, sim_seed,
+                            sim_errors, sim_noise, sim_fault, sim_speed)
+    link, vc = _connect(setup, controller, tracker, sim, user, password)
+    source = _source(tracker, vc, unit, tracker_timeout)
+    with open_records(db) as rec:
+        code = _new(rec, setup, sim, link, source, tracker, tracker_timeout, controller, user, approve, operator, unit)
+    raise typer.Exit(code)
+
+
+def _new_setup(cell_arg, nominal, target_posture, tolerance, confidence, max_iterations, duration, rate, path, distribution, unit,
+               lock, reject, max_reject, k, allow_missing, controller, sim_start, seed, errors, noise, faults, speed):
+    """(Setup, SimSettings or None) from the command line; InputError for anything wrong."""
+    from wingalign.metrology.pointfile import read_points
+    from wingalign.session.steps import FitOptions, PlanOptions, Setup
+
+    c = load_cell_arg(cell_arg)
+    if path not in ("geodesic", "euler313"):
+        raise InputError(f"--path {path!r}: geodesic or euler313")
+    if distribution not in ("min-norm", "optimal"):
+        raise InputError(f"--distribution {distribution!r}: min-norm or optimal")
+    if duration is not None and not duration > 0:
+        raise InputError(f"--duration {duration!r}: must be a positive number of seconds")
+    nom = read_points(nominal, unit)
+    target = parse_posture(target_posture, unit) if target_posture else np.array(c.move.target, dtype=float)
+    tol = parse_tolerance(tolerance, unit, confidence)
+    setup = Setup(cell=c, nominal=nom, target=target, tolerance=tol,
+                  fit=FitOptions(lock=parse_lock(lock, unit), k=k, reject=reject, max_reject=max_reject, allow_missing=allow_missing),
+                  plan=PlanOptions(duration=duration, rate=rate, path=path, distribution=distribution), max_iterations=max_iterations)
+    sim = _sim_settings(unit, seed, errors, noise, sim_start, faults, speed) if controller == "sim" else None
+    if sim is not None and sim.faults:
+        from wingalign.servo.faults import parse_faults
+
+        parse_faults(sim.faults, c.names)
+    return setup, sim
+
+
+def _connect(setup, controller, tracker, sim, user, password):
+    from wingalign.session.connect import make_link
+
+    if tracker == "sim" and controller != "sim":
+        raise InputError("--tracker sim measures the virtual cell: it needs --controller sim (give the folder a real tracker writes into)")
+    return make_link(controller, setup.cell, sim, user=user, password=password)
+
+
+def _source(tracker, vc, unit, timeout):
+    from wingalign.session.connect import make_source
+
+    if not timeout > 0:
+        raise InputError(f"--tracker-timeout {timeout!r}: must be a positive number of seconds")
+    return make_source(tracker, vc, unit=unit, timeout=timeout)
+
+
+def _new(rec, setup, sim, link, source, tracker, tracker_timeout, controller, user, approve, operator, unit) -> int:
+    from wingalign.session.recorder import DatabaseRecorder
+    from wingalign.session.resume import session_info
+
+    who = operator or getpass.getuser()
+    recorder = DatabaseRecorder(rec)
+    settings = {"unit": unit, "sim": None if sim is None else sim.to_dict(), "tracker_timeout": tracker_timeout,
+                "user": user, "approve": approve}
+    sid = recorder.begin_session(session_info(setup, operator=who, tracker=tracker, controller=controller, settings=settings))
+    console.print(f"session {sid} in {escape(str(rec.url))}", highlight=False)
+    ask = (controller != "sim") if approve is None else approve
+    return _run(setup, source, link, recorder, ask, who, controller, {})
+
+
+def _resume(rec, sid, *, approve, operator, sim_fault, user, password, tracker_timeout) -> int:
+    from wingalign.session.connect import SimSettings, make_link
+    from wingalign.session.query import get_session
+    from wingalign.session.recorder import DatabaseRecorder
+    from wingalign.session.records import effective_outcome
+    from wingalign.session.resume import resume_point, setup_from_session
+
+    with rec.session() as s:
+        row = get_session(s, sid)
+        state = effective_outcome(row)
+        if state == "running":
+            raise InputError(f"--resume {sid}: the session is running (process {row.owner_pid} on {row.owner_host})")
+        if state == "in_tolerance":
+            raise InputError(f"--resume {sid}: the session already ended in tolerance")
+        setup = setup_from_session(row)
+        settings = dict(row.settings or {})
+        tracker, controller = row.tracker, row.controller
+    recorder = DatabaseRecorder(rec)
+    who = operator or getpass.getuser()
+    row = recorder.resume_session(sid, who)
+    with rec.session() as s:
+        point = resume_point(get_session(s, sid))
+    sim = None
+    if controller == "sim":
+        sim = SimSettings.from_dict(settings.get("sim") or {})
+        if sim_fault:
+            from dataclasses import replace
+
+            sim = replace(sim, faults=tuple(f for f in sim_fault if f and f != "none"))
+            recorder.event("sim_faults", who, {"faults": list(sim.faults)})
+    from wingalign.session.connect import make_virtual_cell
+
+    vc = make_virtual_cell(setup.cell, sim, last_joint=point["last_joint"]) if sim is not None else None
+    link, vc = make_link(controller, setup.cell, sim, virtual_cell=vc, user=user or settings.get("user"), password=password)
+    source = _source(tracker, vc, settings.get("unit", "mm"), tracker_timeout)
+    console.print(f"resuming session {sid} at iteration {point['first_number']} ({point['moves_done']} moves made); measuring first",
+                  highlight=False)
+    ask = (controller != "sim") if approve is None else approve
+    return _run(setup, source, link, recorder, ask, who, controller, point)
+
+
+def _run(setup, source, link, recorder, ask, who, controller, point) -> int:
+    from wingalign.session.loop import align
+
+    try:
+        with _Display(console.is_terminal and not ask) as disp:
+            out = align(setup, source, link, recorder, approve=_approver(ask, who), controller=controller,
+                        first_number=point.get("first_number", 0), moves_done=point.get("moves_done", 0), on_event=disp.event)
+    finally:
+        link.close()
+    _final_table(out, setup)
+    if out.exit_code:
+        err_console.print(f"[bold red]{escape(out.outcome)}:[/] {escape(out.reason or '')}", highlight=False, soft_wrap=True)
+    return out.exit_code
+
+
+def _final_table(out, setup) -> None:
+    t = Table(title=f"session result: {out.outcome} ({out.moves} correcting moves)")
+    for c in ("iteration", "largest deviation (mm)", "angle (mrad)", "confidence", "in tolerance", "plan", "executed"):
+        t.add_column(c, justify="right")
+    for r in out.iterations:
+        t.add_row(str(r["number"]), "-" if r.get("deviation_max") is None else f"{r['deviation_max'] * 1e3:.4f}",
+                  "-" if r.get("angle") is None else f"{r['angle'] * 1e3:.4f}",
+                  "-" if r.get("confidence") is None else f"{r['confidence']:.3f}", str(r.get("in_tolerance", "-")),
+                  str(r["plan_verdict"] or "-"), str("-" if r["execution_completed"] is None else r["execution_completed"]))
+    console.print(t)
+    if out.last is not None:
+        f, d = out.last.fit, out.last.deviation
+        console.print(f"last measurement: {len(f.names)} points, fit rms {f.rms * 1e3:.4f} mm (raw residuals), "
+                      f"largest target-point deviation {d.max * 1e3:.4f} mm (tolerance {setup.tolerance.position * 1e3:g} mm), "
+                      f"in tolerance with confidence {d.confidence:.3f}", highlight=False)

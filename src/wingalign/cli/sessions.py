@@ -1,0 +1,113 @@
+"""``wingalign sessions list|show|export|verify``: the records of alignment sessions."""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Optional
+
+import typer
+from rich.markup import escape
+from rich.table import Table
+
+from wingalign.cli.common import app, console, err_console, handles_input_errors
+
+__all__ = ["sessions_app"]
+
+sessions_app = typer.Typer(help="The records of alignment sessions (list, show, export, verify).", no_args_is_help=True)
+app.add_typer(sessions_app, name="sessions")
+
+_DB = typer.Option(Path("wingalign.db"), "--db", help="Records database (SQLite file or SQLAlchemy URL).")
+_JSON = typer.Option(False, "--json", help="Print one JSON object on stdout (SI units, ISO times).")
+
+
+def _open(db):
+    from wingalign.model.errors import InputError
+    from wingalign.session.records import open_records
+
+    if "://" not in str(db) and not Path(db).is_file():
+        raise InputError(f"--db {db}: no such database file")
+    return open_records(db)
+
+
+def _echo_json(obj) -> None:
+    from wingalign.io.jsonplain import to_plain
+
+    typer.echo(json.dumps(to_plain(obj), indent=1, allow_nan=False))
+
+
+@sessions_app.command("list")
+@handles_input_errors
+def list_cmd(db: Path = _DB, as_json: bool = _JSON):
+    """Every session: id, cell, operator, started, outcome (in_tolerance, not_reached, stopped, interrupted, running)."""
+    from wingalign.session.query import list_sessions
+
+    with _open(db) as rec:
+        rows = list_sessions(rec)
+    if as_json:
+        _echo_json({"sessions": rows})
+        return
+    t = Table(title=f"sessions in {escape(str(db))}")
+    for c in ("id", "cell", "operator", "started", "outcome", "iterations", "last step"):
+        t.add_column(c)
+    for r in rows:
+        t.add_row(*(escape(str(r[k])) for k in ("id", "cell", "operator", "started", "outcome", "iterations", "last_step")))
+    console.print(t)
+
+
+@sessions_app.command("show")
+@handles_input_errors
+def show_cmd(session: int = typer.Argument(..., help="Session id."), db: Path = _DB, as_json: bool = _JSON):
+    """One session: its iterations (deviation before the move, plan verdict, execution), problems, events, files."""
+    from wingalign.session.query import show_session
+
+    with _open(db) as rec:
+        d = show_session(rec, session, full=as_json)
+    if as_json:
+        _echo_json(d)
+        return
+    console.print(f"session {d['id']}: cell {escape(d['cell'])}, operator {escape(d['operator'])}, {d['started']} - "
+                  f"{d['ended'] or '...'}: [bold]{escape(d['outcome'])}[/]" + (f" ({escape(d['stop_reason'])})" if d["stop_reason"] else ""),
+                  highlight=False, soft_wrap=True)
+    t = Table(title="iterations")
+    for c in ("iteration", "largest deviation (mm)", "confidence", "in tolerance", "plan", "executed", "step"):
+        t.add_column(c, justify="right")
+    for it in d["iterations"]:
+        dm = it["deviation_max"]
+        t.add_row(str(it["number"]), "-" if dm is None else f"{dm * 1e3:.4f}",
+                  "-" if it["confidence"] is None else f"{it['confidence']:.3f}", str(it["in_tolerance"]),
+                  str(it["plan_verdict"] or "-"), str(it["execution_completed"] if it["execution_completed"] is not None else "-"),
+                  escape(str(it["step"])))
+    console.print(t)
+    for p in d["problems"]:
+        console.print(f"[yellow]{escape(p['kind'])}:[/] {escape(p['message'])}", highlight=False, soft_wrap=True)
+
+
+@sessions_app.command("export")
+@handles_input_errors
+def export_cmd(session: int = typer.Argument(..., help="Session id."), out: Path = typer.Option(..., "--out", "-o", help="Folder to write (atomically)."),
+               db: Path = _DB):
+    """session.json, the referenced files (checked against their SHA-256) and report.html."""
+    from wingalign.session.query import export_session
+
+    with _open(db) as rec:
+        folder = export_session(rec, session, out)
+    console.print(f"wrote {escape(str(folder))}: session.json, files/, report.html", highlight=False)
+
+
+@sessions_app.command("verify")
+@handles_input_errors
+def verify_cmd(db: Path = _DB, session: Optional[int] = typer.Option(None, "--session", help="Only this session's files."),
+               as_json: bool = _JSON):
+    """Every referenced file exists and matches its SHA-256 (exit 1 if not)."""
+    with _open(db) as rec:
+        rows = rec.verify(session)
+    bad = [r for r in rows if not r["ok"]]
+    if as_json:
+        _echo_json({"ok": not bad, "files": len(rows), "problems": bad})
+    else:
+        for r in bad:
+            err_console.print(f"[bold red]{escape(r['problem'])}:[/] {escape(r['path'])} (session {r['session_id']}, {escape(r['kind'])})",
+                              highlight=False, soft_wrap=True)
+        console.print(f"{len(rows) - len(bad)} of {len(rows)} referenced files present and matching their SHA-256", highlight=False)
+    if bad:
+        raise typer.Exit(1)

@@ -1,0 +1,96 @@
+"""The session's tracker and controller, from their descriptions.
+
+``--controller sim`` is a :class:`wingalign.virtual.VirtualCell` driven through a
+:class:`wingalign.execute.SimLink` in this process, measured by its virtual tracker
+(``--tracker sim``); ``opc.tcp://...`` is a controller reached by
+:class:`wingalign.execute.OpcUaLink`. ``--tracker DIR`` is a
+:class:`~wingalign.session.tracker.FolderSource`.
+
+A virtual cell lives in the process: a resumed ``sim`` session rebuilds it from the
+recorded simulation settings (same seed: the same true geometry) with the wing where the
+records last saw the encoders (forward kinematics of the true cell), since the
+process that held the simulated wing is gone. A real cell's wing is wherever it is, which
+is why a resumed session measures first.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from wingalign.model.errors import InputError
+
+__all__ = ["SimSettings", "make_virtual_cell", "make_link", "make_source"]
+
+
+@dataclass(frozen=True)
+class SimSettings:
+    """seed; errors: (position m, angle rad) calibration sigmas; noise: (constant m, per
+    metre) of the tracker's MPE (0, 0: noiseless); start_posture: (6,) or None (the
+    cell's move start); faults: servo fault specs applied to every move; speed: simulated
+    seconds per wall second (inf: as fast as possible); dropout: tracker point loss."""
+
+    seed: int = 0
+    errors: tuple = (2e-4, math.radians(0.002))
+    noise: tuple = (15e-6, 6e-6)
+    start_posture: tuple | None = None
+    faults: tuple = ()
+    speed: float = math.inf
+    dropout: float = 0.0
+
+    def to_dict(self) -> dict:
+        return {"seed": self.seed, "errors": list(self.errors), "noise": list(self.noise),
+                "start_posture": None if self.start_posture is None else list(self.start_posture), "faults": list(self.faults),
+                "speed": None if math.isinf(self.speed) else self.speed, "dropout": self.dropout}
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "SimSettings":
+        sp = d.get("speed")
+        return cls(seed=int(d.get("seed", 0)), errors=tuple(d.get("errors", cls.errors)), noise=tuple(d.get("noise", cls.noise)),
+                   start_posture=None if d.get("start_posture") is None else tuple(d["start_posture"]),
+                   faults=tuple(d.get("faults", ())), speed=math.inf if sp is None else float(sp), dropout=float(d.get("dropout", 0.0)))
+
+
+def make_virtual_cell(cell, sim: SimSettings, *, last_joint: dict | None = None):
+    """The virtual cell of ``sim``; with ``last_joint`` ({"P1.x": m}) the wing starts where
+    those encoder positions put it on the true cell (a resumed session)."""
+    from wingalign.core.kinematics import forward_kinematics
+    from wingalign.virtual import CalibrationErrors, TrackerSpec, VirtualCell, true_cell
+
+    errors = CalibrationErrors(*sim.errors)
+    start = None if sim.start_posture is None else np.asarray(sim.start_posture, dtype=float)
+    if last_joint:
+        tc = true_cell(cell, errors, np.random.default_rng(int(sim.seed)))  # VirtualCell draws the same geometry
+        j = np.array([[last_joint[f"{n}.{a}"] for a in "xyz"] for n in cell.names], dtype=float)
+        ref = cell.move.start[3:] if start is None else start[3:]
+        start = forward_kinematics(tc, j, reference=ref).U
+    spec = TrackerSpec(mpe_constant=float(sim.noise[0]), mpe_per_metre=float(sim.noise[1]), dropout=float(sim.dropout))
+    return VirtualCell(cell, seed=int(sim.seed), errors=errors, start_posture=start, faults=tuple(sim.faults), tracker=spec)
+
+
+def make_link(controller: str, cell, sim: SimSettings | None = None, *, virtual_cell=None, user=None, password=None):
+    """(link, virtual cell or None) for ``controller`` ("sim" or an opc.tcp:// endpoint)."""
+    if controller == "sim":
+        from wingalign.execute.link import SimLink
+
+        vc = virtual_cell if virtual_cell is not None else make_virtual_cell(cell, sim or SimSettings())
+        return SimLink(vc, speed=(sim or SimSettings()).speed), vc
+    if controller.startswith("opc.tcp://"):
+        try:
+            from wingalign.execute import OpcUaLink
+        except (ImportError, AttributeError) as exc:  # pragma: no cover - the OPC UA link is issue 10's
+            raise InputError(f"--controller {controller}: the OPC UA link is not available ({exc})") from None
+        return OpcUaLink(controller, user=user, password=password), None
+    raise InputError(f"--controller {controller!r}: give 'sim' (the virtual cell) or an endpoint opc.tcp://host:port")
+
+
+def make_source(tracker: str, virtual_cell, *, unit: str = "mm", timeout: float = 600.0):
+    """The measurement source of ``tracker`` ("sim" or a folder)."""
+    from wingalign.session.tracker import FolderSource, VirtualSource
+
+    if tracker == "sim":
+        if virtual_cell is None:
+            raise InputError("--tracker sim measures the virtual cell: it needs --controller sim (give the folder a real tracker writes into)")
+        return VirtualSource(virtual_cell)
+    return FolderSource(tracker, unit=unit, timeout=timeout)

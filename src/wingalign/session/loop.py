@@ -1,0 +1,133 @@
+"""The whole alignment loop: measure, fit, (in tolerance? stop) plan, check, execute, again.
+
+:func:`align` runs the steps of :mod:`wingalign.session.steps` until the wing is in
+tolerance or ``max_iterations`` correcting moves were made (then one more measurement
+judges the last move). Every step is recorded (through the recorder) before the next.
+
+Outcomes and exit codes (the ``wingalign align`` command's):
+
+- ``in_tolerance`` (0): a measurement says the wing is in tolerance with the required
+  confidence;
+- ``not_reached`` (1): still out of tolerance after ``max_iterations`` moves;
+- ``stopped`` (1): a step could not go on (no usable measurement in time, a plan that
+  breaks a limit, a declined approval, a move the controller or the supervision stopped,
+  a start offset beyond the limit); the reason is recorded; ``stopped`` (3): the link to
+  the controller was lost.
+
+An iteration is one measurement and, unless it is in tolerance, one correcting move.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from wingalign.model.errors import InputError
+from wingalign.session.steps import Setup, execute_plan, measure_and_fit, plan_correction
+
+__all__ = ["Outcome", "align", "EXIT_CODES"]
+
+EXIT_CODES = {"in_tolerance": 0, "not_reached": 1, "stopped": 1, "link_lost": 3}
+
+
+@dataclass
+class Outcome:
+    """outcome: in_tolerance, not_reached or stopped; exit_code 0/1/3; reason (None when
+    in tolerance); moves: correcting moves made in this run; iterations: [{"number",
+    "deviation_max" (m), "angle", "confidence", "in_tolerance", "plan_verdict",
+    "execution_completed"}] of this run; last: the last :class:`Measured`."""
+
+    outcome: str
+    exit_code: int
+    reason: str | None
+    moves: int = 0
+    iterations: list = field(default_factory=list)
+    last: object = None
+
+
+def _joints(link):
+    st = link.status()
+    return st.joint_dict() if hasattr(st, "joint_dict") else None
+
+
+def align(setup: Setup, source, link, recorder, *, approve, controller: str = "", first_number: int = 0, moves_done: int = 0,
+          on_event=None, on_feedback=None, should_stop=None) -> Outcome:
+    """Iterate until in tolerance (see the module text); returns an :class:`Outcome`.
+
+    source: measurement source; link: :class:`wingalign.execute.Link`; recorder: a
+    :class:`~wingalign.session.recorder.Recorder` whose session has begun.
+    approve(planned, measured) -> the approver's name, or None to decline the move.
+    first_number, moves_done: where a resumed session goes on (its iteration count and
+    the moves already made count towards ``max_iterations``).
+    on_event(kind, info): "measured", "planned", "executing", "executed", "refused" for a
+    live display. on_feedback(sample) and should_stop() go to the link.
+    """
+    from wingalign.execute.link import LinkLost
+    from wingalign.execute.program import ProgramError
+    from wingalign.session.tracker import MeasurementTimeout
+
+    tell = on_event or (lambda kind, info: None)
+    out = Outcome("stopped", 1, None)
+    number, moves = first_number, moves_done
+
+    def finish(outcome, reason, code, it=None, step=None):
+        if it is not None:
+            recorder.end_iteration(it, step or outcome)
+        if reason is not None and outcome != "not_reached":
+            recorder.problem(it, "stopped" if code != 3 else "link_lost", reason)
+        recorder.end_session(outcome, reason, code)
+        out.outcome, out.reason, out.exit_code = outcome, reason, code
+        return out
+
+    while True:
+        try:
+            it = recorder.begin_iteration(number, _joints(link))
+        except LinkLost as exc:
+            return finish("stopped", f"link lost: {exc}", 3)
+        row = {"number": number, "plan_verdict": None, "execution_completed": None}
+        out.iterations.append(row)
+        try:
+            meas = measure_and_fit(setup, source, recorder, it, on_refused=lambda k, msg, p: tell("refused", {"kind": k, "message": msg}))
+        except MeasurementTimeout as exc:
+            return finish("stopped", str(exc), 1, it, "no measurement")
+        except InputError as exc:
+            return finish("stopped", f"measurement not usable: {exc}", 1, it, "measurement not usable")
+        dev = meas.deviation
+        out.last = meas
+        row.update(deviation_max=dev.max, angle=dev.angle, confidence=dev.confidence, in_tolerance=dev.in_tolerance)
+        tell("measured", {"number": number, "measured": meas})
+        if dev.in_tolerance:
+            out.moves = moves - moves_done
+            return finish("in_tolerance", None, 0, it, "done: in tolerance")
+        if moves >= setup.max_iterations:
+            out.moves = moves - moves_done
+            reason = (f"not in tolerance after {moves} correcting moves (--max-iterations {setup.max_iterations}): largest "
+                      f"deviation {dev.max * 1e3:.4f} mm, confidence {dev.confidence:.3f}")
+            return finish("not_reached", reason, 1, it, "done: not reached")
+        planned = plan_correction(setup, meas, recorder, it)
+        row["plan_verdict"] = planned.verdict
+        tell("planned", {"number": number, "planned": planned})
+        if planned.verdict != "go":
+            return finish("stopped", f"the correction breaks a limit and was not sent: {planned.describe_violations()}", 1, it,
+                          "no-go")
+        who = approve(planned, meas)
+        if not who:
+            return finish("stopped", "the move was not approved", 1, it, "declined")
+        recorder.approval(planned.plan_id, who)
+        tell("executing", {"number": number, "planned": planned})
+        try:
+            rec = execute_plan(link, planned, recorder, it, approved_by=who, controller=controller, on_feedback=on_feedback,
+                               should_stop=should_stop)
+        except ProgramError as exc:
+            return finish("stopped", f"the controller did not take the move: {exc}", 1, it, "refused")
+        except LinkLost as exc:
+            return finish("stopped", f"link lost: {exc}", 3, it, "link lost")
+        moves += 1
+        out.moves = moves - moves_done
+        row["execution_completed"] = bool(rec.completed)
+        tell("executed", {"number": number, "record": rec})
+        if rec.link_lost_at is not None:
+            return finish("stopped", f"link lost at t = {rec.link_lost_at:.3f} s of the move: the controller stops the axes "
+                                     "itself (watchdog); re-measure before going on", 3, it, "link lost")
+        if not rec.completed:
+            return finish("stopped", f"the move stopped: {rec.stop_reason}", 1, it, "move stopped")
+        recorder.end_iteration(it, "executed")
+        number += 1

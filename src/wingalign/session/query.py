@@ -1,0 +1,144 @@
+"""Reading the records: the session list, one session in full, its export.
+
+Plain-JSON dicts (SI units: m, rad; times ISO 8601 UTC) for ``wingalign sessions``
+(``list``, ``show``, ``export``) and the station.
+"""
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+from sqlalchemy import func, select
+from sqlalchemy.orm import selectinload
+
+from wingalign.io.jsonplain import to_plain
+from wingalign.model.errors import InputError
+from wingalign.session import models as m
+from wingalign.session.records import effective_outcome
+
+__all__ = ["list_sessions", "show_session", "export_session", "get_session"]
+
+
+def _iso(t):
+    return None if t is None else t.isoformat()
+
+
+def get_session(s, session_id: int) -> m.Session:
+    """The session row with its iterations loaded; InputError if there is none."""
+    row = s.scalars(select(m.Session).where(m.Session.id == session_id).options(
+        selectinload(m.Session.iterations).selectinload(m.Iteration.measurements).selectinload(m.Measurement.points),
+        selectinload(m.Session.iterations).selectinload(m.Iteration.fits),
+        selectinload(m.Session.iterations).selectinload(m.Iteration.plans),
+        selectinload(m.Session.iterations).selectinload(m.Iteration.executions).selectinload(m.Execution.commands),
+        selectinload(m.Session.iterations).selectinload(m.Iteration.executions).selectinload(m.Execution.state_changes),
+    )).one_or_none()
+    if row is None:
+        raise InputError(f"session {session_id}: no such session in this database")
+    return row
+
+
+def list_sessions(rec) -> list[dict]:
+    """[{"id", "cell", "operator", "started", "ended", "outcome", "iterations", "last_step"}], oldest first."""
+    with rec.session() as s:
+        counts = dict(s.execute(select(m.Iteration.session_id, func.count()).group_by(m.Iteration.session_id)).all())
+        return [{"id": r.id, "cell": r.cell_name, "operator": r.operator, "started": _iso(r.started_at), "ended": _iso(r.ended_at),
+                 "outcome": effective_outcome(r), "iterations": counts.get(r.id, 0), "last_step": r.last_step}
+                for r in s.scalars(select(m.Session).order_by(m.Session.id))]
+
+
+def _measurement(mm: m.Measurement) -> dict:
+    return {"id": mm.id, "at": _iso(mm.at), "source": mm.source, "instrument": mm.instrument, "station": mm.station,
+            "temperature": mm.temperature, "pressure": mm.pressure, "unit": mm.unit, "raw_sha256": mm.raw_sha256,
+            "points": {p.name: [p.x, p.y, p.z] for p in mm.points},
+            "sigma": {p.name: [p.sx, p.sy, p.sz] for p in mm.points if p.sx is not None}}
+
+
+def _fit(f: m.FitRecord) -> dict:
+    return {"id": f.id, "posture": f.posture, "covariance": f.covariance, "residuals": f.residuals, "rms": f.rms,
+            "rejected": f.rejected, "flagged": f.flagged, "lock": f.lock, "deviations": f.deviations,
+            "deviation_max": f.deviation_max, "angle_deviation": f.angle_deviation, "in_tolerance": f.in_tolerance,
+            "confidence": f.confidence, "detail": f.detail}
+
+
+def _plan(p: m.Plan) -> dict:
+    return {"id": p.id, "at": _iso(p.at), "start": p.start, "target": p.target, "parameters": p.parameters,
+            "plan_hash": p.plan_hash, "verdict": p.verdict, "violations": p.violations, "check": p.check,
+            "approved_by": p.approved_by, "approved_at": _iso(p.approved_at)}
+
+
+def _execution(e: m.Execution) -> dict:
+    return {"id": e.id, "plan_id": e.plan_id, "started_at": _iso(e.started_at), "ended_at": _iso(e.ended_at),
+            "controller": e.controller, "approved_by": e.approved_by, "completed": e.completed, "state": e.state,
+            "stop_reason": e.stop_reason, "stopped_at": e.stopped_at, "link_lost_at": e.link_lost_at,
+            "max_following_error": e.max_following_error, "peak_internal_force": e.peak_internal_force,
+            "min_cup_margin": e.min_cup_margin, "final_joint": e.final_joint, "detail": e.detail,
+            "feedback_file_id": e.feedback_file_id,
+            "commands": [{"seq": c.seq, "name": c.name, "wall_time": _iso(c.wall_time), "controller_time": c.controller_time,
+                          "arguments": c.arguments} for c in e.commands],
+            "state_changes": [{"seq": c.seq, "from": c.from_state, "to": c.to_state, "wall_time": _iso(c.wall_time),
+                               "controller_time": c.controller_time, "reason": c.reason} for c in e.state_changes]}
+
+
+def _iteration(it: m.Iteration) -> dict:
+    plan = it.plans[-1] if it.plans else None
+    ex = it.executions[-1] if it.executions else None
+    return {"number": it.number, "started_at": _iso(it.started_at), "ended_at": _iso(it.ended_at), "step": it.step,
+            "joint_before": it.joint_before, "deviation_max": it.deviation_max, "angle_deviation": it.angle_deviation,
+            "in_tolerance": it.in_tolerance, "confidence": it.confidence,
+            "plan_verdict": None if plan is None else plan.verdict,
+            "execution_completed": None if ex is None else ex.completed,
+            "stop_reason": None if ex is None else ex.stop_reason,
+            "measurements": [_measurement(x) for x in it.measurements], "fits": [_fit(x) for x in it.fits],
+            "plans": [_plan(x) for x in it.plans], "executions": [_execution(x) for x in it.executions]}
+
+
+def show_session(rec, session_id: int, *, full: bool = True) -> dict:
+    """One session: its row, iterations (each with deviation_max before the move,
+    plan_verdict, execution_completed, and with ``full`` the measurements, fits, plans
+    and executions), problems, events and files."""
+    with rec.session() as s:
+        r = get_session(s, session_id)
+        its = [_iteration(it) for it in r.iterations]
+        if not full:
+            for it in its:
+                for k in ("measurements", "fits", "plans", "executions"):
+                    it.pop(k)
+        problems = [{"at": _iso(p.at), "iteration": p.iteration_id, "kind": p.kind, "message": p.message, "detail": p.detail}
+                    for p in s.scalars(select(m.Problem).where(m.Problem.session_id == r.id).order_by(m.Problem.id))]
+        events = [{"at": _iso(e.at), "actor": e.actor, "kind": e.kind, "detail": e.detail}
+                  for e in s.scalars(select(m.Event).where(m.Event.session_id == r.id).order_by(m.Event.id))]
+        files = [{"id": f.id, "kind": f.kind, "path": f.path, "sha256": f.sha256, "size": f.size}
+                 for f in s.scalars(select(m.File).where(m.File.session_id == r.id).order_by(m.File.id))]
+        return to_plain({
+            "id": r.id, "cell": r.cell_name, "cell_source": r.cell_source, "cell_sha256": r.cell_sha256,
+            "software_version": r.software_version, "operator": r.operator, "started": _iso(r.started_at),
+            "ended": _iso(r.ended_at), "outcome": effective_outcome(r), "stop_reason": r.stop_reason, "exit_code": r.exit_code,
+            "last_step": r.last_step, "target": r.target, "tolerance": r.tolerance, "max_iterations": r.max_iterations,
+            "tracker": r.tracker, "controller": r.controller, "settings": r.settings, "resumed": r.resumed_count,
+            "nominal": r.nominal, "iterations": its, "problems": problems, "events": events, "files": files,
+            **({"cell_text": r.cell_text} if full else {}),
+        })
+
+
+def export_session(rec, session_id: int, out) -> Path:
+    """Write ``out``: session.json (:func:`show_session`), files/ (copies of the referenced
+    files, each checked against its SHA-256 first) and report.html. Atomic (all or nothing)."""
+    from wingalign.io.results import atomic_folder, write_json
+    from wingalign.session.report import session_page
+
+    data = show_session(rec, session_id)
+    bad = [r for r in rec.verify(session_id) if not r["ok"]]
+    if bad:
+        raise InputError(f"session {session_id}: {bad[0]['path']}: {bad[0]['problem']}; "
+                         f"{len(bad)} referenced file(s) fail the check (wingalign sessions verify)")
+    out = Path(out)
+    with atomic_folder(out) as tmp:
+        (tmp / "files").mkdir()
+        for f in data["files"]:
+            src = rec.resolve(f["path"])
+            dst = tmp / "files" / f"{f['id']}-{src.name}"
+            shutil.copy2(src, dst)
+            f["export_path"] = f"files/{dst.name}"
+        write_json(tmp / "session.json", data)
+        (tmp / "report.html").write_text(session_page(data), encoding="utf-8")
+    return out

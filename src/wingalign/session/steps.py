@@ -1,0 +1,234 @@
+"""The steps of the alignment loop, each usable on its own (the station drives them so).
+
+1. :func:`measure_and_fit`: a measurement from the source (virtual tracker or a tracker
+   folder), the posture fitted with the weights, locks, outlier rejection and covariance
+   of ``wingalign measure`` (:func:`wingalign.metrology.fit.fit_points`), the deviation of
+   every target point from the target and the verdict with its confidence
+   (:func:`wingalign.session.tolerance.deviation`).
+2. :func:`plan_correction`: the move from the measured to the target posture
+   (``cell.with_move(start=measured, target=target)``), simulated and checked against
+   every limit (:func:`wingalign.check.limits.check_run`, peaks between samples refined),
+   its set-point program (:class:`wingalign.execute.SetpointProgram`) and hash; verdict
+   "go" only when every checked limit holds.
+3. :func:`execute_plan`: a "go" plan, approved by someone, sent through a
+   :class:`wingalign.execute.Link`; a "no-go" plan is never sent (:class:`NotGo`).
+
+Each step records itself through a :class:`~wingalign.session.recorder.Recorder` before it
+returns. Arrays SI: postures (6,) m and rad (Euler 313) in {F}.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from wingalign.metrology.fit import closest_euler313, fit_points
+from wingalign.metrology.pointfile import PointSet, pair_points
+from wingalign.model.errors import InputError
+from wingalign.session.tolerance import Deviation, Tolerance, deviation
+
+__all__ = ["Setup", "FitOptions", "PlanOptions", "Measured", "Planned", "NotGo", "measure_and_fit", "plan_correction",
+           "execute_plan"]
+
+
+class NotGo(Exception):
+    """A plan whose verdict is not "go" was asked to be executed (nothing was sent)."""
+
+
+@dataclass(frozen=True)
+class FitOptions:
+    """As ``wingalign measure``: lock {dof: value}, k (sigmas), reject, max_reject, allow_missing."""
+
+    lock: dict = field(default_factory=dict)
+    k: float = 3.0
+    reject: bool = False
+    max_reject: int = 1
+    allow_missing: bool = False
+
+    def to_dict(self) -> dict:
+        return {"lock": dict(self.lock), "k": self.k, "reject": self.reject, "max_reject": self.max_reject,
+                "allow_missing": self.allow_missing}
+
+
+@dataclass(frozen=True)
+class PlanOptions:
+    """duration: s of a correcting move (None: the cell's move.duration); rate: Hz of the
+    check's samples (None: the cell's); path: geodesic or euler313; distribution:
+    min-norm or optimal; max_start_offset: m the link may shift the program by."""
+
+    duration: float | None = None
+    rate: float | None = None
+    path: str = "geodesic"
+    distribution: str = "min-norm"
+    max_start_offset: float = 1e-3
+
+    def to_dict(self) -> dict:
+        return {"duration": self.duration, "rate": self.rate, "path": self.path, "distribution": self.distribution,
+                "max_start_offset": self.max_start_offset}
+
+
+@dataclass(frozen=True)
+class Setup:
+    """What a session aligns: the (nominal) cell, the nominal points ({M}, m), the target
+    posture (6,), the tolerance, the fit and plan options, the most correcting moves."""
+
+    cell: object
+    nominal: PointSet
+    target: np.ndarray
+    tolerance: Tolerance
+    fit: FitOptions = FitOptions()
+    plan: PlanOptions = PlanOptions()
+    max_iterations: int = 5
+
+
+@dataclass(frozen=True)
+class Measured:
+    """reading (:class:`~wingalign.session.tracker.Reading`), fit
+    (:class:`~wingalign.metrology.fit.Fit`), deviation (:class:`Deviation`), posture (6,)
+    on the Euler branch nearest the target's; measurement_id, fit_id: the records."""
+
+    reading: object
+    fit: object
+    deviation: Deviation
+    posture: np.ndarray
+    measurement_id: int | None = None
+    fit_id: int | None = None
+
+
+@dataclass
+class Planned:
+    """A planned, checked correction.
+
+    cell: the cell with the move (start = measured, target); run: its
+    :class:`~wingalign.core.simulate.Run`; check: :class:`~wingalign.check.limits.CheckResult`;
+    program: the :class:`~wingalign.execute.SetpointProgram` (None for a no-go plan);
+    verdict "go" / "no-go"; violations; plan_hash (SHA-256 of the set-points, or of the
+    move for a no-go plan); plan_id: its record.
+    """
+
+    cell: object
+    run: object
+    check: object
+    program: object
+    verdict: str
+    start: np.ndarray
+    target: np.ndarray
+    parameters: dict
+    plan_hash: str
+    plan_id: int | None = None
+
+    @property
+    def violations(self) -> list:
+        return list(self.check.violations)
+
+    @property
+    def check_summary(self) -> dict:
+        d = self.check.to_dict()
+        return {k: d[k] for k in ("feasible", "status", "tightest", "notes", "unchecked", "duration_s", "samples", "distribution")}
+
+    def describe_violations(self, limit: int = 3) -> str:
+        parts = [f"{v['positioner']} {v['axis']} {v['quantity']}: {v['worst']:.4g} {v['unit']} (limit {v['limit']:.4g}, "
+                 f"margin {v['margin_pct']:.1f} %, t = {v['time']:.3f} s)" for v in self.violations[:limit]]
+        more = len(self.violations) - limit
+        return "; ".join(parts) + (f"; and {more} more" if more > 0 else "")
+
+
+def measure_and_fit(setup: Setup, source, recorder=None, iteration: int | None = None, *, on_refused=None) -> Measured:
+    """Measure the wing, fit its posture, and judge it against the target.
+
+    source: a measurement source (``.measure(nominal, allow_missing=, on_refused=)``).
+    on_refused(kind, message, path): told of every refused tracker file (also recorded as
+    a problem). Raises :class:`~wingalign.session.tracker.MeasurementTimeout` or an
+    InputError (too few points, collinear) before anything is fitted.
+    """
+    def refused(kind, message, path):
+        if recorder is not None:
+            recorder.problem(iteration, kind, message, {"file": path})
+        if on_refused is not None:
+            on_refused(kind, message, path)
+
+    reading = source.measure(setup.nominal, allow_missing=setup.fit.allow_missing, on_refused=refused)
+    mid = recorder.measurement(iteration, reading) if recorder is not None else None
+    fit, dev = fit_and_judge(setup, reading.points)
+    fid = recorder.fit(iteration, mid, fit, dev) if recorder is not None else None
+    U = np.concatenate([fit.X, closest_euler313(fit.R, setup.target[3:])])
+    return Measured(reading=reading, fit=fit, deviation=dev, posture=U, measurement_id=mid, fit_id=fid)
+
+
+def fit_and_judge(setup: Setup, measured: PointSet):
+    """(Fit, Deviation) of measured points against the setup's nominal points and target."""
+    o = setup.fit
+    pairs = pair_points(setup.nominal, measured, allow_missing=o.allow_missing)
+    fit = fit_points(pairs.names, pairs.nominal, pairs.measured, pairs.cov, nominal_cov=pairs.nominal_cov, lock=o.lock, k=o.k,
+                     reject=o.reject, max_reject=o.max_reject, reference=setup.target[3:])
+    dev = deviation(setup.nominal.names, setup.nominal.xyz, fit.R, fit.X, fit.covariance, setup.target, setup.tolerance)
+    return fit, dev
+
+
+def plan_correction(setup: Setup, measured: Measured, recorder=None, iteration: int | None = None) -> Planned:
+    """Plan the move from the measured posture to the target and check it (see the module text)."""
+    import hashlib
+
+    from wingalign.check.limits import check_cell
+    from wingalign.execute.program import SetpointProgram
+
+    o = setup.plan
+    start = np.asarray(measured.posture, dtype=float)
+    target = np.asarray(setup.target, dtype=float)
+    changes = {"start": start, "target": target, "path": o.path}
+    if o.duration is not None:
+        changes["duration"] = float(o.duration)
+    if o.rate is not None:
+        changes["rate"] = float(o.rate)
+    cell = setup.cell.with_move(**changes)
+    check, run = check_cell(cell, distribution=o.distribution)
+    go = bool(check.feasible)
+    program = SetpointProgram.from_cell(cell) if go else None
+    plan_hash = program.plan_hash if go else hashlib.sha256(np.concatenate([start, target, [cell.move.duration]]).tobytes()).hexdigest()
+    params = {**o.to_dict(), "duration": cell.move.duration, "rate": cell.move.rate, "servo_period": cell.servo.period}
+    planned = Planned(cell=cell, run=run, check=check, program=program, verdict="go" if go else "no-go", start=start,
+                      target=target, parameters=params, plan_hash=plan_hash)
+    if recorder is not None:
+        planned.plan_id = recorder.plan(iteration, measured.fit_id, planned)
+        if not go:
+            recorder.problem(iteration, "no_go", f"the correction breaks a limit and is not sent: {planned.describe_violations()}",
+                             {"violations": planned.violations})
+    return planned
+
+
+def execute_plan(link, planned: Planned, recorder=None, iteration: int | None = None, *, approved_by: str, controller: str = "",
+                 on_feedback=None, should_stop=None):
+    """Send a "go" plan through ``link`` (approved by ``approved_by``); returns the
+    :class:`~wingalign.execute.ExecutionRecord`. Raises :class:`NotGo` for any other
+    verdict (nothing is sent). Every command and state change goes to a journal file
+    (fsync'ed as it happens) when the recorder gives one; the whole record is recorded
+    when the execution ends. A :class:`~wingalign.execute.program.ProgramError` (start
+    offset beyond the limit, refused program) is recorded and raised; nothing moved."""
+    from wingalign.execute.program import ProgramError
+    from wingalign.execute.record import ExecutionRecord
+
+    if planned.verdict != "go" or planned.program is None:
+        raise NotGo(f"plan verdict is {planned.verdict!r}: not sent ({planned.describe_violations()})")
+    if not approved_by:
+        raise InputError("a move needs the name of whoever approved it")
+    eid = recorder.begin_execution(iteration, planned.plan_id, controller, approved_by) if recorder is not None else None
+    record = ExecutionRecord(axes=planned.program.axes, plan_hash=planned.plan_hash, endpoint=controller)
+    journal = recorder.journal_path(eid) if recorder is not None and hasattr(recorder, "journal_path") else None
+    if journal is not None:
+        record.open_journal(journal)
+    try:
+        record = link.execute(planned.program, on_feedback=on_feedback, should_stop=should_stop, record=record,
+                              max_start_offset=planned.parameters.get("max_start_offset", 1e-3))
+    except ProgramError as exc:
+        record.note(f"refused before anything moved: {exc}")
+        record.stop_reason = f"refused: {exc}"
+        _finish(recorder, eid, record, journal)
+        raise
+    _finish(recorder, eid, record, journal)
+    return record
+
+
+def _finish(recorder, eid, record, journal) -> None:
+    record.close_journal()
+    if recorder is not None:
+        recorder.end_execution(eid, record)

@@ -1,0 +1,203 @@
+"""Where the session's measurements come from.
+
+- :class:`VirtualSource`: the virtual tracker of a :class:`wingalign.virtual.VirtualCell`
+  (the point file it would export is kept as the raw file);
+- :class:`FolderSource`: a folder into which a real tracker's software drops point
+  files. The session asks for a measurement and waits (up to ``timeout`` s) for a *new*
+  file: files already in the folder when it starts waiting are not new; a file that
+  appears but was written before the request ("an old file"), a file that does not
+  parse, or one that holds other points than the nominal ones, is refused with a message
+  naming the file and why (the session records it and keeps waiting); past the timeout
+  :class:`MeasurementTimeout` says what it waited for.
+
+A point file may carry the conditions of the measurement in comment lines, ``# key:
+value`` (case-insensitive keys): ``instrument``, ``station`` (x, y, z of the tracker in
+{F}, in the file's unit), ``temperature`` (deg C, or with a unit such as "293.1 K"),
+``pressure`` (Pa, or with a unit such as "1013 hPa"). They are recorded with the
+measurement.
+"""
+from __future__ import annotations
+
+import io
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+from wingalign.metrology.pointfile import PointFileError, PointSet, length_unit, pair_points, read_points, write_points
+from wingalign.model.errors import InputError
+
+__all__ = ["Reading", "VirtualSource", "FolderSource", "MeasurementTimeout", "RefusedFile", "conditions"]
+
+
+@dataclass(frozen=True)
+class Reading:
+    """One measurement of the wing points.
+
+    points: the measured :class:`PointSet` ({F}, m). source: the file (or "virtual
+    tracker"). raw: the raw file's bytes (kept next to the database) and raw_name its
+    name. instrument, station ((3,) m), temperature (deg C), pressure (Pa): None when
+    not given.
+    """
+
+    points: PointSet
+    source: str
+    raw: bytes | None
+    raw_name: str | None
+    instrument: str | None = None
+    station: tuple | None = None
+    temperature: float | None = None
+    pressure: float | None = None
+
+
+class MeasurementTimeout(InputError):
+    """No usable measurement arrived in time."""
+
+
+class RefusedFile(Exception):
+    """A tracker file that cannot be used; ``kind`` (malformed, other_points, old) and the message."""
+
+    def __init__(self, kind: str, message: str):
+        super().__init__(message)
+        self.kind = kind
+
+
+def conditions(text: str, unit: str) -> dict:
+    """The ``# key: value`` comment lines of a point file -> instrument, station (m),
+    temperature (deg C), pressure (Pa). Unknown keys are ignored."""
+    from wingalign.metrology.pointfile import _is_number
+    from wingalign.model.units import registry
+
+    out: dict = {}
+    for line in io.StringIO(text):
+        s = line.strip()
+        if not s.startswith("#") or ":" not in s:
+            continue
+        key, _, val = s[1:].partition(":")
+        key, val = key.strip().lower(), val.strip()
+        try:
+            if key == "instrument":
+                out["instrument"] = val
+            elif key == "station":
+                xyz = [float(v) * length_unit(unit) for v in val.replace(";", ",").split(",")]
+                if len(xyz) == 3:
+                    out["station"] = tuple(xyz)
+            elif key == "temperature":
+                num, _, u = val.partition(" ")
+                out["temperature"] = float(num) if not u.strip() else float(registry().Quantity(float(num), u.strip()).to("degC").magnitude)
+            elif key == "pressure":
+                out["pressure"] = float(val) if _is_number(val) else float(registry()(val).to("Pa").magnitude)
+        except Exception:  # a malformed condition line is not a reason to refuse the points
+            continue
+    return out
+
+
+class VirtualSource:
+    """The virtual tracker of a virtual cell (:class:`wingalign.virtual.VirtualCell`). The
+    measurement is written as the point file a tracker would export (mm, 17 digits) and
+    read back: the recorded points are exactly the raw file's."""
+
+    def __init__(self, virtual_cell, instrument: str = "virtual laser tracker (ASME B89.4.19 MPE as 2 sigma)"):
+        self.vc = virtual_cell
+        self.instrument = instrument
+
+    def describe(self) -> str:
+        return "sim"
+
+    def measure(self, nominal: PointSet, *, allow_missing: bool = False, on_refused=None) -> Reading:
+        import tempfile
+
+        ps = self.vc.measure(nominal)
+        if ps.sigma is not None and not (ps.sigma > 0).all():  # a noiseless tracker: no sigmas to write
+            ps = PointSet(names=ps.names, xyz=ps.xyz, sigma=None, lines=ps.lines, source=ps.source, unit=ps.unit)
+        with tempfile.TemporaryDirectory() as tmp:
+            path = write_points(Path(tmp) / "virtual-tracker.csv", ps, "mm", comment=f"instrument: {self.instrument}")
+            raw = path.read_bytes()
+            back = read_points(path, "mm")
+        back = PointSet(names=back.names, xyz=back.xyz, sigma=back.sigma, lines=back.lines, source="virtual tracker", unit="mm")
+        pair_points(nominal, back, allow_missing=allow_missing)
+        station = getattr(getattr(self.vc.tracker, "spec", None), "station", None)
+        return Reading(points=back, source="virtual tracker", raw=raw, raw_name="virtual-tracker.csv", instrument=self.instrument,
+                       station=None if station is None else tuple(float(v) for v in station))
+
+
+class FolderSource:
+    """A folder watched for new point files (see the module text).
+
+    folder: Path. unit: the files' length unit. timeout: s to wait for a usable file.
+    poll: s between looks. settle: s a file's size and time must stay unchanged before it
+    is read (the tracker software may still be writing it). slack: s of clock difference
+    tolerated before a file counts as written before the request.
+    """
+
+    def __init__(self, folder, *, unit: str = "mm", timeout: float = 600.0, poll: float = 0.2, settle: float = 0.3,
+                 slack: float = 2.0):
+        self.folder = Path(folder)
+        if not self.folder.is_dir():
+            raise InputError(f"--tracker {folder}: not a folder (give 'sim' or the folder the tracker writes its files into)")
+        self.unit, self.timeout, self.poll, self.settle, self.slack = unit, float(timeout), float(poll), float(settle), float(slack)
+        self.seen: set = set()
+
+    def describe(self) -> str:
+        return str(self.folder)
+
+    def _listing(self) -> dict:
+        out = {}
+        for p in self.folder.iterdir():
+            if p.name.startswith(".") or p.name.endswith(("~", ".tmp", ".part")) or not p.is_file():
+                continue
+            try:
+                st = p.stat()
+            except FileNotFoundError:
+                continue
+            out[p.name] = (st.st_size, st.st_mtime)
+        return out
+
+    def measure(self, nominal: PointSet, *, allow_missing: bool = False, on_refused=None) -> Reading:
+        """Wait for the next usable file. on_refused(kind, message, path) is called for each
+        refused file (then the wait goes on). Raises :class:`MeasurementTimeout`."""
+        asked = time.time()
+        before = self._listing()
+        self.seen |= {(n, st) for n, st in before.items()}
+        deadline = time.monotonic() + self.timeout
+        pending: dict = {}
+        while True:
+            now = self._listing()
+            for name, st in now.items():
+                if (name, st) in self.seen:
+                    continue
+                if pending.get(name, (None, 0.0))[0] != st:
+                    pending[name] = (st, time.monotonic())
+                    continue
+                if time.monotonic() - pending[name][1] < self.settle:
+                    continue
+                self.seen.add((name, st))
+                pending.pop(name, None)
+                try:
+                    return self._read(self.folder / name, st, asked, nominal, allow_missing)
+                except RefusedFile as exc:
+                    if on_refused is not None:
+                        on_refused(exc.kind, str(exc), str(self.folder / name))
+            if time.monotonic() >= deadline:
+                names = ", ".join(nominal.names)
+                raise MeasurementTimeout(
+                    f"--tracker {self.folder}: no new point file with the points {names} arrived within "
+                    f"{self.timeout:g} s (waiting since {time.strftime('%H:%M:%S', time.localtime(asked))}; "
+                    f"files there before are not new)")
+            time.sleep(self.poll)
+
+    def _read(self, path: Path, st, asked: float, nominal: PointSet, allow_missing: bool) -> Reading:
+        if st[1] < asked - self.slack:
+            raise RefusedFile("old", f"{path}: written at {time.strftime('%Y-%m-%d %H:%M:%S', time.localtime(st[1]))}, "
+                                     f"before the measurement was asked for ({time.strftime('%H:%M:%S', time.localtime(asked))}): "
+                                     "an old measurement, not used")
+        try:
+            raw = path.read_bytes()
+            ps = read_points(path, self.unit)
+            pair_points(nominal, ps, allow_missing=allow_missing)
+        except PointFileError as exc:
+            kind = "other_points" if ("only" in str(exc) and "point" in str(exc) and "line" not in str(exc)) else "malformed"
+            raise RefusedFile(kind, f"{exc}; file not used") from None
+        except OSError as exc:
+            raise RefusedFile("malformed", f"{path}: cannot read ({exc}); file not used") from None
+        cond = conditions(raw.decode("utf-8-sig", errors="replace"), self.unit)
+        return Reading(points=ps, source=str(path), raw=raw, raw_name=path.name, **cond)

@@ -1,0 +1,187 @@
+"""``wingalign align`` and ``wingalign sessions`` as a user runs them (subprocesses, real SQLite).
+
+kill -9 at random moments, a tracker folder fed with bad files, two sessions writing one
+database at once. Every wait is bounded.
+"""
+from __future__ import annotations
+
+import json
+import os
+import random
+import signal
+import sqlite3
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+from paths import REPO
+
+from wingalign.metrology.pointfile import PointSet, read_points, write_points
+
+CELL = REPO / "cells" / "paper-2009-limits.toml"
+NOM = REPO / "examples" / "wing-nominal.csv"
+EXE = [sys.executable, "-c", "from wingalign.cli import main; main()"]
+SIM = ["--sim-start-posture", "3,-2,2.5,0.2 deg,-0.15 deg,0.1 deg", "--duration", "2"]
+
+
+def run(*args, timeout=300, **kw):
+    return subprocess.run([*EXE, *map(str, args)], capture_output=True, text=True, timeout=timeout, **kw)
+
+
+def align(db, *extra, **kw):
+    return run("align", CELL, "--nominal", NOM, "--target-posture", "0,0,0,0,0,0", "--db", db, *SIM, *extra, **kw)
+
+
+def sessions(db, *args):
+    r = run("sessions", *args, "--db", db)
+    return r, (json.loads(r.stdout) if "--json" in args and r.stdout.strip() else None)
+
+
+def test_align_records_a_session_that_lists_shows_exports_and_verifies(tmp_path):
+    db = tmp_path / "w.db"
+    r = align(db, "--sim-seed", "5", "--operator", "Ann <b>[bold]x[/]")
+    assert r.returncode == 0, r.stderr
+    assert "in_tolerance" in r.stdout and "Traceback" not in r.stderr
+    _, lst = sessions(db, "list", "--json")
+    assert [(s["id"], s["outcome"], s["cell"]) for s in lst["sessions"]] == [(1, "in_tolerance", "paper-2009-limits")]
+    _, d = sessions(db, "show", "1", "--json")
+    its = d["iterations"]
+    assert its[0]["deviation_max"] > 5e-3 and its[0]["plan_verdict"] == "go" and its[0]["execution_completed"] is True
+    assert its[-1]["deviation_max"] < 1e-4 and its[-1]["plan_verdict"] is None and its[-1]["execution_completed"] is None
+    assert d["operator"] == "Ann <b>[bold]x[/]" and d["cell_sha256"] and "[cell]" in d["cell_text"]
+    m0 = its[0]["measurements"][0]
+    assert len(m0["points"]) == 8 and m0["raw_sha256"] and m0["instrument"].startswith("virtual")
+    assert its[0]["executions"][0]["commands"][0]["name"] == "load"
+    r, v = sessions(db, "verify", "--json")
+    assert r.returncode == 0 and v["ok"] and v["files"] >= 4
+    out = tmp_path / "export"
+    r, _ = sessions(db, "export", "1", "--out", out)
+    assert r.returncode == 0, r.stderr
+    page = (out / "report.html").read_text()
+    assert "Ann &lt;b&gt;[bold]x[/]" in page and "<b>[bold]" not in page and "before (mm)" in page
+    exported = json.loads((out / "session.json").read_text())
+    assert all((out / f["export_path"]).is_file() for f in exported["files"])
+    # a changed file is found
+    raw = next(f for f in d["files"] if f["kind"] == "raw_measurement")
+    p = db.parent / raw["path"]
+    p.write_text(p.read_text().replace("ERS1", "ERSX"))
+    r, v = sessions(db, "verify", "--json")
+    assert r.returncode == 1 and not v["ok"] and "SHA-256" in v["problems"][0]["problem"]
+    r, _ = sessions(db, "export", "1", "--out", tmp_path / "export2")
+    assert r.returncode == 2 and not (tmp_path / "export2").exists()
+
+
+@pytest.mark.parametrize("args, words", [
+    (["--tolerance", "fast"], "--tolerance"),
+    (["--sim-errors", "0.2 mm"], "--sim-errors"),
+    (["--target-posture", "0,0,0"], "expected 6"),
+    (["--controller", "ftp://x"], "--controller"),
+    (["--sim-fault", "P9.x:stall@1s"], "P9"),
+])
+def test_bad_input_exits_2_with_a_message_and_writes_nothing(tmp_path, args, words):
+    db = tmp_path / "w.db"
+    r = align(db, *args)
+    assert r.returncode == 2 and words in r.stderr and "Traceback" not in r.stderr
+    assert not db.exists()
+
+
+def _wait_for_iteration(db, timeout=120.0):
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if db.exists():
+            try:
+                with sqlite3.connect(db, timeout=5) as conn:
+                    if conn.execute("SELECT count(*) FROM iterations").fetchone()[0]:
+                        time.sleep(0.5)
+                        return
+            except sqlite3.OperationalError:  # the tables are being made
+                pass
+        time.sleep(0.2)
+    raise AssertionError(f"{db}: no iteration began within {timeout} s")
+
+
+def test_tracker_folder_refuses_bad_old_and_foreign_files_and_nothing_moves(tmp_path):
+    db, folder = tmp_path / "w.db", tmp_path / "tracker"
+    folder.mkdir()
+    (folder / "before.csv").write_text("name,x,y,z\nERS1,1,2,3\n")  # there before: not new, silently not used
+    p = subprocess.Popen([*EXE, "align", CELL, "--nominal", NOM, "--target-posture", "0,0,0,0,0,0", "--db", db, "--tracker", folder,
+                          "--controller", "sim", "--tracker-timeout", "8", *SIM], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        _wait_for_iteration(db)  # the session is waiting for its first measurement
+        (folder / "broken.csv").write_text("name,x,y,z\nERS1,1,2\n")
+        nom = read_points(NOM)
+        other = PointSet(names=tuple(f"MON{i}" for i in range(8)), xyz=nom.xyz, sigma=None, lines=tuple(range(8)), source="", unit="m")
+        write_points(folder / "other.csv", other)
+        write_points(folder / "old.csv", nom)
+        os.utime(folder / "old.csv", (time.time() - 3600, time.time() - 3600))
+        out, err = p.communicate(timeout=120)
+    finally:
+        p.kill()
+    assert p.returncode == 1, err
+    assert "broken.csv" in err and "other.csv" in err and "old.csv" in err and "no new point file" in err
+    with sqlite3.connect(db) as conn:
+        kinds = sorted(k for (k,) in conn.execute("SELECT kind FROM problems"))
+        assert conn.execute("SELECT count(*) FROM executions").fetchone()[0] == 0
+        assert conn.execute("SELECT count(*) FROM plans").fetchone()[0] == 0
+        assert conn.execute("SELECT outcome FROM sessions").fetchone()[0] == "stopped"
+    assert kinds == ["malformed", "old", "other_points", "stopped"]
+
+
+def test_two_sessions_write_one_database_at_once(tmp_path):
+    db = tmp_path / "w.db"
+    procs = [subprocess.Popen([*EXE, "align", CELL, "--nominal", NOM, "--target-posture", "0,0,0,0,0,0", "--db", db, *SIM,
+                               "--sim-seed", str(s)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) for s in (1, 2)]
+    outs = [p.communicate(timeout=300) for p in procs]
+    assert [p.returncode for p in procs] == [0, 0], [o[1] for o in outs]
+    with sqlite3.connect(db) as conn:
+        assert conn.execute("PRAGMA integrity_check").fetchone()[0] == "ok"
+        rows = conn.execute("SELECT s.id, s.outcome, count(i.id) FROM sessions s JOIN iterations i ON i.session_id = s.id GROUP BY s.id").fetchall()
+    assert [(sid, o) for sid, o, _ in rows] == [(1, "in_tolerance"), (2, "in_tolerance")] and all(n >= 2 for *_, n in rows)
+    r, v = sessions(db, "verify", "--json")
+    assert r.returncode == 0 and v["ok"]
+
+
+KILL_TRIALS = int(os.environ.get("WINGALIGN_KILL_TRIALS", "3"))
+
+
+def test_kill_9_at_random_moments_then_verify_and_resume(tmp_path):
+    rng = random.Random(int(os.environ.get("WINGALIGN_KILL_SEED", "7")))
+    outcomes = []
+    for trial in range(KILL_TRIALS):
+        db = tmp_path / f"k{trial}.db"
+        p = subprocess.Popen([*EXE, "align", CELL, "--nominal", NOM, "--target-posture", "0,0,0,0,0,0", "--db", db, *SIM,
+                              "--sim-seed", str(trial)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        # at a random moment from the database's creation to the end of the session (~10 s: a move, two measurements)
+        deadline = time.monotonic() + 120
+        while not db.exists() and p.poll() is None and time.monotonic() < deadline:
+            time.sleep(0.05)
+        time.sleep(rng.uniform(0.0, 10.0))
+        p.send_signal(signal.SIGKILL)
+        p.wait(timeout=30)
+        if not db.exists():
+            outcomes.append("before the database")
+            continue
+        r, lst = sessions(db, "list", "--json")
+        assert r.returncode == 0, r.stderr  # the database opens
+        r, v = sessions(db, "verify", "--json")
+        assert r.returncode == 0 and v["ok"], v
+        if not lst["sessions"]:
+            outcomes.append("before the session")
+            continue
+        state = lst["sessions"][0]["outcome"]
+        outcomes.append(state)
+        if state == "in_tolerance":
+            continue
+        assert state == "interrupted"
+        r = run("align", "--db", db, "--resume", "1")
+        assert r.returncode == 0, r.stderr
+        _, d = sessions(db, "show", "1", "--json")
+        assert d["outcome"] == "in_tolerance" and d["resumed"] == 1
+        assert [it["number"] for it in d["iterations"]] == list(range(len(d["iterations"])))
+        r, v = sessions(db, "verify", "--json")
+        assert r.returncode == 0 and v["ok"]
+    print("kill -9 trials:", outcomes)
+    assert "interrupted" in outcomes or KILL_TRIALS < 3
