@@ -185,3 +185,12 @@ def test_kill_9_at_random_moments_then_verify_and_resume(tmp_path):
         assert r.returncode == 0 and v["ok"]
     print("kill -9 trials:", outcomes)
     assert "interrupted" in outcomes or KILL_TRIALS < 3
+
+
+def test_a_cell_without_limits_is_never_a_go(tmp_path):
+    db = tmp_path / "w.db"
+    r = run("align", "--nominal", NOM, "--target-posture", "0,0,0,0,0,0", "--db", db, *SIM)  # the built-in case: no limits
+    assert r.returncode == 1 and "nothing was checked" in r.stderr
+    with sqlite3.connect(db) as conn:
+        assert conn.execute("SELECT verdict FROM plans").fetchall() == [("no-go",)]
+        assert conn.execute("SELECT count(*) FROM executions").fetchone()[0] == 0

@@ -7,6 +7,7 @@ fault the virtual cell was given for a stopped move.
 from __future__ import annotations
 
 import math
+import os
 
 import numpy as np
 import pytest
@@ -59,14 +60,32 @@ def test_zero_errors_and_noise_need_exactly_one_move(limits_cell):
     assert _true_deviation(vc) < 2e-6
 
 
-@pytest.mark.parametrize("seed", [11, 12, 13])
-def test_calibration_errors_and_noise_converge_within_three_moves(limits_cell, tmp_path, seed):
-    sim = SimSettings(seed=seed, start_posture=START)  # defaults: 0.2 mm, 0.002 deg; B89.4.19 tracker
+SEEDS = int(os.environ.get("WINGALIGN_SEEDS", "10"))
+
+
+def test_calibration_errors_and_noise_converge_within_three_moves(limits_cell):
+    """Over SEEDS seeds (calibration errors 0.2 mm / 0.002 deg, B89.4.19 tracker noise), each
+    from a start drawn a few mm and tenths of a degree off: in tolerance (0.1 mm at 95 %)
+    within 3 moves, and the true wing (which the session never sees) in tolerance too."""
+    rng = np.random.default_rng(2026)
+    moves, devs = [], []
+    for seed in range(SEEDS):
+        start = tuple(np.concatenate([rng.uniform(-4e-3, 4e-3, 3), np.radians(rng.uniform(-0.3, 0.3, 3))]))
+        sim = SimSettings(seed=100 + seed, start_posture=start)  # defaults: 0.2 mm, 0.002 deg; B89.4.19 tracker
+        out, vc = _run(limits_cell, sim, MemoryRecorder())
+        assert out.outcome == "in_tolerance" and 1 <= out.moves <= 3, (seed, out.reason)
+        assert _true_deviation(vc) < 1e-4
+        moves.append(out.moves)
+        devs.append(_true_deviation(vc))
+    print(f"{SEEDS} seeds: moves {dict(zip(*(a.tolist() for a in np.unique(moves, return_counts=True))))}, worst {max(moves)}; "
+          f"largest true deviation at the end {max(devs) * 1e3:.4f} mm")
+
+
+def test_a_session_on_record_verifies(limits_cell, tmp_path):
+    sim = SimSettings(seed=11, start_posture=START)
     rec = open_records(tmp_path / "w.db")
     out, vc = _run(limits_cell, sim, DatabaseRecorder(rec))
-    assert out.outcome == "in_tolerance" and 1 <= out.moves <= 3
-    assert _true_deviation(vc) < 1e-4  # the true wing is in tolerance too
-    assert all(r["ok"] for r in rec.verify())
+    assert out.outcome == "in_tolerance" and all(r["ok"] for r in rec.verify())
 
 
 def test_steps_one_by_one_and_a_no_go_plan_is_never_sent(limits_cell, tmp_path):
@@ -127,3 +146,55 @@ def test_a_fault_stops_the_session_records_why_and_it_resumes(limits_cell, tmp_p
     with rec.session() as s:
         assert s.get(m.Session, r.session_id).outcome == "in_tolerance"
         assert [i.number for i in s.get(m.Session, r.session_id).iterations] == list(range(1 + len(out2.iterations)))
+
+
+class _LosingPort:
+    """The in-process controller port, whose connection drops after ``polls`` polls (the
+    controller keeps running without heartbeats until its watchdog stops the axes)."""
+
+    def __init__(self, port, polls):
+        self._port, self._left = port, polls
+        self.endpoint = "flaky"
+
+    def __getattr__(self, name):
+        return getattr(self._port, name)
+
+    def poll(self):
+        from wingalign.execute.link import LinkLost
+
+        self._left -= 1
+        if self._left < 0:
+            raise LinkLost("connection reset by peer")
+        return self._port.poll()
+
+
+def test_a_lost_link_stops_the_session_with_exit_3_and_it_resumes(limits_cell, tmp_path):
+    sim = SimSettings(seed=6, start_posture=START)
+    link, vc = make_link("sim", limits_cell, sim)
+    link._port = _LosingPort(link._port, polls=3)
+    rec = open_records(tmp_path / "w.db")
+    r = DatabaseRecorder(rec)
+    setup = _setup(limits_cell)
+    r.begin_session(session_info(setup, operator="t", tracker="sim", controller="sim", settings={"sim": sim.to_dict()}))
+    out = align(setup, make_source("sim", vc), link, r, approve=lambda p, mm: "t", controller="flaky")
+    assert (out.outcome, out.exit_code) == ("stopped", 3) and "link lost" in out.reason
+    with rec.session() as s:
+        ex = s.scalars(select(m.Execution)).one()
+        assert ex.link_lost_at is not None and ex.completed is False
+        assert s.get(m.Session, r.session_id).outcome == "stopped"
+        assert {p.kind for p in s.scalars(select(m.Problem))} == {"link_lost"}
+    # the controller's watchdog stops the axes: the virtual cell ends not running
+    for _ in range(200):
+        link.controller.step(1000)
+    assert link.controller.state in ("stopped", "fault", "idle")
+    # resumable: a new link, the session measures first and finishes
+    r2 = DatabaseRecorder(rec)
+    r2.resume_session(r.session_id, "t")
+    with rec.session() as s:
+        from wingalign.session.query import get_session
+
+        point = resume_point(get_session(s, r.session_id))
+    link2, _ = make_link("sim", limits_cell, sim, virtual_cell=vc)
+    out2 = align(setup, make_source("sim", vc), link2, r2, approve=lambda p, mm: "t", first_number=point["first_number"],
+                 moves_done=point["moves_done"])
+    assert out2.outcome == "in_tolerance"

@@ -101,10 +101,11 @@ class _Display:
             err_console.print(f"[yellow]refused:[/] {escape(info['message'])}", highlight=False, soft_wrap=True)
         if self.live is not None:
             self.live.update(self._table())
-        elif kind in ("measured", "executed"):
+        elif kind == "measured":
             r = self.rows[-1]
-            console.print(f"iteration {r[0]}: largest deviation {r[1]} mm, confidence {r[3]}, in tolerance {r[4]}"
-                          + (f"; move {r[6]}" if kind == "executed" else ""), highlight=False)
+            console.print(f"iteration {r[0]}: largest deviation {r[1]} mm, confidence {r[3]}, in tolerance {r[4]}", highlight=False)
+        elif kind == "executed":
+            console.print(f"iteration {self.rows[-1][0]}: move {escape(str(self.rows[-1][6]))}", highlight=False)
 
     def __enter__(self):
         if self.live is not None:
@@ -298,14 +299,50 @@ def _resume(rec, sid, *, approve, operator, sim_fault, user, password, tracker_t
     return _run(setup, source, link, recorder, ask, who, controller, point)
 
 
+class _Interrupt:
+    """Ctrl-C: during a move, a controlled stop of the axes (the move ends stopped and is
+    recorded); otherwise (measuring, planning, asking) the session stops at once."""
+
+    def __init__(self):
+        self.moving = False
+        self.requested = False
+
+    def __call__(self, signum, frame):
+        if self.moving and not self.requested:
+            self.requested = True
+            return
+        raise KeyboardInterrupt
+
+    def event(self, kind, info):
+        if kind == "executing":
+            self.moving = True
+        elif kind == "executed":
+            self.moving = False
+
+
 def _run(setup, source, link, recorder, ask, who, controller, point) -> int:
+    import signal
+
     from wingalign.session.loop import align
 
+    intr = _Interrupt()
+    old = signal.signal(signal.SIGINT, intr)
     try:
         with _Display(console.is_terminal and not ask) as disp:
+            def on_event(kind, info):
+                intr.event(kind, info)
+                disp.event(kind, info)
+
             out = align(setup, source, link, recorder, approve=_approver(ask, who), controller=controller,
-                        first_number=point.get("first_number", 0), moves_done=point.get("moves_done", 0), on_event=disp.event)
+                        first_number=point.get("first_number", 0), moves_done=point.get("moves_done", 0), on_event=on_event,
+                        should_stop=lambda: intr.requested)
+    except KeyboardInterrupt:
+        recorder.end_session("stopped", "interrupted by the operator (Ctrl-C)", 1)
+        err_console.print("[bold red]stopped:[/] interrupted by the operator (Ctrl-C); the session is recorded as stopped "
+                          "(--resume continues it)", highlight=False)
+        return 1
     finally:
+        signal.signal(signal.SIGINT, old)
         link.close()
     _final_table(out, setup)
     if out.exit_code:

@@ -106,7 +106,7 @@ def align(setup: Setup, source, link, recorder, *, approve, controller: str = ""
         row["plan_verdict"] = planned.verdict
         tell("planned", {"number": number, "planned": planned})
         if planned.verdict != "go":
-            return finish("stopped", f"the correction breaks a limit and was not sent: {planned.describe_violations()}", 1, it,
+            return finish("stopped", f"the correction was not sent: {planned.describe_violations()}", 1, it,
                           "no-go")
         who = approve(planned, meas)
         if not who:

@@ -33,7 +33,7 @@ def cell_text(cell) -> tuple[str, str | None]:
 
 def session_info(setup: Setup, *, operator: str, tracker: str, controller: str, settings: dict) -> dict:
     """The ``sessions`` row of a new session (see :class:`wingalign.session.models.Session`)."""
-    from wingalign import __version__
+    from wingalign._version import __version__
 
     text, source = cell_text(setup.cell)
     nom = setup.nominal

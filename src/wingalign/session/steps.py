@@ -9,7 +9,8 @@
    (``cell.with_move(start=measured, target=target)``), simulated and checked against
    every limit (:func:`wingalign.check.limits.check_run`, peaks between samples refined),
    its set-point program (:class:`wingalign.execute.SetpointProgram`) and hash; verdict
-   "go" only when every checked limit holds.
+   "go" only when every checked limit holds and something was checked (a cell without
+   limits gives "no-go").
 3. :func:`execute_plan`: a "go" plan, approved by someone, sent through a
    :class:`wingalign.execute.Link`; a "no-go" plan is never sent (:class:`NotGo`).
 
@@ -127,6 +128,8 @@ class Planned:
         return {k: d[k] for k in ("feasible", "status", "tightest", "notes", "unchecked", "duration_s", "samples", "distribution")}
 
     def describe_violations(self, limit: int = 3) -> str:
+        if not self.check.margins:
+            return "the cell sets no limits: nothing was checked, so the move is not sent (give the cell its limits)"
         parts = [f"{v['positioner']} {v['axis']} {v['quantity']}: {v['worst']:.4g} {v['unit']} (limit {v['limit']:.4g}, "
                  f"margin {v['margin_pct']:.1f} %, t = {v['time']:.3f} s)" for v in self.violations[:limit]]
         more = len(self.violations) - limit
@@ -182,7 +185,7 @@ def plan_correction(setup: Setup, measured: Measured, recorder=None, iteration: 
         changes["rate"] = float(o.rate)
     cell = setup.cell.with_move(**changes)
     check, run = check_cell(cell, distribution=o.distribution)
-    go = bool(check.feasible)
+    go = bool(check.feasible) and bool(check.margins)  # never a go for a move nothing was checked on
     program = SetpointProgram.from_cell(cell) if go else None
     plan_hash = program.plan_hash if go else hashlib.sha256(np.concatenate([start, target, [cell.move.duration]]).tobytes()).hexdigest()
     params = {**o.to_dict(), "duration": cell.move.duration, "rate": cell.move.rate, "servo_period": cell.servo.period}
@@ -191,7 +194,7 @@ def plan_correction(setup: Setup, measured: Measured, recorder=None, iteration: 
     if recorder is not None:
         planned.plan_id = recorder.plan(iteration, measured.fit_id, planned)
         if not go:
-            recorder.problem(iteration, "no_go", f"the correction breaks a limit and is not sent: {planned.describe_violations()}",
+            recorder.problem(iteration, "no_go", f"the correction is not sent: {planned.describe_violations()}",
                              {"violations": planned.violations})
     return planned
 
