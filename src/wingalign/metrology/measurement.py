@@ -15,7 +15,7 @@ from wingalign.metrology import fit as fit_mod
 from wingalign.metrology.fit import COVARIANCE_ORDER, euler313_covariance, small_euler313
 from wingalign.metrology.pointfile import pair_points, read_points
 
-__all__ = ["measure_files", "measurement_dict", "input_files", "fit_target", "PlannedStart", "plan_start", "TARGET_RIGID_TOL"]
+__all__ = ["measure_files", "fit_pairs", "measurement_dict", "input_files", "fit_target", "PlannedStart", "plan_start", "TARGET_RIGID_TOL"]
 
 #: a target point file whose fit leaves a larger residual (m) is not a rigid image of the nominal points
 TARGET_RIGID_TOL = 1e-3
@@ -34,14 +34,21 @@ def measure_files(nominal, measured, *, unit="mm", lock=None, k=3.0, reject=Fals
     pairs = pair_points(nom, meas, allow_missing=allow_missing)
     kw = dict(nominal_cov=pairs.nominal_cov, lock=lock, k=k, reject=reject, max_reject=max_reject, reference=reference)
     if frame is None:
-        fit = fit_mod.fit_points(pairs.names, pairs.nominal, pairs.measured, pairs.cov, **kw)
-        return fit, None, pairs, None
+        return fit_pairs(pairs, lock=lock, k=k, reject=reject, max_reject=max_reject, reference=reference), None, pairs, None
     mn = read_points(frame[0], unit)
     mm = read_points(frame[1], unit)
     mpairs = pair_points(mn, mm, allow_missing=allow_missing)
     reg = fit_mod.register(mpairs.names, mpairs.nominal, mpairs.measured, mpairs.cov, k=k, reject=reject, max_reject=max_reject)
     fit = fit_mod.registered_fit(reg, pairs.names, pairs.nominal, pairs.measured, pairs.cov, **kw)
     return fit, reg, pairs, mpairs
+
+
+def fit_pairs(pairs, *, lock=None, k=3.0, reject=False, max_reject=1, reference=None):
+    """The posture fit of paired points (:class:`~wingalign.metrology.pointfile.PointPairs`),
+    weighted by their sigmas (measured and nominal), with locks and outlier rejection:
+    what ``measure`` fits (also the alignment session's fit)."""
+    return fit_mod.fit_points(pairs.names, pairs.nominal, pairs.measured, pairs.cov, nominal_cov=pairs.nominal_cov, lock=lock,
+                              k=k, reject=reject, max_reject=max_reject, reference=reference)
 
 
 def _fit_block(fit) -> dict:

@@ -2,7 +2,7 @@
 
 1. :func:`measure_and_fit`: a measurement from the source (virtual tracker or a tracker
    folder), the posture fitted with the weights, locks, outlier rejection and covariance
-   of ``wingalign measure`` (:func:`wingalign.metrology.fit.fit_points`), the deviation of
+   of ``wingalign measure`` (:func:`wingalign.metrology.measurement.fit_pairs`), the deviation of
    every target point from the target and the verdict with its confidence
    (:func:`wingalign.session.tolerance.deviation`).
 2. :func:`plan_correction`: the move from the measured to the target posture
@@ -23,7 +23,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from wingalign.metrology.fit import closest_euler313, fit_points
+from wingalign.metrology.fit import closest_euler313
+from wingalign.metrology.measurement import fit_pairs
 from wingalign.metrology.pointfile import PointSet, pair_points
 from wingalign.model.errors import InputError
 from wingalign.session.tolerance import Deviation, Tolerance, deviation
@@ -162,8 +163,7 @@ def fit_and_judge(setup: Setup, measured: PointSet):
     """(Fit, Deviation) of measured points against the setup's nominal points and target."""
     o = setup.fit
     pairs = pair_points(setup.nominal, measured, allow_missing=o.allow_missing)
-    fit = fit_points(pairs.names, pairs.nominal, pairs.measured, pairs.cov, nominal_cov=pairs.nominal_cov, lock=o.lock, k=o.k,
-                     reject=o.reject, max_reject=o.max_reject, reference=setup.target[3:])
+    fit = fit_pairs(pairs, lock=o.lock, k=o.k, reject=o.reject, max_reject=o.max_reject, reference=setup.target[3:])
     dev = deviation(setup.nominal.names, setup.nominal.xyz, fit.R, fit.X, fit.covariance, setup.target, setup.tolerance)
     return fit, dev
 
