@@ -127,7 +127,7 @@ def test_tracker_folder_refuses_bad_old_and_foreign_files_and_nothing_moves(tmp_
         assert conn.execute("SELECT count(*) FROM executions").fetchone()[0] == 0
         assert conn.execute("SELECT count(*) FROM plans").fetchone()[0] == 0
         assert conn.execute("SELECT outcome FROM sessions").fetchone()[0] == "stopped"
-    assert kinds == ["malformed", "old", "other_points", "stopped"]
+    assert kinds == ["malformed", "old", "other_points", "timeout"]
 
 
 def test_two_sessions_write_one_database_at_once(tmp_path):

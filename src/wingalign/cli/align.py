@@ -195,6 +195,7 @@ def align_cmd(
                             distribution, unit, lock, reject, max_reject, k, allow_missing, controller, sim_start_posture, sim_seed,
                             sim_errors, sim_noise, sim_fault, sim_speed)
     link, vc = _connect(setup, controller, tracker, sim, user, password)
+    tracker = tracker if tracker == "sim" else str(Path(tracker).resolve())  # recorded so: --resume from anywhere
     source = _source(tracker, vc, unit, tracker_timeout)
     with open_records(db) as rec:
         code = _new(rec, setup, sim, link, source, tracker, tracker_timeout, controller, user, approve, operator, unit)

@@ -68,11 +68,11 @@ def align(setup: Setup, source, link, recorder, *, approve, controller: str = ""
     out = Outcome("stopped", 1, None)
     number, moves = first_number, moves_done
 
-    def finish(outcome, reason, code, it=None, step=None):
+    def finish(outcome, reason, code, it=None, step=None, kind="stopped"):
         if it is not None:
             recorder.end_iteration(it, step or outcome)
-        if reason is not None and outcome != "not_reached":
-            recorder.problem(it, "stopped" if code != 3 else "link_lost", reason)
+        if reason is not None and kind is not None and outcome != "not_reached":
+            recorder.problem(it, kind, reason)
         recorder.end_session(outcome, reason, code)
         out.outcome, out.reason, out.exit_code = outcome, reason, code
         return out
@@ -81,15 +81,15 @@ def align(setup: Setup, source, link, recorder, *, approve, controller: str = ""
         try:
             it = recorder.begin_iteration(number, _joints(link))
         except LinkLost as exc:
-            return finish("stopped", f"link lost: {exc}", 3)
+            return finish("stopped", f"link lost: {exc}", 3, kind="link_lost")
         row = {"number": number, "plan_verdict": None, "execution_completed": None}
         out.iterations.append(row)
         try:
             meas = measure_and_fit(setup, source, recorder, it, on_refused=lambda k, msg, p: tell("refused", {"kind": k, "message": msg}))
         except MeasurementTimeout as exc:
-            return finish("stopped", str(exc), 1, it, "no measurement")
+            return finish("stopped", str(exc), 1, it, "no measurement", kind="timeout")
         except InputError as exc:
-            return finish("stopped", f"measurement not usable: {exc}", 1, it, "measurement not usable")
+            return finish("stopped", f"measurement not usable: {exc}", 1, it, "measurement not usable", kind="measurement")
         dev = meas.deviation
         out.last = meas
         row.update(deviation_max=dev.max, angle=dev.angle, confidence=dev.confidence, in_tolerance=dev.in_tolerance)
@@ -107,27 +107,27 @@ def align(setup: Setup, source, link, recorder, *, approve, controller: str = ""
         tell("planned", {"number": number, "planned": planned})
         if planned.verdict != "go":
             return finish("stopped", f"the correction was not sent: {planned.describe_violations()}", 1, it,
-                          "no-go")
+                          "no-go", kind=None)  # plan_correction recorded the no-go problem
         who = approve(planned, meas)
         if not who:
-            return finish("stopped", "the move was not approved", 1, it, "declined")
+            return finish("stopped", "the move was not approved", 1, it, "declined", kind="declined")
         recorder.approval(planned.plan_id, who)
         tell("executing", {"number": number, "planned": planned})
         try:
             rec = execute_plan(link, planned, recorder, it, approved_by=who, controller=controller, on_feedback=on_feedback,
                                should_stop=should_stop)
         except ProgramError as exc:
-            return finish("stopped", f"the controller did not take the move: {exc}", 1, it, "refused")
+            return finish("stopped", f"the controller did not take the move: {exc}", 1, it, "refused", kind="refused")
         except LinkLost as exc:
-            return finish("stopped", f"link lost: {exc}", 3, it, "link lost")
+            return finish("stopped", f"link lost: {exc}", 3, it, "link lost", kind="link_lost")
         moves += 1
         out.moves = moves - moves_done
         row["execution_completed"] = bool(rec.completed)
         tell("executed", {"number": number, "record": rec})
         if rec.link_lost_at is not None:
             return finish("stopped", f"link lost at t = {rec.link_lost_at:.3f} s of the move: the controller stops the axes "
-                                     "itself (watchdog); re-measure before going on", 3, it, "link lost")
+                                     "itself (watchdog); re-measure before going on", 3, it, "link lost", kind="link_lost")
         if not rec.completed:
-            return finish("stopped", f"the move stopped: {rec.stop_reason}", 1, it, "move stopped")
+            return finish("stopped", f"the move stopped: {rec.stop_reason}", 1, it, "move stopped", kind="move_stopped")
         recorder.end_iteration(it, "executed")
         number += 1

@@ -193,11 +193,13 @@ class FolderSource:
         try:
             raw = path.read_bytes()
             ps = read_points(path, self.unit)
-            pair_points(nominal, ps, allow_missing=allow_missing)
         except PointFileError as exc:
-            kind = "other_points" if ("only" in str(exc) and "point" in str(exc) and "line" not in str(exc)) else "malformed"
-            raise RefusedFile(kind, f"{exc}; file not used") from None
+            raise RefusedFile("malformed", f"{exc}; file not used") from None
         except OSError as exc:
             raise RefusedFile("malformed", f"{path}: cannot read ({exc}); file not used") from None
+        try:
+            pair_points(nominal, ps, allow_missing=allow_missing)
+        except PointFileError as exc:
+            raise RefusedFile("other_points", f"{exc}; file not used") from None
         cond = conditions(raw.decode("utf-8-sig", errors="replace"), self.unit)
         return Reading(points=ps, source=str(path), raw=raw, raw_name=path.name, **cond)
