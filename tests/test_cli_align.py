@@ -194,3 +194,17 @@ def test_a_cell_without_limits_is_never_a_go(tmp_path):
     with sqlite3.connect(db) as conn:
         assert conn.execute("SELECT verdict FROM plans").fetchall() == [("no-go",)]
         assert conn.execute("SELECT count(*) FROM executions").fetchone()[0] == 0
+
+
+def test_an_unreachable_controller_is_a_lost_link_exit_3(tmp_path):
+    import socket
+
+    with socket.socket() as s:  # a free port nobody listens on
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    folder = tmp_path / "tracker"
+    folder.mkdir()
+    r = run("align", CELL, "--nominal", NOM, "--target-posture", "0,0,0,0,0,0", "--db", tmp_path / "w.db", "--tracker", folder,
+            "--controller", f"opc.tcp://127.0.0.1:{port}", "--yes")
+    assert r.returncode == 3 and "link lost" in r.stderr and "Traceback" not in r.stderr
+    assert not (tmp_path / "w.db").exists()

@@ -151,6 +151,7 @@ def align_cmd(
     controller: str = typer.Option("sim", "--controller", help="'sim' (the virtual cell, in process) or an OPC UA endpoint opc.tcp://host:port."),
     user: Optional[str] = typer.Option(None, "--user", help="OPC UA user name."),
     password_env: str = typer.Option("WINGALIGN_PASSWORD", "--password-env", help="Environment variable holding the OPC UA password."),
+    security: Optional[Path] = typer.Option(None, "--security", help="Folder of 'wingalign controller --make-certificates' (Basic256Sha256 Sign & Encrypt)."),
     sim_start_posture: Optional[str] = typer.Option(None, "--sim-start-posture", help="The virtual wing's true start posture, six values in the units of --target-posture. Default: the cell's move start."),
     sim_seed: int = typer.Option(0, "--sim-seed", help="Seed of the virtual cell's calibration errors and tracker noise."),
     sim_errors: str = typer.Option("0.2 mm, 0.002 deg", "--sim-errors", help="Calibration sigmas of the virtual cell: 'POSITION, ANGLE', or 0."),
@@ -186,7 +187,7 @@ def align_cmd(
     if resume is not None:
         with open_records(db) as rec:
             code = _resume(rec, resume, approve=approve, operator=operator, sim_fault=sim_fault, user=user, password=password,
-                           tracker_timeout=tracker_timeout)
+                           tracker_timeout=tracker_timeout, security=security)
         raise typer.Exit(code)
     if nominal is None:
         raise InputError("--nominal NOMINAL.csv is required (the wing's points in {M}), unless --resume")
@@ -194,7 +195,7 @@ def align_cmd(
     setup, sim = _new_setup(cell, nominal, target_posture, tolerance, confidence, max_iterations, duration, rate, path,
                             distribution, unit, lock, reject, max_reject, k, allow_missing, controller, sim_start_posture, sim_seed,
                             sim_errors, sim_noise, sim_fault, sim_speed)
-    link, vc = _connect(setup, controller, tracker, sim, user, password)
+    link, vc = _connect(setup, controller, tracker, sim, user, password, security)
     tracker = tracker if tracker == "sim" else str(Path(tracker).resolve())  # recorded so: --resume from anywhere
     source = _source(tracker, vc, unit, tracker_timeout)
     with open_records(db) as rec:
@@ -229,12 +230,17 @@ def _new_setup(cell_arg, nominal, target_posture, tolerance, confidence, max_ite
     return setup, sim
 
 
-def _connect(setup, controller, tracker, sim, user, password):
+def _connect(setup, controller, tracker, sim, user, password, security=None):
+    from wingalign.execute.link import LinkLost
     from wingalign.session.connect import make_link
 
     if tracker == "sim" and controller != "sim":
         raise InputError("--tracker sim measures the virtual cell: it needs --controller sim (give the folder a real tracker writes into)")
-    return make_link(controller, setup.cell, sim, user=user, password=password)
+    try:
+        return make_link(controller, setup.cell, sim, user=user, password=password, security=security)
+    except LinkLost as exc:
+        err_console.print(f"[bold red]link lost:[/] {escape(str(exc))}", highlight=False, soft_wrap=True)
+        raise typer.Exit(3) from None
 
 
 def _source(tracker, vc, unit, timeout):
@@ -259,7 +265,8 @@ def _new(rec, setup, sim, link, source, tracker, tracker_timeout, controller, us
     return _run(setup, source, link, recorder, ask, who, controller, {})
 
 
-def _resume(rec, sid, *, approve, operator, sim_fault, user, password, tracker_timeout) -> int:
+def _resume(rec, sid, *, approve, operator, sim_fault, user, password, tracker_timeout, security=None) -> int:
+    from wingalign.execute.link import LinkLost
     from wingalign.session.connect import SimSettings, make_link
     from wingalign.session.query import get_session
     from wingalign.session.recorder import DatabaseRecorder
@@ -292,7 +299,13 @@ def _resume(rec, sid, *, approve, operator, sim_fault, user, password, tracker_t
     from wingalign.session.connect import make_virtual_cell
 
     vc = make_virtual_cell(setup.cell, sim, last_joint=point["last_joint"]) if sim is not None else None
-    link, vc = make_link(controller, setup.cell, sim, virtual_cell=vc, user=user or settings.get("user"), password=password)
+    try:
+        link, vc = make_link(controller, setup.cell, sim, virtual_cell=vc, user=user or settings.get("user"), password=password,
+                             security=security)
+    except LinkLost as exc:
+        recorder.end_session("stopped", f"link lost: {exc}", 3)
+        err_console.print(f"[bold red]link lost:[/] {escape(str(exc))}", highlight=False, soft_wrap=True)
+        return 3
     source = _source(tracker, vc, settings.get("unit", "mm"), tracker_timeout)
     console.print(f"resuming session {sid} at iteration {point['first_number']} ({point['moves_done']} moves made); measuring first",
                   highlight=False)

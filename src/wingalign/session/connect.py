@@ -69,19 +69,19 @@ def make_virtual_cell(cell, sim: SimSettings, *, last_joint: dict | None = None)
     return VirtualCell(cell, seed=int(sim.seed), errors=errors, start_posture=start, faults=tuple(sim.faults), tracker=spec)
 
 
-def make_link(controller: str, cell, sim: SimSettings | None = None, *, virtual_cell=None, user=None, password=None):
-    """(link, virtual cell or None) for ``controller`` ("sim" or an opc.tcp:// endpoint)."""
+def make_link(controller: str, cell, sim: SimSettings | None = None, *, virtual_cell=None, user=None, password=None, security=None):
+    """(link, virtual cell or None) for ``controller`` ("sim" or an opc.tcp:// endpoint;
+    user, password, security: of :class:`wingalign.execute.OpcUaLink`, which raises
+    LinkLost when the controller cannot be reached)."""
     if controller == "sim":
         from wingalign.execute.link import SimLink
 
         vc = virtual_cell if virtual_cell is not None else make_virtual_cell(cell, sim or SimSettings())
         return SimLink(vc, speed=(sim or SimSettings()).speed), vc
     if controller.startswith("opc.tcp://"):
-        try:
-            from wingalign.execute import OpcUaLink
-        except (ImportError, AttributeError) as exc:  # pragma: no cover - the OPC UA link is issue 10's
-            raise InputError(f"--controller {controller}: the OPC UA link is not available ({exc})") from None
-        return OpcUaLink(controller, user=user, password=password), None
+        from wingalign.execute.opcua_link import OpcUaLink
+
+        return OpcUaLink(controller, user=user, password=password, security=security, cell=cell), None
     raise InputError(f"--controller {controller!r}: give 'sim' (the virtual cell) or an endpoint opc.tcp://host:port")
 
 
