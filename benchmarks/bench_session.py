@@ -51,8 +51,8 @@ def row(label, med, mn, anchor, target=None):
     print(f"  {label:<52s} min {mn * 1e3:9.2f} ms  median {med * 1e3:9.2f} ms  = {mn / anchor:6.3f} x anchor{t}")
 
 
-def one_iteration_records(recorder, setup, reading, fit, dev, planned, record):
-    it = recorder.begin_iteration(0, {"P1.x": 0.0})
+def one_iteration_records(recorder, number, reading, fit, dev, planned, record):
+    it = recorder.begin_iteration(number, {"P1.x": 0.0})
     mid = recorder.measurement(it, reading)
     fid = recorder.fit(it, mid, fit, dev)
     pid = recorder.plan(it, fid, planned)
@@ -96,13 +96,13 @@ def main() -> None:
         n = [0]
 
         def db_iteration():
-            one_iteration_records(db, setup, reading, fit, dev, planned, record)
+            one_iteration_records(db, n[0], reading, fit, dev, planned, record)
             n[0] += 1
 
         mem = MemoryRecorder()
         mem.begin_session({})
         db_med, db_min = timeit(db_iteration, 10)
-        mem_med, mem_min = timeit(lambda: one_iteration_records(mem, setup, reading, fit, dev, planned, record), 10)
+        mem_med, mem_min = timeit(lambda: one_iteration_records(mem, 0, reading, fit, dev, planned, record), 10)
         row("SQLite (WAL, fsync per step)", db_med, db_min, anchor_min)
         row("in memory", mem_med, mem_min, anchor_min)
         print(f"  database overhead per iteration: {(db_min - mem_min) * 1e3:.1f} ms = "
