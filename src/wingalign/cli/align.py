@@ -17,7 +17,7 @@ from rich.markup import escape
 from rich.table import Table
 
 from wingalign.cli.common import CellArg, app, console, err_console, handles_input_errors, load_cell_arg
-from wingalign.cli.measure import _K, _LOCK, _MAXREJ, _MISSING, _REJECT, _UNIT, _value, parse_lock, parse_posture
+from wingalign.cli.runs import parse_lock, parse_posture, parse_value as _value
 from wingalign.model.errors import InputError
 
 __all__ = ["align_cmd", "parse_tolerance", "parse_errors", "parse_noise"]
@@ -64,6 +64,14 @@ def parse_noise(text: str, unit: str) -> tuple:
     if a < 0 or b < 0:
         raise InputError(f"--sim-noise {text!r}: must be >= 0")
     return (a, b)
+
+
+_UNIT = typer.Option("mm", "--unit", help="Length unit of the point files and of plain numbers on the command line.")
+_LOCK = typer.Option(None, "--lock", help="Locked DOF of the fit, as 'wingalign measure --lock'.")
+_REJECT = typer.Option(False, "--reject", help="Drop the worst point scoring above k sigma and refit.")
+_MAXREJ = typer.Option(1, "--max-reject", min=0, help="With --reject: at most this many points are dropped.")
+_K = typer.Option(3.0, "--k", help="Outlier threshold, in sigmas.")
+_MISSING = typer.Option(False, "--allow-missing", help="Fit the common points when some names are in one file only.")
 
 
 class _Display:

@@ -15,7 +15,7 @@ from typing import Optional, Tuple
 import typer
 from rich.markup import escape
 
-from wingalign.cli.runs import parse_posture, parse_value as _value  # noqa: F401 (parse_posture: part of this module's API)
+from wingalign.cli.runs import parse_lock, parse_posture, parse_value as _value  # noqa: F401 (parse_lock, parse_posture: part of this module's API)
 from wingalign.cli.common import CellArg, DistributionOpt, DurationOpt, RateOpt, app, console, err_console, handles_input_errors, load_cell_arg
 from wingalign.model.errors import InputError
 
@@ -31,7 +31,7 @@ def __getattr__(name: str):
         return getattr(measurement, name)
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
-_LENGTH_DOF = ("x", "y", "z")
+
 
 
 # ---------------------------------------------------------------------------
@@ -39,26 +39,6 @@ _LENGTH_DOF = ("x", "y", "z")
 # ---------------------------------------------------------------------------
 
 
-def parse_lock(text: Optional[str], unit: str = "mm") -> dict:
-    """``"z,theta"`` or ``"z=0.5,theta=-0.022"`` -> {dof: SI value} (unlisted value: 0)."""
-    from wingalign.metrology.fit import DOF
-
-    if not text:
-        return {}
-    out = {}
-    for item in text.split(","):
-        item = item.strip()
-        if not item:
-            continue
-        name, _, val = item.partition("=")
-        name = name.strip().lower()
-        if name not in DOF:
-            raise InputError(f"--lock {item!r}: unknown degree of freedom {name!r} (choose from {', '.join(DOF)})")
-        if name in out:
-            raise InputError(f"--lock: {name!r} given twice")
-        kind = "length" if name in _LENGTH_DOF else "angle"
-        out[name] = _value(val, kind, unit, f"--lock {name}") if val.strip() else 0.0
-    return out
 
 
 # ---------------------------------------------------------------------------

@@ -13,7 +13,7 @@ from rich.markup import escape
 from wingalign.cli.common import console, fail
 from wingalign.model.errors import InputError
 
-__all__ = ["move_changes", "check_distribution", "apply_move_options", "run_and_write", "print_peaks", "report_files", "REPORT_STEPS",
+__all__ = ["parse_lock", "move_changes", "check_distribution", "apply_move_options", "run_and_write", "print_peaks", "report_files", "REPORT_STEPS",
            "parse_value", "parse_posture", "read_password"]
 
 REPORT_STEPS = 6  # the progress callbacks of wingalign.report.page.write_report
@@ -173,3 +173,25 @@ def read_password(user: str) -> str:
             fail(f"--user {user}: no password (set WINGALIGN_PASSWORD or run on a terminal to be asked)")
         pw = typer.prompt(f"password of {user}", hide_input=True)
     return pw
+
+
+def parse_lock(text: "str | None", unit: str = "mm") -> dict:
+    """``"z,theta"`` or ``"z=0.5,theta=-0.022"`` -> {dof: SI value} (unlisted value: 0)."""
+    from wingalign.metrology.fit import DOF
+
+    if not text:
+        return {}
+    out = {}
+    for item in text.split(","):
+        item = item.strip()
+        if not item:
+            continue
+        name, _, val = item.partition("=")
+        name = name.strip().lower()
+        if name not in DOF:
+            raise InputError(f"--lock {item!r}: unknown degree of freedom {name!r} (choose from {', '.join(DOF)})")
+        if name in out:
+            raise InputError(f"--lock: {name!r} given twice")
+        kind = "length" if name in ("x", "y", "z") else "angle"
+        out[name] = parse_value(val, kind, unit, f"--lock {name}") if val.strip() else 0.0
+    return out
