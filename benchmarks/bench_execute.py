@@ -150,14 +150,22 @@ def real_time(cell, prog, a0, seconds):
 
 
 def calibration(cell, prog, seeds):
-    from wingalign.servo.supervisor import cup_margins
+    from wingalign.servo import kernel as K
+    from wingalign.servo.supervisor import cup_margins, internal_force_limit
 
     e = CalibrationErrors(0.2e-3, np.deg2rad(0.002))
     c = cell.contact
     rows = []
     for seed in range(seeds):
         vc = VirtualCell(cell, errors=e, seed=seed)
-        st = vc.start_move(prog.start_at(vc.encoders().ravel()))
+        p = prog.start_at(vc.encoders().ravel())
+        inp = vc.prepare_move(p)
+        # the supervisor off, so that the forces of the whole move are seen (with it, the
+        # moves past the derived internal-force limit or a cup margin are stopped)
+        for slot in (K.SUP_MAX_FOLLOWING_ERROR, K.SUP_MAX_INTERNAL_FORCE, K.SUP_VACUUM_DELAY):
+            inp.supervisor[slot] = np.inf
+        inp.supervisor[K.SUP_CUP_MARGIN] = 0.0
+        st = vc.start_move(p, prepared=inp)
         st.run_to_end()
         v = st.run_view()
         F = v.contact_force_wing
@@ -171,7 +179,8 @@ def calibration(cell, prog, seeds):
     print(f"  peak internal force: median {np.median(a[:, 0]):.0f} N, worst {a[:, 0].max():.0f} N")
     print(f"  least slip margin: median {np.median(a[:, 1]):.0f} N, worst {a[:, 1].min():.0f} N; tangential / slip capacity: median {np.median(a[:, 2]):.2f}, worst {a[:, 2].max():.2f}")
     print(f"  least hold margin {a[:, 3].min():.0f} N, least press margin {a[:, 4].min():.0f} N; seeds over 0.9 of the slip capacity: {[k for k in range(seeds) if a[k, 2] > 0.9]}")
-    print(f"  supervisor stops: {[(k, r[6]) for k, r in enumerate(rows) if r[6]]}")
+    lim = internal_force_limit(cell)
+    print(f"  the supervisor's derived internal-force limit {lim:.0f} N would stop seeds {[k for k in range(seeds) if a[k, 0] > lim]}")
 
 
 def main() -> None:
