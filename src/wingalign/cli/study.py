@@ -1,0 +1,102 @@
+"""``wingalign study``: Monte Carlo of the whole alignment session on virtual cells, on
+Dask (:mod:`wingalign.study`)."""
+from __future__ import annotations
+
+import json
+import time
+from pathlib import Path
+from typing import List, Optional
+
+import typer
+from rich.markup import escape
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+
+from wingalign.cli.common import CellArg, app, console, handles_input_errors, load_cell_arg
+from wingalign.model.errors import InputError
+
+__all__ = ["study_cmd"]
+
+
+def _progress_bar():
+    return Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(), TimeRemainingColumn(),
+                    console=console, transient=False, disable=not console.is_terminal)
+
+
+def _scheduler(text: str) -> str:
+    if text in ("local", "serial") or text.startswith("tcp://"):
+        return text
+    raise InputError(f"--scheduler {text!r}: use local, serial or a scheduler address tcp://HOST:PORT")
+
+
+@app.command("study")
+@handles_input_errors
+def study_cmd(
+    cell: Optional[Path] = CellArg,
+    runs: int = typer.Option(100, "--runs", "-n", help="Runs per study (per grid point with --sweep)."),
+    out: Path = typer.Option(Path("out/study"), "--out", "-o", help="Results folder (written atomically)."),
+    seed: int = typer.Option(0, "--seed", help="Study seed: run i draws from SeedSequence(seed).spawn(...)[i]."),
+    study: Optional[Path] = typer.Option(None, "--study", help="Study file (TOML) of the distributions; default: the built-in defaults (docs/study.md)."),
+    scheduler: str = typer.Option("local", "--scheduler", help="local (a Dask LocalCluster of this machine's cores), serial (this process) or tcp://HOST:8786."),
+    workers: Optional[int] = typer.Option(None, "--workers", help="--scheduler local: worker processes (default: the cores)."),
+    batch: Optional[int] = typer.Option(None, "--batch", help="Runs per Dask task (default: >= 4 tasks per worker, at most 25 runs)."),
+    sweep: Optional[List[str]] = typer.Option(None, "--sweep", help="KEY=V1,V2,...: a cell or study parameter over a grid (at most two --sweep)."),
+    only: Optional[int] = typer.Option(None, "--only", help="Redo run INDEX alone (prints its row as JSON, writes nothing)."),
+    figures: bool = typer.Option(True, help="Write the figures."),
+):
+    """Monte Carlo of the whole alignment session: how often tolerance is reached in 1, 2, 3 moves, how close the cups come to slipping."""
+    from wingalign.study import runner
+    from wingalign.study.output import grid, write_study, write_sweep
+    from wingalign.study.spec import load_spec, parse_sweep, with_value
+
+    c = load_cell_arg(cell)
+    spec = load_spec(study)
+    sched = _scheduler(scheduler)
+    if runs < 1:
+        raise InputError(f"--runs {runs}: must be at least 1")
+    if batch is not None and batch < 1:
+        raise InputError(f"--batch {batch}: must be at least 1")
+    if workers is not None and workers < 1:
+        raise InputError(f"--workers {workers}: must be at least 1")
+    if only is not None:
+        if only < 0:
+            raise InputError(f"--only {only}: a run index is >= 0")
+        t = runner.run_study(c, spec, seed, [only], scheduler="serial")
+        typer.echo(json.dumps({k: v[0] for k, v in t.items()}, indent=1, default=float))
+        return
+    sweeps = [parse_sweep(s) for s in (sweep or [])]
+    if len(sweeps) > 2:
+        raise InputError(f"--sweep given {len(sweeps)} times: at most two parameters")
+    if len(sweeps) == 2 and sweeps[0][0] == sweeps[1][0]:
+        raise InputError(f"--sweep {sweeps[0][0]} given twice")
+    points = grid(sweeps) if sweeps else [{}]
+    specs = []
+    for values in points:
+        s = spec
+        for k, v in values.items():
+            s = with_value(s, k, v)
+        specs.append(s)
+    meta = {"cell": c.name, "cell_file": c.source, "cell_sha256": c.sha256, "seed": seed, "scheduler": sched, "runs_per_point": runs}
+    results = []
+    t0 = time.perf_counter()
+    with _progress_bar() as bar:
+        for values, s in zip(points, specs):
+            label = ", ".join(f"{k}={v:g}" for k, v in values.items()) or "runs"
+            task = bar.add_task(escape(label), total=runs)
+            table = runner.run_study(c, s, seed, range(runs), scheduler=sched, workers=workers, batch=batch,
+                                     progress=lambda done, total, task=task: bar.update(task, completed=done))
+            results.append((values, table, s))
+    wall = time.perf_counter() - t0
+    meta.update(wall_s=wall, seconds_per_run=wall / (runs * len(points)))
+    if sweeps:
+        d = write_sweep(out, results, meta, figures=figures)
+        for pt in d["points"]:
+            p1 = pt["summary"]["tolerance_probability"][0]["probability"]
+            console.print(f"{escape(str(pt['values']))}: P(in tolerance after 1 move) = {p1:.3f}", highlight=False)
+    else:
+        s = write_study(out, results[0][1], results[0][2], meta, figures=figures)
+        for p in s["tolerance_probability"]:
+            console.print(f"P(in tolerance after {p['iterations']} move(s)) = {p['probability']:.3f} "
+                          f"[{p['ci_low']:.3f}, {p['ci_high']:.3f}]", highlight=False)
+        if s["errors"]:
+            console.print(f"[yellow]{s['errors']} run(s) raised an error[/] (see study.parquet, column error)")
+    console.print(f"{runs * len(points)} runs in {wall:.1f} s ({wall / (runs * len(points)):.3f} s per run); wrote {escape(str(out))}", highlight=False)
