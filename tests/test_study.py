@@ -154,3 +154,8 @@ def test_cli_study_and_sweep(tmp_path):
     assert (out / "point-001" / "histograms.png").exists() and (out / "sweep.png").exists()
     r = CliRunner().invoke(app, ["study", "--runs", "2", "--out", str(tmp_path / "bad"), "--sweep", "nothing=1"])
     assert r.exit_code == 2 and not (tmp_path / "bad").exists()
+    # one run redone alone prints the row of the study
+    r = CliRunner().invoke(app, ["study", str(PAPER_CELL), "--study", str(st), "--seed", "4", "--only", "2", "--scheduler", "serial"])
+    assert r.exit_code == 0, r.output
+    row = json.loads(r.output)
+    assert row["index"] == 2 and row["cell_seed"] == t["cell_seed"][2]  # the draws do not depend on the grid

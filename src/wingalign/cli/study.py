@@ -61,7 +61,9 @@ def study_cmd(
         if only < 0:
             raise InputError(f"--only {only}: a run index is >= 0")
         t = runner.run_study(c, spec, seed, [only], scheduler="serial")
-        typer.echo(json.dumps({k: v[0] for k, v in t.items()}, indent=1, default=float))
+        from wingalign.io.jsonplain import to_plain
+
+        typer.echo(json.dumps(to_plain({k: v[0] for k, v in t.items()}), indent=1, allow_nan=False))
         return
     sweeps = [parse_sweep(s) for s in (sweep or [])]
     if len(sweeps) > 2:
