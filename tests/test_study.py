@@ -15,7 +15,7 @@ import os
 
 import numpy as np
 import pytest
-from paths import PAPER_CELL
+from paths import REPO
 from typer.testing import CliRunner
 
 from wingalign.cli import app
@@ -28,9 +28,13 @@ from wingalign.study.spec import StudySpec
 FAST = dict(duration=4.0)
 
 
+#: the paper's cell with its limits: a session sends no move that nothing checked
+LIMITS_CELL = REPO / "cells" / "paper-2009-limits.toml"
+
+
 @pytest.fixture(scope="module")
 def paper():
-    return load_cell(PAPER_CELL)
+    return load_cell(LIMITS_CELL)
 
 
 def _same(a: dict, b: dict):
@@ -140,7 +144,7 @@ def test_cli_study_and_sweep(tmp_path):
     out = tmp_path / "s"
     st = tmp_path / "study.toml"
     st.write_text('[study]\nmax_iterations = 2\n[calibration]\nposition = "0.2 mm"\n')
-    r = CliRunner().invoke(app, ["study", str(PAPER_CELL), "--runs", "3", "--out", str(out), "--study", str(st), "--scheduler", "serial",
+    r = CliRunner().invoke(app, ["study", str(LIMITS_CELL), "--runs", "3", "--out", str(out), "--study", str(st), "--scheduler", "serial",
                                  "--seed", "4", "--sweep", "move.duration=3,5"])
     assert r.exit_code == 0, r.output
     d = json.loads((out / "sweep.json").read_text())
@@ -155,7 +159,7 @@ def test_cli_study_and_sweep(tmp_path):
     r = CliRunner().invoke(app, ["study", "--runs", "2", "--out", str(tmp_path / "bad"), "--sweep", "nothing=1"])
     assert r.exit_code == 2 and not (tmp_path / "bad").exists()
     # one run redone alone prints the row of the study
-    r = CliRunner().invoke(app, ["study", str(PAPER_CELL), "--study", str(st), "--seed", "4", "--only", "2", "--scheduler", "serial"])
+    r = CliRunner().invoke(app, ["study", str(LIMITS_CELL), "--study", str(st), "--seed", "4", "--only", "2", "--scheduler", "serial"])
     assert r.exit_code == 0, r.output
     row = json.loads(r.output)
     assert row["index"] == 2 and row["cell_seed"] == t["cell_seed"][2]  # the draws do not depend on the grid
