@@ -2,8 +2,17 @@ PY ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
+# the runtime environment of `make run`: the tested versions of the lock file, no test or engine extras
+RUN_VENV := .venv-run
+RUN_STAMP := $(RUN_VENV)/.installed
+# the floors: pyproject's lower bounds pinned (constraints-floor.txt), the suite run on them
+FLOOR_VENV := .venv-floor
+FLOOR_STAMP := $(FLOOR_VENV)/.installed
+# the engine cross-checks need the optional engines extra, tested at the lock's versions only
+FLOOR_IGNORE := --ignore=tests/test_engine_pinocchio.py --ignore=tests/test_servo_mujoco.py
+PYTEST_WORKERS ?= 2
 
-.PHONY: venv run test bench clean browser
+.PHONY: venv run warm test test-floor lock bench clean browser
 
 # Debian's chromium for the report's browser tests (tests/test_report.py); skipped when present
 CHROMIUM := /usr/bin/chromium
@@ -16,8 +25,31 @@ $(STAMP): pyproject.toml
 
 venv: $(STAMP)
 
-run: $(STAMP)
-	$(BIN)/wingalign simulate --out out/paper-2009 --report
+$(RUN_STAMP): pyproject.toml requirements-lock.txt
+	$(PY) -m venv $(RUN_VENV)
+	$(RUN_VENV)/bin/python -m pip install --quiet --upgrade pip
+	$(RUN_VENV)/bin/python -m pip install --quiet -r requirements-lock.txt
+	$(RUN_VENV)/bin/python -m pip install --quiet --no-deps .
+	$(MAKE) --no-print-directory warm
+	touch $(RUN_STAMP)
+
+# numba compiles the kernels on first use (docs/setup.md gives the cost); warm the cache once
+warm:
+	@echo "warming numba's compiled cache (a one-time cost, see docs/setup.md)"
+	@start=$$(date +%s); \
+	$(RUN_VENV)/bin/wingalign warm && \
+	echo "compiled cache warm after $$(( $$(date +%s) - start )) s"
+
+run: $(RUN_STAMP)
+	$(RUN_VENV)/bin/wingalign simulate cells/paper-2009-limits.toml --out out/paper-2009 --report --force
+
+# regenerate the lock file from a fresh runtime install of the newest versions (then run `make test`)
+lock:
+	rm -rf .venv-lock && $(PY) -m venv .venv-lock
+	.venv-lock/bin/python -m pip install --quiet --upgrade pip
+	.venv-lock/bin/python -m pip install --quiet .
+	.venv-lock/bin/python -m pip freeze --exclude wingalign > requirements-lock.txt
+	rm -rf .venv-lock
 
 browser:
 	@if [ -x $(CHROMIUM) ]; then :; \
@@ -32,10 +64,19 @@ browser:
 	fi
 
 test: $(STAMP) browser
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest -n $(PYTEST_WORKERS)
+
+$(FLOOR_STAMP): pyproject.toml constraints-floor.txt
+	$(PY) -m venv $(FLOOR_VENV)
+	$(FLOOR_VENV)/bin/python -m pip install --quiet --upgrade pip
+	$(FLOOR_VENV)/bin/python -m pip install --quiet -e '.[test]' -c constraints-floor.txt
+	touch $(FLOOR_STAMP)
+
+test-floor: $(FLOOR_STAMP) browser
+	$(FLOOR_VENV)/bin/python -m pytest -n $(PYTEST_WORKERS) $(FLOOR_IGNORE)
 
 bench: $(STAMP)
 	@set -e; for f in benchmarks/bench_*.py; do echo "== $$f"; $(BIN)/python $$f; done
 
 clean:
-	rm -rf $(VENV) out
+	rm -rf $(VENV) $(RUN_VENV) $(FLOOR_VENV) out

@@ -55,7 +55,7 @@ CASES = [
     ("missing-duration", lambda d: _pop(d, ("move", "duration")), "move.duration: missing key", None),
     ("two-positioners", lambda d: d["positioner"].pop(), "positioner = ['P1', 'P2']", "at least 3 positioners, got 2"),
     ("no-positioner", lambda d: d.update(positioner=[]), "positioner = []", "at least 3 positioners, got 0"),
-    ("duplicate-name", _mut(("positioner", 2, "name"), "P1"), "positioner[2] (P1).name = 'P1'", "duplicate name"),
+    ("duplicate-name", _mut(("positioner", 2, "name"), "P1"), "positioner[2] (P1).name = 'P1'", "the same name as positioner[0] (P1) ignoring case"),
     ("zero-wing-mass", _mut(("wing", "mass"), "0 kg"), "wing.mass = '0 kg'", "positive"),
     ("negative-wing-mass", _mut(("wing", "mass"), -500), "wing.mass = -500", "positive"),
     ("negative-slide-mass", _mut(("positioner", 1, "masses", 2), "-35 kg"), "positioner[1] (P2).masses[2] = '-35 kg'", "positive"),
@@ -242,9 +242,10 @@ def test_collinear_attachments_are_rejected(p0, direction, t0, gaps, com):
     P = [positioner(f"P{i + 1}", p) for i, p in enumerate(pts)]
     with pytest.raises(CellError, match=r"^line\.toml: positioner\[\*\]\.attach = .* mm: the attachment points are collinear"):
         parse_cell(cell_dict(P, com_mm=com), source="line.toml")
-    # the same points with one moved 50 mm off the line hold a wing
+    # the same points with one moved off the line by 5 % of its length hold a wing (nearly collinear ones are refused:
+    # tests/test_refusals.py)
     n = np.cross(u, [1.0, 0.0, 0.0]) if abs(u[0]) < 0.9 * np.linalg.norm(u) else np.cross(u, [0.0, 1.0, 0.0])
-    P[0] = positioner("P1", pts[0] + 50.0 * n / np.linalg.norm(n))
+    P[0] = positioner("P1", pts[0] + 0.05 * (t[-1] - t[0]) * n / np.linalg.norm(n))
     assert parse_cell(cell_dict(P, com_mm=com)).n == len(pts)
 
 

@@ -80,7 +80,7 @@ def hand_cell(tmp_path, **limits):
     """Pure translation of 100 mm along x in 2 s; attachments centred on the centre of mass."""
     attach = ((1000.0, 0.0, 0.0), (-500.0, 866.0254, 0.0), (-500.0, -866.0254, 0.0))
     P = [positioner(f"P{i + 1}", r, **limits) for i, r in enumerate(attach)]
-    return write_cell(tmp_path, cell_dict(P, start=(0, 0, 0, 0, 0, 0), target=(100, 0, 0, 0, 0, 0), duration=2.0, rate=7.5))
+    return write_cell(tmp_path, cell_dict(P, start=(0, 0, 0, 0, 0, 0), target=(100, 0, 0, 0, 0, 0), duration=2.0, rate=20.0))
 
 
 def fastest(path, *extra):
@@ -149,7 +149,10 @@ def test_fastest_when_no_duration_helps():
 def test_simulate_optimal_writes_the_qp_forces(tmp_path):
     out = tmp_path / "opt"
     r = invoke("simulate", TIGHT, "--distribution", "optimal", "--out", out, "--rate", "10", "--no-figures")
-    assert r.exit_code == 0, r.output
+    # simulate checks too (one verdict): this move breaks the accel and motor-speed limits, whatever the forces
+    assert r.exit_code == 1, r.output
+    v = json.loads((out / "summary.json").read_text())["verdict"]
+    assert v["label"] == "NO-GO" and {f["data"]["quantity"] for f in v["findings"] if not f["ok"]} == {"accel", "motor_speed"}
     header = (out / "trajectory.csv").read_text().splitlines()[0].split(",")
     data = np.loadtxt(out / "trajectory.csv", delimiter=",", skiprows=1)
     internal = data[:, header.index("internal")]

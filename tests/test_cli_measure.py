@@ -26,10 +26,12 @@ def run(*args):
     return runner.invoke(app, [str(a) for a in args])
 
 
-def measure_json(*args):
+def measure_json(*args, code=0):
     r = run("measure", *args, "--json")
-    assert r.exit_code == 0, r.output
-    return json.loads(r.stdout)
+    assert r.exit_code == code, r.output
+    d = json.loads(r.stdout)
+    assert d["verdict"]["exit_code"] == code
+    return d
 
 
 def test_examples_are_reproducible(tmp_path):
@@ -73,8 +75,9 @@ def test_measure_table_output():
 
 def test_outlier_warning_and_rejection():
     r = run("measure", EX / "wing-nominal.csv", EX / "wing-measured-outlier.csv", "--json")
-    assert r.exit_code == 0
+    assert r.exit_code == 1  # an outlier that is not rejected: NO-GO
     d = json.loads(r.stdout)
+    assert d["verdict"]["label"] == "NO-GO" and any("'ERS5' is a" in r and "--reject" in r for r in d["verdict"]["reasons"])
     assert "ERS5" in d["flagged"] and d["rejected"] == []
     assert max(d["normalized"], key=lambda n: d["normalized"][n] or 0) == "ERS5"
     assert "ERS5" in r.stderr and "warning" in r.stderr
@@ -110,7 +113,9 @@ def test_locks_on_the_command_line():
     assert d["locked"] == {"z": -0.035, "theta": -0.022}
     C = np.array(d["covariance"])
     assert C[2, 2] == 0.0
-    d = measure_json(EX / "wing-nominal.csv", EX / "wing-measured.csv", "--lock", "rz=1.5 mrad")
+    # rz locked 1.5 mrad away from the wing's: points metres from the axis move by mm, every one an outlier: NO-GO
+    d = measure_json(EX / "wing-nominal.csv", EX / "wing-measured.csv", "--lock", "rz=1.5 mrad", code=1)
+    assert set(d["flagged"]) == {f"ERS{i}" for i in range(1, 9)}
     assert d["locked"]["rz"] == pytest.approx(1.5e-3)
 
 

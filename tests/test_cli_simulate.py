@@ -44,7 +44,7 @@ def png_size(path):
 
 
 def _simulate(args):
-    res = runner.invoke(app, ["simulate", *map(str, args)])
+    res = runner.invoke(app, ["simulate", "--allow-unchecked", *map(str, args)])  # these cells set no limits
     assert res.exit_code == 0, (res.output, res.stderr, res.exception)
     return res
 
@@ -174,15 +174,11 @@ def test_failure_while_writing_leaves_no_folder(tmp_path, monkeypatch, tiny_run)
 
 def test_failure_while_writing_leaves_an_old_folder_untouched(tmp_path, monkeypatch, tiny_run):
     out = tmp_path / "res"
-    out.mkdir()
-    (out / "trajectory.csv").write_text("old results\n")
-    (out / "notes.txt").write_text("mine\n")
-    (out / "sub").mkdir()
-    (out / "sub" / "x.bin").write_bytes(b"\x00\x01")
+    results.write_run(tiny_run, out)  # an earlier run, with its manifest
     before = _tree(out)
     monkeypatch.setattr(plots, "displacement_figure", _broken_figure)
     with pytest.raises(RuntimeError):
-        results.write_run(tiny_run, out)
+        results.write_run(tiny_run, out, force=True)
     assert _tree(out) == before
     assert _leftovers(tmp_path, "res") == []
 
@@ -196,22 +192,40 @@ def test_interrupt_inside_the_atomic_folder(tmp_path):
     assert not out.exists() and _leftovers(tmp_path, "res") == []
 
 
-def test_success_replaces_results_and_keeps_other_files(tmp_path, tiny_run):
+def test_one_run_per_folder_refused_or_replaced_whole(tmp_path, tiny_run):
+    from wingalign.model.errors import InputError
+
+    out = tmp_path / "res"
+    results.write_run(tiny_run, out, figures=False)
+    (out / "report.html").write_text("an old report saying FEASIBLE\n")  # e.g. written by an earlier run
+    with pytest.raises(InputError, match="holds the results of another run.*--force"):
+        results.write_run(tiny_run, out, figures=False)
+    results.write_run(tiny_run, out, figures=False, force=True)
+    assert not (out / "report.html").exists()  # replaced together: no old file beside the new ones
+    man = json.loads((out / "manifest.json").read_text())
+    assert {f["path"] for f in man["files"]} == {"trajectory.csv", "summary.json"}
+    assert _leftovers(tmp_path, "res") == []
+
+
+def test_a_folder_that_is_not_a_results_folder_is_never_replaced(tmp_path, tiny_run):
+    from wingalign.model.errors import InputError
+
     out = tmp_path / "res"
     out.mkdir()
-    (out / "trajectory.csv").write_text("old results\n")
     (out / "notes.txt").write_text("mine\n")
-    results.write_run(tiny_run, out, figures=False)
-    assert (out / "notes.txt").read_text() == "mine\n"
-    assert (out / "trajectory.csv").read_text().startswith("t,px,py,pz,phi,theta,psi,")
-    assert _leftovers(tmp_path, "res") == []
+    for force in (False, True):
+        with pytest.raises(InputError, match="not a wingalign results folder"):
+            results.write_run(tiny_run, out, figures=False, force=force)
+    assert (out / "notes.txt").read_text() == "mine\n" and sorted(p.name for p in out.iterdir()) == ["notes.txt"]
 
 
 def test_command_line_failure_while_writing_leaves_no_folder(tmp_path, monkeypatch):
     monkeypatch.setattr(plots, "displacement_figure", _broken_figure)
     out = tmp_path / "res"
-    res = runner.invoke(app, ["simulate", "--out", str(out), "--rate", "5"])
-    assert res.exit_code != 0 and isinstance(res.exception, RuntimeError)
+    res = runner.invoke(app, ["simulate", "--out", str(out), "--rate", "5", "--allow-unchecked"])
+    # an unexpected exception is an internal error: one line, the details in a file, exit 70
+    assert res.exit_code == 70 and "internal error (RuntimeError: disk full while drawing); details in" in res.stderr
+    assert "Traceback" not in res.stderr
     assert not out.exists() and _leftovers(tmp_path, "res") == []
 
 

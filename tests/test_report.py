@@ -339,10 +339,10 @@ def test_bad_servo_csv_names_file_line_and_column(tmp_path, paper_run):
 
 def test_cli_report_writes_everything_in_one_folder(tmp_path):
     out = tmp_path / "out"
-    res = runner.invoke(app, ["report", str(PAPER_CELL), "--out", str(out), "--no-figures", "--frames", "20"])
+    res = runner.invoke(app, ["report", str(PAPER_CELL), "--out", str(out), "--no-figures", "--frames", "20", "--allow-unchecked"])
     assert res.exit_code == 0, res.output
-    assert {p.name for p in out.iterdir()} == {"report.html", "trajectory.csv", "summary.json"}
-    res = runner.invoke(app, ["simulate", str(PAPER_CELL), "--out", str(tmp_path / "sim"), "--no-figures", "--report"])
+    assert {p.name for p in out.iterdir()} == {"report.html", "trajectory.csv", "summary.json", "manifest.json"}
+    res = runner.invoke(app, ["simulate", str(PAPER_CELL), "--out", str(tmp_path / "sim"), "--no-figures", "--report", "--allow-unchecked"])
     assert res.exit_code == 0, res.output
     assert (tmp_path / "sim" / "report.html").stat().st_size > 1_000_000
 
@@ -355,10 +355,12 @@ def test_cli_plan_report_shows_the_fit_residuals(tmp_path):
     for name, pts in (("nom.csv", P), ("meas.csv", Q)):
         (tmp_path / name).write_text("name,x,y,z\n" + "".join(f"ERS{i},{x * 1e3:.12g},{y * 1e3:.12g},{z * 1e3:.12g}\n" for i, (x, y, z) in enumerate(pts)))
     out = tmp_path / "plan"
-    res = runner.invoke(app, ["plan", "--measured", str(tmp_path / "nom.csv"), str(tmp_path / "meas.csv"), "--out", str(out), "--no-figures", "--report"])
-    assert res.exit_code == 0, res.output
+    res = runner.invoke(app, ["plan", "--measured", str(tmp_path / "nom.csv"), str(tmp_path / "meas.csv"), "--out", str(out), "--no-figures", "--report", "--allow-unchecked"])
+    # ERS2 is a 14.7-sigma outlier and was not rejected: the plan is a NO-GO, on the page too
+    assert res.exit_code == 1, res.output
     m = json.loads((out / "measurement.json").read_text())
     page = (out / "report.html").read_text()
+    assert re.search(r'id="verdict" class="verdict broken"[^>]*>NO-GO: point &#x27;ERS2&#x27; is a 14\.\d-sigma outlier', page)
     table = re.search(r'<table id=.residuals.>(.*?)</table>', page, re.S).group(1)
     for name, r in m["residuals"].items():  # each point's residual, in mm
         assert re.search(rf">{name}</td><td[^>]*>{r * 1e3:.4f}<", table)
@@ -535,10 +537,10 @@ def test_browser_report_of_a_broken_limit_shows_it_broken(browser, tmp_path):
     assert peak > 30.0
     out = tmp_path / "tight"
     res = runner.invoke(app, ["report", str(cell.source), "--out", str(out), "--no-figures", "--frames", "30"])
-    assert res.exit_code == 0, res.output
+    assert res.exit_code == 1, res.output  # the report's verdict is the command's: NO-GO
     page, log = _open(browser, out / "report.html")
     assert page.evaluate("() => document.body.dataset.state") == "broken"
-    assert "broken" in page.locator("#verdict-sec").inner_text().lower() or "not feasible" in page.locator("#verdict-sec").inner_text().lower()
+    assert page.locator("#verdict").inner_text().startswith("NO-GO: P3.z torque")
     cell_txt = page.locator('#limits td.broken [data-axis="P3.z"][data-quantity="torque"]').inner_text()
     assert float(cell_txt) == pytest.approx(peak, rel=1e-3)
     # torque plot: 9 curves + the limit lines (+-1 N m on x and y, +-30 N mm on z) + the red cross

@@ -42,7 +42,9 @@ def test_cli_writes_the_contract(tmp_path):
     cell_file = write_cell(tmp_path, d)
     out = tmp_path / "res"
     res = runner.invoke(app, ["servo", str(cell_file), "--out", str(out), "--fault", "P2.z:stall@0.5s", "--tail", "0.5"])
-    assert res.exit_code == 0, res.output
+    assert res.exit_code == 1, res.output  # the supervisor stopped the move: NO-GO
+    assert "NO-GO: the supervisor stopped the move" in res.output
+    assert json.loads((out / "servo.json").read_text())["verdict"]["label"] == "NO-GO"
     header, num, state = read_servo_csv(out / "servo.csv")
     assert header == expected_columns(["P1", "P2", "P3"])
     assert num.shape == (2501, len(header) - 1)  # 2.5 s at 1 ms, both ends

@@ -60,6 +60,7 @@ class FastestResult:
     broken_at_rest: list = field(default_factory=list)
     evaluations: int = 0
     distribution: str = "min-norm"
+    required_margin: float = 0.0
 
     def to_dict(self) -> dict:
         return to_plain(self.__dict__)
@@ -88,13 +89,15 @@ def _umax_abs(A, B, L):
     return np.where(np.abs(A) > L, -np.inf, u)
 
 
-def per_limit_durations(cell, res_ref=None, *, friction: bool = True) -> list:
+def per_limit_durations(cell, res_ref=None, *, friction: bool = True, margin: float = 0.0) -> list:
     """The duration each limit alone allows, from the minimum-norm pipeline at the samples.
 
     res_ref: a :class:`~wingalign.check.limits.CheckResult` of the cell's move (refined peaks for
     speed, acceleration and motor speed; computed if None). Returns a list of dicts
     {"positioner", "axis", "quantity", "duration_s"} (0: the limit does not bound the
-    duration; inf: it breaks at any duration), largest first.
+    duration; inf: it breaks at any duration), largest first. margin: the fraction every
+    limit must keep (upper limits L are met as L (1 - margin), cup bounds raised by margin
+    times their scale; the no-slip estimate ignores it: the root find is exact).
     """
     from wingalign.core.simulate import simulate_numpy
 
@@ -106,9 +109,9 @@ def per_limit_durations(cell, res_ref=None, *, friction: bool = True) -> list:
         for axis, qs in axes.items():
             for q, e in qs.items():
                 if q in ("speed", "motor_speed") and e["value"] > 0:
-                    out.append((pos, axis, q, T0 * e["value"] / e["limit"]))
+                    out.append((pos, axis, q, T0 * e["value"] / (e["limit"] * (1 - margin))))
                 elif q == "accel" and e["value"] > 0:
-                    out.append((pos, axis, q, T0 * math.sqrt(e["value"] / e["limit"])))
+                    out.append((pos, axis, q, T0 * math.sqrt(e["value"] / (e["limit"] * (1 - margin)))))
     # force-dependent limits: x = A + B u at every sample, from two durations on one grid of s
     r0 = simulate_numpy(cell.with_move(rate=n / T0), friction=friction)
     r1 = simulate_numpy(cell.with_move(duration=2 * T0, rate=n / (2 * T0)), friction=friction)
@@ -120,7 +123,7 @@ def per_limit_durations(cell, res_ref=None, *, friction: bool = True) -> list:
 
     L, ct, names = cell.limits, cell.contact, cell.names
     umax = {}
-    for q, attr, lim in (("force", "force", L.max_force), ("torque", "torque", L.max_torque)):
+    for q, attr, lim in (("force", "force", L.max_force * (1 - margin)), ("torque", "torque", L.max_torque * (1 - margin))):
         if np.isfinite(lim).any():
             A, B = split(getattr(r0, attr), getattr(r1, attr))
             umax[q] = _umax_abs(A, B, lim).min(axis=0)  # (N, 3)
@@ -129,14 +132,17 @@ def per_limit_durations(cell, res_ref=None, *, friction: bool = True) -> list:
         w = np.gradient(np.linspace(0, 1, n + 1)) if n > 0 else np.ones(1)  # trapezoid weights in s
         w[0] = w[-1] = 0.5 / n if n > 0 else 1.0
         a, b, c = (np.einsum("t,tnk->nk", w, X) for X in (B * B, 2 * A * B, A * A))
-        u = _first_positive_root(a, b, c - L.max_rms_torque**2)
-        umax["rms_torque"] = np.where(c > L.max_rms_torque**2, -np.inf, u)
+        Lr2 = (L.max_rms_torque * (1 - margin)) ** 2
+        u = _first_positive_root(a, b, c - Lr2)
+        umax["rms_torque"] = np.where(c > Lr2, -np.inf, u)
     if ct.present.any():
         nrm = ct.normal
         F0, F1 = r0.contact_force_wing, r1.contact_force_wing
         fn0, fn1 = np.einsum("tnj,nj->tn", F0, nrm), np.einsum("tnj,nj->tn", F1, nrm)
         An, Bn = split(fn0, fn1)
-        for q, bound in (("hold", -ct.vacuum_hold / ct.safety_factor), ("min_press", ct.min_press)):
+        floor = checks.CONTACT_FLOOR * cell.mass * (cell.gravity if cell.gravity > 0 else 9.81) / cell.n
+        hb = -ct.vacuum_hold / ct.safety_factor
+        for q, bound in (("hold", hb + margin * np.maximum(-hb, floor)), ("min_press", ct.min_press + margin * np.maximum(ct.min_press, floor))):
             with np.errstate(divide="ignore", invalid="ignore"):
                 u = np.where(Bn < 0, (An - bound) / -Bn, np.inf)
             u = np.where(An < bound, -np.inf, u)
@@ -165,51 +171,57 @@ def per_limit_durations(cell, res_ref=None, *, friction: bool = True) -> list:
     return [{"positioner": p, "axis": a, "quantity": q, "duration_s": T} for p, a, q, T in out]
 
 
-def fastest_duration(cell, *, distribution: str = "min-norm", friction: bool = True, rtol: float = 1e-10, **optimal_options) -> FastestResult:
-    """Shortest duration of the cell's move that meets every limit (see the module docstring).
+def fastest_duration(cell, *, distribution: str = "min-norm", friction: bool = True, rtol: float = 1e-10, margin: float = 0.0,
+                     progress=None, **optimal_options) -> FastestResult:
+    """Shortest duration of the cell's move that meets every limit with ``margin`` to spare
+    (a fraction; see :func:`wingalign.check.limits.check_run`, and the module docstring).
 
     The search keeps the cell's number of samples; the answer is verified at its rate.
+    progress: optional callable(evaluations: int, what: str) told of each check run.
     """
     T0, n = cell.move.duration, max(cell.move.samples - 1, 1)
+    required = margin
     count = [0]
 
     def check_at(T, rate=None):
         count[0] += 1
+        if progress is not None:
+            progress(count[0], f"checking T = {T:.6g} s")
         c = cell.with_move(duration=float(T), rate=float(n / T if rate is None else rate))
-        return checks.check_cell(c, distribution=distribution, friction=friction, **optimal_options)[0]
+        return checks.check_cell(c, distribution=distribution, friction=friction, margin=required, **optimal_options)[0]
 
-    def margin(T):
+    def slack(T):  # the tightest margin minus the required one: >= 0 admissible
         res = check_at(T)
-        return -math.inf if res.tightest is None else res.tightest["margin_pct"] / 100.0
+        return -math.inf if res.tightest is None else res.tightest["margin_pct"] / 100.0 - required
 
     rest = check_at(T0 * 1e6)
     if rest.tightest is None:
-        return FastestResult("UNBOUNDED", None, None, None, evaluations=count[0], distribution=distribution)
+        return FastestResult("UNBOUNDED", None, None, None, evaluations=count[0], distribution=distribution, required_margin=required)
     if not rest.feasible:
-        return FastestResult("NO_DURATION", None, None, rest.tightest, broken_at_rest=rest.violations, evaluations=count[0], distribution=distribution)
+        return FastestResult("NO_DURATION", None, None, rest.tightest, broken_at_rest=rest.violations, evaluations=count[0], distribution=distribution, required_margin=required)
     ref = check_at(T0)
-    per = per_limit_durations(cell, ref, friction=friction)
+    per = per_limit_durations(cell, ref, friction=friction, margin=required)
     if distribution != "min-norm":  # the force-dependent estimates are the minimum-norm forces'
         per = [d for d in per if d["quantity"] not in checks.FORCE_QUANTITIES]
     est = max([d["duration_s"] for d in per if math.isfinite(d["duration_s"])], default=0.0)
     T_hi = est * (1 + 1e-9) if est > 0 else T0
-    m_hi = margin(T_hi)
+    m_hi = slack(T_hi)
     while m_hi < 0:
         T_hi *= 2.0
-        m_hi = margin(T_hi)
+        m_hi = slack(T_hi)
         if T_hi > T0 * 1e6:  # cannot happen when standstill is admissible; guard anyway
-            return FastestResult("NO_DURATION", None, None, rest.tightest, broken_at_rest=rest.violations, evaluations=count[0], distribution=distribution)
+            return FastestResult("NO_DURATION", None, None, rest.tightest, broken_at_rest=rest.violations, evaluations=count[0], distribution=distribution, required_margin=required)
     T_lo = T_hi * (1 - 1e-3)  # the estimate is close: bracket tightly, widen while still admissible
-    m_lo = margin(T_lo)
+    m_lo = slack(T_lo)
     while m_lo >= 0:
         T_lo /= 2.0
         if T_lo < T0 * 1e-9:
-            return FastestResult("UNBOUNDED", None, None, None, per_limit=per, evaluations=count[0], distribution=distribution)
-        m_lo = margin(T_lo)
+            return FastestResult("UNBOUNDED", None, None, None, per_limit=per, evaluations=count[0], distribution=distribution, required_margin=required)
+        m_lo = slack(T_lo)
     if m_hi == 0:
         root = T_hi
     else:
-        root = brentq(margin, T_lo, T_hi, xtol=rtol * T_hi, rtol=4 * np.finfo(float).eps, maxiter=100)
+        root = brentq(slack, T_lo, T_hi, xtol=rtol * T_hi, rtol=4 * np.finfo(float).eps, maxiter=100)
     # the smallest duration, on a 1 us grid, that meets every limit at the cell's own rate
     step = 1e-6
     T = math.ceil(root / step) * step
@@ -217,6 +229,6 @@ def fastest_duration(cell, *, distribution: str = "min-norm", friction: bool = T
     for _ in range(60):
         if res.feasible:
             break
-        T = math.ceil(T * (1 + max(1e-9, -res.tightest["margin_pct"] / 100.0)) / step) * step + step
+        T = math.ceil(T * (1 + max(1e-9, required - res.tightest["margin_pct"] / 100.0)) / step) * step + step
         res = check_at(T, rate=cell.move.rate)
-    return FastestResult("FOUND", T, root, res.tightest, per_limit=per, evaluations=count[0], distribution=distribution)
+    return FastestResult("FOUND", T, root, res.tightest, per_limit=per, evaluations=count[0], distribution=distribution, required_margin=required)

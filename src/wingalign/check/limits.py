@@ -98,6 +98,13 @@ class CheckResult:
     redundancy_saved: list = field(default_factory=list)
     infeasible_samples: int = 0
     tightest: dict | None = None
+    required_margin: float = 0.0
+
+    def verdict_findings(self) -> list:
+        """This check's part of the command's verdict (:func:`wingalign.check.verdict.from_limits`)."""
+        from wingalign.check.verdict import from_limits
+
+        return from_limits(self)
 
     def to_dict(self) -> dict:
         """Plain-JSON form: feasible, status, violations, margins, unchecked, notes, ..."""
@@ -105,7 +112,7 @@ class CheckResult:
             "feasible": self.feasible, "status": self.status.name, "cell": self.cell, "distribution": self.distribution,
             "duration_s": self.duration, "samples": self.samples, "violations": self.violations, "margins": self.margins,
             "tightest": self.tightest, "unchecked": self.unchecked, "redundancy_saved": self.redundancy_saved,
-            "infeasible_samples": self.infeasible_samples, "notes": self.notes,
+            "infeasible_samples": self.infeasible_samples, "notes": self.notes, "required_margin_pct": 100.0 * self.required_margin,
         })
 
     def to_json(self, indent: int | None = 1) -> str:
@@ -183,9 +190,10 @@ def _forces_for_check(run):
     return F, Fa, tau
 
 
-def broken(margin):
-    """True where a margin (fraction, any shape) breaks its limit: the one definition of "broken"."""
-    return np.asarray(margin) < -TOL
+def broken(margin, required: float = 0.0):
+    """True where a margin (fraction, any shape) breaks its limit: the one definition of
+    "broken". required: the margin a check demands (``--margin 10%`` = 0.1), 0 by default."""
+    return np.asarray(margin) < required - TOL
 
 
 def run_margins(run) -> dict:
@@ -344,14 +352,36 @@ def _collect(run, series, refined, tau):
     return best
 
 
-def check_run(run, *, refine: bool = True) -> CheckResult:
+def _require_finite(run, F, Fa, tau) -> None:
+    """Refuse (exit 2) a run whose checked series hold a NaN or an infinity: such rows would
+    otherwise drop out of the margins silently. Samples where the optimal program failed
+    (its forces NaN, reported as a qp_status violation) are the only exception."""
+    from wingalign.check.verdict import require_finite
+
+    what = f"the check of {run.cell.name!r}"
+    require_finite(what, run.t, joint=run.joint, speed=run.velocity, acceleration=run.acceleration)
+    rows = np.ones(len(run.t), bool)
+    if run.optimal is not None:
+        rows = np.isfinite(F).all(axis=(1, 2))
+    require_finite(what, run.t[rows], axial_force=Fa[rows], torque=tau[rows], contact_force=F[rows])
+
+
+def check_run(run, *, refine: bool = True, margin: float = 0.0) -> CheckResult:
     """Check a :class:`~wingalign.core.run.Run` against the limits of ``run.cell``.
 
     refine: search the peaks between samples on the analytic pipeline (needs the run's
-    planned move; keyword only). Returns a :class:`CheckResult`.
+    planned move; keyword only). margin: the margin every limit must keep, a fraction
+    (``--margin 10%`` = 0.1): a limit is broken where its margin is below ``margin``
+    (minus roundoff, TOL). Returns a :class:`CheckResult`. Raises InputError (a refusal)
+    for fewer than :data:`wingalign.check.verdict.MIN_SAMPLES` samples or a non-finite
+    value in the checked series.
     """
+    from wingalign.check.verdict import require_samples
+
     cell = run.cell
+    require_samples(len(run.t), f"the move of {cell.name!r}")
     F, Fa, tau = _forces_for_check(run)
+    _require_finite(run, F, Fa, tau)
     series = evaluate_margins(cell, run.joint, run.velocity, run.acceleration, Fa, tau, F)
     refined = _refine(run, series) if (refine and run.motion is not None and len(run.t) > 1) else {}
     best = _collect(run, series, refined, tau)
@@ -360,7 +390,7 @@ def check_run(run, *, refine: bool = True) -> CheckResult:
     for (pos, axis, q), (m, v, lim, tm) in best.items():
         unit = QUANTITIES[q][1]
         margins.setdefault(pos, {}).setdefault(axis, {})[q] = {"value": v, "limit": lim, "margin_pct": 100.0 * m, "time": tm, "unit": unit}
-        if broken(m):
+        if broken(m, margin):
             violations.append({"positioner": pos, "axis": axis, "quantity": q, "limit": lim, "worst": v, "time": tm, "unit": unit, "margin_pct": 100.0 * m})
     violations.sort(key=lambda d: d["margin_pct"])
     infeasible = 0
@@ -379,7 +409,7 @@ def check_run(run, *, refine: bool = True) -> CheckResult:
             for s in other[:1]:
                 violations.append({"positioner": "*", "axis": "contact", "quantity": "qp_status", "limit": QPStatus.SOLVED.name,
                                    "worst": QPStatus(int(sol.status[s])).name, "time": float(run.t[s]), "unit": "", "margin_pct": -100.0})
-        saved = _redundancy(run, sol, best)
+        saved = _redundancy(run, sol, best, margin)
         if saved:
             what = ", ".join(f"{d['positioner']} {d['quantity']}" + ("" if d["axis"] == "contact" else f" ({d['axis']})") for d in saved)
             still = [v for v in violations if v["quantity"] in FORCE_QUANTITIES]
@@ -402,10 +432,11 @@ def check_run(run, *, refine: bool = True) -> CheckResult:
         feasible=feasible, status=CheckStatus.WITHIN_LIMITS if feasible else CheckStatus.LIMIT_BROKEN, violations=violations,
         margins=margins, unchecked=unchecked, notes=notes, distribution=run.distribution, cell=cell.name,
         duration=float(run.t[-1] - run.t[0]), samples=len(run.t), redundancy_saved=saved, infeasible_samples=infeasible, tightest=tight,
+        required_margin=margin,
     )
 
 
-def _redundancy(run, sol, best_opt):
+def _redundancy(run, sol, best_opt, margin=0.0):
     """Force-dependent limits broken by the min-norm forces (at the samples) but met by the run."""
     cell = run.cell
     F0 = sol.min_norm
@@ -416,18 +447,23 @@ def _redundancy(run, sol, best_opt):
     best_mn = _collect(run, series, {}, tau)
     out = []
     for key, (m, v, lim, tm) in sorted(best_mn.items(), key=lambda kv: kv[1][0]):
-        if key[2] in FORCE_QUANTITIES and broken(m) and key in best_opt and not broken(best_opt[key][0]):
+        if key[2] in FORCE_QUANTITIES and broken(m, margin) and key in best_opt and not broken(best_opt[key][0], margin):
             out.append({"positioner": key[0], "axis": key[1], "quantity": key[2], "min_norm_worst": v, "limit": lim, "time": tm,
                         "min_norm_margin_pct": 100.0 * m, "optimal_margin_pct": 100.0 * best_opt[key][0]})
     return out
 
 
-def check_cell(cell, *, distribution: str = "min-norm", rate: float | None = None, friction: bool = True, refine: bool = True, **optimal_options):
+def check_cell(cell, *, distribution: str = "min-norm", rate: float | None = None, friction: bool = True, refine: bool = True,
+               margin: float = 0.0, **optimal_options):
     """Simulate the cell's move with ``distribution`` and check it; returns (CheckResult, Run).
 
-    With "optimal", infeasible samples do not raise: they are reported.
+    With "optimal", infeasible samples do not raise: they are reported. margin: see
+    :func:`check_run`. Too few samples are refused before the simulation.
     """
     from wingalign.core.simulate import simulate_numpy
+    from wingalign.check.verdict import require_samples
+
+    require_samples(int(round(cell.move.duration * (cell.move.rate if rate is None else rate))) + 1, f"the move of {cell.name!r}")
 
     if distribution == "min-norm":
         run = simulate_numpy(cell, rate, friction=friction)
@@ -437,4 +473,4 @@ def check_cell(cell, *, distribution: str = "min-norm", rate: float | None = Non
         run = simulate_optimal(cell, rate, friction=friction, on_infeasible="nan", **optimal_options)
     else:
         raise ValueError(f"check_cell: distribution must be 'min-norm' or 'optimal', got {distribution!r}")
-    return check_run(run, refine=refine), run
+    return check_run(run, refine=refine, margin=margin), run

@@ -19,4 +19,17 @@ for _mod in sorted(m.name for m in pkgutil.iter_modules(__path__)):
 
 
 def main() -> None:  # console-script entry point
-    app()
+    """Run the app; an exception that escapes a command (a bug) ends in one line and exit 70."""
+    import sys
+
+    from wingalign.cli.common import PASSTHROUGH, internal_error
+
+    try:
+        app()
+    except PASSTHROUGH:
+        raise
+    except Exception as exc:  # noqa: BLE001
+        try:
+            internal_error(exc)
+        except PASSTHROUGH as e:
+            sys.exit(getattr(e, "exit_code", 70))

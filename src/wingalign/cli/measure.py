@@ -3,8 +3,8 @@ joint readings, and the move from the measured posture to a target.
 
 Lengths on the command line (``--lock z=...``, ``--target-posture``, ``--threshold``)
 are plain numbers in ``--unit`` (default mm) or strings with a unit ("1.2 m"); angles are
-rad unless a unit is given ("0.5 deg"). Outputs are SI (m, rad) in JSON, mm / mrad in the
-tables.
+rad unless a unit is given ("0.5 deg"). Outputs are SI (m, rad) in JSON, mm and degrees in
+the tables. Each command ends with its verdict (wingalign.check.verdict) as its exit code.
 """
 from __future__ import annotations
 
@@ -16,7 +16,10 @@ import typer
 from rich.markup import escape
 
 from wingalign.cli.runs import parse_lock, parse_posture, parse_value as _value  # noqa: F401 (parse_lock, parse_posture: part of this module's API)
-from wingalign.cli.common import CellArg, DistributionOpt, DurationOpt, RateOpt, app, console, err_console, handles_input_errors, load_cell_arg
+from wingalign.cli.common import (AllowUncheckedOpt, CellArg, DistributionChoice, DistributionOpt, DurationOpt, ForceOpt, MarginOpt, PathChoice,
+                                  RateOpt, app, check_distribution, choice, console, err_console, finish, handles_input_errors, load_cell_arg,
+                                  parse_margin_opt)
+from wingalign.metrology.measurement import input_files, measure_files, measurement_dict  # noqa: F401  (re-exported)
 from wingalign.model.errors import InputError
 
 __all__ = ["measure_cmd", "fk_cmd", "plan_cmd", "measure_files", "measurement_dict", "parse_lock", "parse_posture"]
@@ -111,9 +114,9 @@ def _print_fit(fit, reg=None) -> None:
     std = np.sqrt(np.clip(np.diag(fit.covariance), 0, None))
     ang = fit.euler313
     console.print(f"position X: {np.array2string(fit.X * 1e3, precision=4)} mm  (1-sigma {np.array2string(std[:3] * 1e3, precision=4)} mm)", highlight=False)
-    console.print(f"Euler 313 (phi, theta, psi): {np.array2string(ang, precision=6)} rad", highlight=False)
+    console.print(f"Euler 313 (phi, theta, psi): {np.array2string(np.degrees(ang), precision=5)} deg", highlight=False)
     console.print(f"quaternion (x, y, z, w): {np.array2string(fit.quaternion, precision=8)}; "
-                  f"rotation 1-sigma about {{F}} x, y, z: {np.array2string(std[3:] * 1e3, precision=4)} mrad", highlight=False)
+                  f"rotation 1-sigma about {{F}} x, y, z: {np.array2string(np.degrees(std[3:]), precision=4)} deg", highlight=False)
     console.print(f"rms {fit.rms * 1e3:.4f} mm, max {fit.max * 1e3:.4f} mm over {len(fit.names)} points; "
                   f"sigmas from {fit.sigma_source}" + (f", variance factor {fit.variance_factor:.3g}" if fit.sigma_source == "file" else ""),
                   highlight=False)
@@ -132,7 +135,24 @@ _MAXREJ = typer.Option(1, "--max-reject", min=0, help="With --reject: at most th
 _K = typer.Option(3.0, "--k", help="Outlier threshold, in sigmas.")
 _FRAME = typer.Option(None, "--frame", help="MONUMENTS_NOMINAL.csv MONUMENTS_MEASURED.csv: register the tracker to the floor monuments first.")
 _MISSING = typer.Option(False, "--allow-missing", help="Fit the common points when some names are in one file only.")
-_JSON = typer.Option(False, "--json", help="Print one JSON object (SI units) on stdout.")
+_JSON = typer.Option(False, "--json", help="Print one JSON object (SI units, with the verdict) on stdout.")
+_MAXRMS = typer.Option("1 mm", "--max-rms", help="Largest acceptable fit rms (plain number: --unit); above it the verdict is NO-GO. 'none': no gate.")
+
+
+def _max_rms(text: str, unit: str):
+    if text is None or text.strip().lower() in ("none", "off", ""):
+        return None
+    v = _value(text, "length", unit, "--max-rms")
+    if not v > 0:
+        raise InputError(f"--max-rms = {text!r}: must be a positive length")
+    return v
+
+
+def _measure_findings(fit, reg, max_rms):
+    from wingalign.check.verdict import from_measurement
+
+    out = [] if reg is None else from_measurement(reg.monuments, label="monument ")
+    return out + from_measurement(fit, max_rms=max_rms)
 
 
 @app.command("measure")
@@ -148,19 +168,31 @@ def measure_cmd(
     k: float = _K,
     frame: Optional[Tuple[Path, Path]] = _FRAME,
     allow_missing: bool = _MISSING,
+    max_rms: str = _MAXRMS,
 ):
-    """The wing posture from laser-tracker points: weighted rigid fit, residuals, covariance."""
-    from wingalign.metrology.measurement import input_files, measure_files, measurement_dict
+    """The wing posture from laser-tracker points: weighted rigid fit, residuals, covariance, verdict (outliers, --max-rms)."""
+    from wingalign.check.verdict import combine
 
     locks = parse_lock(lock, unit)
+    gate = _max_rms(max_rms, unit)
     fit, reg, pairs, mpairs = measure_files(nominal, measured, unit=unit, lock=locks, k=k, reject=reject,
                                             max_reject=max_reject, frame=frame, allow_missing=allow_missing)
+    _note_inputs(nominal, measured, frame)
     _warn_measurement(fit, reg, pairs, mpairs)
+    verdict = combine(_measure_findings(fit, reg, gate))
     if as_json:
         files = input_files(nominal, measured, frame)
-        typer.echo(_json_text(measurement_dict(fit, reg, pairs, mpairs, files=files, unit=unit)))
-    else:
-        _print_fit(fit, reg)
+        finish(verdict, measurement_dict(fit, reg, pairs, mpairs, files=files, unit=unit))
+    _print_fit(fit, reg)
+    finish(verdict)
+
+
+def _note_inputs(*files) -> None:
+    from wingalign.io.folder import note_input
+
+    for f in files:
+        for g in (f if isinstance(f, (tuple, list)) else (f,)):
+            note_input(g)
 
 
 @app.command("fk")
@@ -187,14 +219,20 @@ def fk_cmd(
     jp = postures_from_joints(c, rows.joint, thr)
     U, worst, flagged, suspects = jp.U, jp.worst, jp.flagged, jp.suspects
     out = jp.record(c, rows.lines, rows.t)
-    if as_json:
-        typer.echo(_json_text(out))
+    from wingalign.check.verdict import Finding, combine
+
+    if flagged.any():
+        findings = [Finding("rigidity", False, f"line {rows.lines[i]}: rigidity residual {worst[i] * 1e3:.4g} mm > {thr * 1e3:g} mm "
+                            "(probable positioner fault)") for i in np.flatnonzero(flagged)]
     else:
+        findings = [Finding("rigidity", True, f"{len(U)} rows rigid within {thr * 1e3:g} mm")]
+    verdict = combine(findings)
+    if not as_json:
         tab = Table(title=escape(f"{c.name}: posture from joint readings ({joints})"))
-        for col in ("line", "X (mm)", "phi, theta, psi (mrad)", "rms (mm)", "max (mm)", ""):
+        for col in ("line", "X (mm)", "phi, theta, psi (deg)", "rms (mm)", "max (mm)", ""):
             tab.add_column(col, justify="right")
         for i, ln in enumerate(rows.lines):
-            tab.add_row(str(ln), ", ".join(f"{v * 1e3:.3f}" for v in U[i, :3]), ", ".join(f"{v * 1e3:.3f}" for v in U[i, 3:]),
+            tab.add_row(str(ln), ", ".join(f"{v * 1e3:.3f}" for v in U[i, :3]), ", ".join(f"{np.degrees(v):.5f}" for v in U[i, 3:]),
                         f"{jp.rms[i] * 1e3:.4f}", f"{worst[i] * 1e3:.4f}", "FAULT?" if flagged[i] else "")
         console.print(tab)
     for i in np.flatnonzero(flagged):
@@ -204,8 +242,7 @@ def fk_cmd(
         err_console.print(
             f"[yellow]warning:[/] {escape(str(joints))}: line {rows.lines[i]}: rigidity residual {worst[i] * 1e3:.4f} mm > {thr * 1e3:g} mm: "
             f"probable positioner fault ({who})", highlight=False, soft_wrap=True)
-    if flagged.any():
-        raise typer.Exit(1)
+    finish(verdict, out if as_json else None)
 
 
 @app.command("plan")
@@ -216,10 +253,10 @@ def plan_cmd(
     target_posture: Optional[str] = typer.Option(None, "--target-posture", help="Target posture 'x,y,z,phi,theta,psi' (lengths in --unit, angles in rad)."),
     target: Optional[Path] = typer.Option(None, "--target", help="Point file: where the nominal points must be in {F} at the end of the move."),
     out: Path = typer.Option(Path("out/plan"), "--out", "-o", help="Results folder (written atomically)."),
-    path: Optional[str] = typer.Option(None, "--path", help="Orientation path: geodesic (default for plans from measurements) or euler313."),
-    distribution: str = DistributionOpt,
+    path: Optional[PathChoice] = typer.Option(None, "--path", help="Orientation path: geodesic (default for plans from measurements) or euler313."),
+    distribution: DistributionChoice = DistributionOpt,
     rate: Optional[float] = RateOpt,
-    duration: Optional[float] = DurationOpt,
+    duration: Optional[str] = DurationOpt,
     figures: bool = typer.Option(True, help="Write displacement.png and torque.png."),
     report: bool = typer.Option(False, "--report", help="Also write report.html (plots, 3D animation, summary, fit residuals)."),
     unit: str = _UNIT,
@@ -229,14 +266,24 @@ def plan_cmd(
     k: float = _K,
     frame: Optional[Tuple[Path, Path]] = _FRAME,
     allow_missing: bool = _MISSING,
+    max_rms: str = _MAXRMS,
+    margin: Optional[str] = MarginOpt,
+    allow_unchecked: bool = AllowUncheckedOpt,
+    force: bool = ForceOpt,
+    as_json: bool = _JSON,
 ):
-    """Plan the move from the measured posture to a target, then write everything simulate writes."""
-    import numpy as np
+    """Plan the move from the measured posture to a target, check it, and write everything simulate writes.
 
+    The verdict covers the measurement (outliers, --max-rms) and every limit of the move."""
     from wingalign.cli.runs import apply_move_options, run_and_write
-    from wingalign.io.results import write_json
-    from wingalign.metrology.measurement import TARGET_RIGID_TOL, fit_target, input_files, measure_files, plan_start
+    from wingalign.io.results import claim, write_json
+    from wingalign.metrology.measurement import TARGET_RIGID_TOL, fit_target, plan_start
 
+    distribution = check_distribution(distribution)
+    path = choice(path)
+    req = parse_margin_opt(margin)
+    gate = _max_rms(max_rms, unit)
+    claim(out, force=force)
     c = load_cell_arg(cell)
     if target_posture is not None and target is not None:
         raise InputError("give either --target-posture or --target, not both")
@@ -252,19 +299,24 @@ def plan_cmd(
         target_info = {"source": f"{c.source}: [move] to", "posture": np.array(c.move.target, dtype=float)}
     fit, reg, pairs, mpairs = measure_files(measured[0], measured[1], unit=unit, lock=locks, k=k, reject=reject, max_reject=max_reject,
                                             frame=frame, allow_missing=allow_missing, reference=np.asarray(target_info["posture"])[3:])
+    _note_inputs(measured, frame or (), target)
     _warn_measurement(fit, reg, pairs, mpairs)
     ps = plan_start(fit, reg, pairs, mpairs, target_info, files=input_files(measured[0], measured[1], frame), unit=unit)
     if path is None:
         path = (c.raw.get("move", {}) or {}).get("path", "geodesic")
     c = c.with_move(start=ps.start, target=ps.target)
-    c = apply_move_options(c, rate=rate, duration=duration, path=path)
+    c = apply_move_options(c, rate=rate, duration=duration, path=path, distribution=distribution)
     obj = {**ps.record, "path": c.move.path}
 
     def extra(tmp: Path) -> None:
         write_json(tmp / "measurement.json", obj)
 
     U0 = ps.start
-    console.print(f"measured posture: X = {np.array2string(U0[:3] * 1e3, precision=4)} mm, "
-                  f"Euler 313 = {np.array2string(U0[3:], precision=6)} rad (rms {fit.rms * 1e3:.4f} mm over {len(fit.names)} points); "
-                  f"path {c.move.path}", highlight=False)
-    run_and_write(c, out, distribution=distribution, figures=figures, extra_files=extra, extra_summary={"measurement": ps.summary}, report=report)
+    if not as_json:
+        console.print(f"measured posture: X = {np.array2string(U0[:3] * 1e3, precision=4)} mm, "
+                      f"Euler 313 = {np.array2string(np.degrees(U0[3:]), precision=5)} deg (rms {fit.rms * 1e3:.4f} mm over {len(fit.names)} points); "
+                      f"path {c.move.path}", highlight=False)
+    _run, verdict, doc = run_and_write(c, out, distribution=distribution, figures=figures, extra_files=extra, extra_summary={"measurement": ps.summary},
+                                       report=report, margin=req, findings=_measure_findings(fit, reg, gate), allow_unchecked=allow_unchecked,
+                                       force=force, quiet=as_json)
+    finish(verdict, doc if as_json else None)

@@ -12,8 +12,10 @@ from typing import Optional
 
 import typer
 
-from wingalign.cli.common import CellArg, DistributionOpt, DurationOpt, PathOpt, RateOpt, app, console, fail, handles_input_errors, load_cell_arg
-from wingalign.cli.runs import check_distribution, move_changes, report_files, run_and_write  # noqa: F401  (report_files: re-exported)
+from wingalign.cli.common import (AllowUncheckedOpt, CellArg, DistributionChoice, DistributionOpt, DurationOpt, ForceOpt, JsonOpt, MarginOpt,
+                                  PathChoice, PathOpt, RateOpt, app, check_distribution, console, esc, fail, finish, handles_input_errors,
+                                  load_cell_arg, parse_margin_opt)
+from wingalign.cli.runs import apply_move_options, report_files, run_and_write  # noqa: F401  (report_files: re-exported)
 
 __all__ = ["report_cmd", "report_files"]
 
@@ -24,20 +26,31 @@ def report_cmd(
     cell: Optional[Path] = CellArg,
     out: Path = typer.Option(Path("out/report"), "--out", "-o", help="Results folder (written atomically); gets report.html and simulate's files."),
     rate: Optional[float] = RateOpt,
-    duration: Optional[float] = DurationOpt,
-    path: Optional[str] = PathOpt,
-    distribution: str = DistributionOpt,
+    duration: Optional[str] = DurationOpt,
+    path: Optional[PathChoice] = PathOpt,
+    distribution: DistributionChoice = DistributionOpt,
     figures: bool = typer.Option(True, help="Write displacement.png and torque.png too."),
     frames: int = typer.Option(100, help="Frames of the 3D animation (the samples are subsampled evenly)."),
     exaggerate: float = typer.Option(1.0, help="Display factor on the wing's motion in the 3D view (1 = true motion)."),
+    margin: Optional[str] = MarginOpt,
+    allow_unchecked: bool = AllowUncheckedOpt,
+    force: bool = ForceOpt,
+    json_out: bool = JsonOpt,
 ):
-    """Simulate the move and write report.html: 3D animation, per-axis plots with limits, summary, provenance."""
-    if frames < 2:
-        fail(f"--frames = {frames!r}: need at least 2 frames")
-    if not (math.isfinite(exaggerate) and exaggerate > 0):
-        fail(f"--exaggerate = {exaggerate!r}: must be a positive factor")
-    changes = move_changes(rate=rate, duration=duration, path=path)
-    check_distribution(distribution)
+    """Simulate the move and write report.html: verdict, 3D animation, per-axis plots with limits, summary, provenance."""
+    if not 2 <= frames <= 2000:
+        fail(f"--frames = {frames!r}: must be between 2 and 2000")
+    if not (math.isfinite(exaggerate) and 0 < exaggerate <= 1e6):
+        fail(f"--exaggerate = {exaggerate!r}: must be a positive factor (at most 1e6)")
+    from wingalign.io.results import claim
+
+    distribution = check_distribution(distribution)
+    req = parse_margin_opt(margin)
+    claim(out, force=force)
     c = load_cell_arg(cell)
-    run_and_write(c.with_move(**changes) if changes else c, out, distribution=distribution, figures=figures, report=True, report_options={"frames": frames, "exaggerate": exaggerate})
-    console.print(f"report: {out / 'report.html'}")
+    c = apply_move_options(c, rate=rate, duration=duration, path=path, distribution=distribution)
+    run, verdict, doc = run_and_write(c, out, distribution=distribution, figures=figures, report=True, margin=req, allow_unchecked=allow_unchecked,
+                                      force=force, quiet=json_out, report_options={"frames": frames, "exaggerate": exaggerate})
+    if not json_out:
+        console.print(f"report: {esc(str(out / 'report.html'))}", highlight=False)
+    finish(verdict, {**doc, "report": str(out / "report.html")} if json_out else None)

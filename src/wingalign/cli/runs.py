@@ -8,83 +8,110 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from rich.markup import escape
+import numpy as np
+from rich.progress import BarColumn, Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
+from rich.table import Table
 
-from wingalign.cli.common import console, fail
 from wingalign.model.errors import InputError
+from wingalign.cli.common import PATHS, check_distribution, choice, console, err_console, esc, fail, step_progress
 
-__all__ = ["parse_lock", "move_changes", "check_distribution", "apply_move_options", "run_and_write", "print_peaks", "report_files", "REPORT_STEPS",
-           "parse_value", "parse_posture", "read_password"]
+__all__ = ["apply_move_options", "duration_value", "run_and_write", "print_peaks", "report_files", "REPORT_STEPS", "parse_value", "parse_posture",
+           "read_password", "parse_lock", "move_changes"]
 
 REPORT_STEPS = 6  # the progress callbacks of wingalign.report.page.write_report
 
 
-def move_changes(*, rate=None, duration=None, path=None) -> dict:
-    """The move overrides given on the command line, each checked (exit 2): a dict for
-    ``Cell.with_move``. Plain Python: commands call it before the cell (and numpy) loads."""
+def duration_value(text, option: str = "--duration") -> float:
+    """A duration option: a plain number of seconds or a string with a time unit ("500 ms", "2 min")."""
+    from wingalign.model.units import UnitError, to_si
+
+    if text is None:
+        return None
+    if isinstance(text, (int, float)):
+        v = float(text)
+    else:
+        try:
+            v = float(text)
+        except ValueError:
+            try:
+                v = to_si(text, "time")
+            except UnitError as exc:
+                fail(f"{option} = {text!r}: {exc}")
+    if not np.isfinite(v) or v <= 0:
+        fail(f"{option} = {text!r}: must be a positive number of seconds")
+    return v
+
+
+def apply_move_options(c, *, rate=None, duration=None, path=None, distribution="min-norm"):
+    """Override the cell's move from command-line options, checking each (exit 2), and
+    bound the work (samples x positioners against memory) before any is done."""
+    from wingalign.model.budget import require_samples_bound
+
     changes = {}
     if rate is not None:
         if not math.isfinite(rate) or rate <= 0:
             fail(f"--rate = {rate!r}: must be a positive number of Hz")
         changes["rate"] = float(rate)
     if duration is not None:
-        if not math.isfinite(duration) or duration <= 0:
-            fail(f"--duration = {duration!r}: must be a positive number of seconds")
-        changes["duration"] = float(duration)
+        changes["duration"] = duration_value(duration)
+    path = choice(path)
     if path is not None:
-        if path not in ("euler313", "geodesic"):
-            fail(f"--path = {path!r}: must be 'euler313' or 'geodesic'")
+        if path not in PATHS:
+            fail(f"--path = {path!r}: must be one of {', '.join(PATHS)}")
         changes["path"] = path
-    return changes
-
-
-def check_distribution(distribution: str) -> None:
-    """Exit 2 unless ``--distribution`` names a known force distribution."""
-    if distribution not in ("min-norm", "optimal"):
-        fail(f"--distribution = {distribution!r}: must be 'min-norm' or 'optimal'")
-
-
-def apply_move_options(c, *, rate=None, duration=None, path=None):
-    """Override the cell's move from command-line options, checking each (exit 2)."""
-    changes = move_changes(rate=rate, duration=duration, path=path)
+    mv = c.move
+    samples = float(changes.get("duration", mv.duration)) * float(changes.get("rate", mv.rate)) + 1
+    require_samples_bound(int(min(samples, 1e18)), c.n, distribution)
     return c.with_move(**changes) if changes else c
 
 
-def run_and_write(c, out: Path, *, distribution: str = "min-norm", figures: bool = True, extra_files=None, extra_summary=None, report=False, report_options=None):
-    """Simulate cell ``c`` and write its results folder atomically; print the peaks.
+def run_and_write(c, out: Path, *, distribution: str = "min-norm", figures: bool = True, extra_files=None, extra_summary=None, report=False,
+                  report_options=None, margin: float = 0.0, findings=(), allow_unchecked: bool = False, force: bool = False, quiet: bool = False):
+    """Simulate cell ``c``, check it, and write its results folder atomically; print the peaks.
 
-    Shared by ``simulate`` and ``plan``. extra_files: callable(tmp_folder) that writes
-    more files into the same atomic folder. extra_summary: dict merged into summary.json.
-    report: also write report.html (after extra_files, so it shows what they wrote);
-    report_options: keyword options of :func:`wingalign.report.page.build_report`.
-    Returns the :class:`~wingalign.core.run.Run`.
+    Shared by ``simulate``, ``report`` and ``plan``. extra_files: callable(tmp_folder) that
+    writes more files into the same atomic folder. extra_summary: dict merged into
+    summary.json. report: also write report.html (after extra_files, so it shows what they
+    wrote); report_options: keyword options of :func:`wingalign.report.page.build_report`.
+    margin: required limit margin (fraction). findings: the verdict findings of parts the
+    caller ran (e.g. the plan's measurement). Returns (Run, Verdict, JSON document); the
+    verdict is also in summary.json and at the top of the report.
     """
+    from wingalign.check.limits import check_run
+    from wingalign.check.verdict import combine
     from wingalign.core.simulate import simulate
-    from wingalign.io.results import write_run
+    from wingalign.io.results import claim, write_run
 
-    check_distribution(distribution)
-    run = simulate(c, distribution=distribution)
+    distribution = check_distribution(distribution)
+    claim(out, force=force)
+    with step_progress("simulate") as tell:
+        tell(f"{c.move.samples} samples x {c.n} positioners, {distribution} distribution")
+        run = simulate(c, distribution=distribution)
+        tell("checking the limits")
+        res = check_run(run, margin=margin)
+    verdict = combine(list(findings), res.verdict_findings(), allow_unchecked=allow_unchecked)
+    summary_extra = {**(extra_summary or {}), "verdict": verdict.to_dict(), "check": res.to_dict()}
     if report:
-        extra_files = report_files(run, out, extra_files, **(report_options or {}))
-    write_run(run, out, figures=figures, extra_files=extra_files, extra_summary=extra_summary)
-    print_peaks(run)
-    console.print(f"wrote {out}/")
-    return run
+        opts = {**(report_options or {}), "check": res, "verdict": verdict}
+        extra_files = report_files(run, out, extra_files, **opts)
+    write_run(run, out, figures=figures, extra_files=extra_files, extra_summary=summary_extra, force=force)
+    if not quiet:
+        print_peaks(run)
+        console.print(f"wrote {esc(str(out))}/", highlight=False)
+    doc = {"out": str(out), "summary": {k: v for k, v in summary_extra.items() if k != "verdict"}}
+    return run, verdict, doc
 
 
 def print_peaks(run) -> None:
     """A rich table of peaks per axis (stroke, speed, force, torque)."""
-    import numpy as np
-    from rich.table import Table
-
-    tab = Table(title=escape(f"{run.cell.name}: peaks per axis ({run.distribution} distribution)"))
+    tab = Table(title=f"{esc(run.cell.name)}: peaks per axis ({run.distribution} distribution)")
     for col in ("axis", "stroke used (mm)", "final S (mm)", "peak speed (mm/s)", "peak accel (mm/s²)", "peak force (N)", "peak torque (N mm)"):
         tab.add_column(col, justify="right")
     used = run.joint.max(0) - run.joint.min(0)
     for i, name in enumerate(run.cell.names):
         for k, ax in enumerate("xyz"):
             tab.add_row(
-                escape(f"{name}.{ax}"),
+                esc(f"{name}.{ax}"),
                 f"{used[i, k] * 1e3:.3f}",
                 f"{run.displacement[-1, i, k] * 1e3:.3f}",
                 f"{np.abs(run.velocity[:, i, k]).max() * 1e3:.4f}",
@@ -112,13 +139,14 @@ def report_files(run, out, extra_files=None, **options):
     def write(tmp: Path) -> None:
         if extra_files is not None:
             extra_files(tmp)
-        with Progress(SpinnerColumn(), TextColumn("report: {task.description}"), BarColumn(), TimeElapsedColumn(), console=console, transient=False) as prog:
+        with Progress(SpinnerColumn(), TextColumn("report: {task.description}"), BarColumn(), TimeElapsedColumn(), console=err_console,
+                      transient=True, disable=not err_console.is_terminal) as prog:
             task = prog.add_task("starting", total=REPORT_STEPS)
 
             def step(description: str) -> None:
                 prog.update(task, description=description, advance=1)
 
-            write_report(run, tmp, out=out, progress=step, **options)
+            write_report(run, tmp, out=out, progress=step, **options)  # reads only this run's files (tmp)
             prog.update(task, description="done", completed=REPORT_STEPS)
 
     return write
@@ -195,3 +223,22 @@ def parse_lock(text: "str | None", unit: str = "mm") -> dict:
         kind = "length" if name in ("x", "y", "z") else "angle"
         out[name] = parse_value(val, kind, unit, f"--lock {name}") if val.strip() else 0.0
     return out
+
+
+def move_changes(*, rate=None, duration=None, path=None) -> dict:
+    """The move overrides given on the command line, each checked (exit 2): a dict for
+    ``Cell.with_move``. Plain Python: commands call it before the cell (and numpy) loads."""
+    changes = {}
+    if rate is not None:
+        if not math.isfinite(rate) or rate <= 0:
+            fail(f"--rate = {rate!r}: must be a positive number of Hz")
+        changes["rate"] = float(rate)
+    if duration is not None:
+        if not math.isfinite(duration) or duration <= 0:
+            fail(f"--duration = {duration!r}: must be a positive number of seconds")
+        changes["duration"] = float(duration)
+    if path is not None:
+        if path not in ("euler313", "geodesic"):
+            fail(f"--path = {path!r}: must be 'euler313' or 'geodesic'")
+        changes["path"] = path
+    return changes

@@ -7,7 +7,15 @@ from typing import List, Optional
 
 import typer
 
-from wingalign.cli.common import CellArg, app, console, fail, handles_input_errors, load_cell_arg
+from wingalign.cli.common import CellArg, DurationOpt, ForceOpt, JsonOpt, app, console, err_console, esc, fail, finish, handles_input_errors, load_cell_arg
+
+#: bounds on the servo work (refused with the option's name, before any work)
+MAX_MONTE_CARLO = 100_000
+MAX_SUBSTEPS = 64
+#: axis-steps (periods x substeps x positioners x runs) above which a command is refused: about an hour at ~3e6 axis-steps/s
+MAX_SERVO_WORK = 1e10
+#: recorded bytes per servo period and positioner (about 30 float64 per axis)
+SERVO_BYTES_PER_TICK_POSITIONER = 3 * 30 * 8 * 2
 
 __all__ = ["servo_cmd", "print_servo"]
 
@@ -22,14 +30,14 @@ def print_servo(run) -> None:
 
     s = run.summary()
     cell = run.cell
-    tab = Table(title=f"{cell.name}: servo simulation, {s['duration_s']:g} s at {s['period_s'] * 1e3:g} ms ({'feed-forward on' if s['feedforward'] else 'no feed-forward'})")
+    tab = Table(title=f"{esc(cell.name)}: servo simulation, {s['duration_s']:g} s at {s['period_s'] * 1e3:g} ms ({'feed-forward on' if s['feedforward'] else 'no feed-forward'})")
     for col in ("axis", "peak following error (µm)", "peak torque (N mm)", "kp (1/s)", "kv (N s/m)", "ki (N/m)"):
         tab.add_column(col, justify="right")
     for i, name in enumerate(cell.names):
         for k, a in enumerate("xyz"):
             key = f"{name}.{a}"
             g = s["gains"][key]
-            tab.add_row(key, f"{s['max_following_error_per_axis'][key] * 1e6:.3f}", f"{s['max_torque'][key] * 1e3:.3f}", f"{g['kp_1_s']:.4g}", f"{g['kv_N_s_m']:.4g}", f"{g['ki_N_m']:.4g}")
+            tab.add_row(esc(key), f"{s['max_following_error_per_axis'][key] * 1e6:.3f}", f"{s['max_torque'][key] * 1e3:.3f}", f"{g['kp_1_s']:.4g}", f"{g['kv_N_s_m']:.4g}", f"{g['ki_N_m']:.4g}")
     console.print(tab)
     lim = s["limits"]
     console.print(f"peak following error {s['max_following_error'] * 1e6:.3f} µm ({s['max_following_error_axis']} at {s['max_following_error_time']:.3f} s; limit {lim['max_following_error_m'] * 1e6:g} µm)", highlight=False)
@@ -77,7 +85,7 @@ def servo_cmd(
     out: Path = typer.Option(Path("out/servo"), "--out", "-o", help="Results folder (written atomically)."),
     fault: List[str] = typer.Option([], "--fault", "-f", help="Fault, repeatable: P2.z:stall@5s, P1.x:lag=0.5mm, P3.y:offset=0.2mm, P1:release@8s, estop@12s."),
     monte_carlo: int = typer.Option(0, "--monte-carlo", help="Also run N simulations with random gains, encoder offsets and friction."),
-    duration: Optional[float] = typer.Option(None, help="Move duration (s); default the cell's move.duration."),
+    duration: Optional[str] = DurationOpt,
     feedforward: Optional[bool] = typer.Option(None, "--feedforward/--no-feedforward", help="Velocity and torque feed-forward (default: the cell's servo.feedforward)."),
     supervisor: bool = typer.Option(True, "--supervisor/--no-supervisor", help="Following-error, internal-force and vacuum supervision."),
     substeps: int = typer.Option(2, help="Integrator steps per servo period."),
@@ -87,18 +95,31 @@ def servo_cmd(
     offset_spread: float = typer.Option(5e-6, help="Monte Carlo: encoder offsets U[-s, s], m."),
     friction_spread: float = typer.Option(0.5, help="Monte Carlo: friction scaled by U[1-s, 1+s]."),
     figures: bool = typer.Option(True, help="Write servo.png, servo_errors.png, servo_torque.png (and monte_carlo.png)."),
+    force: bool = ForceOpt,
+    json_out: bool = JsonOpt,
 ):
     """Simulate the move through the 3N servo drives holding the wing on stiff contacts; with faults, a supervisor, Monte Carlo."""
-    from wingalign.cli.runs import move_changes
+    from wingalign.servo import api as S
+    from wingalign.check.verdict import combine, from_servo
+    from wingalign.cli.runs import apply_move_options
+    from wingalign.io.results import claim
+    from wingalign.model.budget import require_count, require_memory
 
-    changes = move_changes(duration=duration)  # bad options refused before the math loads
-    if monte_carlo < 0:
-        fail(f"--monte-carlo = {monte_carlo}: must be >= 0")
-    if substeps < 1:
-        fail(f"--substeps = {substeps}: must be a positive integer")
-    if not math.isfinite(tail) or tail < 0:
-        fail(f"--tail = {tail!r}: must be >= 0 seconds")
-    for opt, v, hi in (("--gain-spread", gain_spread, 1.0), ("--friction-spread", friction_spread, 1.0), ("--offset-spread", offset_spread, math.inf)):
+    require_count(monte_carlo, "--monte-carlo", MAX_MONTE_CARLO)
+    require_count(substeps, "--substeps", MAX_SUBSTEPS, minimum=1)
+    if not np.isfinite(tail) or not 0 <= tail <= 3600:
+        fail(f"--tail = {tail!r}: must be between 0 and 3600 seconds")
+    claim(out, force=force)
+    c = load_cell_arg(cell)
+    c = apply_move_options(c, duration=duration)
+    ticks = (c.move.duration + tail) / c.servo.period + 1
+    require_memory(ticks * c.n * SERVO_BYTES_PER_TICK_POSITIONER, f"a servo run of {ticks:.4g} periods x {c.n} positioners",
+                   "--duration or --tail (or the cell's servo.period)")
+    work = ticks * substeps * c.n * max(monte_carlo, 1)
+    if work > MAX_SERVO_WORK:
+        fail(f"--monte-carlo {monte_carlo} x {ticks:.4g} periods x --substeps {substeps} x {c.n} positioners = {work:.3g} axis-steps, "
+             f"more than {MAX_SERVO_WORK:.0e} (hours of computing): reduce --monte-carlo, --substeps or --duration")
+    for opt, v, hi in (("--gain-spread", gain_spread, 1.0), ("--friction-spread", friction_spread, 1.0), ("--offset-spread", offset_spread, np.inf)):
         if not (0 <= v < hi):
             fail(f"{opt} = {v!r}: must be in [0, {hi:g})" + ("" if hi < math.inf else " m"))
     from wingalign.servo import api as S
@@ -112,14 +133,18 @@ def servo_cmd(
     if monte_carlo > 0:
         from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
-        with Progress(TextColumn("Monte Carlo"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(), TimeRemainingColumn(), console=console, transient=False) as prog:
+        with Progress(TextColumn("Monte Carlo"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(), TimeRemainingColumn(), console=err_console,
+                      transient=True, disable=not err_console.is_terminal) as prog:
             task = prog.add_task("runs", total=monte_carlo)
             mc = S.monte_carlo(
                 c, monte_carlo, fault, gain_spread=gain_spread, offset_spread=offset_spread, friction_spread=friction_spread,
                 progress=lambda done, total: prog.update(task, completed=done), plan=(inp.plan_run, inp.plan_run_nofriction), **opts,
             )
-    S.write_servo(run, out, figures=figures, monte_carlo=mc)
-    print_servo(run)
-    if mc is not None:
-        print_monte_carlo(mc)
-    console.print(f"wrote {out}/", highlight=False)
+    verdict = combine(from_servo(run.summary(), mc.summary() if mc is not None else None))
+    S.write_servo(run, out, figures=figures, monte_carlo=mc, verdict=verdict.to_dict(), force=force)
+    if not json_out:
+        print_servo(run)
+        if mc is not None:
+            print_monte_carlo(mc)
+        console.print(f"wrote {esc(str(out))}/", highlight=False)
+    finish(verdict, {"out": str(out), "summary": run.summary(), "monte_carlo": mc.summary() if mc is not None else None} if json_out else None)

@@ -1,60 +1,23 @@
-"""Writing results folders: atomically, completely or not at all.
+"""Writing results folders: atomically, completely or not at all, one run per folder.
 
-``atomic_folder(out)`` yields a temporary sibling folder; when the block ends without an
-exception the temporary folder (holding the files already in ``out`` that were not
-rewritten, plus the new ones) replaces ``out`` by renames. An interrupted or failed run
-leaves ``out`` as it was.
+The folder rules (manifest, locking, --force, links) live in :mod:`wingalign.io.folder`;
+``atomic_folder``, ``claim`` and ``note_input`` are re-exported here.
 
 The trajectory.csv / summary.json contract of ``simulate`` is written here (the peaks
 themselves are :func:`wingalign.core.run.summary`, re-exported as ``summary``).
 """
 from __future__ import annotations
 
-import contextlib
 import json
-import os
-import shutil
-import tempfile
 from pathlib import Path
 
 import numpy as np
 
 from wingalign.core.run import Run, summary
+from wingalign.io.folder import atomic_folder, claim, note_input  # noqa: F401  (re-exported)
 from wingalign.io.jsonplain import to_plain
 
-__all__ = ["atomic_folder", "write_csv", "write_json", "summary", "write_run"]
-
-
-@contextlib.contextmanager
-def atomic_folder(out: str | Path):
-    """Context manager: yields a temporary folder Path that replaces ``out`` on success."""
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.tmp-", dir=out.parent))
-    umask = os.umask(0)
-    os.umask(umask)
-    os.chmod(tmp, 0o777 & ~umask)  # mkdtemp makes 0700; a results folder is an ordinary folder
-    try:
-        yield tmp
-        if out.exists():
-            if not out.is_dir():
-                raise NotADirectoryError(f"{out}: exists and is not a folder")
-            for item in out.iterdir():  # keep other tools' files (report next to trajectory)
-                if not (tmp / item.name).exists():
-                    dst = tmp / item.name
-                    if item.is_dir():
-                        shutil.copytree(item, dst)
-                    else:
-                        shutil.copy2(item, dst)
-            old = Path(tempfile.mkdtemp(prefix=f".{out.name}.old-", dir=out.parent))
-            os.replace(out, old / out.name)
-            os.replace(tmp, out)
-            shutil.rmtree(old, ignore_errors=True)
-        else:
-            os.replace(tmp, out)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
+__all__ = ["atomic_folder", "claim", "note_input", "write_csv", "write_json", "summary", "write_run"]
 
 
 def write_csv(path: Path, columns: list[str], data: np.ndarray) -> None:
@@ -70,16 +33,19 @@ def write_json(path: Path, obj) -> None:
         fh.write("\n")
 
 
-def write_run(run: Run, out: str | Path, *, figures: bool = True, extra_files=None, extra_summary: dict | None = None) -> Path:
+def write_run(run: Run, out: str | Path, *, figures: bool = True, extra_files=None, extra_summary: dict | None = None,
+              force: bool = False) -> Path:
     """Write trajectory.csv, summary.json and (figures=True) displacement.png, torque.png.
 
     summary.json: :func:`~wingalign.core.run.summary` of the run, with "optimal" (how the
     optimal distribution was solved) for an optimal run, updated by ``extra_summary``.
     extra_files: optional callable(tmp_folder) writing more files into the same atomic
-    folder (e.g. a report). Returns the output folder.
+    folder (e.g. a report). force: replace a folder holding another run. A "verdict" in
+    ``extra_summary`` goes into manifest.json too. Returns the output folder.
     """
     out = Path(out)
-    with atomic_folder(out) as tmp:
+    verdict = (extra_summary or {}).get("verdict")
+    with atomic_folder(out, force=force, manifest={"verdict": verdict} if verdict else None) as tmp:
         cols, data = run.to_table()
         write_csv(tmp / "trajectory.csv", cols, data)
         s = summary(run)

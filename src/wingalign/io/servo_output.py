@@ -27,11 +27,11 @@ def _write_servo_csv(path: Path, run) -> None:
         fh.write("\n")
 
 
-def write_servo_files(folder: Path, run, *, figures: bool = True) -> None:
-    """servo.csv, servo.json and (figures) servo.png, servo_errors.png, servo_torque.png into folder."""
+def write_servo_files(folder: Path, run, *, figures: bool = True, verdict: dict | None = None) -> None:
+    """servo.csv, servo.json (with the verdict, if given) and (figures) servo.png, servo_errors.png, servo_torque.png into folder."""
     folder = Path(folder)
     _write_servo_csv(folder / "servo.csv", run)
-    write_json(folder / "servo.json", run.summary())
+    write_json(folder / "servo.json", {**run.summary(), **({"verdict": verdict} if verdict else {})})
     if figures:
         from wingalign.report import servo_plots
 
@@ -52,23 +52,25 @@ def write_monte_carlo_files(folder: Path, mc, *, figures: bool = True) -> None:
         servo_plots.monte_carlo_figure(mc, folder / "monte_carlo.png")
 
 
-def write_servo(run, out, *, figures: bool = True, monte_carlo=None) -> Path:
+def write_servo(run, out, *, figures: bool = True, monte_carlo=None, verdict: dict | None = None, force: bool = False) -> Path:
     """Write the servo results folder atomically (results.atomic_folder). Returns it.
 
     run: a :class:`~wingalign.servo.run.ServoRun`; monte_carlo: an optional
     :class:`~wingalign.servo.montecarlo.MonteCarlo` whose files go into the same folder.
+    verdict: the command's verdict (plain dict), written into servo.json and the manifest.
+    force: replace a folder holding another run.
     """
     out = Path(out)
-    with atomic_folder(out) as tmp:
-        write_servo_files(tmp, run, figures=figures)
+    with atomic_folder(out, force=force, manifest={"verdict": verdict} if verdict else None) as tmp:
+        write_servo_files(tmp, run, figures=figures, verdict=verdict)
         if monte_carlo is not None:
             write_monte_carlo_files(tmp, monte_carlo, figures=figures)
     return out
 
 
-def write_monte_carlo(mc, out, *, figures: bool = True) -> Path:
-    """Write only the Monte Carlo files into ``out`` atomically."""
+def write_monte_carlo(mc, out, *, figures: bool = True, force: bool = False) -> Path:
+    """Write the Monte Carlo files as a results folder of their own, atomically."""
     out = Path(out)
-    with atomic_folder(out) as tmp:
+    with atomic_folder(out, force=force) as tmp:
         write_monte_carlo_files(tmp, mc, figures=figures)
     return out

@@ -27,12 +27,18 @@ import numpy as np
 
 from wingalign.model.errors import InputError
 from wingalign.metrology.fit import MAX_CONDITION, collinearity_message, condition_number, sigma_to_cov
+from wingalign.model.textfile import plain_number, read_user_bytes
 from wingalign.model.units import UnitError, to_si
 
 __all__ = ["PointFileError", "PointSet", "PointPairs", "JointRows", "read_points", "write_points", "pair_points", "read_joint_rows", "length_unit", "FORMAT_HELP"]
 
 FORMAT_HELP = "expected a header line name,x,y,z with optional sigma or sx,sy,sz"
 _ALLOWED = ("name", "x", "y", "z", "sigma", "sx", "sy", "sz")
+#: coordinates beyond 1000 km are no laser-tracker reading (and overflow the fit's squares)
+MAX_COORDINATE = 1e6
+#: a rigid move keeps the points' spread: measured / nominal spread outside this range is
+#: a unit mistake (or the wrong file)
+SCALE_RANGE = (0.5, 2.0)
 
 
 class PointFileError(InputError):
@@ -97,22 +103,18 @@ def _err(path, msg) -> PointFileError:
 def _number(path, where: str, label: str, text: str, scale: float) -> float:
     """``float(text) * scale``; PointFileError "<path>: <where>: <label> = 'text' is not a number"
     (or "is not finite")."""
-    try:
-        x = float(text)
-    except ValueError:
-        raise _err(path, f"{where}: {label} = {text!r} is not a number") from None
-    if not math.isfinite(x):
-        raise _err(path, f"{where}: {label} = {text!r} is not finite")
+    x = plain_number(text)
+    if x is None:
+        if text.strip().lower() in ("nan", "inf", "+inf", "-inf", "infinity", "-infinity"):
+            raise _err(path, f"{where}: {label} = {text!r} is not finite")
+        raise _err(path, f"{where}: {label} = {text!r} is not a number (ASCII digits, e.g. 617.07 or 6.1707e2)")
+    if not math.isfinite(x) or not math.isfinite(x * scale) or abs(x * scale) > MAX_COORDINATE:
+        raise _err(path, f"{where}: {label} = {text!r} is not a plausible coordinate (|value| above {MAX_COORDINATE:g} m)")
     return x * scale
 
 
 def _text(path: Path) -> str:
-    try:
-        raw = path.read_bytes()
-    except IsADirectoryError:
-        raise _err(path, "is a folder, not a point file") from None
-    except OSError as exc:
-        raise _err(path, f"cannot read the point file ({exc.strerror or exc})") from None
+    raw = read_user_bytes(path, "point file", error=PointFileError)
     nul = raw.find(b"\x00")
     if nul >= 0:
         raise _err(path, f"not a CSV text file (binary data at byte {nul}); {FORMAT_HELP}")
@@ -254,6 +256,7 @@ def pair_points(nominal: PointSet, measured: PointSet, *, allow_missing: bool = 
     cn = condition_number(P)
     if not cn <= max_condition:
         raise PointFileError(f"{nominal.source}: {collinearity_message(common, cn, max_condition)}")
+    check_scale(P, measured.xyz[mi], nominal.source, measured.source, nominal.unit)
     return PointPairs(
         names=tuple(common),
         nominal=P,
@@ -264,6 +267,27 @@ def pair_points(nominal: PointSet, measured: PointSet, *, allow_missing: bool = 
         measured_only=meas_only,
         condition=cn,
     )
+
+
+def check_scale(nominal: np.ndarray, measured: np.ndarray, nominal_src: str, measured_src: str, unit: str) -> None:
+    """Refuse a pairing whose spreads differ: a rigid move keeps the rms distance of the
+    points from their centroid, so a ratio outside :data:`SCALE_RANGE` is a unit mistake.
+
+    nominal, measured: (K, 3) m, paired points."""
+    rn = float(np.sqrt(((nominal - nominal.mean(0)) ** 2).sum(1).mean()))
+    rm = float(np.sqrt(((measured - measured.mean(0)) ** 2).sum(1).mean()))
+    if rn <= 0 or SCALE_RANGE[0] <= rm / rn <= SCALE_RANGE[1]:
+        return
+    ratio = rm / rn
+    k = round(math.log10(ratio))
+    hint = ""
+    if k != 0 and abs(ratio / 10.0**k - 1) < 0.25:
+        hint = (f" (a factor of 1e{k:+d}: one file looks like it is in {'m' if k < 0 else 'µm'} and the other in mm)" if abs(k) == 3
+                else f" (a factor of about 1e{k:+d})")
+    raise PointFileError(
+        f"{measured_src} vs {nominal_src}: the measured points spread {ratio:.4g} times as far as the nominal ones "
+        f"(rms from their centroid {rm * 1e3:.6g} mm vs {rn * 1e3:.6g} mm, both read in --unit {unit}){hint}: a rigid move "
+        "keeps the spread, so the units (or the files) do not match; convert one file or fix --unit")
 
 
 @dataclass(frozen=True)
@@ -281,11 +305,7 @@ class JointRows:
 
 
 def _is_number(text: str) -> bool:
-    try:
-        float(text)
-    except ValueError:
-        return False
-    return True
+    return plain_number(text) is not None
 
 
 def read_joint_rows(path, names, unit: str = "mm") -> JointRows:

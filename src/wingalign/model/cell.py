@@ -23,7 +23,7 @@ from pathlib import Path
 import numpy as np
 from pydantic import ValidationError
 
-from wingalign.model.errors import CellError
+from wingalign.model.errors import CellError, InputError
 from wingalign.model.hardware import AXES, Cell, Contact, Hardware, Limits, Move, ServoSettings, _ro
 from wingalign.model.schema import CellFile, format_validation
 from wingalign.model.validate import problems
@@ -58,15 +58,16 @@ def load_cell(path: str | Path | None = None) -> Cell:
 
     Raises CellError naming the file, key and value.
     """
+    from wingalign.model.textfile import read_user_bytes
+
     p = builtin_cell_path() if path is None else Path(path)
-    try:
-        raw_bytes = p.read_bytes()
-    except OSError as exc:
-        raise CellError(f"{p}: cannot read the cell file ({exc.strerror or exc})") from None
+    raw_bytes = read_user_bytes(p, "cell file", error=CellError, limit=4 << 20)  # no FIFO, no /dev/zero
     try:
         data = tomllib.loads(raw_bytes.decode("utf-8"))
     except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
         raise CellError(f"{p}: not a valid TOML file ({exc})") from None
+    except RecursionError:
+        raise CellError(f"{p}: not a usable TOML file (nested too deep)") from None
     cell = parse_cell(data, source=str(p))
     return dataclasses.replace(cell, sha256=hashlib.sha256(raw_bytes).hexdigest())
 
@@ -80,6 +81,13 @@ def parse_cell(data: dict, *, source: str = "<cell>") -> Cell:
     cell = _build(f, data, source)
     for p in problems(cell):  # the physics: the checks every Cell goes through
         raise CellError(f"{source}: {p.message}" if p.message else f"{source}: {p.key} = {_file_value(data, p)!r}: {p.why}")
+    from wingalign.model import plausible
+
+    try:  # a file's values must also be plausible (unit mistakes), unless the file says otherwise
+        plausible.check_names(source, cell.name, cell.names)
+        plausible.check_cell(cell, data, source, allow=f.cell.allow_implausible)
+    except InputError as exc:
+        raise CellError(str(exc)) from None
     return cell
 
 

@@ -50,6 +50,7 @@ class _Strict(BaseModel):
 class _CellSection(_Strict):
     name: str
     gravity: Accel = 9.81
+    allow_implausible: tuple[str, ...] = ()  # keys whose plausibility range is lifted (wingalign.model.plausible)
 
 
 class _Wing(_Strict):

@@ -15,7 +15,9 @@ import math
 import re
 from functools import lru_cache
 
-__all__ = ["KINDS", "FACTORS", "to_si", "UnitError", "registry"]
+import pint
+
+__all__ = ["KINDS", "to_si", "UnitError", "registry", "check_grammar"]
 
 
 class UnitError(ValueError):
@@ -75,16 +77,24 @@ def registry():
     return ureg
 
 
-def _known(text: str, kind: str) -> float | None:
-    """``text`` in SI if it is a number with a unit of :data:`FACTORS` for ``kind``, else None."""
-    m = _NUMBER_UNIT.fullmatch(text)
-    if m is None:
-        return None
-    number, unit = m.groups()
-    if not unit:  # a bare number string: pint decides (dimensionless; an angle takes it, a length does not)
-        return None
-    factor = FACTORS[kind].get(unit)
-    return None if factor is None else float(number) * factor
+# The grammar a quantity string must have before pint sees it: pint's parser evaluates
+# arithmetic ("9 ** 9 ** 9 kg" never returns), so only a number and a product of unit
+# names with small integer exponents are let through.
+_NUM = r"[+-]?(?:(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][+-]?[0-9]{1,3})?|(?i:inf|infinity|nan))"
+_NAME = r"(?:[A-Za-z_\u00b0\u00b5\u03bc\u03a9\u2126][A-Za-z0-9_\u00b0\u00b5\u03bc\u03a9\u2126]*|1)"
+_FACTOR = rf"{_NAME}(?:\s*(?:\^|\*\*)\s*[+-]?[0-9](?:\.5)?)?"
+_UNIT = rf"{_FACTOR}(?:\s*[*/]\s*{_FACTOR}|\s+{_FACTOR})*"
+_QUANTITY = re.compile(rf"\s*(?:{_NUM})?\s*(?:{_UNIT}|\(\s*{_UNIT}\s*\))?\s*")
+MAX_TEXT = 80
+
+
+def check_grammar(text: str) -> None:
+    """Raise UnitError unless ``text`` is a number followed by a unit expression (names,
+    ``*``, ``/``, small integer exponents), at most 80 characters; nothing is evaluated."""
+    if len(text) > MAX_TEXT:
+        raise UnitError(f"{text[:40]!r}...: too long for a quantity ({len(text)} characters, at most {MAX_TEXT})")
+    if not text.strip() or not _QUANTITY.fullmatch(text) or re.search(r"[^\x00-\x7f\u00b0\u00b5\u03bc\u03a9\u2126\u00b2\u00b3]", text):
+        raise UnitError(f"cannot read {text!r} as a quantity: write a number and a unit, e.g. '1200 mm', '0.5 deg', '780 kg*m^2'")
 
 
 @lru_cache(maxsize=4096)
@@ -95,6 +105,7 @@ def _parse(text: str, kind: str) -> float:
     import pint
 
     ureg = registry()
+    check_grammar(text)
     try:
         q = ureg.Quantity(text)
     except Exception as exc:  # pint raises several exception types
@@ -137,7 +148,10 @@ def to_si(value, kind: str) -> float:
     if isinstance(value, bool):
         raise UnitError(f"{value!r} is a boolean, not a {kind}")
     if isinstance(value, (int, float)):
-        v = float(value)
+        try:
+            v = float(value)
+        except OverflowError:  # a 401-digit integer
+            raise UnitError(f"{str(value)[:20]}... ({len(str(value))} digits) is too large") from None
     elif isinstance(value, str):
         v = _parse(value.strip(), kind)
     else:

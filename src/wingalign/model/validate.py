@@ -76,11 +76,17 @@ def problems(cell) -> Iterator[Problem]:
     if N < 3:
         yield Problem(("positioner",), "positioner", names, f"a cell needs at least 3 positioners, got {N}", quote_file=False)
         return
+    from wingalign.model.plausible import NAME
+
+    folded = [nm.casefold() for nm in names]
     for i, nm in enumerate(names):
-        if not nm.strip() or any(c in nm for c in NAME_FORBIDDEN):
-            yield Problem(("positioner", i, "name"), f"positioner[{i}].name", nm, "a name must be non-empty, without commas, quotes or underscores")
-        elif names.index(nm) != i:
-            yield Problem(("positioner", i, "name"), _pkey(cell, i, "name"), nm, f"duplicate name (also positioner[{names.index(nm)}])")
+        if not NAME.fullmatch(nm):
+            yield Problem(("positioner", i, "name"), f"positioner[{i}].name", nm,
+                          "a positioner name is a letter followed by letters, digits or '-', at most 32 characters "
+                          "(it becomes CSV columns, axis labels and fault targets)")
+        elif folded.index(folded[i]) != i:
+            j = folded.index(folded[i])
+            yield Problem(("positioner", i, "name"), _pkey(cell, i, "name"), nm, f"the same name as positioner[{j}] ({names[j]}) ignoring case")
     yield from _wing(cell)
     for attr, ok, why in (("masses", _nonneg, "masses must be zero or positive"), ("lead", _positive, "lead must be positive"),
                           ("reduction", _positive, "reduction must be positive"), ("rotor_inertia", _nonneg, "rotor_inertia must be >= 0"),

@@ -16,6 +16,8 @@ the math modules.
 """
 from __future__ import annotations
 
+from wingalign.report.escape import plotly as _P
+
 import base64
 import re
 
@@ -259,15 +261,15 @@ def scene_figure(run, *, frames: int = 100, mesh=None, exaggerate: float = 1.0, 
     def body_trace(i, corners):
         colour = PALETTE[i % len(PALETTE)]
         fc = [colour] * 12 + ["#7f7f7f"] * 12 + [colour] * 12 + ["#4d4d4d"] * 12 + ["#c7c7c7"] * 12
-        return _mesh3d(cell.names[i], corners, box_faces, colour, facecolor=fc)
+        return _mesh3d(_P(cell.names[i]), corners, box_faces, colour, facecolor=fc)
 
     for i in range(N):
-        data.append(_mesh3d(f"{cell.names[i]} x rail", rails[i], BOX_FACES, "#8c8c8c", showlegend=False))
+        data.append(_mesh3d(_P(f"{cell.names[i]} x rail"), rails[i], BOX_FACES, "#8c8c8c", showlegend=False))
         moving.append(len(data))
         data.append(body_trace(i, bodies[0, i].reshape(-1, 3)))
     ee = lambda k: {"type": "scatter3d", "mode": "markers+text", "name": "end-effectors", **_xyz(q[k])}  # noqa: E731
     moving.append(len(data))
-    data.append({**ee(0), "text": list(cell.names), "textposition": "top center",
+    data.append({**ee(0), "text": [_P(n) for n in cell.names], "textposition": "top center",
                  "marker": {"size": 5, "color": "#222222", "symbol": "circle"}, "hoverinfo": "name+text"})
     poly = lambda k: wing_pts[k][outline]  # noqa: E731
     moving.append(len(data))
@@ -303,7 +305,7 @@ def scene_figure(run, *, frames: int = 100, mesh=None, exaggerate: float = 1.0, 
     step_ms = int(np.clip(1000.0 * tf / max(len(idx) - 1, 1), 40, 200))
     anim = lambda ms, redraw=True: {"mode": "immediate", "frame": {"duration": ms, "redraw": redraw}, "transition": {"duration": 0}}  # noqa: E731
     ext = hi - lo
-    title = f"{cell.name}: the cell along the planned move"
+    title = _P(f"{cell.name}: the cell along the planned move")
     if exaggerate != 1.0:
         title += f" (motion exaggerated x{exaggerate:g} for display)"
     layout = {
@@ -399,9 +401,9 @@ def axis_figure(run, quantity: str, *, violations=(), max_points: int = 4000) ->
     cell, t = run.cell, run.t
     vals = getattr(run, attr) * factor
     N = cell.n
-    titles = [[f"{cell.names[i]} {ax} axis" for ax in "xyz"] for i in range(N)]
+    titles = [[_P(f"{cell.names[i]} {ax} axis") for ax in "xyz"] for i in range(N)]
     layout = _grid_layout(N, titles, f"{quantity} ({unit})")
-    layout["title"] = {"text": f"{cell.name}: {title} ({unit})"}
+    layout["title"] = {"text": _P(f"{cell.name}: {title} ({unit})")}
     lims = axis_limits(run, quantity)
     data = []
     shown = set()
@@ -410,10 +412,10 @@ def axis_figure(run, quantity: str, *, violations=(), max_points: int = 4000) ->
         for k in range(3):
             n = i * 3 + k + 1
             ref = {"xaxis": "x" if n == 1 else f"x{n}", "yaxis": "y" if n == 1 else f"y{n}"}
-            keep = kept[:, n - 1]
-            data.append({"type": "scatter", "mode": "lines", "name": f"{cell.names[i]}.{'xyz'[k]}", **_time_axis(t, keep), "y": typed(vals[keep, i, k]),
+            keep = _decimate(t, vals[:, i, k], max_points)
+            data.append({"type": "scatter", "mode": "lines", "name": _P(f"{cell.names[i]}.{'xyz'[k]}"), **_time_axis(t, keep), "y": typed(vals[keep, i, k]),
                          "line": {"color": PALETTE[i % len(PALETTE)], "width": 1.6, "simplify": False}, "showlegend": False,
-                         "hovertemplate": f"%{{y:.4g}} {unit} at %{{x:.3f}} s<extra>{cell.names[i]}.{'xyz'[k]}</extra>", **ref})
+                         "hovertemplate": f"%{{y:.4g}} {unit} at %{{x:.3f}} s<extra>{_P(cell.names[i])}.{'xyz'[k]}</extra>", **ref})
             for b in lims[i, k]:
                 if np.isfinite(b):
                     data.append({"type": "scatter", "mode": "lines", "name": "limit", "legendgroup": "limit", "showlegend": "limit" not in shown,
@@ -453,8 +455,9 @@ def servo_figure(table: dict, *, names=(), events=None, max_points: int = 3000) 
     err = np.stack([np.asarray(table[c], dtype=float) * 1e3 for c in errs], axis=1) if errs else np.empty((len(t), 0))
     kept = _decimate(t, np.abs(err), max_points)  # every error line in one pass
     for n, c in enumerate(errs):
-        y, keep = err[:, n], kept[:, n]
-        data.append({"type": "scatter", "mode": "lines", "name": c.removesuffix("_err").replace("_", "."), **_time_axis(t, keep), "y": typed(y[keep]),
+        y = np.asarray(table[c], dtype=float) * 1e3
+        keep = _decimate(t, np.abs(y), max_points)
+        data.append({"type": "scatter", "mode": "lines", "name": _P(c.removesuffix("_err").replace("_", ".")), **_time_axis(t, keep), "y": typed(y[keep]),
                      "line": {"width": 1.2, "color": PALETTE[(n // 3) % len(PALETTE)], "dash": ("solid", "dot", "dash")[n % 3]}, "xaxis": "x", "yaxis": "y"})
     if "internal" in table:
         y = np.asarray(table["internal"], dtype=float)

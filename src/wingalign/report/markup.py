@@ -57,8 +57,22 @@ def _table(head, rows, *, cls=None, left=1) -> str:
     return f'<table{f" id={cls!r}" if cls else ""}><thead><tr>{h}</tr></thead><tbody>{"".join(body)}</tbody></table>'
 
 
-def _verdict_html(check, rows) -> tuple[str, str]:
-    """(html, state) with state 'feasible', 'broken' or 'unchecked'."""
+def _verdict_of(verdict) -> tuple[str, str]:
+    """(html, state) of a :class:`wingalign.check.verdict.Verdict`: the command's own verdict."""
+    state = "feasible" if verdict.go else ("unchecked" if not verdict.checked else "broken")
+    word = "GO" if verdict.go else verdict.label
+    reasons = verdict.reasons
+    body = ("" if len(reasons) < 2 else "<ul class=reasons>" + "".join(f"<li>{_e(r)}</li>" for r in reasons[:30])
+            + (f"<li>… and {len(reasons) - 30} more</li>" if len(reasons) > 30 else "") + "</ul>")
+    checked = ", ".join(verdict.checked) or "nothing"
+    return (f'<div id="verdict" class="verdict {state}" data-state="{state}" data-exit="{int(verdict.exit_code)}">{_e(word)}: '
+            f'{_e(verdict.headline().partition(": ")[2])}</div><p class=muted>checked: {_e(checked)}</p>{body}', state)
+
+
+def _verdict_html(check, rows, verdict=None) -> tuple[str, str]:
+    """(html, state) with state 'feasible', 'broken' or 'unchecked'; the command's verdict when given."""
+    if verdict is not None:
+        return _verdict_of(verdict)
     sampled = [r for r in rows if r.broken]
     if check is not None:
         nv = len(check.violations)
@@ -255,5 +269,7 @@ _JS = """
 
 
 def _json_script(el_id: str, obj) -> str:
-    text = json.dumps(obj, separators=(",", ":"), allow_nan=False).replace("</", "<\\/")
+    from wingalign.report.escape import script_json
+
+    text = script_json(obj)  # a name holding </script> or <!-- cannot end or derail the element
     return f'<script type="application/json" id="{el_id}">{text}</script>'

@@ -59,7 +59,8 @@ REPORT_NAME = "report.html"
 _PLOTLY_CONFIG = {"displaylogo": False, "responsive": True, "modeBarButtonsToRemove": ["sendDataToCloud"]}
 
 
-def build_report(run, *, folders=(), frames: int = 100, exaggerate: float = 1.0, check="auto", mesh="cell", progress=None, title=None) -> str:
+def build_report(run, *, folders=(), frames: int = 100, exaggerate: float = 1.0, check="auto", mesh="cell", progress=None, title=None,
+                 verdict=None, cite_as=None) -> str:
     """The report page of ``run`` as one HTML string (self-contained, offline).
 
     folders: where to look for measurement.json, servo.json, servo.csv (first match).
@@ -67,7 +68,9 @@ def build_report(run, *, folders=(), frames: int = 100, exaggerate: float = 1.0,
     (1 = true). check: "auto" (use wingalign.check.limits when installed), None (do not
     check) or a CheckResult. mesh: "cell" (read the cell's wing.mesh), None (draw no mesh)
     or a :class:`~wingalign.report.mesh.Mesh` in {M}, m. progress: optional callable(step: str)
-    told of each step.
+    told of each step. verdict: the command's :class:`~wingalign.check.verdict.Verdict`
+    (the page's top verdict; default: from the check alone). cite_as: the folder to name
+    instead of ``folders[0]`` (the final folder of an atomic write, not its temporary one).
     """
     from plotly.offline import get_plotlyjs
 
@@ -79,6 +82,14 @@ def build_report(run, *, folders=(), frames: int = 100, exaggerate: float = 1.0,
     mesh = load_cell_mesh(cell) if isinstance(mesh, str) and mesh == "cell" else mesh
     measurement = read_measurement(folders)
     servo = read_servo(folders)
+    if cite_as is not None and folders:
+        def fix(p):
+            return p.replace(str(folders[0]), str(cite_as), 1)
+
+        if measurement:
+            measurement["_path"] = fix(measurement["_path"])
+        if servo:
+            servo["_paths"] = [fix(p) for p in servo["_paths"]]
     step("checking limits")
     chk = run_checks(run) if check == "auto" else check
     rows = limit_rows(run)
@@ -103,7 +114,7 @@ def build_report(run, *, folders=(), frames: int = 100, exaggerate: float = 1.0,
         figs["wa-plot-servo"] = rf.servo_figure(servo["table"], events={k.replace("_at", ""): v for k, v in ev.items() if isinstance(v, (int, float))})
     step("assembling the page")
     scene_meta = figs["wa-scene"].pop("meta")
-    verdict, state = _verdict_html(chk, rows)
+    verdict, state = _verdict_html(chk, rows, verdict)
     prov = provenance(cell)
     prov_rows = [[(_e(k), "l"), ("<code>" + _e(v) + "</code>" if v else "none", "l")] for k, v in prov.items()]
     title = title or f"wingalign report: {cell.name}"
@@ -146,12 +157,13 @@ def build_report(run, *, folders=(), frames: int = 100, exaggerate: float = 1.0,
 def write_report(run, folder, *, out=None, progress=None, **options) -> Path:
     """Write ``folder/report.html`` for ``run``; returns its path.
 
-    Other tools' results (measurement.json, servo.json, servo.csv) are looked for in
-    ``folder`` and then in ``out`` (the final folder when ``folder`` is the temporary one
-    of an atomic write). options: see :func:`build_report`.
+    Other tools' results (measurement.json, servo.json, servo.csv) are read from
+    ``folder`` only (this run's files: a results folder is one run); the page names them
+    in ``out`` (the final folder when ``folder`` is the temporary one of an atomic write).
+    options: see :func:`build_report`.
     """
     folder = Path(folder)
-    page = build_report(run, folders=(folder, out), progress=progress, **options)
+    page = build_report(run, folders=(folder,), progress=progress, cite_as=out, **options)
     path = folder / REPORT_NAME
     if progress:
         progress("writing report.html")
