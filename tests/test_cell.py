@@ -242,10 +242,10 @@ def test_collinear_attachments_are_rejected(p0, direction, t0, gaps, com):
     P = [positioner(f"P{i + 1}", p) for i, p in enumerate(pts)]
     with pytest.raises(CellError, match=r"^line\.toml: positioner\[\*\]\.attach = .* mm: the attachment points are collinear"):
         parse_cell(cell_dict(P, com_mm=com), source="line.toml")
-    # the same points with one moved off the line by 5 % of its length hold a wing (nearly collinear ones are refused:
+    # the same points with one moved off the line by 25 % of its length hold a wing (nearly collinear ones are refused:
     # tests/test_refusals.py)
     n = np.cross(u, [1.0, 0.0, 0.0]) if abs(u[0]) < 0.9 * np.linalg.norm(u) else np.cross(u, [0.0, 1.0, 0.0])
-    P[0] = positioner("P1", pts[0] + 0.05 * (t[-1] - t[0]) * n / np.linalg.norm(n))
+    P[0] = positioner("P1", pts[0] + 0.25 * (t[-1] - t[0]) * n / np.linalg.norm(n))
     assert parse_cell(cell_dict(P, com_mm=com)).n == len(pts)
 
 

@@ -23,8 +23,10 @@ def paper():
     ({"lead": np.full((3, 3), 0.005) * [[1, 1, 1], [1, 0, 1], [1, 1, 1]]}, "positioner[1] (P2).lead[1] = 0.0", "positive"),
     ({"inertia": np.diag([100.0, 100.0, 830.0])}, "wing.inertia", "triangle inequality"),
     ({"attach": np.array([[0.0, 0.0, 0.0], [0.1, 0.2, -0.05], [0.2, 0.4, -0.1]])}, "positioner[*].attach", "collinear"),
-    ({"names": ("P1", "P1", "P3")}, "positioner[1] (P1).name = 'P1'", "duplicate name"),
-    ({"names": ("P1", "P_2", "P3")}, "positioner[1].name = 'P_2'", "underscores"),
+    ({"names": ("P1", "P1", "P3")}, "positioner[1] (P1).name = 'P1'", "the same name as positioner[0] (P1) ignoring case"),
+    ({"names": ("P1", "p1", "P3")}, "positioner[1] (p1).name = 'p1'", "the same name as positioner[0] (P1) ignoring case"),
+    ({"names": ("P1", "P_2", "P3")}, "positioner[1].name = 'P_2'", "a letter followed by letters, digits or '-'"),
+    ({"names": ("P1", "[/x]", "P3")}, "positioner[1].name = '[/x]'", "a letter followed by letters, digits or '-'"),
     ({"friction": np.full((3, 3), -0.1)}, "positioner[0] (P1).friction[0] = -0.1", ">= 0"),
     ({"base_origin": np.full((3, 3), np.nan)}, "positioner[0] (P1).base.origin[0] = nan", "not finite"),
 ])

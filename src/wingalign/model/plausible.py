@@ -60,8 +60,8 @@ RANGES = {
     "servo.max_internal_force": ("force", 1e-3, 1e8, "an internal-force limit"),
     "servo.stop_time": ("time", 1e-3, 100.0, "a stop time"),
 }
-#: |angle| of a move's Euler angles: an alignment turns the wing by degrees, not radians
-MAX_MOVE_ANGLE = 0.5
+#: |angle| of a move's Euler angles: at most a full turn (phi and psi may be large while their sum is small)
+MAX_MOVE_ANGLE = 2 * math.pi
 #: smallest ratio of the second to the first singular value of the attachment points
 #: (their spread across the line through them): below it W is nearly rank-deficient
 MIN_SPREAD = 1e-3
@@ -193,5 +193,5 @@ def check_cell(cell, data: dict, source: str, allow=()) -> None:
         s = np.linalg.svd(r, compute_uv=False)
         if s[0] > 0 and s[1] < MIN_SPREAD * s[0]:
             raise InputError(f"{source}: positioner[*].attach: the attachment points are nearly collinear (spread across their line "
-                             f"{s[1] / s[0]:.2g} of their length, below {MIN_SPREAD:g}): the forces that hold the wing would be "
+                             f"{s[1] / s[0]:.3g} of their length, below {MIN_SPREAD:g}): the forces that hold the wing would be "
                              "huge and ill-determined; spread them (or list \"positioner.attach.spread\" in cell.allow_implausible)")

@@ -14,10 +14,8 @@ from typing import Any, Iterator
 
 import numpy as np
 
-__all__ = ["Problem", "problems", "NAME_FORBIDDEN", "PATHS"]
+__all__ = ["Problem", "problems", "PATHS"]
 
-#: characters a positioner name may not hold (it becomes a CSV column prefix, P1_x_q)
-NAME_FORBIDDEN = (",", "\n", '"', "_")
 #: the move paths the planner knows
 PATHS = ("euler313", "geodesic")
 _POSITIVE_LIMITS = ("max_speed", "max_accel", "max_force", "max_torque", "max_rms_torque", "max_motor_speed")
