@@ -200,7 +200,7 @@ def test_plan_for_another_cell_and_program_too_long(controller, tmp_path):
         p["name"] = f"Q{k + 1}"
     other = write_cell(tmp_path, d, "other.toml")
     plan = tmp_path / "plan"
-    r = run([*WINGALIGN, "simulate", str(other), "--out", str(plan), "--no-figures"])
+    r = run([*WINGALIGN, "simulate", str(other), "--out", str(plan), "--no-figures", "--allow-unchecked"])  # the paper cell sets no limits
     assert r.returncode == 0, r.stderr
     ctl = controller("--max-samples", 1000)
     out = tmp_path / "out"
