@@ -13,6 +13,7 @@ from pathlib import Path
 from typing import Optional
 
 import typer
+from rich.table import Table
 
 from wingalign.cli.common import (DistributionChoice, PathChoice, AllowUncheckedOpt, ForceOpt, CellArg, DistributionOpt, DurationOpt, JsonOpt, MarginOpt, PathOpt, RateOpt, app,
                                   check_distribution, console, esc, finish, handles_input_errors, load_cell_arg, parse_margin_opt,
@@ -122,8 +123,7 @@ def check_cmd(
     force: bool = ForceOpt,
 ):
     """Check the move against every limit of the cell: strokes, speeds, forces, torques, cups."""
-    check_distribution(distribution)
-    changes = move_changes(rate=rate, duration=duration, path=path)  # bad options refused before the math loads
+    from wingalign.check.limits import check_cell
     from wingalign.check.fastest import fastest_duration
     from wingalign.check.verdict import Finding, combine
 

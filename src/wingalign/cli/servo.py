@@ -2,6 +2,8 @@
 from __future__ import annotations
 
 import math
+
+import numpy as np
 from pathlib import Path
 from typing import List, Optional
 
@@ -122,10 +124,6 @@ def servo_cmd(
     for opt, v, hi in (("--gain-spread", gain_spread, 1.0), ("--friction-spread", friction_spread, 1.0), ("--offset-spread", offset_spread, np.inf)):
         if not (0 <= v < hi):
             fail(f"{opt} = {v!r}: must be in [0, {hi:g})" + ("" if hi < math.inf else " m"))
-    from wingalign.servo import api as S
-
-    c = load_cell_arg(cell)
-    c = c.with_move(**changes) if changes else c
     opts = dict(feedforward=feedforward, substeps=substeps, tail=tail, seed=seed, supervisor=supervisor)
     inp = S.build_inputs(c, fault, **opts)  # parses the faults first: a bad one exits 2 before any work
     run = S.run_inputs(inp)

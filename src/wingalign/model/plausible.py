@@ -145,7 +145,9 @@ def _values(cell, key: str):
     elif key.startswith("move."):
         out.append((("move", key.split(".")[1]), float(getattr(cell.move, key.split(".")[1]))))
     elif key.startswith("servo."):
-        out.append((("servo", key.split(".")[1]), float(getattr(cell.servo, key.split(".")[1]))))
+        v = float(getattr(cell.servo, key.split(".")[1]))
+        if not math.isnan(v):  # NaN: not set (unchecked)
+            out.append((("servo", key.split(".")[1]), v))
     return out
 
 

@@ -15,9 +15,7 @@ import math
 import re
 from functools import lru_cache
 
-import pint
-
-__all__ = ["KINDS", "to_si", "UnitError", "registry", "check_grammar"]
+__all__ = ["KINDS", "FACTORS", "to_si", "UnitError", "registry"]
 
 
 class UnitError(ValueError):
@@ -77,6 +75,18 @@ def registry():
     return ureg
 
 
+def _known(text: str, kind: str) -> float | None:
+    """``text`` in SI if it is a number with a unit of :data:`FACTORS` for ``kind``, else None."""
+    m = _NUMBER_UNIT.fullmatch(text)
+    if m is None:
+        return None
+    number, unit = m.groups()
+    if not unit:  # a bare number string: pint decides (dimensionless; an angle takes it, a length does not)
+        return None
+    factor = FACTORS[kind].get(unit)
+    return None if factor is None else float(number) * factor
+
+
 # The grammar a quantity string must have before pint sees it: pint's parser evaluates
 # arithmetic ("9 ** 9 ** 9 kg" never returns), so only a number and a product of unit
 # names with small integer exponents are let through.
@@ -104,8 +114,8 @@ def _parse(text: str, kind: str) -> float:
         return known
     import pint
 
+    check_grammar(text)  # pint's parser evaluates arithmetic: nothing but a number and units reaches it
     ureg = registry()
-    check_grammar(text)
     try:
         q = ureg.Quantity(text)
     except Exception as exc:  # pint raises several exception types
