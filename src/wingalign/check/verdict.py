@@ -38,7 +38,6 @@ import re
 from dataclasses import dataclass, field
 from enum import IntEnum
 
-import numpy as np
 
 from wingalign.model.errors import InputError
 
@@ -178,6 +177,8 @@ def from_measurement(fit, *, max_rms: float | None = None, label: str = "") -> l
     """Findings of a metrology fit (``wingalign.metrology.fit``): a point scoring above k
     sigma that was not rejected is a no-go (``--reject`` drops it), and so is an rms above
     ``max_rms`` (m; None: no gate)."""
+    import numpy as np  # here, not at import: a refusal of bad options loads no numpy
+
     out = []
     z = np.asarray(fit.normalized, dtype=float)
     for n, zi, d in zip(fit.names, z, fit.distance):
@@ -268,6 +269,8 @@ def require_samples(samples: int, what: str = "the move") -> None:
 def require_finite(where: str, t, **arrays) -> None:
     """Refuse a result holding a NaN or an infinity: ``where`` names the result, ``t``
     (T,) its times, ``arrays`` name -> array with a leading time axis (T, ...)."""
+    import numpy as np  # here, not at import: a refusal of bad options loads no numpy
+
     for name, a in arrays.items():
         a = np.asarray(a, dtype=float)
         if a.size and not np.isfinite(a).all():

@@ -10,7 +10,6 @@ import os
 from pathlib import Path
 from typing import Optional
 
-import numpy as np
 import typer
 from rich.live import Live
 from rich.markup import escape
@@ -214,6 +213,8 @@ def align_cmd(
 def _new_setup(cell_arg, nominal, target_posture, tolerance, confidence, max_iterations, duration, rate, path, distribution, unit,
                lock, reject, max_reject, k, allow_missing, controller, sim_start, seed, errors, noise, faults, speed):
     """(Setup, SimSettings or None) from the command line; InputError for anything wrong."""
+    import numpy as np
+
     from wingalign.metrology.pointfile import read_points
     from wingalign.session.steps import FitOptions, PlanOptions, Setup
 

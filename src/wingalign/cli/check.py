@@ -18,7 +18,6 @@ from rich.table import Table
 from wingalign.cli.common import (DistributionChoice, PathChoice, AllowUncheckedOpt, ForceOpt, CellArg, DistributionOpt, DurationOpt, JsonOpt, MarginOpt, PathOpt, RateOpt, app,
                                   check_distribution, console, esc, finish, handles_input_errors, load_cell_arg, parse_margin_opt,
                                   step_progress)
-from wingalign.check.limits import FORCE_QUANTITIES
 from wingalign.cli.runs import apply_move_options
 
 __all__ = ["check_cmd", "print_check", "DISPLAY"]

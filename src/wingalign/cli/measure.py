@@ -19,7 +19,6 @@ from wingalign.cli.runs import parse_lock, parse_posture, parse_value as _value 
 from wingalign.cli.common import (AllowUncheckedOpt, CellArg, DistributionChoice, DistributionOpt, DurationOpt, ForceOpt, MarginOpt, PathChoice,
                                   RateOpt, app, check_distribution, choice, console, err_console, finish, handles_input_errors, load_cell_arg,
                                   parse_margin_opt)
-from wingalign.metrology.measurement import input_files, measure_files, measurement_dict  # noqa: F401  (re-exported)
 from wingalign.model.errors import InputError
 
 __all__ = ["measure_cmd", "fk_cmd", "plan_cmd", "measure_files", "measurement_dict", "parse_lock", "parse_posture"]
@@ -172,6 +171,7 @@ def measure_cmd(
 ):
     """The wing posture from laser-tracker points: weighted rigid fit, residuals, covariance, verdict (outliers, --max-rms)."""
     from wingalign.check.verdict import combine
+    from wingalign.metrology.measurement import input_files, measure_files, measurement_dict
 
     locks = parse_lock(lock, unit)
     gate = _max_rms(max_rms, unit)
@@ -277,7 +277,7 @@ def plan_cmd(
     The verdict covers the measurement (outliers, --max-rms) and every limit of the move."""
     from wingalign.cli.runs import apply_move_options, run_and_write
     from wingalign.io.results import claim, write_json
-    from wingalign.metrology.measurement import TARGET_RIGID_TOL, fit_target, plan_start
+    from wingalign.metrology.measurement import TARGET_RIGID_TOL, fit_target, input_files, measure_files, plan_start
 
     distribution = check_distribution(distribution)
     path = choice(path)

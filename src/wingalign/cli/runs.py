@@ -8,7 +8,6 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-import numpy as np
 from rich.progress import BarColumn, Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
@@ -37,7 +36,7 @@ def duration_value(text, option: str = "--duration") -> float:
                 v = to_si(text, "time")
             except UnitError as exc:
                 fail(f"{option} = {text!r}: {exc}")
-    if not np.isfinite(v) or v <= 0:
+    if not math.isfinite(v) or v <= 0:
         fail(f"{option} = {text!r}: must be a positive number of seconds")
     return v
 
@@ -47,6 +46,16 @@ def apply_move_options(c, *, rate=None, duration=None, path=None, distribution="
     bound the work (samples x positioners against memory) before any is done."""
     from wingalign.model.budget import require_samples_bound
 
+    changes = move_option_changes(rate=rate, duration=duration, path=path)
+    mv = c.move
+    samples = float(changes.get("duration", mv.duration)) * float(changes.get("rate", mv.rate)) + 1
+    require_samples_bound(int(min(samples, 1e18)), c.n, distribution)
+    return c.with_move(**changes) if changes else c
+
+
+def move_option_changes(*, rate=None, duration=None, path=None) -> dict:
+    """The move keys that ``--rate``, ``--duration`` and ``--path`` set, each checked (exit 2).
+    Needs no cell: commands call it before loading one, so a bad option is refused fast."""
     changes = {}
     if rate is not None:
         if not math.isfinite(rate) or rate <= 0:
@@ -59,10 +68,7 @@ def apply_move_options(c, *, rate=None, duration=None, path=None, distribution="
         if path not in PATHS:
             fail(f"--path = {path!r}: must be one of {', '.join(PATHS)}")
         changes["path"] = path
-    mv = c.move
-    samples = float(changes.get("duration", mv.duration)) * float(changes.get("rate", mv.rate)) + 1
-    require_samples_bound(int(min(samples, 1e18)), c.n, distribution)
-    return c.with_move(**changes) if changes else c
+    return changes
 
 
 def run_and_write(c, out: Path, *, distribution: str = "min-norm", figures: bool = True, extra_files=None, extra_summary=None, report=False,
@@ -104,6 +110,8 @@ def run_and_write(c, out: Path, *, distribution: str = "min-norm", figures: bool
 
 def print_peaks(run) -> None:
     """A rich table of peaks per axis (stroke, speed, force, torque)."""
+    import numpy as np
+
     tab = Table(title=f"{esc(run.cell.name)}: peaks per axis ({run.distribution} distribution)")
     for col in ("axis", "stroke used (mm)", "final S (mm)", "peak speed (mm/s)", "peak accel (mm/s²)", "peak force (N)", "peak torque (N mm)"):
         tab.add_column(col, justify="right")

@@ -3,7 +3,6 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
 from pathlib import Path
 from typing import List, Optional
 
@@ -101,16 +100,23 @@ def servo_cmd(
     json_out: bool = JsonOpt,
 ):
     """Simulate the move through the 3N servo drives holding the wing on stiff contacts; with faults, a supervisor, Monte Carlo."""
+    from wingalign.model.budget import require_count, require_memory
+
+    # the options first, before the servo's compiled kernel loads: a refusal stays fast
+    require_count(monte_carlo, "--monte-carlo", MAX_MONTE_CARLO)
+    require_count(substeps, "--substeps", MAX_SUBSTEPS, minimum=1)
+    if not math.isfinite(tail) or not 0 <= tail <= 3600:
+        fail(f"--tail = {tail!r}: must be between 0 and 3600 seconds")
+    for opt, v, hi in (("--gain-spread", gain_spread, 1.0), ("--friction-spread", friction_spread, 1.0), ("--offset-spread", offset_spread, math.inf)):
+        if not (0 <= v < hi):
+            fail(f"{opt} = {v!r}: must be in [0, {hi:g})" + ("" if hi < math.inf else " m"))
+    import numpy as np
+
     from wingalign.servo import api as S
     from wingalign.check.verdict import combine, from_servo
     from wingalign.cli.runs import apply_move_options
     from wingalign.io.results import claim
-    from wingalign.model.budget import require_count, require_memory
 
-    require_count(monte_carlo, "--monte-carlo", MAX_MONTE_CARLO)
-    require_count(substeps, "--substeps", MAX_SUBSTEPS, minimum=1)
-    if not np.isfinite(tail) or not 0 <= tail <= 3600:
-        fail(f"--tail = {tail!r}: must be between 0 and 3600 seconds")
     claim(out, force=force)
     c = load_cell_arg(cell)
     c = apply_move_options(c, duration=duration)
@@ -121,9 +127,6 @@ def servo_cmd(
     if work > MAX_SERVO_WORK:
         fail(f"--monte-carlo {monte_carlo} x {ticks:.4g} periods x --substeps {substeps} x {c.n} positioners = {work:.3g} axis-steps, "
              f"more than {MAX_SERVO_WORK:.0e} (hours of computing): reduce --monte-carlo, --substeps or --duration")
-    for opt, v, hi in (("--gain-spread", gain_spread, 1.0), ("--friction-spread", friction_spread, 1.0), ("--offset-spread", offset_spread, np.inf)):
-        if not (0 <= v < hi):
-            fail(f"{opt} = {v!r}: must be in [0, {hi:g})" + ("" if hi < math.inf else " m"))
     opts = dict(feedforward=feedforward, substeps=substeps, tail=tail, seed=seed, supervisor=supervisor)
     inp = S.build_inputs(c, fault, **opts)  # parses the faults first: a bad one exits 2 before any work
     run = S.run_inputs(inp)

@@ -9,7 +9,7 @@ import typer
 from wingalign.cli.common import (AllowUncheckedOpt, CellArg, DistributionChoice, DistributionOpt, DurationOpt, ForceOpt, JsonOpt, MarginOpt,
                                   PathChoice, PathOpt, RateOpt, app, check_distribution, finish, handles_input_errors, load_cell_arg,
                                   parse_margin_opt)
-from wingalign.cli.runs import apply_move_options, print_peaks, run_and_write  # noqa: F401  (print_peaks: re-exported)
+from wingalign.cli.runs import apply_move_options, move_option_changes, print_peaks, run_and_write  # noqa: F401  (print_peaks: re-exported)
 
 __all__ = ["simulate_cmd", "print_peaks", "apply_move_options", "run_and_write"]
 
@@ -32,6 +32,7 @@ def simulate_cmd(
 ):
     """Plan the move, solve inverse kinematics and dynamics at every sample, check the limits, write the results."""
     distribution = check_distribution(distribution)
+    move_option_changes(rate=rate, duration=duration, path=path)  # bad options refused before the cell and the math load
     req = parse_margin_opt(margin)
     c = load_cell_arg(cell)
     c = apply_move_options(c, rate=rate, duration=duration, path=path, distribution=distribution)
