@@ -23,14 +23,6 @@ FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", "--dis
          "--disable-component-update", "--disable-sync", "--disable-quic", "--disable-dev-shm-usage"]
 
 
-#: the session steps (issue 11's loop) the station drives; until they are on main the tests
-#: that create sessions wait for them (they run as soon as ``wingalign.session.steps`` exists)
-import importlib.util as _ilu
-
-needs_loop = pytest.mark.skipif(_ilu.find_spec("wingalign.session.steps") is None,
-                                reason="the session steps (issue 11's loop) are not on this branch yet")
-
-
 def make_records(tmp_path):
     """A new records database with the users viewer, operator, engineer, admin (one of each role)."""
     from wingalign.session.records import open_records

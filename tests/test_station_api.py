@@ -12,11 +12,10 @@ import time
 
 import pytest
 
-from station_kit import needs_loop, CELLS, EXAMPLES as EXAMPLES_DIR, ROLES, client, example_files, log_in, make_records
+from station_kit import CELLS, EXAMPLES as EXAMPLES_DIR, ROLES, client, example_files, log_in, make_records
 from wingalign.station.app import create_app
 from wingalign.station.settings import StationSettings
 
-pytestmark = needs_loop
 ANON = "anonymous"
 WHO = (ANON,) + ROLES
 FORM = {"cell": "paper-2009-limits", "x": "0", "y": "0", "z": "0", "phi": "0", "theta": "0", "psi": "0", "tolerance": "0.2"}

@@ -13,7 +13,7 @@ from urllib.parse import urlparse
 
 import pytest
 
-from station_kit import needs_loop, CELLS, EXAMPLES, PASSWORD, browser, make_records, serving
+from station_kit import CELLS, EXAMPLES, PASSWORD, browser, make_records, serving
 from wingalign.station.app import create_app
 from wingalign.station.settings import StationSettings
 
@@ -157,7 +157,6 @@ def _start(t: Tab, sid: int):
     t.wait("window.waLive && window.waLive.samples > 0")
 
 
-@needs_loop
 def test_engineer_prepares_operator_executes_and_sees_the_verdict(tabs, station):
     _, app, records = station
     eng = tabs()
@@ -202,7 +201,6 @@ def test_engineer_prepares_operator_executes_and_sees_the_verdict(tabs, station)
         assert t.errors == [], t.errors
 
 
-@needs_loop
 def test_viewer_sees_no_controls_and_a_forged_request_is_403(tabs, station):
     eng = tabs()
     eng.log_in("engineer")
@@ -238,7 +236,6 @@ def _slow(app, speed: float = 0.25):
     al.settings = dataclasses.replace(al.settings, speed=speed)
 
 
-@needs_loop
 def test_the_stop_button_stops_a_running_move(tabs, station):
     _, app, _ = station
     _slow(app)
@@ -265,7 +262,6 @@ def test_the_stop_button_stops_a_running_move(tabs, station):
     assert op.offsite() == [] and v.offsite() == []
 
 
-@needs_loop
 def test_a_dead_browser_stops_the_move(tabs, station):
     _, app, _ = station
     _slow(app)
