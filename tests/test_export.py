@@ -44,7 +44,7 @@ def test_export_command(tmp_path):
     out = tmp_path / "g"
     r = run([*WINGALIGN, "export", str(LIMITS), "--out", str(out), "--format", "gcode", "--period", "0.01"])
     assert r.returncode == 0, r.stderr
-    assert sorted(p.name for p in out.iterdir()) == ["P1.nc", "P2.nc", "P3.nc", "check.json"]
+    assert sorted(p.name for p in out.iterdir()) == ["P1.nc", "P2.nc", "P3.nc", "check.json", "manifest.json"]  # manifest.json: every results folder names its inputs and files (issue 14)
     r = run([*WINGALIGN, "export", str(LIMITS), "--out", str(tmp_path / "bad"), "--format", "dxf"])
     assert r.returncode == 2 and "dxf" in r.stderr and not (tmp_path / "bad").exists()
     r = run([*WINGALIGN, "export", str(LIMITS), "--out", str(tmp_path / "p"), "--period", "0.0015"])

@@ -93,7 +93,7 @@ def test_steps_one_by_one_and_a_no_go_plan_is_never_sent(limits_cell, tmp_path):
     link, vc = make_link("sim", limits_cell, sim)
     rec = open_records(tmp_path / "w.db")
     r = DatabaseRecorder(rec)
-    setup = _setup(limits_cell).__class__(**{**_setup(limits_cell).__dict__, "plan": PlanOptions(duration=0.05)})
+    setup = _setup(limits_cell).__class__(**{**_setup(limits_cell).__dict__, "plan": PlanOptions(duration=0.1)})  # 11 samples at 100 Hz: enough to check (issue 14), far too fast to pass
     r.begin_session(session_info(setup, operator="t", tracker="sim", controller="sim", settings={}))
     it = r.begin_iteration(0, link.status().joint_dict())
     meas = measure_and_fit(setup, make_source("sim", vc), r, it)

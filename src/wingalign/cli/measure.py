@@ -277,6 +277,8 @@ def plan_cmd(
     The verdict covers the measurement (outliers, --max-rms) and every limit of the move."""
     from wingalign.cli.runs import apply_move_options, run_and_write
     from wingalign.io.results import claim, write_json
+    import numpy as np
+
     from wingalign.metrology.measurement import TARGET_RIGID_TOL, fit_target, input_files, measure_files, plan_start
 
     distribution = check_distribution(distribution)

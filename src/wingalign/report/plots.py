@@ -102,20 +102,62 @@ def _names_grid(names, dpi: int):
     for i in range(N):
         for k, ax_name in enumerate("xyz"):
             ax = axs[i, k]
-            ax.plot(t, values[:, i, k], color=color, lw=1.4)
-            if limits is not None:
-                for b in limits[i, k]:
-                    if np.isfinite(b):
-                        ax.axhline(b, color="C3", ls="--", lw=1)
-            ax.set_title(_M(f"{names[i]} {ax_name} axis"), fontsize=9)
+            ax.set_title(_M(f"{names[i]} {ax_name} axis"), fontsize=9, y=1.0, pad=4)  # fixed y: no title placement pass
             ax.grid(True, alpha=0.3)
             if i == N - 1:
                 ax.set_xlabel("time (s)", fontsize=8)
             ax.tick_params(labelsize=7)
-    fig.suptitle(_M(title))
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    _LAST_GRID[key] = (fig, axs)
+    return fig, axs
+
+
+def axis_grids(t, names, pages, *, dpi: int = 110) -> None:
+    """N x 3 grids of time series on the same times, drawn in turn on one reused figure.
+
+    pages: dicts with the keyword arguments of :func:`axis_grid` (values, title, ylabel,
+    path, and optionally limits, color, reference). Each page's lines are removed once it
+    is saved; the axes stay for the next page or call (see :func:`_names_grid`).
+    """
+    N = len(names)
+    fig, axs = _names_grid(names, dpi)
+    for page in pages:
+        values, reference, limits = page["values"], page.get("reference"), page.get("limits")
+        color = page.get("color", "C0")
+        drawn = []
+        try:
+            for i in range(N):
+                for k in range(3):
+                    ax = axs[i, k]
+                    drawn += draw_series(ax, t, values[:, i, k], color=color, lw=1.4 if reference is None else 1.2)
+                    if reference is not None:
+                        drawn += draw_series(ax, t, reference[:, i, k], color="k", lw=0.7, ls="--")
+                    if limits is not None:
+                        drawn += [ax.axhline(b, color="C3", ls="--", lw=1) for b in limits[i, k] if np.isfinite(b)]
+                    if k == 0:
+                        ax.set_ylabel(page["ylabel"], fontsize=8)
+                    ax.relim()
+                    ax.autoscale_view()
+            fig.suptitle(_M(page["title"]))
+            fig.savefig(page["path"], dpi=fig.dpi, pil_kwargs=_PNG)
+        finally:
+            for artist in drawn:
+                artist.remove()
+
+
+def _limit_lines(max_values) -> np.ndarray | None:
+    """(N, 3, 2) [-m, m] lines of per-axis limits ``max_values`` (N, 3), or None if none is finite."""
+    m = np.asarray(max_values, dtype=float)
+    return np.stack([-m, m], axis=-1) if np.isfinite(m).any() else None
+
+
+def _displacement_page(run, path: Path) -> dict:
+    return dict(values=run.displacement * 1e3, title=f"{run.cell.name}: joint displacement from the start", ylabel="displacement (mm)", path=path)
+
+
+def _torque_page(run, path: Path) -> dict:
+    limits = _limit_lines(run.cell.limits.max_torque)
+    return dict(values=run.torque * 1e3, title=f"{run.cell.name}: motor torque ({run.distribution} distribution)", ylabel="torque (N mm)",
+                path=path, limits=None if limits is None else limits * 1e3, color="C1")
 
 
 def displacement_figure(run, path: Path) -> None:

@@ -33,7 +33,7 @@ def overview_figure(run, path: Path) -> None:
     ax = axs[0]
     for i, name in enumerate(cell.names):
         for k, a in enumerate("xyz"):
-            ax.plot(t, run.following_error[:, i, k] * 1e6, lw=1, label=_M(f"{name}.{a}"))
+            draw_series(ax, t, run.following_error[:, i, k] * 1e6, lw=1, label=_M(f"{name}.{a}"))
     ax.axhline(s.max_following_error * 1e6, color="C3", ls="--", lw=1)
     ax.axhline(-s.max_following_error * 1e6, color="C3", ls="--", lw=1)
     lim = np.nanmax(np.abs(run.following_error)) * 1e6
@@ -44,8 +44,8 @@ def overview_figure(run, path: Path) -> None:
     fmag = np.linalg.norm(run.contact_force, axis=-1)
     plan = np.linalg.norm(run.plan_contact_force(), axis=-1)
     for i, name in enumerate(cell.names):
-        ax.plot(t, fmag[:, i], lw=1.2, color=f"C{i}", label=_M(f"{name} |f|"))
-        ax.plot(t, plan[:, i], lw=0.8, ls="--", color=f"C{i}", alpha=0.7)
+        draw_series(ax, t, fmag[:, i], lw=1.2, color=f"C{i}", label=_M(f"{name} |f|"))
+        draw_series(ax, t, plan[:, i], lw=0.8, ls="--", color=f"C{i}", alpha=0.7)
     ax.set_ylabel("contact force (N)")
     ax.legend(fontsize=7, loc="upper left", title="dashed: inverse dynamics", title_fontsize=7)
     ax = axs[2]
@@ -68,9 +68,21 @@ def overview_figure(run, path: Path) -> None:
     faults = ", ".join(f.spec for f in run.inputs.faults) or "no fault"
     ev = run.events
     fig.suptitle(_M(f"{cell.name}: servo simulation ({faults}); stop: {ev['reason'] or 'none'}"))
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
+    save(fig, path)
+
+
+def _error_page(run, path: Path) -> dict:
+    lim = run.cell.servo.max_following_error * 1e6
+    return dict(values=run.following_error * 1e6, title=f"{run.cell.name}: following error (command - encoder)", ylabel="error (µm)", path=path,
+                limits=np.broadcast_to(np.array([-lim, lim]), (run.cell.n, 3, 2)))
+
+
+def _torque_page(run, path: Path) -> dict:
+    cell, plan = run.cell, run.inputs.plan_run
+    u = np.clip(np.round(run.path_time / run.inputs.period).astype(int), 0, len(plan.t) - 1)
+    mt = cell.limits.max_torque
+    return dict(values=run.torque * 1e3, title=f"{cell.name}: motor torque (dashed: inverse dynamics)", ylabel="torque (N mm)", path=path,
+                limits=np.stack([-mt, mt], axis=-1) * 1e3, color="C1", reference=plan.torque[u] * 1e3)
 
 
 def error_figure(run, path: Path) -> None:
@@ -80,34 +92,7 @@ def error_figure(run, path: Path) -> None:
 
 def torque_figure(run, path: Path) -> None:
     """Motor torque per axis (N mm) with the inverse-dynamics torque dashed."""
-    plt = _mpl()
-    cell, t = run.cell, run.t
-    N = cell.n
-    plan = run.inputs.plan_run
-    Ts = run.inputs.period
-    u = np.clip(np.round(run.path_time / Ts).astype(int), 0, len(plan.t) - 1)
-    ff = plan.torque[u]
-    fig, axs = plt.subplots(N, 3, figsize=(11, 2.3 * N + 0.8), sharex=True, squeeze=False)
-    mt = cell.limits.max_torque
-    for i in range(N):
-        for k, a in enumerate("xyz"):
-            ax = axs[i, k]
-            ax.plot(t, run.torque[:, i, k] * 1e3, color="C1", lw=1.2)
-            ax.plot(t, ff[:, i, k] * 1e3, color="k", lw=0.7, ls="--")
-            if np.isfinite(mt[i, k]):
-                ax.axhline(mt[i, k] * 1e3, color="C3", ls="--", lw=1)
-                ax.axhline(-mt[i, k] * 1e3, color="C3", ls="--", lw=1)
-            ax.set_title(_M(f"{cell.names[i]} {a} axis"), fontsize=9)
-            ax.grid(True, alpha=0.3)
-            ax.tick_params(labelsize=7)
-            if k == 0:
-                ax.set_ylabel("torque (N mm)", fontsize=8)
-            if i == N - 1:
-                ax.set_xlabel("time (s)", fontsize=8)
-    fig.suptitle(_M(f"{cell.name}: motor torque (dashed: inverse dynamics)"))
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
+    axis_grids(run.t, run.cell.names, [_torque_page(run, path)], dpi=100)
 
 
 def monte_carlo_figure(mc, path: Path) -> None:
