@@ -147,18 +147,34 @@ def test_two_sessions_write_one_database_at_once(tmp_path):
 KILL_TRIALS = int(os.environ.get("WINGALIGN_KILL_TRIALS", "3"))
 
 
+def _session_span(db, extra) -> float:
+    """Wall seconds from the database's creation to the end of one uninterrupted session
+    (the window the kills are drawn from: it follows this machine's speed)."""
+    p = subprocess.Popen([*EXE, "align", CELL, "--nominal", NOM, "--target-posture", "0,0,0,0,0,0", "--db", db, *SIM, *extra],
+                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.monotonic() + 300
+    while not db.exists() and p.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.02)
+    t0 = time.monotonic()
+    assert p.wait(timeout=300) == 0
+    return time.monotonic() - t0
+
+
 def test_kill_9_at_random_moments_then_verify_and_resume(tmp_path):
     rng = random.Random(int(os.environ.get("WINGALIGN_KILL_SEED", "7")))
+    pace = ["--sim-speed", "1"]  # the 2 s move takes 2 s of wall time: a window wide enough to land in
+    span = _session_span(tmp_path / "ref.db", [*pace, "--sim-seed", "0"])
+    # the kill moments: spread over the session's span, the first in its middle (so one trial surely interrupts)
+    moments = [0.5 * span] + [rng.uniform(0.0, span) for _ in range(KILL_TRIALS - 1)]
     outcomes = []
-    for trial in range(KILL_TRIALS):
+    for trial, moment in enumerate(moments):
         db = tmp_path / f"k{trial}.db"
         p = subprocess.Popen([*EXE, "align", CELL, "--nominal", NOM, "--target-posture", "0,0,0,0,0,0", "--db", db, *SIM,
-                              "--sim-seed", str(trial)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        # at a random moment from the database's creation to the end of the session (~10 s: a move, two measurements)
+                              *pace, "--sim-seed", str(trial)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         deadline = time.monotonic() + 120
         while not db.exists() and p.poll() is None and time.monotonic() < deadline:
-            time.sleep(0.05)
-        time.sleep(rng.uniform(0.0, 10.0))
+            time.sleep(0.02)
+        time.sleep(moment)
         p.send_signal(signal.SIGKILL)
         p.wait(timeout=30)
         if not db.exists():
@@ -183,8 +199,8 @@ def test_kill_9_at_random_moments_then_verify_and_resume(tmp_path):
         assert [it["number"] for it in d["iterations"]] == list(range(len(d["iterations"])))
         r, v = sessions(db, "verify", "--json")
         assert r.returncode == 0 and v["ok"]
-    print("kill -9 trials:", outcomes)
-    assert "interrupted" in outcomes or KILL_TRIALS < 3
+    print(f"kill -9 trials over a {span:.1f} s session:", [f"{m:.2f} s: {o}" for m, o in zip(moments, outcomes)])
+    assert "interrupted" in outcomes, outcomes  # the middle of a session is past its first commit and before its end
 
 
 def test_a_cell_without_limits_is_never_a_go(tmp_path):

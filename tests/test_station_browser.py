@@ -181,9 +181,9 @@ def test_engineer_prepares_operator_executes_and_sees_the_verdict(tabs, station)
     op.wait("window.waLive && window.waLive.samples >= 5")
     assert "µm" in op.page.text_content("#live-ferr") and " N" in op.page.text_content("#live-force")
     # the view moved on as samples came: the plotted times grow, over more than a second of the move
-    op.wait("document.getElementById('live-joint').data[0].x.length >= 10")
+    op.wait("(x => x.length >= 10 && x[x.length - 1] - x[0] > 1.0)(document.getElementById('live-joint').data[0].x)")
     xs = op.page.evaluate("() => Array.from(document.getElementById('live-joint').data[0].x)")
-    assert all(b > a for a, b in zip(xs, xs[1:])) and xs[-1] - xs[0] > 1.0, xs[:5]
+    assert all(b > a for a, b in zip(xs, xs[1:])), xs
     # the move ends, the wing is measured again, the page shows the verdict
     op.wait("document.getElementById('execution') !== null", timeout=120_000)
     op.wait("document.body.getAttribute('data-ready') === '1'")
@@ -250,20 +250,20 @@ def test_the_stop_button_stops_a_running_move(tabs, station):
     v = tabs()
     v.log_in("viewer")  # every role may stop; the viewer presses the bar's button
     v.go("/sessions")
-    assert "moving" in v.page.text_content("#stop-button"), "the move ended before the stop (a slow machine)"
+    job = app.state.station.moves.get(sid)
+    assert "moving" in v.page.text_content("#stop-button"), f"the move ended before the stop: {job.stop_reason} {job.error} {job.result}"
     v.page.click("#stop-button")
     v.page.wait_for_url(re.compile(rf".*/sessions/{sid}#live$"))
     op.wait("document.getElementById('execution') !== null", timeout=60_000)
     d = app.state.station.service.detail(sid)
     ex = d["execution"]
     assert ex["completed"] is False and ex["stopped_at"] is not None and ex["stopped_at"] < 19.0, ex
+    assert ex["stop_reason"] == "stop pressed by viewer", ex
     assert d["outcome"] == "stopped" and "stopped" in op.page.text_content("#verdict")
     assert any(e["kind"] == "stop" and e["actor"] == "viewer" and e["detail"].get("moving") for e in d["events"])
     assert op.offsite() == [] and v.offsite() == []
 
 
-@pytest.mark.xfail(strict=True, reason="known open bug (issue 12 stays open): the station's dead-man stop does not "
-                   "record its stop reason, so this flow is not proven; strict, so a fix shows up as XPASS and this marker must go")
 def test_a_dead_browser_stops_the_move(tabs, station):
     _, app, _ = station
     _slow(app)
@@ -271,13 +271,18 @@ def test_a_dead_browser_stops_the_move(tabs, station):
     eng.log_in("engineer")
     sid = _create_session(eng)
     _approve(eng, sid)
+    eng.close()  # its session page would pick the move up (EventSource reconnects) and watch it
     op = tabs()
     op.log_in("operator")
     _start(op, sid)
     op.wait("window.waLive.last.t > 0.5")
     op.ctx.close()  # the operator's browser dies; nobody else watches
     job = app.state.station.moves.get(sid)
+    t_closed = time.monotonic()
     assert job.done.wait(60), "the move went on unwatched"
-    assert "no live view watched the move" in job.stop_reason
-    ex = app.state.station.service.detail(sid)["execution"]
-    assert ex["completed"] is False and ex["stopped_at"] < 19.0
+    assert "no live view watched the move" in job.stop_reason, (job.stop_reason, job.error)
+    assert time.monotonic() - t_closed < 3.0 + 10.0  # the dead-man time and the stop ramp, generously
+    d = app.state.station.service.detail(sid)
+    ex = d["execution"]
+    assert ex["completed"] is False and ex["stopped_at"] < 19.0, ex
+    assert d["outcome"] == "stopped" and "no live view watched the move" in ex["stop_reason"], ex

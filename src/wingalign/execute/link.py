@@ -11,7 +11,7 @@ share, written against a small :class:`Port` (load, start, stop, heartbeat, poll
 3. until the controller is idle, stopped or in fault: heartbeat, poll the new feedback
    samples, estimate the internal force from the torques, run the station's own
    supervision (:class:`~wingalign.execute.supervision.Supervision`; a trip sends stop),
-   call ``on_feedback(sample)``, and send stop when ``should_stop()`` says so;
+   call ``on_feedback(sample)``, and send stop when ``should_stop()`` says so (True, or the reason as a string, which is recorded);
 4. a port that fails (:class:`LinkLost`), or no new feedback for longer than
    ``link_timeout`` of wall time while moving, ends it with ``link_lost_at`` set.
 
@@ -132,6 +132,17 @@ def run_program(port: Port, program: SetpointProgram, cell, *, on_feedback=None,
     return rec
 
 
+def _asked_stop(should_stop) -> str | None:
+    """What the caller's ``should_stop()`` says: None (go on) or why to stop. It may return
+    a reason (a string, e.g. the station's dead-man) or True (recorded as "operator")."""
+    if should_stop is None:
+        return None
+    why = should_stop()
+    if not why:
+        return None
+    return why if isinstance(why, str) else "operator"
+
+
 def _follow(port, rec, cell, sup, on_feedback, should_stop, link_timeout, poll_period, clock) -> None:
     """The loop of :func:`run_program` from the start to the end of the move."""
     last_new = clock()
@@ -160,11 +171,12 @@ def _follow(port, rec, cell, sup, on_feedback, should_stop, link_timeout, poll_p
             if on_feedback is not None:
                 on_feedback(s)
         rec.state_change(state, info.get("t"), reason)
-        if not stop_sent and should_stop is not None and state == "running" and should_stop():
-            rec.command("stop", info.get("t"), reason="operator")
+        why = _asked_stop(should_stop) if not stop_sent and state == "running" else None
+        if why is not None:
+            rec.command("stop", info.get("t"), reason=why)
             port.stop()
             stop_sent = True
-            client_trip = "operator"
+            client_trip = why
         if state not in MOVING:
             if drained:
                 break
@@ -179,6 +191,8 @@ def _follow(port, rec, cell, sup, on_feedback, should_stop, link_timeout, poll_p
         # the controller's own reason when it stopped by itself (its supervisor, its
         # watchdog), else the station's (its trip, the operator)
         own = reason not in (None, "stop_command")
+        if not own and client_trip is None:  # a stop sent around this loop (the caller's stop() at once): ask why
+            client_trip = _asked_stop(should_stop)
         rec.stop_reason = reason if own else (client_trip or reason)
     rec.controller["stop_reason"] = reason
     rec.controller["station_stop"] = client_trip

@@ -9,6 +9,7 @@ import re
 from dataclasses import dataclass
 
 from fastapi import HTTPException, Request
+from starlette.concurrency import run_in_threadpool
 
 from wingalign.station import users as us
 from wingalign.station.deps import COOKIE, Station
@@ -114,7 +115,9 @@ async def create(st: Station, who: LoginSession, form: NewSession, nominal, meas
     """Fit, plan and check a new session from the uploaded files; its id (422 naming the field on bad input)."""
     files = {"nominal": await _read_upload(st, "nominal", nominal), "measured": await _read_upload(st, "measured", measured)}
     try:
-        sid = st.service.create(who.user, form, files)
+        # fit, plan and check take a second or more: off the event loop, so live views and
+        # the dead-man of a running move keep their pace meanwhile
+        sid = await run_in_threadpool(st.service.create, who.user, form, files)
     except FieldError as exc:
         raise field_error(exc.field, exc.message) from None
     _audit(st, who.user, "session_created", sid, cell=form.cell, files={k: v[0] for k, v in files.items()})

@@ -3,7 +3,7 @@
 One move at a time per station (one cell). A move is a callable ``run(on_feedback,
 should_stop) -> result`` (the service's execution of an approved plan over the execute
 ``Link``); it runs in a thread; ``on_feedback`` puts samples in the job's feed (read by
-the live event stream); ``should_stop`` turns True when someone pressed stop, the
+the live event stream); ``should_stop`` returns the reason to stop when someone pressed stop, the
 station shuts down, or nobody has watched the move for ``deadman`` seconds (a live view
 refreshes :meth:`MoveJob.watched` while its stream is open; a closed or dead browser
 stops refreshing). The link's own supervision (its watchdog, the controller's) stays on
@@ -58,13 +58,11 @@ class MoveJob:
         with self._lock:
             return [e for e in self.feed if e[0] > seq]
 
-    def should_stop(self) -> bool:
-        if self._stop.is_set():
-            return True
-        if time.monotonic() - self.last_watch > self.deadman:
+    def should_stop(self) -> str | None:
+        """None while the move may go on, else why it must stop (the execute link records it)."""
+        if not self._stop.is_set() and time.monotonic() - self.last_watch > self.deadman:
             self.request_stop(f"no live view watched the move for {self.deadman:g} s")
-            return True
-        return False
+        return self.stop_reason if self._stop.is_set() else None
 
     def request_stop(self, reason: str) -> None:
         """Ask the move to stop (first reason kept); also tells the link at once."""
