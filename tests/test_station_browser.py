@@ -238,17 +238,17 @@ def _slow(app, speed: float = 0.25):
 
 def test_the_stop_button_stops_a_running_move(tabs, station):
     _, app, _ = station
-    _slow(app)
+    _slow(app, 0.1)  # the 20 s correction would take 200 s: it is surely running when stopped
     eng = tabs()
     eng.log_in("engineer")
     sid = _create_session(eng)
     _approve(eng, sid)
+    v = tabs()
+    v.log_in("viewer")  # every role may stop; the viewer presses the bar's button (logged in before the move)
     op = tabs()
     op.log_in("operator")
     _start(op, sid)
-    op.wait("window.waLive.last.t > 1.0")
-    v = tabs()
-    v.log_in("viewer")  # every role may stop; the viewer presses the bar's button
+    op.wait("window.waLive.last.t > 0.5")
     v.go("/sessions")
     job = app.state.station.moves.get(sid)
     assert "moving" in v.page.text_content("#stop-button"), f"the move ended before the stop: {job.stop_reason} {job.error} {job.result}"

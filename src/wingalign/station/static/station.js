@@ -3,6 +3,7 @@
 "use strict";
 (function () {
   const MAX_POINTS = 4000;
+  const FLUSH_MS = 250;  // the live plots' redraw period
 
   function drawFigures() {
     if (!window.Plotly) return;
@@ -41,6 +42,22 @@
       }
       plotted = true;
     }
+    // samples are shown as they come (cheap text); the plots are redrawn from a buffer at
+    // most every FLUSH_MS (each redraw re-renders the whole plot: at the stream's rate a
+    // slow floor PC falls behind, and the page, its stop button included, stops answering)
+    let pending = [];
+    function flush() {
+      if (!pending.length || !window.Plotly || !plotted) { pending = []; return; }
+      const batch = pending; pending = [];
+      const idx = names.map(function (_, i) { return i; });
+      const ts = batch.map(function (s) { return s.t; });
+      Plotly.extendTraces(el("live-joint"), {x: names.map(function () { return ts; }),
+        y: names.map(function (n) { return batch.map(function (s) { return 1e3 * s.joint[n]; }); })}, idx, MAX_POINTS);
+      Plotly.extendTraces(el("live-error"), {x: names.map(function () { return ts; }),
+        y: names.map(function (n) { return batch.map(function (s) { return 1e6 * s.following_error[n]; }); })}, idx, MAX_POINTS);
+      Plotly.extendTraces(el("live-internal"), {x: [ts], y: [batch.map(function (s) { return s.internal_force; })]}, [0], MAX_POINTS);
+    }
+    const timer = setInterval(flush, FLUSH_MS);
     src.addEventListener("sample", function (ev) {
       const s = JSON.parse(ev.data);
       if (!plotted) init(s);
@@ -52,14 +69,7 @@
       const ferr = names.map(function (n) { return Math.abs(s.following_error[n]); });
       el("live-ferr").textContent = (1e6 * Math.max.apply(null, ferr)).toFixed(1) + " µm";
       el("live-force").textContent = s.internal_force.toFixed(1) + " N";
-      if (window.Plotly) {
-        const idx = names.map(function (_, i) { return i; });
-        Plotly.extendTraces(el("live-joint"), {x: names.map(function () { return [s.t]; }),
-          y: names.map(function (n) { return [1e3 * s.joint[n]]; })}, idx, MAX_POINTS);
-        Plotly.extendTraces(el("live-error"), {x: names.map(function () { return [s.t]; }),
-          y: names.map(function (n) { return [1e6 * s.following_error[n]]; })}, idx, MAX_POINTS);
-        Plotly.extendTraces(el("live-internal"), {x: [[s.t]], y: [[s.internal_force]]}, [0], MAX_POINTS);
-      }
+      pending.push(s);
     });
     src.addEventListener("idle", function () {
       if (section.dataset.watch === "1" && !window.waLive.done) { section.dataset.watch = "0"; window.location.reload(); }
@@ -68,6 +78,8 @@
       const d = JSON.parse(ev.data);
       window.waLive.done = d;
       src.close();
+      flush();
+      clearInterval(timer);
       el("live-state").textContent = d.completed ? "move completed" : "move stopped";
       const v = el("verdict");
       v.textContent = d.verdict;
