@@ -9,6 +9,7 @@ import json
 import multiprocessing as mp
 import sqlite3
 import warnings
+from pathlib import Path
 
 import pytest
 from sqlalchemy import create_engine, select, text
@@ -159,3 +160,17 @@ def test_processes_opening_and_writing_a_new_database_at_once(tmp_path):
     for actor, detail in rows:
         by.setdefault(actor, []).append(json.loads(detail)["i"])
     assert sorted(map(sorted, by.values())) == [list(range(40))] * 3
+
+
+@pytest.mark.parametrize("name, stored", [
+    ("../../etc/passwd", "passwd"), ("..", "file"), ("", "file"), ("/abs/x.csv", "x.csv"), ("a\\b\\..\\c.csv", "c.csv"),
+    (".hidden", "hidden"), ("m <script>.csv", "m_script_.csv"), ("x" * 300 + ".csv", "x" * 96 + ".csv"),
+])
+def test_a_stored_file_stays_in_the_records_folder_whatever_its_given_name(tmp_path, name, stored):
+    rec = open_records(tmp_path / "w.db")
+    with rec.session() as s, s.begin():
+        f = rec.store_bytes(s, b"data", name, kind="raw_measurement", session_id=None)
+    path = rec.resolve(f.path).resolve()
+    assert path.name == stored and path.read_bytes() == b"data"
+    assert path.is_relative_to((tmp_path).resolve()) and ".." not in Path(f.path).parts
+    assert not (tmp_path.parent / "etc").exists()

@@ -21,6 +21,7 @@ from __future__ import annotations
 import contextlib
 import hashlib
 import os
+import re
 import socket
 import tempfile
 from dataclasses import dataclass
@@ -249,8 +250,20 @@ class Records:
         return out
 
 
+_UNSAFE = re.compile(r"[^A-Za-z0-9._-]+")
+
+
+def safe_file_name(name: str) -> str:
+    """A name to store a file under, from a name a user or a tool gave: its last path
+    component only (no folders, no '..'), characters outside [A-Za-z0-9._-] replaced by
+    '_', no leading dot, at most 100 characters; 'file' when nothing is left."""
+    base = re.split(r"[/\\]", str(name))[-1]
+    base = _UNSAFE.sub("_", base).lstrip(".")[-100:]
+    return base if base.strip("._-") else "file"
+
+
 def _free_name(folder: Path, name: str) -> Path:
-    dest = folder / name
+    dest = folder / safe_file_name(name)
     stem, suffix, i = dest.stem, dest.suffix, 1
     while dest.exists():
         dest = folder / f"{stem}-{i}{suffix}"
