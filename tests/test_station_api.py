@@ -106,6 +106,8 @@ TABLE = [
     row("POST", "/sessions/{a}/stop", "form", 401, 303, 303, 303, 303),
     row("POST", "/api/stop", "api", 401, 200, 200, 200, 200),
     row("POST", "/stop", "form", 401, 303, 303, 303, 303),
+    row("POST", "/api/sessions/{s}/measure", "api-measure", 401, 403, 409, 409, 403),  # not awaiting a measurement
+    row("POST", "/sessions/{s}/measure", "form-measure", 401, 403, 409, 409, 403),
     row("POST", "/users/add", "form-user", 401, 403, 403, 403, 303),
     row("POST", "/users/remove", "form-user", 401, 403, 403, 403, 303),
     row("POST", "/api/logout", "api", 401, 204, 204, 204, 204),
@@ -121,6 +123,11 @@ def _request(c, csrf, method, path, kind, who):
         return _create(c, csrf)
     if kind == "form-files":
         return c.post(path, data={**FORM, "csrf": csrf}, files=example_files(), follow_redirects=False)
+    if kind in ("api-measure", "form-measure"):
+        files = {"measured": example_files()["measured"]}
+        headers = {"X-CSRF-Token": csrf} if kind == "api-measure" else {}
+        data = {"unit": "mm"} if kind == "api-measure" else {"unit": "mm", "csrf": csrf}
+        return c.post(path, headers=headers, data=data, files=files, follow_redirects=False)
     if kind == "form-user":
         return c.post(path, data={"csrf": csrf, "name": f"new-{who}", "role": "viewer", "password": "long-enough-1"},
                       follow_redirects=False)

@@ -30,6 +30,7 @@ from wingalign.model.errors import InputError
 __all__ = ["OpcUaLink", "AccessRefused", "client_security_files"]
 
 #: s: a request unanswered this long means the link is lost (polls, heartbeats)
+HEALTH_PROBE = 5.0  # s between asyncua's checks that the server lives, and their timeout
 REQUEST_TIMEOUT = 1.0
 #: s more for the commands (load, start, stop, reset): not periodic, may take a moment
 COMMAND_GRACE = 4.0
@@ -111,8 +112,11 @@ class OpcUaLink:
         from wingalign.execute.opcua_server import CLIENT_URI
 
         # asyncua's own request timeout is generous (a 7 MB program); each call here waits
-        # for its answer with its own timeout (the poll's REQUEST_TIMEOUT, see _call)
-        cl = Client(self.endpoint, timeout=30.0)
+        # for its answer with its own timeout (the poll's REQUEST_TIMEOUT, see _call).
+        # asyncua's health probe (a read every watchdog_intervall, timed out after as long)
+        # dropped the connection of a loaded controller busy for a second after a move; the
+        # link's own timeouts and the controller's watchdog are what keep the axes safe
+        cl = Client(self.endpoint, timeout=30.0, watchdog_intervall=HEALTH_PROBE)
         cl.application_uri = CLIENT_URI
         if security is not None:
             from asyncua.crypto.security_policies import SecurityPolicyBasic256Sha256

@@ -16,7 +16,7 @@ from wingalign.station.deps import COOKIE, Station
 from wingalign.station.moves import MoveBusy
 from wingalign.station.security import LoginSession
 
-__all__ = ["NewSession", "FieldError", "Conflict", "log_in", "set_cookie", "log_out", "detail_or_404", "create", "approve",
+__all__ = ["NewSession", "FieldError", "Conflict", "log_in", "set_cookie", "log_out", "detail_or_404", "create", "approve", "measure",
            "execute", "stop", "safe_filename", "field_error"]
 
 
@@ -145,6 +145,20 @@ def execute(st: Station, who: LoginSession, session_id: int) -> None:
         st.moves.start(session_id, who.user, run, on_stop=on_stop, on_end=lambda job: _ended(st, job))
     except (Conflict, MoveBusy) as exc:
         raise _conflict(exc) from None
+
+
+async def measure(st: Station, who: LoginSession, session_id: int, measured, unit: str) -> None:
+    """The wing measured again after a move on a real cell (409 unless the session waits
+    for it; 422 naming the field on bad input): fitted, judged, the next plan made."""
+    detail_or_404(st, session_id)
+    files = {"measured": await _read_upload(st, "measured", measured)}
+    try:
+        await run_in_threadpool(st.service.measure, who.user, session_id, files, unit)
+    except FieldError as exc:
+        raise field_error(exc.field, exc.message) from None
+    except Conflict as exc:
+        raise _conflict(exc) from None
+    _audit(st, who.user, "measure", session_id, file=files["measured"][0])
 
 
 def _ended(st: Station, job) -> None:

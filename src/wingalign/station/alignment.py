@@ -7,8 +7,9 @@ fitted, judged, planned and checked by the session steps. A "go" plan then waits
 this server's memory (:class:`Pending`), for an engineer's approval
 (``DatabaseRecorder.approval``) and then for an operator to start it
 (``execute_plan`` through the link, in a background thread). After a completed move the
-wing is measured again (the virtual tracker of the virtual cell), judged, and either the
-session ends in tolerance or the next correction is planned and waits again.
+wing is measured again (the virtual tracker of the virtual cell; on a real controller the
+session waits, "awaiting_measurement", for the tracker's new file to be uploaded), judged,
+and either the session ends in tolerance or the next correction is planned and waits again.
 
 A session waiting in a server that stopped shows as "interrupted" (its owner process is
 gone): it cannot be approved or started from another process; ``wingalign align
@@ -208,7 +209,7 @@ class Alignments:
     def _run(self, sid: int, p: Pending, actor: str, on_feedback, should_stop) -> dict:
         from wingalign.execute.link import LinkLost
         from wingalign.execute.program import ProgramError
-        from wingalign.session.steps import execute_plan, measure_and_fit
+        from wingalign.session.steps import execute_plan
         from wingalign.session.tracker import VirtualSource
 
         try:
@@ -221,18 +222,47 @@ class Alignments:
             return self._end(sid, p, "stopped", f"link lost at t = {record.link_lost_at:.3f} s of the move", 3, "link lost")
         if not record.completed:
             return self._end(sid, p, "stopped", f"the move stopped: {record.stop_reason}", 1, "move stopped")
+        try:
+            joints = p.link.status().joint_dict()  # where the move left the axes: the next iteration's start
+        except LinkLost as exc:
+            return self._end(sid, p, "stopped", f"the move completed, then the link was lost reading the axes: {exc}", 3,
+                             "link lost")
         p.recorder.end_iteration(p.iteration, "executed")
-        if p.virtual_cell is None:
-            return self._end(sid, p, "stopped", "moved; measure the wing again (no virtual tracker on a real cell)", 1,
-                             "executed")
-        joints = p.link.status().joint_dict()
         nxt = Pending(p.setup, p.recorder, p.recorder.begin_iteration(p.number + 1, joints), p.number + 1, None, None, p.link,
                       p.virtual_cell, p.controller)
-        nxt.measured = measure_and_fit(p.setup, VirtualSource(p.virtual_cell), p.recorder, nxt.iteration)
         with self._lock:
-            self._pending.pop(sid, None)
-        self._judge_and_plan(nxt, sid)
-        return {"completed": True, "in_tolerance": bool(nxt.measured.deviation.in_tolerance)}
+            self._pending[sid] = nxt  # a real cell: awaiting the tracker's next file (see measure)
+        if p.virtual_cell is None:
+            return {"completed": True, "in_tolerance": None}
+        return self._measured(sid, nxt, VirtualSource(p.virtual_cell))
+
+    def _measured(self, sid: int, p: Pending, source) -> dict:
+        from wingalign.session.steps import measure_and_fit
+
+        p.measured = measure_and_fit(p.setup, source, p.recorder, p.iteration)
+        self._judge_and_plan(p, sid)
+        return {"completed": True, "in_tolerance": bool(p.measured.deviation.in_tolerance)}
+
+    def measure(self, actor: str, session_id: int, files: dict, unit: str) -> None:
+        """The wing measured again after a move on a real cell: ``files["measured"]`` (safe
+        name, bytes) is read (FieldError naming the field), recorded, fitted and judged; then
+        the session ends in tolerance, or the next correction is planned and waits."""
+        p = self.pending(session_id)
+        if p is None or p.measured is not None:
+            raise Conflict(f"session {session_id} is not waiting for a measurement")
+        from wingalign.metrology.pointfile import length_unit
+        from wingalign.session.steps import fit_and_judge
+
+        try:
+            length_unit(unit)
+        except InputError as exc:
+            raise FieldError("unit", str(exc)) from None
+        measured = _read_upload("measured", *files["measured"], unit)
+        try:
+            fit_and_judge(p.setup, measured)  # refuse an unusable file before it is recorded
+        except InputError as exc:
+            raise FieldError("measured", str(exc)) from None
+        self._measured(session_id, p, UploadSource(measured, *files["measured"]))
 
     def _end(self, sid, p, outcome, reason, code, step) -> dict:
         p.recorder.end_iteration(p.iteration, step)

@@ -107,6 +107,17 @@ def api_execute(session_id: int, who: LoginSession = Depends(may("execute")), st
     return ActionOut(id=session_id, action="execute", state="moving")
 
 
+@router.post("/sessions/{session_id}/measure", response_model=ActionOut)
+async def api_measure(session_id: int, measured: UploadFile = File(...), unit: str = Form("mm"),
+                      who: LoginSession = Depends(may("measure")), st: Station = Depends(station)):
+    """After a move on a real cell: the tracker's new point file of the wing (in {F};
+    ``unit`` its length unit). It is fitted and judged; then the session ends in tolerance
+    or the next correction is planned and waits for approval. 409 unless the session is
+    ``awaiting_measurement``."""
+    await actions.measure(st, who, session_id, measured, unit)
+    return ActionOut(id=session_id, action="measure", state=st.service.state(session_id))
+
+
 @router.post("/sessions/{session_id}/stop", response_model=ActionOut)
 def api_stop(session_id: int, who: LoginSession = Depends(may("stop")), st: Station = Depends(station)):
     state = actions.stop(st, who, session_id)

@@ -146,6 +146,13 @@ def execute_post(session_id: int, who: LoginSession = Depends(may("execute")), s
     return _back(f"/sessions/{session_id}#live")
 
 
+@router.post("/sessions/{session_id}/measure")
+async def measure_post(session_id: int, measured: UploadFile = File(...), unit: str = Form("mm"),
+                       who: LoginSession = Depends(may("measure")), st: Station = Depends(station)):
+    await actions.measure(st, who, session_id, measured, unit)
+    return _back(f"/sessions/{session_id}")
+
+
 @router.post("/sessions/{session_id}/stop")
 def stop_post(session_id: int, who: LoginSession = Depends(may("stop")), st: Station = Depends(station)):
     actions.stop(st, who, session_id)

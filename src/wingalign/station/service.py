@@ -133,7 +133,9 @@ class Service:
         d["events"] = list_events(self.records, session_id=session_id, limit=200)
         job = self.moves_job(session_id)
         p = self.alignments.pending(session_id)
-        d["state"] = session_state(d, job, None if p is None else ("approved" if p.approved_by else "awaiting_approval"))
+        waiting = None if p is None else ("awaiting_measurement" if p.measured is None else
+                                          "approved" if p.approved_by else "awaiting_approval")
+        d["state"] = session_state(d, job, waiting)
         d["verdict"] = _verdict(d)
         d["report"] = d["plan"] is not None
         return d
@@ -218,6 +220,10 @@ class Service:
 
     def execution(self, actor: str, session_id: int):
         return self.alignments.execution(actor, session_id)
+
+    def measure(self, actor: str, session_id: int, files: dict, unit: str) -> None:
+        """The wing's new measurement after a move on a real cell (see Alignments.measure)."""
+        self.alignments.measure(actor, session_id, files, unit)
 
     def stop_cell(self) -> None:
         """Tell the controller to stop (the stop button with no move of ours running)."""

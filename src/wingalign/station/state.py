@@ -1,6 +1,7 @@
 """A session's state as the station shows it, from its records and its move (if any).
 
 awaiting_approval (a go plan nobody approved), approved (waiting for an operator),
+awaiting_measurement (moved on a real cell: the tracker's new file is to be uploaded),
 moving, no_go (the plan breaks a limit: nothing to approve), in_tolerance (no move
 needed or the last measurement is in tolerance), done (moved; see the verdict), or the
 session's outcome (stopped, not_reached, interrupted: a server that held it stopped).
@@ -9,12 +10,12 @@ from __future__ import annotations
 
 __all__ = ["session_state", "STATES"]
 
-STATES = ("awaiting_approval", "approved", "moving", "no_go", "in_tolerance", "done")
+STATES = ("awaiting_approval", "approved", "awaiting_measurement", "moving", "no_go", "in_tolerance", "done")
 
 
 def session_state(d: dict, job, waiting: str | None) -> str:
-    """d: the session's detail; job: its move (or None); waiting: "awaiting_approval" or
-    "approved" when this server holds its plan, else None."""
+    """d: the session's detail; job: its move (or None); waiting: "awaiting_approval",
+    "approved" or "awaiting_measurement" when this server holds the session, else None."""
     if job is not None and job.running:
         return "moving"
     if waiting is not None:
