@@ -9,7 +9,11 @@ Measured, in one process (the machine's cores may be shared: minimum and median)
   * one run serially (draw, virtual cell, the whole session: measure, fit, plan, check,
     execute through the servo model, again until in tolerance), after a warm-up run;
   * the study of --runs runs on the LocalCluster with the default batching, with its
-    wall time, seconds per run and the overhead share (tasks x anchor / wall);
+    wall time, seconds per run and the overhead share (tasks x anchor / wall), and its
+    ratio to the anchor measured in the same run: study wall per run x workers / one
+    serial run's wall (1.0: the cluster costs nothing over running the runs one by one
+    on each core; the machine's load moves both, the ratio much less);
+  * the load average (1 min) beside every figure: the machine is shared.
   * --calibration N: the same N runs (0.3 mm / 0.3 mrad calibration errors) planned with
     the cell file and with each virtual cell calibrated first: moves until in tolerance,
     P(in tolerance after 1, 2, 3 moves), stops.
@@ -26,6 +30,10 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _timing import timeit  # noqa: E402
+
+
+def _load() -> str:
+    return f"[load {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores]"
 
 
 def _empty(cell, spec, seed, indices):
@@ -63,7 +71,7 @@ def calibration_effect(cell, runs: int, workers: int) -> None:
         print(f"  {label:>10s}: {runs} runs (0.3 mm, 0.3 mrad errors), moves to tolerance mean {moves.mean():.2f}"
               f" (max + 1 = {base.max_iterations + 1} when never), P(tol after 1) {np.mean(ok & (it <= 1)):.2f},"
               f" after 2 {np.mean(ok & (it <= 2)):.2f}, after 3 {np.mean(ok & (it <= 3)):.2f}; stopped {int(np.sum(t['stopped']))}"
-              f" ({time.perf_counter() - t0:.0f} s)")
+              f" ({time.perf_counter() - t0:.0f} s) {_load()}")
     d = out["cell file"] - out["calibrated"]
     print(f"  paired: calibration saves {d.mean():.2f} moves per run (sd {d.std(ddof=1):.2f}; fewer in {np.mean(d > 0) * 100:.0f} %"
           f" of runs, more in {np.mean(d < 0) * 100:.0f} %)")
@@ -86,7 +94,7 @@ def main():
     cell = load_cell(Path(__file__).resolve().parents[1] / "cells" / "paper-2009-limits.toml")
     spec = StudySpec()
     ov = dask_overhead(a.workers)
-    print(f"Dask empty-task round trip (LocalCluster, {a.workers} workers): {ov * 1e3:.2f} ms per task")
+    print(f"Dask empty-task round trip (LocalCluster, {a.workers} workers): {ov * 1e3:.2f} ms per task {_load()}")
     c = study_cell(cell, spec)
     t0 = time.perf_counter()
     runner.run_one(c, spec, 0, 0)
@@ -101,7 +109,7 @@ def main():
     med, mn = timeit(one, a.serial_runs, warm=0)
     cpu = (time.process_time() - c0) / a.serial_runs
     print(f"one run serially: wall median {med:.3f} s, min {mn:.3f} s; CPU {cpu:.3f} s per run (the cost on an idle core)"
-          f"  (Dask share at 25 runs per task: {ov / (25 * med) * 100:.3f} %, at 1 run per task: {ov / med * 100:.2f} %)")
+          f"  (Dask share at 25 runs per task: {ov / (25 * med) * 100:.3f} %, at 1 run per task: {ov / med * 100:.2f} %) {_load()}")
     print(f"  load average now {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores: {a.runs} runs on {a.workers} idle cores would take"
           f" ~{a.runs * cpu / a.workers / 60:.1f} min")
     if a.calibration:
@@ -117,8 +125,10 @@ def main():
     ok = np.asarray(table["in_tolerance"]).mean()
     print(f"study of {a.runs} runs on {a.workers} workers: {wall:.1f} s wall ({wall / 60:.2f} min), {wall / a.runs * 1e3:.1f} ms per run,"
           f" {tasks} tasks, Dask overhead ~{tasks * ov / wall * 100:.3f} % of the wall time; {ok * 100:.1f} % in tolerance;"
-          f" {sum(1 for e in table['error'] if e)} errors")
-    print(f"  speed-up over serial: {a.runs * med / wall:.2f}x on {a.workers} workers")
+          f" {sum(1 for e in table['error'] if e)} errors {_load()}")
+    print(f"  speed-up over serial: {a.runs * med / wall:.2f}x on {a.workers} workers; ratio to the anchor (wall per run x workers"
+          f" / one serial run): {wall / a.runs * a.workers / med:.2f}; mean correcting moves {np.mean(table['iterations']):.2f};"
+          f" stopped {int(np.sum(table['stopped']))}")
 
 
 if __name__ == "__main__":

@@ -26,7 +26,7 @@ from wingalign.study.spec import StudySpec
 
 #: a short correction move keeps a run cheap; the physics are the same. The wing starts a
 #: few millimetres from its target (see the fixture), so that such moves keep the limits
-FAST = dict(duration=4.0, start_half_range=(2e-3, 2e-3, 1e-3, 1e-3, 1e-3, 1e-3))
+FAST = dict(duration=4.0, start_about="start", start_half_range=(2e-3, 2e-3, 1e-3, 1e-3, 1e-3, 1e-3))
 
 
 #: the paper's cell with its limits: a session sends no move that nothing checked
@@ -59,16 +59,66 @@ def test_local_cluster_equals_serial_result_for_result(paper):
     assert len(set(serial["cell_seed"])) == 6
 
 
-def test_a_running_cluster_by_its_address_gives_the_same_rows(paper):
-    """--scheduler tcp://HOST:PORT: a cluster started apart (here a LocalCluster on a free
-    port, as `dask scheduler` / `dask worker` would be) runs the same rows."""
-    from distributed import LocalCluster
+def _start(args, log):
+    import subprocess
+    import sys
+
+    return subprocess.Popen([sys.executable, "-m", "dask", *args], stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+                            start_new_session=True)
+
+
+def _stop(proc):
+    import signal
+    import subprocess
+
+    if proc.poll() is None:
+        os.killpg(proc.pid, signal.SIGTERM)
+        try:
+            proc.wait(timeout=30)
+        except subprocess.TimeoutExpired:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait(timeout=30)
+
+
+def _scheduler_address(path, proc, log, timeout=120.0):
+    """The address the scheduler wrote to its scheduler file (waits for it, bounded)."""
+    import time
+
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        assert proc.poll() is None, f"dask scheduler exited {proc.returncode}: {log.read_text()[-2000:]}"
+        try:
+            return json.loads(path.read_text())["address"]
+        except (OSError, ValueError, KeyError):
+            time.sleep(0.2)
+    raise AssertionError(f"dask scheduler wrote no scheduler file in {timeout} s: {log.read_text()[-2000:]}")
+
+
+def test_a_cluster_of_dask_scheduler_and_dask_worker_gives_the_same_rows(paper, tmp_path):
+    """--scheduler tcp://HOST:PORT on a real cluster, started as docs/study.md says:
+    `dask scheduler` and `dask worker` as processes of their own, on loopback, a free port
+    (port 0: the scheduler writes its address to a scheduler file)."""
+    from distributed import Client
 
     spec = StudySpec(**FAST)
     serial = runner.run_study(paper, spec, 9, range(3), scheduler="serial")
-    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, scheduler_port=0, dashboard_address=":0", silence_logs=40) as cl:
-        assert cl.scheduler_address.startswith("tcp://")
-        remote = runner.run_study(paper, spec, 9, range(3), scheduler=cl.scheduler_address, batch=1)
+    sfile, slog, wlog = tmp_path / "scheduler.json", tmp_path / "scheduler.log", tmp_path / "worker.log"
+    with open(slog, "w") as sl, open(wlog, "w") as wl:
+        sched = _start(["scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard", "--scheduler-file", str(sfile),
+                        "--idle-timeout", "600"], sl)  # an orphaned scheduler ends itself
+        work = None
+        try:
+            address = _scheduler_address(sfile, sched, slog)
+            assert address.startswith("tcp://127.0.0.1:")
+            work = _start(["worker", address, "--nthreads", "1", "--nworkers", "2", "--host", "127.0.0.1", "--no-dashboard",
+                           "--death-timeout", "120"], wl)
+            with Client(address, timeout=60) as c:
+                c.wait_for_workers(2, timeout=240)
+            remote = runner.run_study(paper, spec, 9, range(3), scheduler=address, batch=1)
+        finally:
+            if work is not None:
+                _stop(work)
+            _stop(sched)
     _same(serial, remote)
 
 
@@ -81,32 +131,48 @@ def test_zero_errors_reach_tolerance_in_one_move(paper):
     assert not any(t["error"])
 
 
-def test_only_tracker_noise_final_deviation_matches_the_fit_covariance(paper):
-    """No calibration error, no spread: a correction moves the wing by target - measured,
-    exactly (the model is the truth), so the wing ends off its target by the error of the
-    measurement the last move was planned from: the true final deviation is distributed as
-    the fit's covariance says (N(0, C), drawn independently here), and the last
-    measurement's deviation adds one more such error (N(0, 2C)). One move and an
-    unreachable tolerance: stopping when a measurement says "in tolerance" would select
-    the runs whose error happened to be small."""
-    from scipy.stats import ks_2samp
+def _noise_only_study(paper, n):
+    """n runs with only tracker noise: no calibration error, no spread, one move and an
+    unreachable tolerance (stopping on an "in tolerance" verdict would select the runs
+    whose error happened to be small)."""
+    spec = StudySpec(position=0.0, angle=0.0, friction_spread=0.0, gain_spread=0.0, tolerance=1e-9, max_iterations=1, **FAST)
+    t = runner.run_study(paper, spec, 3, range(n), scheduler="serial")
+    assert t["iterations"] == [1] * n and set(t["outcome"]) == {"not_reached"}, t["stop_reason"]
+    return t
 
-    from wingalign.core.rotations import rotvec_to_matrix
+
+def _fit_covariance_at_target(paper):
+    """(names, P, C): the default points and the fit's (6, 6) covariance at the target,
+    computed apart from the tracker's sigma at each point (COVARIANCE_ORDER, {F})."""
     from wingalign.metrology.fit import fit_points
     from wingalign.study.draw import default_points
     from wingalign.virtual.tracker import TrackerSpec, points_in_cell
 
-    spec = StudySpec(position=0.0, angle=0.0, friction_spread=0.0, gain_spread=0.0, tolerance=1e-9, max_iterations=1, **FAST)
-    n = 40
-    t = runner.run_study(paper, spec, 3, range(n), scheduler="serial")
-    assert t["iterations"] == [1] * n and set(t["outcome"]) == {"not_reached"}, t["stop_reason"]
-    final = np.array(t["final_deviation_m"])
-    measured = np.array(t["measured_deviation_m"])
-    # the fit's covariance at the target, from the tracker's sigma at each point
     names, P = default_points(paper)
     Q = points_in_cell(P, paper.move.target)
     sig = TrackerSpec().sigma(Q)
-    C = fit_points(names, P, Q, np.einsum("k,ij->kij", sig**2, np.eye(3))).covariance
+    return names, P, fit_points(names, P, Q, np.einsum("k,ij->kij", sig**2, np.eye(3))).covariance
+
+
+@pytest.fixture(scope="module")
+def noise_only(paper):
+    return _noise_only_study(paper, 60)
+
+
+def test_only_tracker_noise_final_deviation_matches_the_fit_covariance(paper, noise_only):
+    """A correction moves the wing by target - measured, exactly (the model is the truth),
+    so the wing ends off its target by the error of the measurement the move was planned
+    from: the true final deviation is distributed as the fit's covariance says (N(0, C),
+    drawn independently here), and the last measurement's deviation adds one more such
+    error (N(0, 2C))."""
+    from scipy.stats import ks_2samp
+
+    from wingalign.core.rotations import rotvec_to_matrix
+
+    t = noise_only
+    final = np.array(t["final_deviation_m"])
+    measured = np.array(t["measured_deviation_m"])
+    names, P, C = _fit_covariance_at_target(paper)
     rng = np.random.default_rng(0)
 
     def deviation(d):  # delta = [x, a]: (exp([a]x) R, X + x), at the target (R = I, X = 0)
@@ -117,6 +183,65 @@ def test_only_tracker_noise_final_deviation_matches_the_fit_covariance(paper):
     assert ks_2samp(final, one).pvalue > 0.01, (np.median(final), np.median(one))
     assert 0.75 < np.median(final) / np.median(one) < 1.33
     assert ks_2samp(measured, two).pvalue > 0.01, (np.median(measured), np.median(two))
+
+
+def test_only_tracker_noise_final_posture_error_has_the_fit_covariance(paper, noise_only):
+    """The same runs, the whole posture: the true final posture error delta_i (6,) of run i
+    (position of the {M} origin, rotation vector of R_final R_target^T: the fit's
+    covariance order and frame) must be N(0, C), C the fit's covariance.
+
+    Two statistics, each at a stated 99.9 % confidence (a correct covariance fails each
+    one time in a thousand; the seed is fixed, so the test is deterministic):
+
+    * scale: sum_i delta_i^T C^-1 delta_i is chi^2 with 6 n degrees of freedom (n = 60:
+      the sum over 6 n = 360 must lie within the two-sided 99.9 % interval, about 0.77 to
+      1.26 of its mean: a covariance 30 % too small or too large fails);
+    * shape: the likelihood-ratio statistic of "the covariance is C" (mean known, zero),
+      n (tr W - log det W - 6) with W = C^-1/2 S C^-1/2 the whitened sample covariance,
+      below its 99.9 % quantile under the hypothesis, found by drawing the statistic for
+      20000 samples of n standard normal 6-vectors (exact, no asymptotics): a covariance
+      right in scale but wrong in shape (a direction with twice or half the variance)
+      fails.
+
+    C is checked to be the covariance the session's own fit states (one measurement of a
+    virtual cell at a run's start posture, within 5 %: the point ranges differ by
+    millimetres)."""
+    from scipy.stats import chi2
+
+    from wingalign.core.rotations import euler313_to_matrix, matrix_to_rotvec
+    from wingalign.session.steps import Setup, fit_and_judge
+    from wingalign.session.tolerance import Tolerance
+    from wingalign.session.tracker import VirtualSource
+    from wingalign.study.runner import FINAL_COLUMNS, START_COLUMNS, _nominal_points
+    from wingalign.virtual import VirtualCell
+
+    t = noise_only
+    n = len(t["index"])
+    names, P, C = _fit_covariance_at_target(paper)
+    # the session's fit states this covariance
+    start = np.array([t[c][0] for c in START_COLUMNS])
+    nominal = _nominal_points(paper, StudySpec())
+    vc = VirtualCell(paper, seed=1, start_posture=start)
+    fit, _ = fit_and_judge(Setup(cell=paper, nominal=nominal, target=paper.move.target, tolerance=Tolerance(position=1e-4)),
+                           VirtualSource(vc).measure(nominal).points)
+    np.testing.assert_allclose(fit.covariance, C, rtol=0.05, atol=0.05 * np.abs(C).max())
+    # the true final posture errors
+    U = np.array([[t[c][i] for c in FINAL_COLUMNS] for i in range(n)])
+    tgt = np.asarray(paper.move.target, float)
+    Rt = euler313_to_matrix(tgt[3:])
+    delta = np.array([np.concatenate([u[:3] - tgt[:3], matrix_to_rotvec(euler313_to_matrix(u[3:]) @ Rt.T)]) for u in U])
+    w, V = np.linalg.eigh(C)
+    z = delta @ V / np.sqrt(w)  # whitened: N(0, I) if C is right
+    m2 = float((z**2).sum())
+    lo, hi = chi2.ppf([0.0005, 0.9995], 6 * n)
+    assert lo < m2 < hi, (m2 / (6 * n), lo / (6 * n), hi / (6 * n))
+
+    def lr(zz):  # (..., n, 6) -> likelihood-ratio statistic of cov = I, mean 0
+        W = np.swapaxes(zz, -1, -2) @ zz / zz.shape[-2]
+        return zz.shape[-2] * (np.trace(W, axis1=-2, axis2=-1) - np.linalg.slogdet(W)[1] - 6)
+
+    null = lr(np.random.default_rng(1).standard_normal((20000, n, 6)))
+    assert lr(z) < np.quantile(null, 0.999), (lr(z), np.quantile(null, 0.999), np.linalg.eigvalsh(z.T @ z / n))
 
 
 def moves_to_tolerance(t, max_iterations):

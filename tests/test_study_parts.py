@@ -70,7 +70,7 @@ def test_draw_distributions(paper):
     d = [drawmod.draw(paper, spec, 1, i) for i in range(400)]
     lf = np.log(np.array([x.friction for x in d]))
     assert abs(lf.std() - 0.3) < 0.02 and abs(lf.mean()) < 0.02
-    off = np.array([x.start for x in d]) - paper.move.start
+    off = np.array([x.start for x in d]) - paper.move.target  # drawn about the target (start.about)
     assert np.abs(off[:, 0]).max() <= 0.01 and np.abs(off[:, 0]).max() > 0.009
     assert np.all(off[:, 1:5] == 0)
     # the physics cell carries the drawn friction and gains; the geometry is the nominal one

@@ -5,7 +5,8 @@ which is ``SeedSequence(S).spawn(n)[i]`` for any n > i: a run can be redone alon
 the draws do not depend on how runs are batched or where they execute. From it, in this
 order: the virtual cell's seed (its calibration errors, tracker noise and e-stop order),
 the friction factors (N, 3), the gain factors (3, N, 3) of kp, kv, ki, and the start
-posture offset (6,).
+posture offset (6,) (about the cell's move target, or its start: the study file's
+``start.about``).
 """
 from __future__ import annotations
 
@@ -30,7 +31,8 @@ class RunDraw:
 
     index: run index. seed: the study seed. cell_seed: the virtual cell's seed (int).
     friction: (N, 3) factors on the friction coefficients. gains: (3, N, 3) factors on
-    kp, kv, ki. start: (6,) the true start posture (m, rad). physics: the cell as built
+    kp, kv, ki. start: (6,) the true start posture (m, rad), drawn about ``move.target`` (or
+    ``move.start``, the study's ``start_about``). physics: the cell as built
     (friction and gains drawn; the virtual cell adds the geometry errors).
     """
 
@@ -52,7 +54,8 @@ def draw(cell, spec, seed: int, index: int) -> RunDraw:
     N = cell.n
     f = np.exp(spec.friction_spread * rng.standard_normal((N, 3)))
     g = np.exp(spec.gain_spread * rng.standard_normal((3, N, 3)))
-    start = np.asarray(cell.move.start, float) + rng.uniform(-1.0, 1.0, 6) * np.asarray(spec.start_half_range, float)
+    about = cell.move.target if spec.start_about == "target" else cell.move.start
+    start = np.asarray(about, float) + rng.uniform(-1.0, 1.0, 6) * np.asarray(spec.start_half_range, float)
     gains = resolve_gains(cell)
     servo = dataclasses.replace(cell.servo, kp=_ro(gains.kp * g[0]), kv=_ro(gains.kv * g[1]), ki=_ro(gains.ki * g[2]))
     physics = cell.replace(friction=cell.friction * f, servo=servo)

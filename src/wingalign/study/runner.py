@@ -24,6 +24,8 @@ process achieves, not what an operator decides), and keep one row:
 ``error``                  an exception's message (the run is kept, counted, not hidden)
 ``calibration_rank``       with ``calibration.calibrate``: the identified rank
 ``start_*``                the drawn start posture (m, rad)
+``final_*``                the wing's true posture at the end (m, rad; NaN if the
+                           run raised before the virtual cell stood)
 =========================  =====================================================
 
 Batches (:func:`batches`): ``batch`` runs per Dask task; the default keeps at least
@@ -43,11 +45,13 @@ import numpy as np
 
 from wingalign.study.draw import default_points, draw, study_cell, tracker_station
 
-__all__ = ["run_one", "run_batch", "batches", "run_study", "columns", "TASKS_PER_WORKER", "MAX_BATCH", "START_COLUMNS"]
+__all__ = ["run_one", "run_batch", "batches", "run_study", "columns", "TASKS_PER_WORKER", "MAX_BATCH", "START_COLUMNS",
+           "FINAL_COLUMNS"]
 
 TASKS_PER_WORKER = 4
 MAX_BATCH = 25
 START_COLUMNS = ("start_x", "start_y", "start_z", "start_phi", "start_theta", "start_psi")
+FINAL_COLUMNS = tuple(c.replace("start_", "final_") for c in START_COLUMNS)
 
 
 def columns(cell) -> list[str]:
@@ -55,7 +59,7 @@ def columns(cell) -> list[str]:
     axes = [f"{n}.{a}" for n in cell.names for a in "xyz"]
     return (["index", "seed", "cell_seed", "outcome", "in_tolerance", "iterations", "final_deviation_m", "measured_deviation_m",
              "peak_internal_force_N", "min_cup_margin", "max_following_error_m"] + [f"peak_torque_{a}_Nm" for a in axes]
-            + ["stopped", "stop_reason", "error", "calibration_rank"] + list(START_COLUMNS))
+            + ["stopped", "stop_reason", "error", "calibration_rank"] + list(START_COLUMNS) + list(FINAL_COLUMNS))
 
 
 def _nominal_points(cell, spec):
@@ -74,15 +78,21 @@ def _true_deviation(vc, nominal, target) -> float:
     return float(np.linalg.norm(points_in_cell(nominal.xyz, vc.posture) - points_in_cell(nominal.xyz, target), axis=1).max())
 
 
-def run_one(cell, spec, seed: int, index: int) -> dict:
-    """One run of the study (cell: the nominal cell with the study's cell parameters)."""
+def run_one(cell, spec, seed: int, index: int, *, true=None, model=None) -> dict:
+    """One run of the study (cell: the nominal cell with the study's cell parameters).
+
+    true: a given true geometry (a Cell whose base origins, yaws and ball centres the
+    virtual cell takes) instead of one drawn from the study's calibration sigmas; the
+    run's friction, gains, start and tracker noise are drawn as always. model: the cell
+    the session plans with (e.g. the file ``wingalign calibrate`` wrote) instead of
+    ``cell``. Both default to the study's own (what ``wingalign study`` runs)."""
     d = draw(cell, spec, seed, index)
     row = dict.fromkeys(columns(cell))
     row.update(index=int(index), seed=int(seed), cell_seed=d.cell_seed, stopped=False, stop_reason="", error="",
-               **{c: float(v) for c, v in zip(START_COLUMNS, d.start)})
+               **{c: float(v) for c, v in zip(START_COLUMNS, d.start)}, **dict.fromkeys(FINAL_COLUMNS, math.nan))
     records = []
     try:
-        _session(cell, spec, d, row, records)
+        _session(cell, spec, d, row, records, true=true, model=model)
     except Exception as exc:  # noqa: BLE001 - a run that raises is a result to count, not to hide
         where = traceback.extract_tb(exc.__traceback__)[-1]
         row.update(outcome="error", in_tolerance=False, iterations=len(records), stopped=True, stop_reason="error",
@@ -91,9 +101,9 @@ def run_one(cell, spec, seed: int, index: int) -> dict:
     return row
 
 
-def _session(cell, spec, d, row, records) -> None:
+def _session(cell, spec, d, row, records, *, true=None, model=None) -> None:
     """The virtual cell of draw ``d`` aligned by the session loop; fills ``row``; the
-    execution records go into ``records`` as they come."""
+    execution records go into ``records`` as they come (true, model: see :func:`run_one`)."""
     from wingalign.execute.link import SimLink
     from wingalign.session.loop import align
     from wingalign.session.recorder import MemoryRecorder
@@ -106,11 +116,14 @@ def _session(cell, spec, d, row, records) -> None:
                           dropout=spec.dropout)
     # the true cell drawn as VirtualCell(physics, seed, errors) draws it, kept apart so that
     # the session may plan with another model (the calibrated cell)
-    true = true_cell(d.physics, CalibrationErrors(position=spec.position, angle=spec.angle), np.random.default_rng(d.cell_seed))
+    if true is None:
+        true = true_cell(d.physics, CalibrationErrors(position=spec.position, angle=spec.angle), np.random.default_rng(d.cell_seed))
+    else:
+        true = d.physics.replace(base_origin=true.base_origin, base_yaw=true.base_yaw, attach=true.attach)
     vc = VirtualCell(true, seed=d.cell_seed, start_posture=d.start, tracker=tracker)
     nominal = _nominal_points(cell, spec)
     target = np.asarray(cell.move.target, float)
-    model = cell
+    model = cell if model is None else model
     if spec.calibrate:
         from wingalign.study.calrun import calibrated_cell
 
@@ -132,6 +145,7 @@ def _session(cell, spec, d, row, records) -> None:
     finally:
         link.close()
         row["final_deviation_m"] = _true_deviation(vc, nominal, target)
+        row.update({c: float(v) for c, v in zip(FINAL_COLUMNS, vc.posture)})
     row.update(outcome=out.outcome, in_tolerance=out.outcome == "in_tolerance", iterations=int(out.moves),
                stopped=out.outcome == "stopped", stop_reason=(out.reason or "") if out.outcome == "stopped" else "",
                measured_deviation_m=float(out.last.deviation.max) if out.last is not None else math.nan)
@@ -210,7 +224,7 @@ def run_study(cell, spec, seed: int, indices, *, scheduler: str = "local", worke
     cluster = None
     if scheduler == "local":
         n = workers or os.cpu_count() or 1
-        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0", silence_logs=40)
+        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0", silence_logs=50)
         client = Client(cluster)
     else:
         client = Client(scheduler, timeout=30)

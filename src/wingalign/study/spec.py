@@ -25,8 +25,11 @@ A plain number is SI; a string carries its unit (as in the cell file)::
     [gains]
     spread = 0.1                # log-normal sigma of each axis' kp, kv and ki
 
-    [start]                     # start posture: uniform within +- these of move.start
-    half_range = ["20 mm", "20 mm", "10 mm", "5 mrad", "5 mrad", "5 mrad"]
+    [start]                     # start posture: uniform within +- these of ...
+    about = "target"            # ... move.target (the wing where its planned move left
+                                # it, off by what the cell's errors made of it), or
+                                # "start": move.start
+    half_range = ["2 mm", "2 mm", "1 mm", "1 mrad", "1 mrad", "1 mrad"]
 
     [move]
     duration = "2 s"            # of each correcting move (corrections are millimetres;
@@ -67,7 +70,8 @@ class StudyFileError(InputError):
 class StudySpec:
     """Distributions of a study, SI (see the module text for the meaning of each).
 
-    station: (3,) m. start_half_range: (6,) m, m, m, rad, rad, rad. points: (E, 3) m in
+    station: (3,) m. start_about: "target" or "start" (the cell's move posture the start
+    is drawn about). start_half_range: (6,) m, m, m, rad, rad, rad. points: (E, 3) m in
     {M} or None (the default points); point_names: E names. duration: s or None (the
     session's default move duration). distance, spacing: None or the swept cell parameter.
     """
@@ -83,7 +87,8 @@ class StudySpec:
     calibrate: bool = False
     friction_spread: float = 0.2
     gain_spread: float = 0.1
-    start_half_range: tuple = (0.02, 0.02, 0.01, 0.005, 0.005, 0.005)
+    start_about: str = "target"
+    start_half_range: tuple = (0.002, 0.002, 0.001, 0.001, 0.001, 0.001)
     points: np.ndarray | None = field(default=None, compare=False)
     point_names: tuple = ()
     duration: float | None = 2.0
@@ -108,7 +113,7 @@ SWEEP_KEYS = tuple(_SCALARS) + ("tracker.distance", "layout.spacing", "move.dura
 _SWEEP_FIELDS = {"tracker.distance": ("distance", "length"), "layout.spacing": ("spacing", "dimensionless"),
                  "move.duration": ("duration", "time")}
 _TABLES = {"study": {"max_iterations", "tolerance"}, "tracker": {"station", "mpe_constant", "mpe_per_metre", "dropout"},
-           "calibration": {"position", "angle", "calibrate"}, "friction": {"spread"}, "gains": {"spread"}, "start": {"half_range"},
+           "calibration": {"position", "angle", "calibrate"}, "friction": {"spread"}, "gains": {"spread"}, "start": {"about", "half_range"},
            "points": {"file"}, "move": {"duration"}}
 
 
@@ -159,6 +164,10 @@ def parse_spec(data: dict, *, source: str = "<study>", base: Path | None = None)
                 kw["station"] = _vector(source, key, v, ["length"] * 3)
             elif key == "start.half_range":
                 kw["start_half_range"] = _vector(source, key, v, ["length"] * 3 + ["angle"] * 3)
+            elif key == "start.about":
+                if v not in ("target", "start"):
+                    raise StudyFileError(f"{source}: {key} = {v!r}: must be \"target\" or \"start\"")
+                kw["start_about"] = v
             elif key == "calibration.calibrate":
                 if not isinstance(v, bool):
                     raise StudyFileError(f"{source}: {key} = {v!r}: must be true or false")
