@@ -51,8 +51,11 @@ def _same(a: dict, b: dict):
 def test_local_cluster_equals_serial_result_for_result(paper):
     spec = StudySpec(**FAST)
     serial = runner.run_study(paper, spec, 5, range(6), scheduler="serial")
-    dist = runner.run_study(paper, spec, 5, range(6), scheduler="local", workers=2, batch=2)
+    done = []
+    dist = runner.run_study(paper, spec, 5, range(6), scheduler="local", workers=2, batch=2, progress=lambda d, n: done.append((d, n)))
     _same(serial, dist)
+    # the progress bar's feed: once per task, runs done rising to the total
+    assert [n for _, n in done] == [6] * 3 and [d for d, _ in done] == [2, 4, 6]
     # a run redone alone, out of its batch, gives its row
     alone = runner.run_study(paper, spec, 5, [4], scheduler="serial")
     _same({k: [v[4]] for k, v in serial.items()}, alone)
