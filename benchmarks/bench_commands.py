@@ -38,17 +38,21 @@ def cli(*args) -> list[str]:
     return [str(SCRIPT), *map(str, args)]
 
 
+#: a command that wrote its results exits 0 (go) or 1 (no-go: e.g. the paper's cell sets no limit to check)
+GO_NOGO = {0, 1}
+
+
 def commands(out: Path) -> list[tuple[str, list[str], float, set[int]]]:
     """(label, argv, target ratio to the anchor, accepted exit codes)."""
     return [
-        ("simulate --out X", cli("simulate", "--out", out / "simulate"), 2.0, {0}),
-        ("simulate --report --out X", cli("simulate", "--report", "--out", out / "simulate-report"), 2.5, {0}),
-        ("report --out X", cli("report", "--out", out / "report"), 2.5, {0}),
-        ("servo --out X", cli("servo", "--out", out / "servo"), 2.5, {0}),
-        ("check --out X", cli("check", "--out", out / "check"), 2.0, {0, 1}),
-        ("check --distribution optimal --out X", cli("check", "--distribution", "optimal", "--out", out / "optimal"), 2.0, {0, 1}),
+        ("simulate --out X", cli("simulate", "--out", out / "simulate"), 2.0, GO_NOGO),
+        ("simulate --report --out X", cli("simulate", "--report", "--out", out / "simulate-report"), 2.5, GO_NOGO),
+        ("report --out X", cli("report", "--out", out / "report"), 2.5, GO_NOGO),
+        ("servo --out X", cli("servo", "--out", out / "servo"), 2.5, GO_NOGO),
+        ("check --out X", cli("check", "--out", out / "check"), 2.0, GO_NOGO),
+        ("check --distribution optimal --out X", cli("check", "--distribution", "optimal", "--out", out / "optimal"), 2.0, GO_NOGO),
         ("plan --measured ... --target ... --out X", cli("plan", "--measured", EX / "wing-nominal.csv", EX / "wing-measured.csv",
-                                                         "--target", EX / "wing-target.csv", "--out", out / "plan"), 2.0, {0}),
+                                                         "--target", EX / "wing-target.csv", "--out", out / "plan"), 2.0, GO_NOGO),
         ("--help", cli("--help"), None, {0}),
         ("simulate --rate -1 (refused)", cli("simulate", "--rate", "-1", "--out", out / "refused"), None, {2}),
         ("servo --tail -2 (refused)", cli("servo", "--tail", "-2", "--out", out / "refused"), None, {2}),
@@ -90,29 +94,34 @@ def main() -> None:
     args = ap.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp)
-        cmds = commands(out)
-        if args.only:
-            words = args.only.split(",")
-            cmds = [c for c in cmds if any(w in c[0] for w in words)]
+        words = args.only.split(",") if args.only else None
+
+        def round_commands(k):  # every run writes a new folder (a results folder is one run)
+            cmds = commands(out / f"round{k}")
+            return [c for c in cmds if any(w in c[0] for w in words)] if words else cmds
+
+        cmds = round_commands("warm")
         print(f"wingalign whole commands, {args.rounds} rounds, python {sys.version.split()[0]}, "
               f"load average {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores")
         for _, argv, _, ok in cmds:  # warm numba's cache and the OS file cache
             timed(argv, ok=ok)
         anchor, res = [], {c[0]: [] for c in cmds}
-        for _ in range(args.rounds):
+        for k in range(args.rounds):
             anchor.append(timed(ANCHOR))
-            for label, argv, _, ok in cmds:
+            for label, argv, _, ok in round_commands(k):
                 res[label].append(timed(argv, ok=ok))
         a_wall = statistics.median(w for w, _ in anchor)
         a_cpu = statistics.median(c for _, c in anchor)
         print(f"anchor `import numpy, scipy, matplotlib.pyplot`: median {a_wall:.2f} s wall, {a_cpu:.2f} s cpu")
-        print(f"  {'command':<42s} {'wall s':>7s} {'x anchor':>8s} {'target':>7s} {'cpu s':>7s} {'x anchor':>8s}")
+        print(f"  {'command':<42s} {'wall s':>7s} {'x anchor':>8s} {'target':>7s} {'cpu s':>7s} {'x anchor':>8s}   met (wall / cpu)")
         for label, _, target, _ in cmds:
             w = statistics.median(x for x, _ in res[label])
             c = statistics.median(x for _, x in res[label])
             tgt = f"{target:.1f}x" if target else "0.5 s"
-            verdict = (w / a_wall <= target) if target else (w <= 0.5)
-            print(f"  {label:<42s} {w:7.2f} {w / a_wall:8.2f} {tgt:>7s} {c:7.2f} {c / a_cpu:8.2f}   {'ok' if verdict else 'OVER'}")
+            met_w = (w / a_wall <= target) if target else (w <= 0.5)
+            met_c = (c / a_cpu <= target) if target else (c <= 0.5)
+            print(f"  {label:<42s} {w:7.2f} {w / a_wall:8.2f} {tgt:>7s} {c:7.2f} {c / a_cpu:8.2f}   "
+                  f"{'ok' if met_w else 'OVER'} / {'ok' if met_c else 'OVER'}")
         print(f"load average at end: {os.getloadavg()[0]:.2f}")
         if not args.no_cold:
             cold_runs(out)

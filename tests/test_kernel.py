@@ -219,6 +219,24 @@ def test_simulate_uses_kernel_by_default(paper):
     assert_runs_agree(run, ref)
 
 
+def test_simulate_auto_engine_picks_by_size(paper):
+    """engine="auto" (what the commands use): the numpy pipeline up to AUTO_NUMPY_MAX
+    positioner-samples, the kernel above; the same Run either way."""
+    from wingalign.core.simulate import AUTO_NUMPY_MAX, pick_engine
+
+    small = simulate(paper, engine="auto")  # 2,001 samples x 3 at the cell's 100 Hz
+    assert paper.move.samples * paper.n <= AUTO_NUMPY_MAX
+    assert small.engine == "numpy" == pick_engine(paper)
+    assert_runs_agree(simulate(paper, engine="numba"), small)
+    rate = (AUTO_NUMPY_MAX // paper.n + 10) / paper.move.duration  # just over the threshold
+    assert pick_engine(paper, rate) == "numba"
+    big = simulate(paper, rate, engine="auto")
+    assert big.engine == "numba" and len(big.t) * paper.n > AUTO_NUMPY_MAX
+    assert_runs_agree(big, simulate_numpy(paper, rate))
+    edge = AUTO_NUMPY_MAX // paper.n - 1  # samples - 1 at the threshold itself: numpy
+    assert pick_engine(paper, edge / paper.move.duration) == "numpy"
+
+
 def test_simulate_rejects_unknown_engine(paper):
     with pytest.raises(ValueError, match="engine.*'fortran'"):
         simulate(paper, engine="fortran")

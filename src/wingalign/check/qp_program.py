@@ -224,6 +224,54 @@ class QPBatch:
         return np.einsum("nk,tnk->t", self.weight, tau**2)
 
 
+def _limit_rows(A, b, rn, r0, sgn, ik, lim, Mx, ex, F0, Bi, rod, rod_terms, unit):
+    """Fill the rows ``sgn * quantity <= limit`` of the axes ``ik`` (m, 2) from row r0 on, all
+    axes and samples at once; returns the next free row. Row order as in :func:`force_program`
+    (one row per axis, ROD_FACES for a z axis with rod friction).
+
+    Mx (T, N, 3, 3), ex (T, N, 3): the quantity's affine map of f (without the rod term);
+    lim (m,); rod (N,) bool; rod_terms (Ai (T, N, 3, 3), rho (T, N), U (ROD_FACES, 2)) or
+    None; unit: k_s (N, 3) for torques (the rod term's scale), None for forces.
+    A (T, m_all, nz), b, rn (T, m_all): written in place.
+    """
+    m = len(ik)
+    if m == 0:
+        return r0
+    I, K = ik[:, 0], ik[:, 1]
+    g = Mx[:, I, K, :]  # (T, m, 3) gradient on f_i
+    val0 = np.einsum("tmj,tmj->tm", g, F0[:, I]) + ex[:, I, K]  # the quantity at z = 0
+    on_rod = (K == 2) & rod[I]
+    nr = np.where(on_rod, ROD_FACES, 1)
+    first = r0 + np.concatenate([[0], np.cumsum(nr)[:-1]])  # each axis's first row
+    plain = ~on_rod
+    if plain.any():
+        grad = sgn * g[:, plain]  # (T, mp, 3)
+        _put_rows(A, b, rn, first[plain], grad, lim[plain] - sgn * val0[:, plain], Bi[I[plain]])
+    if on_rod.any():
+        # sgn x = sgn (lin + rho |h_xy|) <= L is implied by the ROD_FACES rows
+        # sgn lin + max(sgn rho, 0) U_k . h_xy <= L (the other sign drops the term: conservative)
+        Ai, rho, U = rod_terms
+        Ir = I[on_rod]
+        c = np.maximum(sgn * rho[:, Ir], 0.0) * (1.0 if unit is None else unit[Ir, 2])  # (T, mr)
+        rg = np.einsum("kc,tmcj->tmkj", U, Ai[:, Ir, :2, :]) * c[:, :, None, None]  # (T, mr, K, 3)
+        grad = sgn * g[:, on_rod, None, :] + rg
+        bound = lim[on_rod][:, None] - (sgn * val0[:, on_rod, None] + np.einsum("tmkj,tmj->tmk", rg, F0[:, Ir]))
+        bound[:, :, 1:] = np.where(c[:, :, None] > 0, bound[:, :, 1:], INF)  # identical rows when no term
+        rows = (first[on_rod][:, None] + np.arange(ROD_FACES)).reshape(-1)
+        T = grad.shape[0]
+        _put_rows(A, b, rn, rows, grad.reshape(T, -1, 3), bound.reshape(T, -1), np.repeat(Bi[Ir], ROD_FACES, axis=0))
+    return r0 + int(nr.sum())
+
+
+def _put_rows(A, b, rn, rows, grad, bound, Bi_rows):
+    """Rows ``rows`` (r,) of A, b, rn from gradients on f (T, r, 3), bounds (T, r) and each
+    row's null-space block Bi_rows (r, 3, nz): scaled to unit gradient norm in F."""
+    nrm = np.linalg.norm(grad, axis=-1)
+    A[:, rows] = np.einsum("trj,rja->tra", grad, Bi_rows) / nrm[..., None]
+    b[:, rows] = np.where(bound >= INF, INF, bound / nrm)
+    rn[:, rows] = nrm
+
+
 def build_qp(cell, R, velocity, acceleration, P, *, friction: bool = True, faces: int = 16, cone: str = "pyramid", side=None, program=None) -> QPBatch:
     """The programs of T samples (see the module docstring for the derivation).
 
@@ -257,34 +305,18 @@ def build_qp(cell, R, velocity, acceleration, P, *, friction: bool = True, faces
         b[:, :mc] = prog.contact_bound[None] - np.einsum("rj,trj->tr", prog.contact_coef, F0[:, prog.contact_pos])
     r0 = mc
     Mc, ec, Gc, dc = M, e, G, d
+    rod_terms = None
     if prog.rod.any():  # the limit rows take no linearised rod term: it enters as a polygon below
         Mc, ec, Gc, dc = torque_map(cell, R, velocity, acceleration, friction=friction, side=None)
         Ai = np.einsum("nji,tjk->tnik", rz(cell.base_yaw), np.asarray(R, float))
         rho = cell.friction[:, 2] * friction_sign(np.asarray(velocity, float)[..., 2])  # (T, N) mu_z sign(v_z)
         th = 2 * np.pi * np.arange(ROD_FACES) / ROD_FACES
         U = np.stack([np.cos(th), np.sin(th)], axis=1) / np.cos(np.pi / ROD_FACES)  # |x| <= max_k U_k . x
-    for ik, lim, Mx, ex, q in ((prog.force_ik, prog.force_lim, Mc, ec, "force"), (prog.torque_ik, prog.torque_lim, Gc, dc, "torque")):
+        rod_terms = (Ai, rho, U)
+    k_s = actuators.screw_ratio(cell)
+    for ik, lim, Mx, ex, unit in ((prog.force_ik, prog.force_lim, Mc, ec, None), (prog.torque_ik, prog.torque_lim, Gc, dc, k_s)):
         for sgn in (1.0, -1.0):
-            for (i, k), L in zip(ik, lim):
-                g = Mx[:, i, k, :]  # (T, 3) gradient on f_i
-                val0 = np.einsum("tj,tj->t", g, F0[:, i]) + ex[:, i, k]  # the quantity at z = 0
-                if k == 2 and prog.rod[i]:
-                    # sgn x = sgn (lin + rho |h_xy|) <= L is implied by the ROD_FACES rows
-                    # sgn lin + max(sgn rho, 0) U_k . h_xy <= L (the other sign drops the term: conservative)
-                    c = np.maximum(sgn * rho[:, i], 0.0) * (1.0 if q == "force" else actuators.screw_ratio(cell)[i, 2])
-                    rg = np.einsum("kc,tcj->tkj", U, Ai[:, i, :2, :]) * c[:, None, None]  # (T, K, 3)
-                    grad = sgn * g[:, None, :] + rg
-                    val = sgn * val0[:, None] + np.einsum("tkj,tj->tk", rg, F0[:, i])
-                    bound = L - val
-                    bound[:, 1:] = np.where(c[:, None] > 0, bound[:, 1:], INF)  # identical rows when no term
-                    nr = ROD_FACES
-                else:
-                    grad, bound, nr = (sgn * g)[:, None, :], (L - sgn * val0)[:, None], 1
-                nrm = np.linalg.norm(grad, axis=-1)
-                A[:, r0:r0 + nr] = (grad[:, :, None, :] @ Bi[i])[:, :, 0, :] / nrm[..., None]
-                b[:, r0:r0 + nr] = np.where(bound >= INF, INF, bound / nrm)
-                rn[:, r0:r0 + nr] = nrm
-                r0 += nr
+            r0 = _limit_rows(A, b, rn, r0, sgn, ik, lim, Mx, ex, F0, Bi, prog.rod, rod_terms, unit)
     assert r0 == m, (r0, m)
     ns = len(prog.socs)
     soc_C = np.zeros((ns, 3, nz))

@@ -92,7 +92,7 @@ def run_and_write(c, out: Path, *, distribution: str = "min-norm", figures: bool
     claim(out, force=force)
     with step_progress("simulate") as tell:
         tell(f"{c.move.samples} samples x {c.n} positioners, {distribution} distribution")
-        run = simulate(c, distribution=distribution)
+        run = simulate(c, distribution=distribution, engine="auto")  # numpy for small runs: no kernel to load
         tell("checking the limits")
         res = check_run(run, margin=margin)
     verdict = combine(list(findings), res.verdict_findings(), allow_unchecked=allow_unchecked)

@@ -13,7 +13,23 @@ from wingalign.core.registry import distribution_function, distributions, regist
 from wingalign.core.run import COLUMN_QUANTITIES, ForceSolution, Run
 from wingalign.model.cell import Cell
 
-__all__ = ["Run", "simulate", "simulate_numpy", "run_from_forces", "register_distribution", "distributions", "COLUMN_QUANTITIES"]
+__all__ = ["Run", "simulate", "simulate_numpy", "run_from_forces", "register_distribution", "distributions", "COLUMN_QUANTITIES",
+           "ENGINES", "AUTO_NUMPY_MAX", "pick_engine"]
+
+ENGINES = ("numba", "numpy", "auto")
+#: engine="auto" runs the numpy reference up to this many positioner-samples (samples x N).
+#: Loading numba and the compiled kernel from its disk cache costs about 0.8 s of CPU in a
+#: fresh process, the numpy pipeline about 0.7 us per positioner-sample: below this size
+#: (about 0.2 s of numpy) a single run is done before numba would have loaded
+#: (benchmarks/bench_commands.py, docs/performance.md).
+AUTO_NUMPY_MAX = 250_000
+
+
+def pick_engine(cell: Cell, rate: float | None = None) -> str:
+    """The engine ``engine="auto"`` runs for ``cell`` at ``rate`` (Hz; None: the cell's):
+    "numpy" up to :data:`AUTO_NUMPY_MAX` positioner-samples, else "numba"."""
+    samples = cell.move.samples if rate is None else int(round(cell.move.duration * rate)) + 1
+    return "numpy" if samples * cell.n <= AUTO_NUMPY_MAX else "numba"
 
 
 def run_from_forces(cell: Cell, motion: trajectory.WingMotion, jm: kinematics.JointMotion, P, F_wing, *, distribution_name="min-norm",
@@ -67,12 +83,16 @@ def simulate(cell: Cell, rate: float | None = None, *, distribution: str = "min-
     cell's ``move.rate``). distribution: "min-norm" (the paper, F = W+ P) or a registered
     one (:func:`register_distribution`): "optimal", the torque-minimising QP with cup
     limits that :mod:`wingalign.check.optimal` registers.
-    engine: for "min-norm", "numba" (the fused compiled kernel, :mod:`wingalign.core.kernel`)
-    or "numpy" (the reference pipeline :func:`simulate_numpy`); equal to roundoff.
+    engine: for "min-norm", "numba" (the fused compiled kernel, :mod:`wingalign.core.kernel`),
+    "numpy" (the reference pipeline :func:`simulate_numpy`; equal to roundoff) or "auto"
+    (:func:`pick_engine`: numpy for small runs, where loading the compiled kernel would
+    cost more than the run; what the commands use). ``Run.engine`` says which ran.
     """
-    if engine not in ("numba", "numpy"):
-        raise ValueError(f"simulate: engine must be 'numba' or 'numpy', got {engine!r}")
+    if engine not in ENGINES:
+        raise ValueError(f"simulate: engine must be one of {ENGINES}, got {engine!r}")
     if distribution == "min-norm":
+        if engine == "auto":
+            engine = pick_engine(cell, rate)
         if engine == "numba":
             from wingalign.core.kernel import run_kernel
 

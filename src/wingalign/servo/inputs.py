@@ -133,8 +133,10 @@ def servo_plan(cell, Ts: float):
     if abs(ticks - round(ticks)) > 1e-6 * max(1.0, ticks):
         raise ServoError(f"servo.period = {Ts:g} s does not divide move.duration = {cell.move.duration:g} s into whole servo periods")
     rate = 1.0 / Ts
-    run = simulate(cell, rate=rate)
-    run_nf = simulate(cell, rate=rate, friction=False)
+    # "auto": the numpy pipeline for the usual sizes (loading the compiled inverse kernel
+    # would cost more than both runs; the engines agree to roundoff, tests/test_kernel.py)
+    run = simulate(cell, rate=rate, engine="auto")
+    run_nf = simulate(cell, rate=rate, friction=False, engine="auto")
     return run, run_nf
 
 

@@ -48,7 +48,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+from numba import float64, int64, njit
 
 GAMMA = 1.0 + 1.0 / math.sqrt(2.0)
 
@@ -568,7 +568,16 @@ def ros2_step(x, v, R, h, tau, z_accel_cmd, locked, axis_params, positioner_para
     x[o + 5] = 0.0
 
 
-@njit(cache=True)
+#: _interp's signatures, given explicitly: its callers pass the slot as a module constant,
+#: which Numba would otherwise type as a literal and compile once per slot (six times);
+#: the C-contiguous plan of build_inputs, and any other float64 layout
+_INTERP_SIGNATURES = [
+    float64(float64[:, :, :, ::1], float64, float64, int64, int64, int64),
+    float64(float64[:, :, :, :], float64, float64, int64, int64, int64),
+]
+
+
+@njit(_INTERP_SIGNATURES, cache=True)
 def _interp(plan, tp, Ts, i, k, slot):
     """Plan value at plan time tp (s), linear between servo ticks; held after the end."""
     Tp = plan.shape[0]
