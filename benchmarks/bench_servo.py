@@ -16,7 +16,11 @@ Measured:
     a stall (finer steps after the jump);
   * writing servo.csv + servo.json (no figures) and with the figures;
   * 100 Monte Carlo runs (random gains, encoder offsets, friction) on all cores, with the
-    rich progress bar of the command line.
+    rich progress bar of the command line;
+  * the anchor: MuJoCo's own compiled rollout (``mujoco.rollout``, one thread) of the same
+    multibody model (the MJCF of tests/test_servo_mujoco.py: three slide chains and the
+    free wing) over the same simulated time, at the servo period and at 0.1 ms, open
+    loop (no drives, no contact springs: the engine's cost of the plant alone, a floor).
 """
 from __future__ import annotations
 
@@ -26,6 +30,8 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+
+import numpy as np
 
 import wingalign
 from wingalign.servo import api as S
@@ -67,8 +73,11 @@ def main() -> None:
 
     run = S.simulate_servo(cell, plan=plan)
     with tempfile.TemporaryDirectory() as tmp:
-        row("write servo.csv + servo.json", *timeit(lambda: S.write_servo(run, f"{tmp}/a", figures=False), 3))
-        row("write servo.csv + servo.json + 3 figures", *timeit(lambda: S.write_servo(run, f"{tmp}/b", figures=True), 2))
+        n = iter(range(1000))  # a new folder per write (a results folder is one run)
+        row("write servo.csv + servo.json", *timeit(lambda: S.write_servo(run, f"{tmp}/a{next(n)}", figures=False), 3))
+        row("write servo.csv + servo.json + 3 figures", *timeit(lambda: S.write_servo(run, f"{tmp}/b{next(n)}", figures=True), 2))
+
+    mujoco_anchor(cell, inp, T, a.repeat)
 
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
@@ -84,6 +93,31 @@ def main() -> None:
     print(f"    peak following error over the runs: median {s['max_following_error_m']['p50'] * 1e6:.3f} um, max {s['max_following_error_m']['max'] * 1e6:.3f} um;"
           f" peak internal force: median {s['max_internal_force_N']['p50']:.1f} N, max {s['max_internal_force_N']['max']:.1f} N;"
           f" stopped by the supervisor: {s['runs_stopped_by_supervisor']}")
+
+
+def mujoco_anchor(cell, inp, duration, repeat):
+    """Time MuJoCo's compiled rollout of the cell's multibody model over ``duration`` s."""
+    try:
+        import mujoco
+        from mujoco import rollout
+    except ImportError:
+        print("  MuJoCo anchor: mujoco not installed (the engines extra), skipped")
+        return
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+    from test_servo_mujoco import mjcf  # the test's model of the same cell (one home for it)
+
+    for dt in (inp.period, 1e-4):
+        m = mujoco.MjModel.from_xml_string(mjcf(cell, inp, dt))
+        d = mujoco.MjData(m)
+        d.qpos[: 3 * cell.n] = inp.position0[: 3 * cell.n]
+        mujoco.mj_forward(m, d)
+        spec = mujoco.mjtState.mjSTATE_FULLPHYSICS
+        x0 = np.empty(mujoco.mj_stateSize(m, spec))
+        mujoco.mj_getState(m, d, x0, spec)
+        nstep = int(round(duration / dt))
+        ctrl = np.zeros((1, nstep, m.nu))
+        med, mn = timeit(lambda: rollout.rollout(m, d, x0[None], ctrl, nstep=nstep), repeat)
+        row(f"anchor: mujoco.rollout, {nstep} steps of {dt * 1e3:g} ms", med, mn, sim=duration)
 
 
 if __name__ == "__main__":

@@ -219,14 +219,20 @@ def test_simulate_uses_kernel_by_default(paper):
     assert_runs_agree(run, ref)
 
 
-def test_simulate_auto_engine_picks_by_size(paper):
+def test_simulate_auto_engine_picks_by_size(paper, monkeypatch):
     """engine="auto" (what the commands use): the numpy pipeline up to AUTO_NUMPY_MAX
     positioner-samples, the kernel above; the same Run either way."""
     from wingalign.core.simulate import AUTO_NUMPY_MAX, pick_engine
 
+    from wingalign.core import simulate as sim
+
     small = simulate(paper, engine="auto")  # 2,001 samples x 3 at the cell's 100 Hz
     assert paper.move.samples * paper.n <= AUTO_NUMPY_MAX
-    assert small.engine == "numpy" == pick_engine(paper)
+    assert small.engine == ("numba" if sim._kernel_loaded() else "numpy") == pick_engine(paper)
+    kernel.run_kernel(paper)  # loaded now: "auto" takes it at every size
+    assert sim._kernel_loaded() and pick_engine(paper) == "numba"
+    monkeypatch.setattr(sim, "_kernel_loaded", lambda: False)  # as in a fresh command
+    assert pick_engine(paper) == "numpy" and simulate(paper, engine="auto").engine == "numpy"
     assert_runs_agree(simulate(paper, engine="numba"), small)
     rate = (AUTO_NUMPY_MAX // paper.n + 10) / paper.move.duration  # just over the threshold
     assert pick_engine(paper, rate) == "numba"
@@ -235,6 +241,18 @@ def test_simulate_auto_engine_picks_by_size(paper):
     assert_runs_agree(big, simulate_numpy(paper, rate))
     edge = AUTO_NUMPY_MAX // paper.n - 1  # samples - 1 at the threshold itself: numpy
     assert pick_engine(paper, edge / paper.move.duration) == "numpy"
+
+
+def test_commands_run_no_kernel_for_small_moves(tmp_path):
+    """A fresh ``wingalign simulate`` of the paper's move (2,001 samples) loads no numba."""
+    import subprocess
+    import sys
+
+    code = ("import sys; from wingalign.cli import main; sys.argv = ['wingalign', 'simulate', '--no-figures', '--out', sys.argv[1]]\n"
+            "try:\n    main()\nexcept SystemExit:\n    pass\nprint('numba' in sys.modules)")
+    p = subprocess.run([sys.executable, "-c", code, str(tmp_path / "out")], capture_output=True, text=True, timeout=300)
+    assert p.stdout.strip().splitlines()[-1] == "False", p.stdout + p.stderr
+    assert (tmp_path / "out" / "summary.json").is_file()
 
 
 def test_simulate_rejects_unknown_engine(paper):

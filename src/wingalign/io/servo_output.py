@@ -5,7 +5,6 @@ leaves no partial output. The figures come from :mod:`wingalign.report.servo_plo
 """
 from __future__ import annotations
 
-import io
 from pathlib import Path
 
 import numpy as np
@@ -15,16 +14,26 @@ from wingalign.io.results import atomic_folder, write_csv, write_json
 __all__ = ["write_servo", "write_monte_carlo", "write_servo_files", "write_monte_carlo_files"]
 
 
+#: rows formatted per string operation in servo.csv (bounds the text held in memory)
+CSV_BLOCK_ROWS = 4096
+
+
 def _write_servo_csv(path: Path, run) -> None:
-    """servo.csv: the numeric columns of ``run`` and the state as text, SI."""
-    buf = io.StringIO()
-    np.savetxt(buf, run.numeric_table(), delimiter=",", fmt="%.12g")
-    states = run.state_names()
-    lines = buf.getvalue().splitlines()
+    """servo.csv: the numeric columns of ``run`` (``%.12g``) and the state as text, SI.
+
+    One string format per block of rows over all its values (numpy's savetxt formats row by
+    row; the text is the same, tests/test_servo_csv.py)."""
+    tab = run.numeric_table()
+    T, C = tab.shape
+    cells = np.empty((T, C + 1), dtype=object)
+    cells[:, :C] = tab
+    cells[:, C] = run.state_names()
+    row = ",".join(["%.12g"] * C) + ",%s\n"
     with open(path, "w", newline="") as fh:
         fh.write(",".join(run.columns) + "\n")
-        fh.write("\n".join(f"{ln},{s}" for ln, s in zip(lines, states)))
-        fh.write("\n")
+        for a in range(0, T, CSV_BLOCK_ROWS):
+            block = cells[a:a + CSV_BLOCK_ROWS]
+            fh.write((row * len(block)) % tuple(block.ravel().tolist()))
 
 
 def write_servo_files(folder: Path, run, *, figures: bool = True, verdict: dict | None = None) -> None:

@@ -4,9 +4,10 @@ Drawn from what the eye can see: each line is thinned to the min/max envelope of
 samples per pixel column (:mod:`wingalign.report.envelope`, no peak lost), so a figure
 costs about the same for 2,000 samples as for 200,000. The rest of a figure's cost is its
 artists: the grid has fixed margins in inches (no ``tight_layout`` pass, which lays every
-tick label out once more), the subplot titles sit at a fixed height, each axis has at most
-six ticks, and the N x 3 grid of one cell is made once and reused by the next figure
-(torque.png after displacement.png).
+tick label out once more), the subplot titles sit at a fixed height, the N x 3 grids draw
+their ticks as a few plain artists (:mod:`wingalign.report.ticks`: at most six per axis,
+no tick objects), and the N x 3 grid of one cell is made once and reused by the next
+figure (torque.png after displacement.png).
 
 Never imported by the math modules.
 """
@@ -19,6 +20,7 @@ from wingalign.report.escape import mpl as _M
 import numpy as np
 
 from wingalign.report.envelope import envelope
+from wingalign.report.ticks import draw_ticks, null_ticks, place_axis_labels
 
 __all__ = ["axis_grid", "axis_grids", "figure_grid", "draw_series", "save", "displacement_figure", "torque_figure"]
 
@@ -103,12 +105,33 @@ def _names_grid(names, dpi: int):
         for k, ax_name in enumerate("xyz"):
             ax = axs[i, k]
             ax.set_title(_M(f"{names[i]} {ax_name} axis"), fontsize=9, y=1.0, pad=4)  # fixed y: no title placement pass
-            ax.grid(True, alpha=0.3)
+            null_ticks(ax)  # the grid lines and labels are drawn per page (report.ticks): matplotlib's ticks cost half a figure
             if i == N - 1:
                 ax.set_xlabel("time (s)", fontsize=8)
-            ax.tick_params(labelsize=7)
+            place_axis_labels(ax)
     _LAST_GRID[key] = (fig, axs)
     return fig, axs
+
+
+#: the view's margin on each side, as a fraction of the data span (matplotlib's default)
+_MARGIN = 0.05
+
+
+def _span(*arrays) -> tuple[float, float]:
+    """View limits of the finite values of ``arrays`` (None skipped) with :data:`_MARGIN` on each
+    side: set directly, instead of matplotlib's autoscaling over the artists (and, with a
+    shared x axis, over all the grid's axes at every call)."""
+    vals = [np.asarray(a, dtype=float).ravel() for a in arrays if a is not None]
+    v = np.concatenate(vals) if vals else np.zeros(0)
+    v = v[np.isfinite(v)]
+    if not len(v):
+        return 0.0, 1.0
+    lo, hi = float(v.min()), float(v.max())
+    if hi - lo <= 1e-12 * max(1.0, abs(hi)):  # a flat line: a span around it
+        d = 0.05 * abs(hi) if hi else 1.0
+        return lo - d, hi + d
+    m = _MARGIN * (hi - lo)
+    return lo - m, hi + m
 
 
 def axis_grids(t, names, pages, *, dpi: int = 110) -> None:
@@ -120,6 +143,7 @@ def axis_grids(t, names, pages, *, dpi: int = 110) -> None:
     """
     N = len(names)
     fig, axs = _names_grid(names, dpi)
+    axs[0, 0].set_xlim(*_span(t))  # shared by the whole grid
     for page in pages:
         values, reference, limits = page["values"], page.get("reference"), page.get("limits")
         color = page.get("color", "C0")
@@ -135,8 +159,8 @@ def axis_grids(t, names, pages, *, dpi: int = 110) -> None:
                         drawn += [ax.axhline(b, color="C3", ls="--", lw=1) for b in limits[i, k] if np.isfinite(b)]
                     if k == 0:
                         ax.set_ylabel(page["ylabel"], fontsize=8)
-                    ax.relim()
-                    ax.autoscale_view()
+                    ax.set_ylim(*_span(values[:, i, k], None if reference is None else reference[:, i, k], None if limits is None else limits[i, k]))
+                    drawn += draw_ticks(ax, xlabels=i == N - 1)
             fig.suptitle(_M(page["title"]))
             fig.savefig(page["path"], dpi=fig.dpi, pil_kwargs=_PNG)
         finally:

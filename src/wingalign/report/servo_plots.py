@@ -12,6 +12,7 @@ from wingalign.report.escape import mpl as _M
 import numpy as np
 
 from wingalign.report.plots import _mpl, axis_grids, draw_series, figure_grid, save
+from wingalign.report.ticks import draw_ticks, null_ticks, place_axis_labels
 
 __all__ = ["overview_figure", "error_figure", "torque_figure", "monte_carlo_figure"]
 
@@ -61,7 +62,9 @@ def overview_figure(run, path: Path) -> None:
     ax.set_xlabel("time (s)")
     for a in axs:
         _events(a, run)
-        a.grid(True, alpha=0.3)
+        null_ticks(a)  # light ticks (report.ticks), drawn once the views are final
+        place_axis_labels(a)
+        draw_ticks(a, xlabels=a is axs[-1], fontsize=9)
         stop = run.state > 0
         if stop.any():
             a.axvspan(t[np.argmax(stop)], t[-1], color="0.85", alpha=0.4, lw=0)

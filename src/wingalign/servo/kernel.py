@@ -48,7 +48,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import float64, int64, njit
+from numba import njit
 
 GAMMA = 1.0 + 1.0 / math.sqrt(2.0)
 
@@ -568,16 +568,10 @@ def ros2_step(x, v, R, h, tau, z_accel_cmd, locked, axis_params, positioner_para
     x[o + 5] = 0.0
 
 
-#: _interp's signatures, given explicitly: its callers pass the slot as a module constant,
-#: which Numba would otherwise type as a literal and compile once per slot (six times);
-#: the C-contiguous plan of build_inputs, and any other float64 layout
-_INTERP_SIGNATURES = [
-    float64(float64[:, :, :, ::1], float64, float64, int64, int64, int64),
-    float64(float64[:, :, :, :], float64, float64, int64, int64, int64),
-]
-
-
-@njit(_INTERP_SIGNATURES, cache=True)
+# inlined (Numba IR): its callers pass the slot as a module constant, which Numba types as
+# a literal, so a called _interp compiled once per slot (six specialisations, 0.2-0.4 s of
+# CPU each on a cold cache); explicit signatures avoid that but compile eagerly at import
+@njit(cache=True, inline="always")
 def _interp(plan, tp, Ts, i, k, slot):
     """Plan value at plan time tp (s), linear between servo ticks; held after the end."""
     Tp = plan.shape[0]

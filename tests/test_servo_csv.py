@@ -1,0 +1,24 @@
+"""servo.csv's writer (one string format per block of rows) against numpy's savetxt."""
+from __future__ import annotations
+
+import io
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from wingalign.io import servo_output
+
+
+@pytest.mark.parametrize("T", [1, 7, servo_output.CSV_BLOCK_ROWS, servo_output.CSV_BLOCK_ROWS + 3])
+def test_servo_csv_is_savetxt_text(tmp_path, T):
+    rng = np.random.default_rng(T)
+    tab = rng.normal(size=(T, 5)) * 10.0 ** rng.integers(-12, 12, size=(T, 5))
+    tab.ravel()[rng.choice(tab.size, size=min(tab.size, 4), replace=False)] = [np.nan, np.inf, -np.inf, -0.0][: min(tab.size, 4)]
+    states = np.array(["run", "stopping", "stopped"], dtype=object)[rng.integers(0, 3, T)]
+    run = SimpleNamespace(numeric_table=lambda: tab, state_names=lambda: states, columns=["a", "b", "c", "d", "e", "state"])
+    servo_output._write_servo_csv(tmp_path / "servo.csv", run)
+    buf = io.StringIO()
+    np.savetxt(buf, tab, delimiter=",", fmt="%.12g")
+    expected = "a,b,c,d,e,state\n" + "".join(f"{ln},{s}\n" for ln, s in zip(buf.getvalue().splitlines(), states))
+    assert (tmp_path / "servo.csv").read_text() == expected
