@@ -67,8 +67,8 @@ def test_trajectory_csv_contract(small):
     assert data.shape == (2 * 50 + 1, len(header))
     col = {c: data[:, k] for k, c in enumerate(header)}
     np.testing.assert_allclose(col["t"], np.linspace(0.0, 2.0, 101), atol=1e-15)
-    # the same numbers as the Python API, round-trip exact (17 digits)
-    run = wingalign.simulate(wingalign.load_cell(path))
+    # the same numbers as the Python API with the commands' engine ("auto"), round-trip exact (17 digits)
+    run = wingalign.simulate(wingalign.load_cell(path), engine="auto")
     for i, p in enumerate(run.cell.names):
         for k, a in enumerate("xyz"):
             np.testing.assert_array_equal(col[f"{p}_{a}_q"], run.joint[:, i, k])

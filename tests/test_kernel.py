@@ -219,20 +219,15 @@ def test_simulate_uses_kernel_by_default(paper):
     assert_runs_agree(run, ref)
 
 
-def test_simulate_auto_engine_picks_by_size(paper, monkeypatch):
+def test_simulate_auto_engine_picks_by_size(paper):
     """engine="auto" (what the commands use): the numpy pipeline up to AUTO_NUMPY_MAX
     positioner-samples, the kernel above; the same Run either way."""
     from wingalign.core.simulate import AUTO_NUMPY_MAX, pick_engine
 
-    from wingalign.core import simulate as sim
-
+    kernel.run_kernel(paper)  # by size only: a loaded kernel changes nothing
     small = simulate(paper, engine="auto")  # 2,001 samples x 3 at the cell's 100 Hz
     assert paper.move.samples * paper.n <= AUTO_NUMPY_MAX
-    assert small.engine == ("numba" if sim._kernel_loaded() else "numpy") == pick_engine(paper)
-    kernel.run_kernel(paper)  # loaded now: "auto" takes it at every size
-    assert sim._kernel_loaded() and pick_engine(paper) == "numba"
-    monkeypatch.setattr(sim, "_kernel_loaded", lambda: False)  # as in a fresh command
-    assert pick_engine(paper) == "numpy" and simulate(paper, engine="auto").engine == "numpy"
+    assert small.engine == "numpy" == pick_engine(paper)
     assert_runs_agree(simulate(paper, engine="numba"), small)
     rate = (AUTO_NUMPY_MAX // paper.n + 10) / paper.move.duration  # just over the threshold
     assert pick_engine(paper, rate) == "numba"

@@ -27,20 +27,10 @@ AUTO_NUMPY_MAX = 250_000
 
 def pick_engine(cell: Cell, rate: float | None = None) -> str:
     """The engine ``engine="auto"`` runs for ``cell`` at ``rate`` (Hz; None: the cell's):
-    "numpy" up to :data:`AUTO_NUMPY_MAX` positioner-samples unless this process has the
-    compiled kernel loaded already (then it costs nothing more), else "numba"."""
+    "numpy" up to :data:`AUTO_NUMPY_MAX` positioner-samples, else "numba". By size only, so
+    the same call gives the same bits in any process (the engines differ by roundoff)."""
     samples = cell.move.samples if rate is None else int(round(cell.move.duration * rate)) + 1
-    if samples * cell.n > AUTO_NUMPY_MAX or _kernel_loaded():
-        return "numba"
-    return "numpy"
-
-
-def _kernel_loaded() -> bool:
-    """Whether the serial compiled kernel is loaded (compiled or read from the cache) here."""
-    import sys
-
-    k = sys.modules.get("wingalign.core.kernel")
-    return bool(k is not None and k._samples.signatures)
+    return "numpy" if samples * cell.n <= AUTO_NUMPY_MAX else "numba"
 
 
 def run_from_forces(cell: Cell, motion: trajectory.WingMotion, jm: kinematics.JointMotion, P, F_wing, *, distribution_name="min-norm",
