@@ -133,10 +133,11 @@ def servo_plan(cell, Ts: float):
     if abs(ticks - round(ticks)) > 1e-6 * max(1.0, ticks):
         raise ServoError(f"servo.period = {Ts:g} s does not divide move.duration = {cell.move.duration:g} s into whole servo periods")
     rate = 1.0 / Ts
-    # "auto": the numpy pipeline for the usual sizes (loading the compiled inverse kernel
-    # would cost more than both runs; the engines agree to roundoff, tests/test_kernel.py)
-    run = simulate(cell, rate=rate, engine="auto")
-    run_nf = simulate(cell, rate=rate, friction=False, engine="auto")
+    # the compiled kernel: the servo loads numba anyway (its one-time start, ~0.35 s of CPU,
+    # is most of a first call), after which the inverse kernel loads from the cache in ~0.03 s
+    # where the numpy pipeline takes ~0.17 s for both runs (docs/performance.md)
+    run = simulate(cell, rate=rate)
+    run_nf = simulate(cell, rate=rate, friction=False)
     return run, run_nf
 
 
