@@ -1,6 +1,7 @@
 """wingalign.check: is a planned move allowed?
 
-Limit checks with their margins (one home for "broken"), the optimal force
+Limit checks with their margins (one home for "broken") and their refinement between
+samples (`refine`: many Brent minimisations at once), the optimal force
 distribution (a QP per sample, DAQP) and the fastest feasible duration. May import
 :mod:`wingalign.model`, :mod:`wingalign.core` and :mod:`wingalign.io.jsonplain`.
 

@@ -20,10 +20,15 @@ A limit is broken where its margin is below -1e-9.
 
 Peaks between samples. Joint speeds and accelerations are not exactly quintic in time
 when the wing turns, so the samples can miss the true extrema. For every checked series
-the (up to) two lowest discrete local minima of the margin are refined by golden-section
-search on the bracketing interval [t_(k-1), t_(k+1)], evaluating the analytic pipeline
-(planner, IK, dynamics, distribution, Eq. 22/26) at the trial times; 48 steps shrink the
-bracket by 1e-10. The rms torque is the trapezoid integral over the samples.
+the (up to) two lowest discrete local minima of the margin are refined on the bracketing
+interval [t_(k-1), t_(k+1)] by Brent's method (:mod:`wingalign.check.refine`: parabolic
+steps safeguarded by golden sections, all minima at once, one evaluation of the analytic
+pipeline (planner, IK, dynamics, distribution, Eq. 22/26) per step at the trial times of
+the minima not yet converged), to 1.5e-8 |t| + 1e-7 of the bracket in time or until the
+margin is flat to 1e-12; a smooth minimum takes about 6 steps, one pinned at a jump (a
+Coulomb term switching at its speed deadband) about 25. ``tests/test_check_refine.py``
+checks the result against dense sampling. The rms torque is the trapezoid integral over
+the samples.
 
 With the optimal distribution, samples where no admissible forces exist are checked with
 the least-violating forces of the relaxed program (they say by how much each conflicting
@@ -63,7 +68,6 @@ TOL = 1e-9
 #: cup margins are relative to the bound, but to at least this fraction of an equal share
 #: of the weight, m_B g0 / N (a pad without suction has a hold bound of 0)
 CONTACT_FLOOR = 0.05
-_GOLDEN_STEPS = 48
 
 
 class CheckStatus(IntEnum):
@@ -202,13 +206,14 @@ def run_margins(run) -> dict:
     return evaluate_margins(run.cell, run.joint, run.velocity, run.acceleration, Fa, tau, F)
 
 
-def _run_at(run, times):
-    """The run's pipeline (same cell, move, distribution, friction) at arbitrary times (C,)."""
+def _pipeline_margins(run, times):
+    """The run's pipeline (same cell, move, distribution, friction) at arbitrary times (C,):
+    ({name: (value, limit, margin)} at the sorted unique times, inverse index (C,))."""
     from wingalign.core.simulate import run_from_forces
 
     cell, mv = run.cell, run.cell.move
     ts, inv = np.unique(np.clip(times, 0.0, mv.duration), return_inverse=True)
-    motion = trajectory.plan(mv.start, mv.target, mv.duration, ts, path=mv.path)
+    motion = trajectory.plan(mv.start, mv.target, mv.duration, ts, path=mv.path, angles=False)  # the physics only
     fric = run.friction
     sol = run.optimal
     if run.distribution == "optimal" and sol is not None:
@@ -222,18 +227,16 @@ def _run_at(run, times):
         P = dynamics.required_wrench(cell, motion)
         W = dynamics.wrench_matrix(cell)
         r = run_from_forces(cell, motion, jm, P, distribution.min_norm_forces(W, P), W=W, friction=fric)
-    return {k: tuple(a[inv] for a in v) for k, v in run_margins(r).items()}
+    return run_margins(r), inv
 
 
-def _refine(run, series, n_best=2, steps=_GOLDEN_STEPS):
-    """Golden-section search of the margin minima between samples.
-
-    series: {name: (value, limit, margin)} at the run's samples. Returns
-    {(name, col): (margin, value, limit, time)} of the refined minima (col: flat index).
-    """
+def _candidates(run, series, n_best):
+    """The brackets to refine: for every series column, its (up to) n_best lowest discrete
+    local minima k, bracket [t_(k-1), t_(k+1)] (clipped at the ends). Returns names (list),
+    cols, a, b, k (arrays, one entry per candidate) and the margins at the samples mm."""
     t = run.t
     T = len(t)
-    cands = []
+    names, cols, ks, vals = [], [], [], []
     for name, (_v, _l, mar) in series.items():
         M = mar.reshape(T, -1)
         for col in range(M.shape[1]):
@@ -245,45 +248,77 @@ def _refine(run, series, n_best=2, steps=_GOLDEN_STEPS):
             right = np.concatenate([mm[1:], [np.inf]])
             loc = np.flatnonzero((mm <= left) & (mm <= right) & np.isfinite(mm))
             for k in loc[np.argsort(mm[loc], kind="stable")[:n_best]]:
-                a, b = t[max(k - 1, 0)], t[min(k + 1, T - 1)]
-                if b > a:
-                    cands.append((name, col, a, b))
-    if not cands:
+                if T > 1:
+                    names.append(name)
+                    cols.append(col)
+                    ks.append(int(k))
+                    vals.append(float(mm[k]))
+    k = np.array(ks, dtype=int)
+    return names, np.array(cols, dtype=int), t[np.maximum(k - 1, 0)], t[np.minimum(k + 1, T - 1)], k, np.array(vals)
+
+
+def _refine(run, series, n_best=2):
+    """The margin minima between samples, refined on the analytic pipeline.
+
+    series: {name: (value, limit, margin)} at the run's samples. Every candidate of
+    :func:`_candidates` is minimised on its bracket by Brent's method, all at once
+    (:func:`wingalign.check.refine.minimize_brackets`: one pipeline evaluation per step, at
+    the trial times of the candidates not yet converged). An interior minimum starts from
+    its sample (no evaluation). A minimum at an end of the move is first tested for its
+    slope, at 1e-6 of the sample interval inside: a margin that rises from the end has its
+    minimum there (the sample stands); one that falls is refined on (end, next sample).
+    Returns {(name, col): (margin, value, limit, time)} of the refined minima (col: flat index).
+    """
+    from wingalign.check.refine import minimize_brackets
+
+    names, cols, a, b, k, f0 = _candidates(run, series, n_best)
+    if not names:
         return {}
-    names = [c[0] for c in cands]
-    cols = np.array([c[1] for c in cands])
-    a = np.array([c[2] for c in cands])
-    b = np.array([c[3] for c in cands])
-    idx = np.arange(len(cands))
+    T, C = len(run.t), len(names)
+    by_name = {}
+    for c, nm in enumerate(names):
+        by_name.setdefault(nm, []).append(c)
+    by_name = {nm: np.array(ix) for nm, ix in by_name.items()}
 
-    def margin_at(x):
-        ev = _run_at(run, x)
-        out = np.empty(len(x))
-        for name in set(names):
-            sel = np.array([nm == name for nm in names])
-            out[sel] = ev[name][2].reshape(len(x), -1)[idx[sel], cols[sel]]
-        return np.where(np.isfinite(out), out, np.inf)
+    def evaluate(sel, x):
+        """(margin, value, limit) (3, M) of candidates sel (M,) at times x (M,)."""
+        ev, inv = _pipeline_margins(run, x)
+        out = np.full((3, len(sel)), np.nan)
+        pos = np.full(C, -1)
+        pos[sel] = np.arange(len(sel))
+        for nm, ix in by_name.items():
+            ix = ix[pos[ix] >= 0]
+            if len(ix):
+                j = pos[ix]
+                shape = ev[nm][2].shape
+                for q, part in enumerate((2, 0, 1)):  # the series hold (value, limit, margin)
+                    out[q, j] = np.broadcast_to(ev[nm][part], shape).reshape(shape[0], -1)[inv[j], cols[ix]]
+        return out
 
-    g = (np.sqrt(5.0) - 1.0) / 2.0
-    x1, x2 = b - g * (b - a), a + g * (b - a)
-    f1, f2 = margin_at(x1), margin_at(x2)
-    for _ in range(steps):
-        left = f1 < f2  # the minimum lies in [a, x2]
-        b = np.where(left, x2, b)
-        a = np.where(left, a, x1)
-        nx1 = np.where(left, b - g * (b - a), x2)
-        nx2 = np.where(left, x1, a + g * (b - a))
-        new = margin_at(np.where(left, nx1, nx2))
-        f1, f2 = np.where(left, new, f2), np.where(left, f1, new)
-        x1, x2 = nx1, nx2
-    xb = np.where(f1 <= f2, x1, x2)
-    ev = _run_at(run, xb)
+    x = run.t[k].astype(float)
+    F = np.vstack([f0, np.full((2, C), np.nan)])
+    for nm, ix in by_name.items():  # the samples' own values and limits
+        v, lim, mar = series[nm]
+        F[1, ix] = v.reshape(T, -1)[k[ix], cols[ix]]
+        F[2, ix] = np.broadcast_to(lim, mar.shape).reshape(T, -1)[k[ix], cols[ix]]
+    keep = np.ones(C, dtype=bool)
+    ends = np.flatnonzero((k == 0) | (k == T - 1))
+    if len(ends):  # the slope at an end: step 1e-6 of the interval inside
+        inside = np.where(k[ends] == 0, x[ends] + 1e-6 * (b[ends] - a[ends]), x[ends] - 1e-6 * (b[ends] - a[ends]))
+        Fe = evaluate(ends, inside)
+        falls = np.isfinite(Fe[0]) & (Fe[0] < F[0, ends])
+        keep[ends[~falls]] = False
+        x[ends[falls]] = inside[falls]
+        F[:, ends[falls]] = Fe[:, falls]
+    idx = np.flatnonzero(keep)
     out = {}
-    for c, (name, col) in enumerate(zip(names, cols)):
-        v, lim, mar = (ev[name][j].reshape(len(xb), -1)[c, col] for j in range(3))
-        key = (name, int(col))
-        if np.isfinite(mar) and (key not in out or mar < out[key][0]):
-            out[key] = (float(mar), float(v), float(lim), float(xb[c]))
+    if len(idx):
+        sub = lambda sel, u: evaluate(idx[sel], u)  # noqa: E731 - the candidates still refined
+        xb, Fb, _steps = minimize_brackets(sub, a[idx], b[idx], x[idx], F[0, idx], F[1:, idx])
+        for j, c in enumerate(idx):
+            key = (names[c], int(cols[c]))
+            if np.isfinite(Fb[0, j]) and (key not in out or Fb[0, j] < out[key][0]):
+                out[key] = (float(Fb[0, j]), float(Fb[1, j]), float(Fb[2, j]), float(xb[j]))
     return out
 
 

@@ -93,11 +93,14 @@ def sample_times(duration: float, rate: float) -> np.ndarray:
     return np.linspace(0.0, duration, n + 1)
 
 
-def plan(start, target, duration: float, t, *, path: str = "euler313") -> WingMotion:
+def plan(start, target, duration: float, t, *, path: str = "euler313", angles: bool = True) -> WingMotion:
     """Quintic move of the posture from ``start`` to ``target``.
 
     start, target: (6,) postures (m, rad). duration: tf, s. t: (T,) s in [0, tf].
-    path: "euler313" or "geodesic" (keyword only).
+    path: "euler313" or "geodesic" (keyword only). angles=False: on the geodesic path the
+    Euler-313 angles and their rates (U[:, 3:], Ud[:, 3:], Udd[:, 3:], an output format
+    only: the physics uses R, omega) are not computed but NaN (the check's evaluations
+    between samples use this; it saves a third of their time).
     """
     if not duration > 0:
         raise ValueError(f"plan: duration must be positive, got {duration!r}")
@@ -124,7 +127,10 @@ def plan(start, target, duration: float, t, *, path: str = "euler313") -> WingMo
         R = R0 @ rotvec_to_matrix(sig[:, None] * w)
         omega = (d1 / duration)[:, None] * w
         omegad = (d2 / duration**2)[:, None] * w
-        ang, ang_d, ang_dd = _geodesic_euler313(R, t, U0[3:], Uf[3:])
+        if angles:
+            ang, ang_d, ang_dd = _geodesic_euler313(R, t, U0[3:], Uf[3:])
+        else:
+            ang = ang_d = ang_dd = np.full((len(t), 3), np.nan)
         U = np.concatenate([X, ang], axis=1)
         Ud = np.concatenate([Xd, ang_d], axis=1)
         Udd = np.concatenate([Xdd, ang_dd], axis=1)
