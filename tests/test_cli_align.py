@@ -80,6 +80,9 @@ def test_align_records_a_session_that_lists_shows_exports_and_verifies(tmp_path)
     (["--target-posture", "0,0,0"], "expected 6"),
     (["--controller", "ftp://x"], "--controller"),
     (["--sim-fault", "P9.x:stall@1s"], "P9"),
+    (["--duration", "0.05"], "too few to check"),
+    (["--margin", "10"], "--margin"),
+    (["--max-rms", "-1"], "--max-rms"),
 ])
 def test_bad_input_exits_2_with_a_message_and_writes_nothing(tmp_path, args, words):
     db = tmp_path / "w.db"

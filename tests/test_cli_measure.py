@@ -201,8 +201,11 @@ def test_fk_names_the_suspect_with_four_positioners(tmp_path):
 
 def test_plan_from_measurement_writes_results_and_measurement(tmp_path):
     out = tmp_path / "plan"
-    r = run("plan", "--measured", EX / "wing-nominal.csv", EX / "wing-measured.csv", "--target", EX / "wing-target.csv",
-            "--out", out, "--rate", "5", "--no-figures")
+    args = ["plan", "--measured", EX / "wing-nominal.csv", EX / "wing-measured.csv", "--target", EX / "wing-target.csv",
+            "--out", out, "--rate", "5", "--no-figures"]
+    r = run(*args)  # the built-in cell sets no limits: a good measurement does not make the move a go
+    assert r.exit_code == 1 and "NO-GO: nothing was checked of the move's limits" in r.output, r.output
+    r = run(*args, "--allow-unchecked", "--force")
     assert r.exit_code == 0, r.output
     meas = json.loads((out / "measurement.json").read_text())
     same = measure_json(EX / "wing-nominal.csv", EX / "wing-measured.csv")
@@ -224,7 +227,7 @@ def test_plan_from_measurement_writes_results_and_measurement(tmp_path):
 def test_plan_with_target_posture_and_euler_path(tmp_path):
     out = tmp_path / "p2"
     r = run("plan", "--measured", EX / "wing-nominal.csv", EX / "wing-measured.csv",
-            "--target-posture", "10,20,-5,0.01,0,0", "--path", "euler313", "--out", out, "--rate", "5", "--no-figures")
+            "--target-posture", "10,20,-5,0.01,0,0", "--path", "euler313", "--out", out, "--rate", "5", "--no-figures", "--allow-unchecked")
     assert r.exit_code == 0, r.output
     summ = json.loads((out / "summary.json").read_text())
     assert summ["path"] == "euler313"
@@ -248,7 +251,7 @@ def test_plan_errors_exit_2_and_write_nothing(tmp_path):
     d = cell_dict()
     d["move"]["path"] = "euler313"
     cell = write_cell(tmp_path, d, "c.toml")
-    r = run(*base[:1], cell, *base[1:], "--rate", "5", "--no-figures")
+    r = run(*base[:1], cell, *base[1:], "--rate", "5", "--no-figures", "--allow-unchecked")
     assert r.exit_code == 0, r.output
     assert json.loads((out / "summary.json").read_text())["path"] == "euler313"
     shutil.rmtree(out)

@@ -8,6 +8,7 @@ import numpy as np
 import pyarrow.parquet as pq
 from sqlalchemy import select
 
+from wingalign.check.verdict import Finding, combine
 from wingalign.metrology.fit import fit_points
 from wingalign.metrology.pointfile import PointSet
 from wingalign.session import models as m
@@ -35,9 +36,13 @@ def _steps(rec):
     fit = fit_points("ABCD", NOM, meas, np.broadcast_to(np.eye(3) * 1e-10, (4, 3, 3)))
     dev = deviation(fit.names, NOM, fit.R, fit.X, fit.covariance, np.zeros(6), Tolerance(5e-5))
     fid = rec.fit(it, mid, fit, dev)
+    decision = combine([Finding("limits", True, "12 limits hold")], require=("limits",))
     planned = SimpleNamespace(start=fit.U, target=np.zeros(6), parameters={"duration": 5.0}, plan_hash="ab" * 32, verdict="go",
-                              violations=[], check_summary={"tightest": None})
+                              decision=decision, violations=[], check_summary={"tightest": None})
     pid = rec.plan(it, fid, planned)
+    if hasattr(rec, "records"):  # the database: the one verdict, in full, on the plan's row
+        with rec.records.session() as s:
+            assert s.get(m.Plan, pid).decision == decision.to_dict() and s.get(m.Plan, pid).decision["go"] is True
     rec.approval(pid, "ann")
     eid = rec.begin_execution(it, pid, "sim", "ann")
     record = SimpleNamespace(completed=True, state="IDLE", stop_reason=None, stopped_at=None, max_following_error=1e-5,

@@ -23,7 +23,8 @@ The parts: :func:`from_limits` (a :class:`~wingalign.check.limits.CheckResult`),
 :func:`from_measurement` (a metrology fit: outliers not rejected, rms above
 ``--max-rms``), :func:`from_servo` (``servo.json``'s summary: supervisor stop, cup limit,
 following error, internal force, torque saturation, Monte Carlo runs) and
-:func:`link_lost`. The margin a check demands of every limit (``--margin 10%``) is
+:func:`link_lost`; :func:`refused` is the verdict of a refusal that a command records
+rather than raises (the session's correction that cannot be checked). The margin a check demands of every limit (``--margin 10%``) is
 parsed by :func:`parse_margin`; the check applies it (one home: a limit holds when its
 margin, as defined in :mod:`wingalign.check.limits`, is at least the required one).
 
@@ -41,7 +42,7 @@ from enum import IntEnum
 
 from wingalign.model.errors import InputError
 
-__all__ = ["Exit", "Finding", "Verdict", "combine", "from_limits", "from_measurement", "from_servo", "link_lost",
+__all__ = ["Exit", "Finding", "Verdict", "combine", "from_limits", "from_measurement", "from_servo", "link_lost", "refused",
            "parse_margin", "require_samples", "require_finite", "MIN_SAMPLES", "NonFiniteResult"]
 
 #: a move is checked at no fewer samples (both ends included). The check refines every
@@ -100,7 +101,7 @@ class Verdict:
 
     @property
     def label(self) -> str:
-        return {Exit.GO: "GO", Exit.NO_GO: "NO-GO", Exit.LINK_LOST: "LINK LOST"}.get(self.exit_code, self.exit_code.name)
+        return {Exit.GO: "GO", Exit.NO_GO: "NO-GO", Exit.BAD_INPUT: "REFUSED", Exit.LINK_LOST: "LINK LOST"}.get(self.exit_code, self.exit_code.name)
 
     def headline(self) -> str:
         """One line: "GO: limits, measurement checked" or "NO-GO: <first reason> (+2 more)"."""
@@ -117,18 +118,24 @@ class Verdict:
                 "reasons": self.reasons, "allow_unchecked": self.allow_unchecked, "findings": [f.to_dict() for f in self.findings]}
 
 
-def combine(*parts, allow_unchecked: bool = False) -> Verdict:
+def combine(*parts, allow_unchecked: bool = False, require: tuple = (), offer: bool = True) -> Verdict:
     """One :class:`Verdict` from lists of :class:`Finding` (one list per part run).
 
     A part's findings with ok=True count as checked. Nothing checked is a no-go unless
-    ``allow_unchecked``; a lost link (part "link") outranks a no-go.
+    ``allow_unchecked``, and so is a part named in ``require`` that has no finding (a
+    command judging a move requires "limits": a good measurement does not make a move
+    whose limits nobody checked a go). A lost link (part "link") outranks a no-go.
+    offer=False: the message does not point at ``--allow-unchecked`` (a command without it).
     """
     findings = [f for p in parts for f in p]
     checked = tuple(dict.fromkeys(f.part for f in findings if f.part not in ("unchecked", "link")))
-    if not checked and not any(f.part == "link" for f in findings):
-        findings.append(Finding("unchecked", allow_unchecked, "nothing was checked" + (
-            " (allowed by --allow-unchecked)" if allow_unchecked else ": the cell sets no limit this command can check; "
-            "--allow-unchecked accepts that")))
+    hint = "; --allow-unchecked accepts that" if offer else ""
+    if not any(f.part == "link" for f in findings):
+        missing = [p for p in require if not any(f.part == p for f in findings)]
+        if not checked or missing:
+            what = "nothing was checked" + ("" if not checked else f" of the move's {', '.join(missing)}")
+            findings.append(Finding("unchecked", allow_unchecked, what + (
+                " (allowed by --allow-unchecked)" if allow_unchecked else f": the cell sets no limit this command can check{hint}")))
     if any(f.part == "link" and not f.ok for f in findings):
         code = Exit.LINK_LOST
     elif all(f.ok for f in findings):
@@ -230,6 +237,13 @@ def from_servo(s: dict, monte_carlo: dict | None = None) -> list[Finding]:
             msg += f", and so did {monte_carlo.get('runs')} Monte Carlo runs"
         out.append(Finding("servo", True, msg))
     return out
+
+
+def refused(message: str) -> Verdict:
+    """The verdict of a refusal (exit 2) where a command records it instead of raising the
+    :class:`~wingalign.model.errors.InputError` (the alignment session: a correction it
+    cannot check, e.g. a non-finite value or too few samples, is recorded and not sent)."""
+    return Verdict(Exit.BAD_INPUT, (Finding("refused", False, message),), ())
 
 
 def link_lost(message: str) -> list[Finding]:

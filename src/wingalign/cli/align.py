@@ -96,8 +96,9 @@ class _Display:
                               "yes" if d.in_tolerance else "no", "", ""])
             self.status = f"iteration {info['number']} measured"
         elif kind == "planned":
-            self.rows[-1][5] = info["planned"].verdict
-            self.status = f"iteration {info['number']} planned"
+            planned = info["planned"]
+            self.rows[-1][5] = planned.decision.label
+            self.status = f"iteration {info['number']} planned: {planned.decision.headline()}"
         elif kind == "executing":
             self.rows[-1][6] = "moving"
             self.status = f"iteration {info['number']}: moving"
@@ -131,9 +132,10 @@ def _approver(mode_approve: bool, operator: str):
             return operator
         tight = planned.check.tightest or {}
         console.print(f"plan: move {measured.deviation.max * 1e3:.4f} mm worst point to the target in "
-                      f"{planned.parameters['duration']:g} s; verdict [bold]{planned.verdict}[/]; tightest margin "
+                      f"{planned.parameters['duration']:g} s; tightest margin "
                       f"{tight.get('margin_pct', float('nan')):.1f} % ({escape(str(tight.get('positioner', '-')))} "
                       f"{escape(str(tight.get('quantity', '-')))})", highlight=False)
+        console.print(f"verdict: [bold]{escape(planned.decision.headline())}[/]", highlight=False, soft_wrap=True)
         return operator if typer.confirm("send this move to the controller?", default=False) else None
     return approve
 
@@ -165,6 +167,8 @@ def align_cmd(
     sim_noise: str = typer.Option("15 um, 6 um", "--sim-noise", help="Virtual tracker MPE: 'CONSTANT, PER_METRE' (ASME B89.4.19 style, MPE = 2 sigma), or 0."),
     sim_fault: Optional[list[str]] = typer.Option(None, "--sim-fault", help="Servo fault of the virtual cell on every move (as 'wingalign servo --fault'), repeatable; 'none' clears the recorded ones on --resume."),
     sim_speed: float = typer.Option(0.0, "--sim-speed", help="Simulated seconds per wall second (0: as fast as possible)."),
+    margin: Optional[str] = typer.Option(None, "--margin", help="Margin every limit of a correction must keep, e.g. '10%' (as 'check --margin'; default 0 %).", show_default=False),
+    max_rms: str = typer.Option("1 mm", "--max-rms", help="Largest fit rms from which a correction may be planned (plain number: --unit); above it the plan's verdict is NO-GO. 'none': no gate."),
     tolerance: str = typer.Option("0.1 mm", "--tolerance", help="Tolerance on the position of every target point, optionally then an angle: '0.05 mm' or '0.05 mm, 0.01 deg'."),
     confidence: float = typer.Option(0.95, "--confidence", help="Probability (from the fit's covariance) with which the wing must be shown in tolerance."),
     max_iterations: int = typer.Option(5, "--max-iterations", min=0, help="Most correcting moves."),
@@ -201,7 +205,7 @@ def align_cmd(
     # everything is read and checked before the database is opened: bad input leaves nothing behind
     setup, sim = _new_setup(cell, nominal, target_posture, tolerance, confidence, max_iterations, duration, rate, path,
                             distribution, unit, lock, reject, max_reject, k, allow_missing, controller, sim_start_posture, sim_seed,
-                            sim_errors, sim_noise, sim_fault, sim_speed)
+                            sim_errors, sim_noise, sim_fault, sim_speed, margin, max_rms)
     link, vc = _connect(setup, controller, tracker, sim, user, password, security)
     tracker = tracker if tracker == "sim" else str(Path(tracker).resolve())  # recorded so: --resume from anywhere
     source = _source(tracker, vc, unit, tracker_timeout)
@@ -211,10 +215,13 @@ def align_cmd(
 
 
 def _new_setup(cell_arg, nominal, target_posture, tolerance, confidence, max_iterations, duration, rate, path, distribution, unit,
-               lock, reject, max_reject, k, allow_missing, controller, sim_start, seed, errors, noise, faults, speed):
+               lock, reject, max_reject, k, allow_missing, controller, sim_start, seed, errors, noise, faults, speed, margin=None,
+               max_rms="1 mm"):
     """(Setup, SimSettings or None) from the command line; InputError for anything wrong."""
     import numpy as np
 
+    from wingalign.check.verdict import parse_margin, require_samples
+    from wingalign.cli.measure import _max_rms
     from wingalign.metrology.pointfile import read_points
     from wingalign.session.steps import FitOptions, PlanOptions, Setup
 
@@ -225,12 +232,18 @@ def _new_setup(cell_arg, nominal, target_posture, tolerance, confidence, max_ite
         raise InputError(f"--distribution {distribution!r}: min-norm or optimal")
     if duration is not None and not duration > 0:
         raise InputError(f"--duration {duration!r}: must be a positive number of seconds")
+    if rate is not None and not rate > 0:
+        raise InputError(f"--rate {rate!r}: must be a positive number of samples per second")
+    require_samples(int(round((c.move.duration if duration is None else duration) * (c.move.rate if rate is None else rate))) + 1,
+                    "a correcting move")  # refused before the database opens (a session would record it refused)
     nom = read_points(nominal, unit)
     target = parse_posture(target_posture, unit) if target_posture else np.array(c.move.target, dtype=float)
     tol = parse_tolerance(tolerance, unit, confidence)
     setup = Setup(cell=c, nominal=nom, target=target, tolerance=tol,
-                  fit=FitOptions(lock=parse_lock(lock, unit), k=k, reject=reject, max_reject=max_reject, allow_missing=allow_missing),
-                  plan=PlanOptions(duration=duration, rate=rate, path=path, distribution=distribution), max_iterations=max_iterations)
+                  fit=FitOptions(lock=parse_lock(lock, unit), k=k, reject=reject, max_reject=max_reject, allow_missing=allow_missing,
+                                 max_rms=_max_rms(max_rms, unit)),
+                  plan=PlanOptions(duration=duration, rate=rate, path=path, distribution=distribution, margin=parse_margin(margin)),
+                  max_iterations=max_iterations)
     sim = _sim_settings(unit, seed, errors, noise, sim_start, faults, speed) if controller == "sim" else None
     if sim is not None and sim.faults:
         from wingalign.servo.faults import parse_faults

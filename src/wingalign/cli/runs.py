@@ -95,7 +95,7 @@ def run_and_write(c, out: Path, *, distribution: str = "min-norm", figures: bool
         run = simulate(c, distribution=distribution, engine="auto")  # numpy for small runs: no kernel to load
         tell("checking the limits")
         res = check_run(run, margin=margin)
-    verdict = combine(list(findings), res.verdict_findings(), allow_unchecked=allow_unchecked)
+    verdict = combine(list(findings), res.verdict_findings(), allow_unchecked=allow_unchecked, require=("limits",))  # a move's verdict needs its limits checked
     summary_extra = {**(extra_summary or {}), "verdict": verdict.to_dict(), "check": res.to_dict()}
     if report:
         opts = {**(report_options or {}), "check": res, "verdict": verdict}

@@ -9,12 +9,19 @@ Outcomes and exit codes (the ``wingalign align`` command's):
 - ``in_tolerance`` (0): a measurement says the wing is in tolerance with the required
   confidence;
 - ``not_reached`` (1): still out of tolerance after ``max_iterations`` moves;
-- ``stopped`` (1): a step could not go on (no usable measurement in time, a plan that
-  breaks a limit, a declined approval, a move the controller or the supervision stopped,
+- ``stopped`` (1): a step could not go on (no usable measurement in time, a plan whose
+  verdict is not "go": a broken limit, nothing checked, a measurement outlier, a check
+  that refused the move; a declined approval, a move the controller or the supervision stopped,
   a start offset beyond the limit); the reason is recorded; ``stopped`` (3): the link to
   the controller was lost.
 
-An iteration is one measurement and, unless it is in tolerance, one correcting move.
+An iteration is one measurement and, unless it is in tolerance, one correcting move. The
+correction's go/no-go is the one verdict of every command (:mod:`wingalign.check.verdict`,
+computed by :func:`~wingalign.session.steps.plan_correction`); when its only failing part
+is the measurement (an outlier score above k sigma that was not rejected: about 4 % of
+the virtual tracker's readings of the paper's eight points at k = 3, or the rms above
+``--max-rms``), nothing moves and the next iteration measures again, at most
+:data:`REMEASURE` times in a row, then the session stops.
 """
 from __future__ import annotations
 
@@ -26,6 +33,9 @@ from wingalign.session.steps import Setup, execute_plan, measure_and_fit, plan_c
 __all__ = ["Outcome", "align", "EXIT_CODES"]
 
 EXIT_CODES = {"in_tolerance": 0, "not_reached": 1, "stopped": 1, "link_lost": 3}
+#: a correction whose only no-go is the measurement (an outlier not rejected, the rms above
+#: --max-rms) is not sent and the wing is measured again, at most this many times in a row
+REMEASURE = 2
 
 
 @dataclass
@@ -41,6 +51,13 @@ class Outcome:
     moves: int = 0
     iterations: list = field(default_factory=list)
     last: object = None
+
+
+def _measurement_only(decision) -> bool:
+    """True when a no-go's only failing findings are the measurement's (an outlier not
+    rejected, the rms above its gate): every limit of the correction held."""
+    bad = [f for f in decision.findings if not f.ok]
+    return bool(bad) and all(f.part == "measurement" for f in bad) and "limits" in decision.checked
 
 
 def _joints(link):
@@ -67,6 +84,7 @@ def align(setup: Setup, source, link, recorder, *, approve, controller: str = ""
     tell = on_event or (lambda kind, info: None)
     out = Outcome("stopped", 1, None)
     number, moves = first_number, moves_done
+    remeasured = 0
 
     def finish(outcome, reason, code, it=None, step=None, kind="stopped"):
         if it is not None:
@@ -105,9 +123,15 @@ def align(setup: Setup, source, link, recorder, *, approve, controller: str = ""
         planned = plan_correction(setup, meas, recorder, it)
         row["plan_verdict"] = planned.verdict
         tell("planned", {"number": number, "planned": planned})
-        if planned.verdict != "go":
-            return finish("stopped", f"the correction was not sent: {planned.describe_violations()}", 1, it,
-                          "no-go", kind=None)  # plan_correction recorded the no-go problem
+        if planned.verdict != "go":  # the one verdict (wingalign.check.verdict) says no-go, or refused the check
+            if _measurement_only(planned.decision) and remeasured < REMEASURE:
+                remeasured += 1  # what the verdict advises for an outlier: re-measure (nothing moved)
+                recorder.end_iteration(it, "no-go: re-measure")
+                number += 1
+                continue
+            return finish("stopped", f"the correction was not sent: {planned.decision.headline()}", 1, it,
+                          planned.verdict, kind=None)  # plan_correction recorded the problem
+        remeasured = 0
         who = approve(planned, meas)
         if not who:
             return finish("stopped", "the move was not approved", 1, it, "declined", kind="declined")

@@ -233,9 +233,13 @@ class FitRecord(Base):
 class Plan(Base):
     """A planned, checked correction: start and target postures, parameters, hash, verdict.
 
-    parameters: {"duration", "rate", "path", "distribution"}; plan_hash: SHA-256 of the
-    set-points; verdict: "go" or "no-go"; violations: the check's list (SI); check: the
-    rest of the check (tightest margin, notes). approved_by / approved_at: who let it go.
+    parameters: {"duration", "rate", "path", "distribution", "margin", ...}; plan_hash:
+    SHA-256 of the set-points; verdict: "go", "no-go" or "refused" (the correction could
+    not be checked); decision: that verdict in full, as every command computes it
+    (:meth:`wingalign.check.verdict.Verdict.to_dict`: exit code, label, the parts checked,
+    the reasons, every finding; migration 0003, None on older rows); violations: the
+    check's list (SI); check: the rest of the check (tightest margin, notes).
+    approved_by / approved_at: who let it go.
     """
 
     __tablename__ = "plans"
@@ -249,6 +253,7 @@ class Plan(Base):
     parameters: Mapped[dict[str, Any]]
     plan_hash: Mapped[str] = mapped_column(String(64))
     verdict: Mapped[str] = mapped_column(String(10))
+    decision: Mapped[Optional[dict[str, Any]]]
     violations: Mapped[list[Any]]
     check: Mapped[dict[str, Any]]
     approved_by: Mapped[Optional[str]] = mapped_column(String(200))

@@ -62,7 +62,7 @@ def _fit(f: m.FitRecord) -> dict:
 
 def _plan(p: m.Plan) -> dict:
     return {"id": p.id, "at": _iso(p.at), "start": p.start, "target": p.target, "parameters": p.parameters,
-            "plan_hash": p.plan_hash, "verdict": p.verdict, "violations": p.violations, "check": p.check,
+            "plan_hash": p.plan_hash, "verdict": p.verdict, "decision": p.decision, "violations": p.violations, "check": p.check,
             "approved_by": p.approved_by, "approved_at": _iso(p.approved_at)}
 
 
@@ -86,6 +86,7 @@ def _iteration(it: m.Iteration) -> dict:
             "joint_before": it.joint_before, "deviation_max": it.deviation_max, "angle_deviation": it.angle_deviation,
             "in_tolerance": it.in_tolerance, "confidence": it.confidence,
             "plan_verdict": None if plan is None else plan.verdict,
+            "plan_reasons": None if plan is None else list((plan.decision or {}).get("reasons", [])),
             "execution_completed": None if ex is None else ex.completed,
             "stop_reason": None if ex is None else ex.stop_reason,
             "measurements": [_measurement(x) for x in it.measurements], "fits": [_fit(x) for x in it.fits],

@@ -206,12 +206,13 @@ class DatabaseRecorder:
             return row.id
 
     def plan(self, iteration: int, fit: int | None, planned) -> int:
-        """planned: .start, .target (6,), .parameters (dict), .plan_hash, .verdict ("go"/"no-go"),
-        .violations (list), .check_summary (dict)."""
+        """planned: .start, .target (6,), .parameters (dict), .plan_hash, .verdict ("go"/"no-go"/"refused"),
+        .decision (the :class:`~wingalign.check.verdict.Verdict`), .violations (list), .check_summary (dict)."""
         with self._tx() as s:
             row = m.Plan(iteration_id=iteration, fit_id=fit, at=utcnow(), start=_plain(planned.start),
                          target=_plain(planned.target), parameters=_plain(planned.parameters), plan_hash=planned.plan_hash,
-                         verdict=planned.verdict, violations=_plain(planned.violations), check=_plain(planned.check_summary))
+                         verdict=planned.verdict, decision=_plain(planned.decision.to_dict()), violations=_plain(planned.violations),
+                         check=_plain(planned.check_summary))
             s.add(row)
             it = s.get(m.Iteration, iteration)
             it.step = "planned"

@@ -72,12 +72,16 @@ def _plans(its) -> str:
     rows = []
     for it in its:
         for p in it["plans"]:
-            viol = "; ".join(f"{v['positioner']} {v['axis']} {v['quantity']} {v['worst']:.4g} {v['unit']} (limit {v['limit']:.4g})"
-                             for v in p["violations"]) or "none"
+            d = p.get("decision") or {}
+            if d:  # the one verdict's reasons (wingalign.check.verdict), or what a go checked
+                viol = "; ".join(d.get("reasons") or []) or f"{', '.join(d.get('checked') or [])} checked, all passed"
+            else:  # a plan recorded before migration 0003
+                viol = "; ".join(f"{v['positioner']} {v['axis']} {v['quantity']} {v['worst']:.4g} {v['unit']} (limit {v['limit']:.4g})"
+                                 for v in p["violations"]) or "none"
             rows.append([_e(it["number"]), _e(p["verdict"]), f"<code>{_e(p['plan_hash'][:16])}</code>",
                          _e(f"{p['parameters'].get('duration')} s, {p['parameters'].get('path')}, {p['parameters'].get('distribution')}"),
                          _e(viol), _e(p["approved_by"] or "-"), _e(p["approved_at"] or "-")])
-    return _table(["iteration", "verdict", "set-point hash", "parameters", "violations", "approved by", "at"], rows)
+    return _table(["iteration", "verdict", "set-point hash", "parameters", "reasons", "approved by", "at"], rows)
 
 
 def _executions(its) -> str:

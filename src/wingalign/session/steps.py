@@ -7,10 +7,13 @@
    (:func:`wingalign.session.tolerance.deviation`).
 2. :func:`plan_correction`: the move from the measured to the target posture
    (``cell.with_move(start=measured, target=target)``), simulated and checked against
-   every limit (:func:`wingalign.check.limits.check_run`, peaks between samples refined),
-   its set-point program (:class:`wingalign.execute.SetpointProgram`) and hash; verdict
-   "go" only when every checked limit holds and something was checked (a cell without
-   limits gives "no-go").
+   every limit (:func:`wingalign.check.limits.check_cell`, peaks between samples refined,
+   with the plan's margin), and judged by the one verdict of every command
+   (:mod:`wingalign.check.verdict`, as ``wingalign plan`` judges it: the measurement's
+   outliers and rms, every limit; the limits must have been checked, so a cell without
+   limits is a no-go; a correction that cannot be checked, too few samples or a
+   non-finite value, is "refused"). Only a "go" gets its set-point program
+   (:class:`wingalign.execute.SetpointProgram`) and hash.
 3. :func:`execute_plan`: a "go" plan, approved by someone, sent through a
    :class:`wingalign.execute.Link`; a "no-go" plan is never sent (:class:`NotGo`).
 
@@ -30,7 +33,7 @@ from wingalign.model.errors import InputError
 from wingalign.session.tolerance import Deviation, Tolerance, deviation
 
 __all__ = ["Setup", "FitOptions", "PlanOptions", "Measured", "Planned", "NotGo", "measure_and_fit", "plan_correction",
-           "execute_plan"]
+           "judge_correction", "execute_plan"]
 
 
 class NotGo(Exception):
@@ -39,34 +42,39 @@ class NotGo(Exception):
 
 @dataclass(frozen=True)
 class FitOptions:
-    """As ``wingalign measure``: lock {dof: value}, k (sigmas), reject, max_reject, allow_missing."""
+    """As ``wingalign measure``: lock {dof: value}, k (sigmas), reject, max_reject,
+    allow_missing; max_rms: m, the fit rms above which a correction is a no-go (as
+    ``plan --max-rms``; None: no gate)."""
 
     lock: dict = field(default_factory=dict)
     k: float = 3.0
     reject: bool = False
     max_reject: int = 1
     allow_missing: bool = False
+    max_rms: float | None = 1e-3
 
     def to_dict(self) -> dict:
         return {"lock": dict(self.lock), "k": self.k, "reject": self.reject, "max_reject": self.max_reject,
-                "allow_missing": self.allow_missing}
+                "allow_missing": self.allow_missing, "max_rms": self.max_rms}
 
 
 @dataclass(frozen=True)
 class PlanOptions:
     """duration: s of a correcting move (None: the cell's move.duration); rate: Hz of the
     check's samples (None: the cell's); path: geodesic or euler313; distribution:
-    min-norm or optimal; max_start_offset: m the link may shift the program by."""
+    min-norm or optimal; max_start_offset: m the link may shift the program by; margin:
+    the fraction every limit must keep (as ``check --margin``; 0.1 = 10 %)."""
 
     duration: float | None = None
     rate: float | None = None
     path: str = "geodesic"
     distribution: str = "min-norm"
     max_start_offset: float = 1e-3
+    margin: float = 0.0
 
     def to_dict(self) -> dict:
         return {"duration": self.duration, "rate": self.rate, "path": self.path, "distribution": self.distribution,
-                "max_start_offset": self.max_start_offset}
+                "max_start_offset": self.max_start_offset, "margin": self.margin}
 
 
 @dataclass(frozen=True)
@@ -102,17 +110,19 @@ class Planned:
     """A planned, checked correction.
 
     cell: the cell with the move (start = measured, target); run: its
-    :class:`~wingalign.core.simulate.Run`; check: :class:`~wingalign.check.limits.CheckResult`;
-    program: the :class:`~wingalign.execute.SetpointProgram` (None for a no-go plan);
-    verdict "go" / "no-go"; violations; plan_hash (SHA-256 of the set-points, or of the
-    move for a no-go plan); plan_id: its record.
+    :class:`~wingalign.core.simulate.Run` and check: its
+    :class:`~wingalign.check.limits.CheckResult` (both None when the check refused the
+    move); decision: the :class:`~wingalign.check.verdict.Verdict`; verdict: "go",
+    "no-go" or "refused" (from it); program: the
+    :class:`~wingalign.execute.SetpointProgram` (None unless "go"); violations; plan_hash
+    (SHA-256 of the set-points, or of the move for a plan that is not sent); plan_id: its record.
     """
 
     cell: object
     run: object
     check: object
     program: object
-    verdict: str
+    decision: object
     start: np.ndarray
     target: np.ndarray
     parameters: dict
@@ -120,21 +130,30 @@ class Planned:
     plan_id: int | None = None
 
     @property
+    def verdict(self) -> str:
+        from wingalign.check.verdict import Exit
+
+        return {Exit.GO: "go", Exit.NO_GO: "no-go"}.get(self.decision.exit_code, "refused")
+
+    @property
     def violations(self) -> list:
-        return list(self.check.violations)
+        return [] if self.check is None else list(self.check.violations)
 
     @property
     def check_summary(self) -> dict:
+        if self.check is None:
+            return {"feasible": None, "status": "REFUSED"}
         d = self.check.to_dict()
-        return {k: d[k] for k in ("feasible", "status", "tightest", "notes", "unchecked", "duration_s", "samples", "distribution")}
+        return {k: d[k] for k in ("feasible", "status", "tightest", "notes", "unchecked", "duration_s", "samples", "distribution",
+                                  "required_margin_pct")}
 
     def describe_violations(self, limit: int = 3) -> str:
-        if not self.check.margins:
-            return "the cell sets no limits: nothing was checked, so the move is not sent (give the cell its limits)"
-        parts = [f"{v['positioner']} {v['axis']} {v['quantity']}: {v['worst']:.4g} {v['unit']} (limit {v['limit']:.4g}, "
-                 f"margin {v['margin_pct']:.1f} %, t = {v['time']:.3f} s)" for v in self.violations[:limit]]
-        more = len(self.violations) - limit
-        return "; ".join(parts) + (f"; and {more} more" if more > 0 else "")
+        """The verdict's reasons (the first ``limit``), or its headline for a go."""
+        r = self.decision.reasons
+        if not r:
+            return self.decision.headline()
+        more = len(r) - limit
+        return "; ".join(r[:limit]) + (f"; and {more} more" if more > 0 else "")
 
 
 def measure_and_fit(setup: Setup, source, recorder=None, iteration: int | None = None, *, on_refused=None) -> Measured:
@@ -172,7 +191,6 @@ def plan_correction(setup: Setup, measured: Measured, recorder=None, iteration: 
     """Plan the move from the measured posture to the target and check it (see the module text)."""
     import hashlib
 
-    from wingalign.check.limits import check_cell
     from wingalign.execute.program import SetpointProgram
 
     o = setup.plan
@@ -184,19 +202,39 @@ def plan_correction(setup: Setup, measured: Measured, recorder=None, iteration: 
     if o.rate is not None:
         changes["rate"] = float(o.rate)
     cell = setup.cell.with_move(**changes)
-    check, run = check_cell(cell, distribution=o.distribution)
-    go = bool(check.feasible) and bool(check.margins)  # never a go for a move nothing was checked on
+    check, run, decision = judge_correction(cell, measured.fit, setup)
+    go = decision.go
     program = SetpointProgram.from_cell(cell) if go else None
     plan_hash = program.plan_hash if go else hashlib.sha256(np.concatenate([start, target, [cell.move.duration]]).tobytes()).hexdigest()
     params = {**o.to_dict(), "duration": cell.move.duration, "rate": cell.move.rate, "servo_period": cell.servo.period}
-    planned = Planned(cell=cell, run=run, check=check, program=program, verdict="go" if go else "no-go", start=start,
+    planned = Planned(cell=cell, run=run, check=check, program=program, decision=decision, start=start,
                       target=target, parameters=params, plan_hash=plan_hash)
     if recorder is not None:
         planned.plan_id = recorder.plan(iteration, measured.fit_id, planned)
         if not go:
-            recorder.problem(iteration, "no_go", f"the correction is not sent: {planned.describe_violations()}",
-                             {"violations": planned.violations})
+            kind = "no_go" if planned.verdict == "no-go" else "plan_refused"
+            recorder.problem(iteration, kind, f"the correction is not sent: {decision.headline()}",
+                             {"verdict": decision.to_dict(), "violations": planned.violations})
     return planned
+
+
+def judge_correction(cell, fit, setup: Setup):
+    """(CheckResult or None, Run or None, Verdict) of the correcting move ``cell.move``
+    planned from the measurement ``fit``: the one verdict (:func:`wingalign.check.verdict.combine`)
+    of the measurement's findings (outliers not rejected, rms above ``setup.fit.max_rms``)
+    and the check's (every limit, ``setup.plan.margin`` required), the limits required
+    (never a go for a move whose limits nobody checked; the session offers no
+    ``--allow-unchecked``). A check that refuses (too few samples, a non-finite value:
+    :class:`~wingalign.model.errors.InputError`) gives the verdict "refused" (exit 2)."""
+    from wingalign.check.limits import check_cell
+    from wingalign.check.verdict import combine, from_measurement, refused
+
+    measurement = from_measurement(fit, max_rms=setup.fit.max_rms)
+    try:
+        check, run = check_cell(cell, distribution=setup.plan.distribution, margin=setup.plan.margin)
+    except InputError as exc:
+        return None, None, refused(f"the correction cannot be checked: {exc}")
+    return check, run, combine(measurement, check.verdict_findings(), require=("limits",), offer=False)
 
 
 def execute_plan(link, planned: Planned, recorder=None, iteration: int | None = None, *, approved_by: str, controller: str = "",
