@@ -206,6 +206,23 @@ def test_kill_9_at_random_moments_then_verify_and_resume(tmp_path):
     assert "interrupted" in outcomes, outcomes  # the middle of a session is past its first commit and before its end
 
 
+@pytest.mark.parametrize("fault, words", [("P3.x:stall@0.5s", ("internal_force", "following_error")),  # a stalled axis
+                                          ("P1:release@1s", ("vacuum_lost", "cup"))])  # a cup that slips off: its vacuum lost
+def test_sim_fault_stops_the_session_records_why_and_resume_finishes(tmp_path, fault, words):
+    db = tmp_path / "w.db"
+    r = align(db, "--sim-seed", "4", "--sim-fault", fault)
+    assert r.returncode == 1 and "Traceback" not in r.stderr, r.stderr
+    _, d = sessions(db, "show", "1", "--json")
+    assert d["outcome"] == "stopped" and any(w in d["stop_reason"] for w in words), d["stop_reason"]
+    ex = d["iterations"][0]["executions"][0]
+    assert ex["completed"] is False and any(w in ex["stop_reason"] for w in words)
+    assert [p["kind"] for p in d["problems"]] == ["move_stopped"]
+    r = run("align", "--db", db, "--resume", "1", "--sim-fault", "none")  # the fault repaired
+    assert r.returncode == 0, r.stderr
+    _, d = sessions(db, "show", "1", "--json")
+    assert d["outcome"] == "in_tolerance" and d["resumed"] == 1 and d["iterations"][1]["deviation_max"] is not None
+
+
 def test_a_cell_without_limits_is_never_a_go(tmp_path):
     db = tmp_path / "w.db"
     r = run("align", "--nominal", NOM, "--target-posture", "0,0,0,0,0,0", "--db", db, *SIM)  # the built-in case: no limits

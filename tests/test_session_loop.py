@@ -126,6 +126,7 @@ def test_a_fault_stops_the_session_records_why_and_it_resumes(limits_cell, tmp_p
         ex = s.scalars(select(m.Execution)).one()
         assert ex.completed is False and ex.stop_reason and [c.name for c in ex.commands][:2] == ["load", "start"]
         assert "stopped" in [c.to_state for c in ex.state_changes] or "fault" in [c.to_state for c in ex.state_changes]
+        assert [(p.kind, p.message) for p in s.scalars(select(m.Problem))] == [("move_stopped", out.reason)]
     # resume, the fault repaired: it measures first, then finishes
     r2 = DatabaseRecorder(rec)
     r2.resume_session(r.session_id, "tester")

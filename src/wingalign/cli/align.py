@@ -16,7 +16,7 @@ from rich.markup import escape
 from rich.table import Table
 
 from wingalign.cli.common import CellArg, app, console, err_console, handles_input_errors, load_cell_arg
-from wingalign.cli.runs import parse_lock, parse_posture, parse_value as _value
+from wingalign.cli.runs import parse_lock, parse_max_rms, parse_posture, parse_value as _value
 from wingalign.model.errors import InputError
 
 __all__ = ["align_cmd", "parse_tolerance", "parse_errors", "parse_noise"]
@@ -90,7 +90,11 @@ class _Display:
         return t
 
     def event(self, kind: str, info: dict) -> None:
-        if kind == "measured":
+        if kind == "measuring" and info.get("waiting_for"):
+            self.status = f"iteration {info['number']}: waiting for {info['waiting_for']}"
+            if self.live is None:
+                console.print(escape(self.status), highlight=False, soft_wrap=True)
+        elif kind == "measured":
             d = info["measured"].deviation
             self.rows.append([info["number"], f"{d.max * 1e3:.4f}", f"{d.angle * 1e3:.4f}", f"{d.confidence:.3f}",
                               "yes" if d.in_tolerance else "no", "", ""])
@@ -221,7 +225,6 @@ def _new_setup(cell_arg, nominal, target_posture, tolerance, confidence, max_ite
     import numpy as np
 
     from wingalign.check.verdict import parse_margin, require_samples
-    from wingalign.cli.measure import _max_rms
     from wingalign.metrology.pointfile import read_points
     from wingalign.session.steps import FitOptions, PlanOptions, Setup
 
@@ -241,7 +244,7 @@ def _new_setup(cell_arg, nominal, target_posture, tolerance, confidence, max_ite
     tol = parse_tolerance(tolerance, unit, confidence)
     setup = Setup(cell=c, nominal=nom, target=target, tolerance=tol,
                   fit=FitOptions(lock=parse_lock(lock, unit), k=k, reject=reject, max_reject=max_reject, allow_missing=allow_missing,
-                                 max_rms=_max_rms(max_rms, unit)),
+                                 max_rms=parse_max_rms(max_rms, unit)),
                   plan=PlanOptions(duration=duration, rate=rate, path=path, distribution=distribution, margin=parse_margin(margin)),
                   max_iterations=max_iterations)
     sim = _sim_settings(unit, seed, errors, noise, sim_start, faults, speed) if controller == "sim" else None

@@ -15,7 +15,7 @@ from typing import Optional, Tuple
 import typer
 from rich.markup import escape
 
-from wingalign.cli.runs import parse_lock, parse_posture, parse_value as _value  # noqa: F401 (parse_lock, parse_posture: part of this module's API)
+from wingalign.cli.runs import parse_lock, parse_max_rms, parse_posture, parse_value as _value  # noqa: F401 (parse_lock, parse_posture: part of this module's API)
 from wingalign.cli.common import (AllowUncheckedOpt, CellArg, DistributionChoice, DistributionOpt, DurationOpt, ForceOpt, MarginOpt, PathChoice,
                                   RateOpt, app, check_distribution, choice, console, err_console, finish, handles_input_errors, load_cell_arg,
                                   parse_margin_opt)
@@ -138,13 +138,7 @@ _JSON = typer.Option(False, "--json", help="Print one JSON object (SI units, wit
 _MAXRMS = typer.Option("1 mm", "--max-rms", help="Largest acceptable fit rms (plain number: --unit); above it the verdict is NO-GO. 'none': no gate.")
 
 
-def _max_rms(text: str, unit: str):
-    if text is None or text.strip().lower() in ("none", "off", ""):
-        return None
-    v = _value(text, "length", unit, "--max-rms")
-    if not v > 0:
-        raise InputError(f"--max-rms = {text!r}: must be a positive length")
-    return v
+_max_rms = parse_max_rms
 
 
 def _measure_findings(fit, reg, max_rms):

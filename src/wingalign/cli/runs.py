@@ -71,6 +71,16 @@ def move_option_changes(*, rate=None, duration=None, path=None) -> dict:
     return changes
 
 
+def parse_max_rms(text: str, unit: str):
+    """``--max-rms``: a positive length (plain number: ``unit``) -> m, or None for 'none' / 'off' (no gate)."""
+    if text is None or text.strip().lower() in ("none", "off", ""):
+        return None
+    v = parse_value(text, "length", unit, "--max-rms")
+    if not v > 0:
+        raise InputError(f"--max-rms = {text!r}: must be a positive length")
+    return v
+
+
 def run_and_write(c, out: Path, *, distribution: str = "min-norm", figures: bool = True, extra_files=None, extra_summary=None, report=False,
                   report_options=None, margin: float = 0.0, findings=(), allow_unchecked: bool = False, force: bool = False, quiet: bool = False):
     """Simulate cell ``c``, check it, and write its results folder atomically; print the peaks.

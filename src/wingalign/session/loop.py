@@ -74,8 +74,8 @@ def align(setup: Setup, source, link, recorder, *, approve, controller: str = ""
     approve(planned, measured) -> the approver's name, or None to decline the move.
     first_number, moves_done: where a resumed session goes on (its iteration count and
     the moves already made count towards ``max_iterations``).
-    on_event(kind, info): "measured", "planned", "executing", "executed", "refused" for a
-    live display. on_feedback(sample) and should_stop() go to the link.
+    on_event(kind, info): "measuring" (info "waiting_for": what a tracker folder waits
+    for, or None), "measured", "planned", "executing", "executed", "refused" for a live display. on_feedback(sample) and should_stop() go to the link.
     """
     from wingalign.execute.link import LinkLost
     from wingalign.execute.program import ProgramError
@@ -102,6 +102,8 @@ def align(setup: Setup, source, link, recorder, *, approve, controller: str = ""
             return finish("stopped", f"link lost: {exc}", 3, kind="link_lost")
         row = {"number": number, "plan_verdict": None, "execution_completed": None}
         out.iterations.append(row)
+        wait = getattr(source, "waiting_for", None)
+        tell("measuring", {"number": number, "waiting_for": wait(setup.nominal) if wait is not None else None})
         try:
             meas = measure_and_fit(setup, source, recorder, it, on_refused=lambda k, msg, p: tell("refused", {"kind": k, "message": msg}))
         except MeasurementTimeout as exc:

@@ -140,6 +140,11 @@ class FolderSource:
     def describe(self) -> str:
         return str(self.folder)
 
+    def waiting_for(self, nominal: PointSet) -> str:
+        """What :meth:`measure` waits for, in words (the session prints it)."""
+        return (f"a new point file in {self.folder} with the points {', '.join(nominal.names)} "
+                f"(up to {self.timeout:g} s; files there before are not new)")
+
     def _listing(self) -> dict:
         out = {}
         for p in self.folder.iterdir():
