@@ -69,10 +69,14 @@ PATHS = [p for p in _leaves(BASE) if p]
 
 
 def _set(d, path, value):
+    """Set the leaf at ``path``; nothing when an earlier mutation replaced a parent by a scalar."""
     cur = d
     for p in path[:-1]:
-        cur = cur[p]
-    if isinstance(cur, list) and isinstance(path[-1], int):
+        if isinstance(cur, dict) and p in cur or isinstance(cur, list) and isinstance(p, int) and p < len(cur):
+            cur = cur[p]
+        else:
+            return
+    if isinstance(cur, list) and isinstance(path[-1], int) and path[-1] < len(cur):
         cur[path[-1]] = value
     elif isinstance(cur, dict):
         cur[path[-1]] = value

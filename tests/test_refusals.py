@@ -73,7 +73,7 @@ def test_out_that_is_no_folder_to_replace(tmp_path, monkeypatch):
     (tmp_path / "afile").write_text("x")
     refused(["simulate", LIMITS, "--out", "afile"], "exists and is not a folder")
     refused(["simulate", LIMITS, "--out", "."], "is the current folder")
-    refused(["simulate", LIMITS, "--out", ""], "is the current folder")
+    refused(["simulate", LIMITS, "--out", ""], "--out = '': give a folder")
     refused(["simulate", LIMITS, "--out", tmp_path / "afile" / "sub"], "cannot create")
     assert sorted(os.listdir(tmp_path)) == ["afile"]
 

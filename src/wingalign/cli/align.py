@@ -15,8 +15,8 @@ from rich.live import Live
 from rich.markup import escape
 from rich.table import Table
 
-from wingalign.cli.common import CellArg, app, console, err_console, handles_input_errors, load_cell_arg
-from wingalign.cli.runs import parse_lock, parse_max_rms, parse_posture, parse_value as _value
+from wingalign.cli.common import CellArg, DistributionChoice, PathChoice, app, choice, console, err_console, handles_input_errors, load_cell_arg
+from wingalign.cli.runs import duration_value, parse_lock, parse_max_rms, parse_posture, parse_value as _value
 from wingalign.model.errors import InputError
 
 __all__ = ["align_cmd", "parse_tolerance", "parse_errors", "parse_noise"]
@@ -179,10 +179,10 @@ def align_cmd(
     approve: Optional[bool] = typer.Option(None, "--approve/--yes", help="Ask before each move, showing the plan's verdict (default for a real controller), or not (default for sim)."),
     operator: Optional[str] = typer.Option(None, "--operator", help="Operator name recorded (default: the login name)."),
     resume: Optional[int] = typer.Option(None, "--resume", help="Continue session ID (it measures first: the wing may have moved)."),
-    duration: Optional[float] = typer.Option(None, "--duration", help="Duration of a correcting move, s (default the cell's move.duration)."),
+    duration: Optional[str] = typer.Option(None, "--duration", help="Duration of a correcting move: seconds or a time with its unit ('90 s'); default the cell's move.duration."),
     rate: Optional[float] = typer.Option(None, "--rate", help="Samples per second of the check (default the cell's move.rate)."),
-    path: str = typer.Option("geodesic", "--path", help="Orientation path of a correction: geodesic or euler313."),
-    distribution: str = typer.Option("min-norm", "--distribution", help="Force distribution checked: min-norm or optimal."),
+    path: PathChoice = typer.Option("geodesic", "--path", help="Orientation path of a correction: geodesic or euler313."),
+    distribution: DistributionChoice = typer.Option("min-norm", "--distribution", help="Force distribution checked: min-norm or optimal."),
     unit: str = _UNIT,
     lock: Optional[str] = _LOCK,
     reject: bool = _REJECT,
@@ -229,6 +229,7 @@ def _new_setup(cell_arg, nominal, target_posture, tolerance, confidence, max_ite
     from wingalign.session.steps import FitOptions, PlanOptions, Setup
 
     c = load_cell_arg(cell_arg)
+    path, distribution, duration = choice(path), choice(distribution), duration_value(duration)
     if path not in ("geodesic", "euler313"):
         raise InputError(f"--path {path!r}: geodesic or euler313")
     if distribution not in ("min-norm", "optimal"):

@@ -13,7 +13,7 @@ from typing import Optional
 import typer
 from rich.markup import escape
 
-from wingalign.cli.common import CellArg, app, console, err_console, handles_input_errors, load_cell_arg
+from wingalign.cli.common import out_path, CellArg, app, console, err_console, handles_input_errors, load_cell_arg
 from wingalign.model.errors import InputError
 
 __all__ = ["calibrate_cmd"]
@@ -72,7 +72,7 @@ def _cell_text(cell) -> str:
 def calibrate_cmd(
     cell: Optional[Path] = CellArg,
     measurements: Optional[Path] = typer.Option(None, "--measurements", "-m", help="Measurements CSV (see docs/study.md): config,point,x,y,z[,sigma],<P>_x,_y,_z..."),
-    out: Path = typer.Option(..., "--out", "-o", help="The corrected cell file (TOML) to write; with --plan: the configurations CSV."),
+    out: Path = typer.Option(..., "--out", "-o", parser=out_path, help="The corrected cell file (TOML) to write; with --plan: the configurations CSV."),
     nominal: Optional[Path] = typer.Option(None, "--nominal", help="Point file of the wing's reference points in {M} (rows that name them: the wing on the balls)."),
     unit: str = typer.Option("mm", "--unit", help="Length unit of columns without [unit], of the point file and of plain numbers here."),
     report: Optional[Path] = typer.Option(None, "--json", help="Also write the identification (estimates, sigmas, correlations, residuals; SI) to this JSON file."),

@@ -15,7 +15,7 @@ from typing import Optional
 import typer
 from rich.table import Table
 
-from wingalign.cli.common import (DistributionChoice, PathChoice, AllowUncheckedOpt, ForceOpt, CellArg, DistributionOpt, DurationOpt, JsonOpt, MarginOpt, PathOpt, RateOpt, app,
+from wingalign.cli.common import (out_path, DistributionChoice, PathChoice, AllowUncheckedOpt, ForceOpt, CellArg, DistributionOpt, DurationOpt, JsonOpt, MarginOpt, PathOpt, RateOpt, app,
                                   check_distribution, console, esc, finish, handles_input_errors, load_cell_arg, parse_margin_opt,
                                   step_progress)
 from wingalign.cli.runs import apply_move_options
@@ -112,7 +112,7 @@ def check_cmd(
     json_out: bool = JsonOpt,
     distribution: DistributionChoice = DistributionOpt,
     fastest: bool = typer.Option(False, "--fastest", help="Find the shortest duration that meets every limit (with --margin), and check the move at it."),
-    out: Optional[Path] = typer.Option(None, "--out", "-o", help="Also write the checked move's results folder (simulate's files + check.json)."),
+    out: Optional[Path] = typer.Option(None, "--out", "-o", parser=out_path, help="Also write the checked move's results folder (simulate's files + check.json)."),
     rate: Optional[float] = RateOpt,
     duration: Optional[str] = DurationOpt,
     path: Optional[PathChoice] = PathOpt,

@@ -23,7 +23,7 @@ from wingalign.model.errors import InputError
 
 __all__ = ["app", "console", "err_console", "fail", "handles_input_errors", "load_cell_arg", "CellArg",
            "RateOpt", "DurationOpt", "PathOpt", "DistributionOpt", "MarginOpt", "AllowUncheckedOpt", "JsonOpt", "ForceOpt", "PATHS", "DISTRIBUTIONS", "PathChoice", "DistributionChoice", "choice", "check_distribution", "step_progress",
-           "finish", "print_verdict", "internal_error", "esc"]
+           "finish", "print_verdict", "internal_error", "esc", "out_path"]
 
 #: escape a user-supplied name (cell, positioner, point, file) for rich markup
 esc = escape
@@ -70,6 +70,16 @@ def fail(message: str, code: int = 2):
     # which rich would otherwise take for markup tags and silently drop
     err_console.print(f"[bold red]error:[/] {escape(message)}", highlight=False, soft_wrap=True)
     raise typer.Exit(code)
+
+
+def out_path(value) -> Path:
+    """The parser of every ``--out``: a Path, but '' is refused by name first (pathlib reads
+    '' as '.', so a refusal after it would quote the wrong value)."""
+    if isinstance(value, Path):  # a default
+        return value
+    if str(value).strip() == "":
+        fail(f"--out = {value!r}: give a folder (or file) name")
+    return Path(value)
 
 
 def check_distribution(distribution) -> str:
@@ -198,6 +208,18 @@ def setup_logging(verbose: int = 0, quiet: bool = False) -> None:
     log.setLevel(level)
     log.propagate = False
     console.quiet = quiet
+    # numpy's floating-point warnings (an overflow from gravity = 1e308, ...) are not the
+    # message: every result is checked for non-finite values and refused with one line.
+    # -v shows them through the same handler.
+    import warnings
+
+    logging.captureWarnings(True)
+    pyw = logging.getLogger("py.warnings")
+    pyw.handlers[:] = log.handlers
+    pyw.propagate = False
+    pyw.setLevel(logging.WARNING if verbose >= 1 else logging.CRITICAL)
+    if verbose < 1:
+        warnings.filterwarnings("ignore", message="(overflow|invalid value|divide by zero|underflow) encountered", category=RuntimeWarning)
 
 
 @app.callback()

@@ -15,7 +15,7 @@ import typer
 from rich.markup import escape
 from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
-from wingalign.cli.common import CellArg, DurationOpt, PathOpt, app, console, err_console, fail, handles_input_errors, load_cell_arg
+from wingalign.cli.common import out_path, PathChoice, CellArg, DurationOpt, PathOpt, app, console, err_console, fail, handles_input_errors, load_cell_arg
 
 __all__ = ["execute_cmd"]
 
@@ -25,10 +25,10 @@ __all__ = ["execute_cmd"]
 def execute_cmd(
     cell: Optional[Path] = CellArg,
     endpoint: str = typer.Option("opc.tcp://127.0.0.1:4840", help="The controller's OPC UA endpoint."),
-    out: Path = typer.Option(..., "--out", "-o", help="Results folder: execution.csv, execution.json, check.json, journal.jsonl."),
+    out: Path = typer.Option(..., "--out", "-o", parser=out_path, help="Results folder: execution.csv, execution.json, check.json, journal.jsonl."),
     plan: Optional[Path] = typer.Option(None, "--plan", help="A results folder of simulate or plan to execute (default: plan the cell's move)."),
-    duration: Optional[float] = DurationOpt,
-    path: Optional[str] = PathOpt,
+    duration: Optional[str] = DurationOpt,
+    path: Optional[PathChoice] = PathOpt,
     force: bool = typer.Option(False, "--force", help="Execute even if the check finds a broken limit."),
     user: Optional[str] = typer.Option(None, help="User name of the session (password: WINGALIGN_PASSWORD or a prompt)."),
     secure: Optional[Path] = typer.Option(None, help="Folder with client-cert.der, client-key.pem, server-cert.der: Basic256Sha256 Sign & Encrypt."),

@@ -7,7 +7,7 @@ from typing import Optional
 import typer
 from rich.markup import escape
 
-from wingalign.cli.common import CellArg, DurationOpt, PathOpt, app, console, err_console, fail, handles_input_errors, load_cell_arg
+from wingalign.cli.common import out_path, PathChoice, CellArg, DurationOpt, PathOpt, app, console, err_console, fail, handles_input_errors, load_cell_arg
 from wingalign.cli.runs import apply_move_options
 
 __all__ = ["export_cmd"]
@@ -17,12 +17,12 @@ __all__ = ["export_cmd"]
 @handles_input_errors
 def export_cmd(
     cell: Optional[Path] = CellArg,
-    out: Path = typer.Option(..., "--out", "-o", help="Folder for the files (written atomically), with check.json."),
+    out: Path = typer.Option(..., "--out", "-o", parser=out_path, help="Folder for the files (written atomically), with check.json."),
     fmt: str = typer.Option("csv", "--format", help="csv or parquet (a position-velocity-time table per axis), gcode (a part program per positioner)."),
     plan: Optional[Path] = typer.Option(None, "--plan", help="A results folder of simulate or plan (default: plan the cell's move)."),
     period: Optional[float] = typer.Option(None, help="Seconds between rows / G01 blocks (a multiple of the servo period; default the servo period)."),
-    duration: Optional[float] = DurationOpt,
-    path: Optional[str] = PathOpt,
+    duration: Optional[str] = DurationOpt,
+    path: Optional[PathChoice] = PathOpt,
     force: bool = typer.Option(False, "--force", help="Export even if the check finds a broken limit."),
 ):
     """Write the set-points of the checked move as CSV, Parquet or G-code files."""

@@ -16,7 +16,7 @@ import typer
 from rich.markup import escape
 
 from wingalign.cli.runs import parse_lock, parse_max_rms, parse_posture, parse_value as _value  # noqa: F401 (parse_lock, parse_posture: part of this module's API)
-from wingalign.cli.common import (AllowUncheckedOpt, CellArg, DistributionChoice, DistributionOpt, DurationOpt, ForceOpt, MarginOpt, PathChoice,
+from wingalign.cli.common import (out_path, AllowUncheckedOpt, CellArg, DistributionChoice, DistributionOpt, DurationOpt, ForceOpt, MarginOpt, PathChoice,
                                   RateOpt, app, check_distribution, choice, console, err_console, finish, handles_input_errors, load_cell_arg,
                                   parse_margin_opt)
 from wingalign.model.errors import InputError
@@ -246,7 +246,7 @@ def plan_cmd(
     measured: Tuple[Path, Path] = typer.Option(..., "--measured", help="NOMINAL.csv MEASURED.csv: the wing points, nominal ({M}) and measured."),
     target_posture: Optional[str] = typer.Option(None, "--target-posture", help="Target posture 'x,y,z,phi,theta,psi' (lengths in --unit, angles in rad)."),
     target: Optional[Path] = typer.Option(None, "--target", help="Point file: where the nominal points must be in {F} at the end of the move."),
-    out: Path = typer.Option(Path("out/plan"), "--out", "-o", help="Results folder (written atomically)."),
+    out: Path = typer.Option(Path("out/plan"), "--out", "-o", parser=out_path, help="Results folder (written atomically)."),
     path: Optional[PathChoice] = typer.Option(None, "--path", help="Orientation path: geodesic (default for plans from measurements) or euler313."),
     distribution: DistributionChoice = DistributionOpt,
     rate: Optional[float] = RateOpt,

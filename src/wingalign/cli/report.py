@@ -12,7 +12,7 @@ from typing import Optional
 
 import typer
 
-from wingalign.cli.common import (AllowUncheckedOpt, CellArg, DistributionChoice, DistributionOpt, DurationOpt, ForceOpt, JsonOpt, MarginOpt,
+from wingalign.cli.common import (out_path, AllowUncheckedOpt, CellArg, DistributionChoice, DistributionOpt, DurationOpt, ForceOpt, JsonOpt, MarginOpt,
                                   PathChoice, PathOpt, RateOpt, app, check_distribution, console, esc, fail, finish, handles_input_errors,
                                   load_cell_arg, parse_margin_opt)
 from wingalign.cli.runs import apply_move_options, report_files, run_and_write  # noqa: F401  (report_files: re-exported)
@@ -24,7 +24,7 @@ __all__ = ["report_cmd", "report_files"]
 @handles_input_errors
 def report_cmd(
     cell: Optional[Path] = CellArg,
-    out: Path = typer.Option(Path("out/report"), "--out", "-o", help="Results folder (written atomically); gets report.html and simulate's files."),
+    out: Path = typer.Option(Path("out/report"), "--out", "-o", parser=out_path, help="Results folder (written atomically); gets report.html and simulate's files."),
     rate: Optional[float] = RateOpt,
     duration: Optional[str] = DurationOpt,
     path: Optional[PathChoice] = PathOpt,

@@ -5,6 +5,7 @@ Not a command. ``simulate``, ``plan``, ``report``, ``check``, ``servo``, ``measu
 """
 from __future__ import annotations
 
+import logging
 import math
 from pathlib import Path
 
@@ -163,6 +164,8 @@ def report_files(run, out, extra_files=None, **options):
 
             def step(description: str) -> None:
                 prog.update(task, description=description, advance=1)
+                if not err_console.is_terminal:  # no bar drawn: the step goes to the log (-v shows it)
+                    logging.getLogger("wingalign").info("report: %s", description)
 
             write_report(run, tmp, out=out, progress=step, **options)  # reads only this run's files (tmp)
             prog.update(task, description="done", completed=REPORT_STEPS)

@@ -1,6 +1,7 @@
 """``wingalign servo``: simulate the move through the servo drives, with faults and a supervisor."""
 from __future__ import annotations
 
+import contextlib
 import math
 
 from pathlib import Path
@@ -8,7 +9,7 @@ from typing import List, Optional
 
 import typer
 
-from wingalign.cli.common import CellArg, DurationOpt, ForceOpt, JsonOpt, app, console, err_console, esc, fail, finish, handles_input_errors, load_cell_arg
+from wingalign.cli.common import out_path, step_progress, CellArg, DurationOpt, ForceOpt, JsonOpt, app, console, err_console, esc, fail, finish, handles_input_errors, load_cell_arg
 
 #: bounds on the servo work (refused with the option's name, before any work)
 MAX_MONTE_CARLO = 100_000
@@ -83,7 +84,7 @@ def print_monte_carlo(mc) -> None:
 @handles_input_errors
 def servo_cmd(
     cell: Optional[Path] = CellArg,
-    out: Path = typer.Option(Path("out/servo"), "--out", "-o", help="Results folder (written atomically)."),
+    out: Path = typer.Option(Path("out/servo"), "--out", "-o", parser=out_path, help="Results folder (written atomically)."),
     fault: List[str] = typer.Option([], "--fault", "-f", help="Fault, repeatable: P2.z:stall@5s, P1.x:lag=0.5mm, P3.y:offset=0.2mm, P1:release@8s, estop@12s."),
     monte_carlo: int = typer.Option(0, "--monte-carlo", help="Also run N simulations with random gains, encoder offsets and friction."),
     duration: Optional[str] = DurationOpt,
@@ -129,7 +130,9 @@ def servo_cmd(
              f"more than {MAX_SERVO_WORK:.0e} (hours of computing): reduce --monte-carlo, --substeps or --duration")
     opts = dict(feedforward=feedforward, substeps=substeps, tail=tail, seed=seed, supervisor=supervisor)
     inp = S.build_inputs(c, fault, **opts)  # parses the faults first: a bad one exits 2 before any work
-    run = S.run_inputs(inp)
+    with step_progress("servo") as tell, _refuse_divergence(c, fault):
+        tell(f"{ticks:.0f} servo periods x {c.n} positioners")
+        run = S.run_inputs(inp)
     mc = None
     if monte_carlo > 0:
         from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
@@ -137,10 +140,11 @@ def servo_cmd(
         with Progress(TextColumn("Monte Carlo"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(), TimeRemainingColumn(), console=err_console,
                       transient=True, disable=not err_console.is_terminal) as prog:
             task = prog.add_task("runs", total=monte_carlo)
-            mc = S.monte_carlo(
-                c, monte_carlo, fault, gain_spread=gain_spread, offset_spread=offset_spread, friction_spread=friction_spread,
-                progress=lambda done, total: prog.update(task, completed=done), plan=(inp.plan_run, inp.plan_run_nofriction), **opts,
-            )
+            with _refuse_divergence(c, fault):
+                mc = S.monte_carlo(
+                    c, monte_carlo, fault, gain_spread=gain_spread, offset_spread=offset_spread, friction_spread=friction_spread,
+                    progress=lambda done, total: prog.update(task, completed=done), plan=(inp.plan_run, inp.plan_run_nofriction), **opts,
+                )
     verdict = combine(from_servo(run.summary(), mc.summary() if mc is not None else None))
     S.write_servo(run, out, figures=figures, monte_carlo=mc, verdict=verdict.to_dict(), force=force)
     if not json_out:
@@ -149,3 +153,19 @@ def servo_cmd(
             print_monte_carlo(mc)
         console.print(f"wrote {esc(str(out))}/", highlight=False)
     finish(verdict, {"out": str(out), "summary": run.summary(), "monte_carlo": mc.summary() if mc is not None else None} if json_out else None)
+
+
+@contextlib.contextmanager
+def _refuse_divergence(c, faults):
+    """A servo run whose state became non-finite has no result: a refusal (exit 2, nothing
+    written), never a verdict. Releasing every cup leaves the wing on contacts the model cannot hold."""
+    from wingalign.servo.api import ServoDiverged
+
+    try:
+        yield
+    except ServoDiverged as exc:
+        released = {f.split(":", 1)[0] for f in (faults or []) if ":release@" in f}
+        why = (f"; every cup is released ({', '.join('--fault ' + f for f in faults if ':release@' in f)}): nothing holds the wing"
+               if released >= set(c.names) else "")
+        advice = "" if why else "; reduce the cell's servo.period or gains, or add --substeps"
+        fail(f"the servo simulation of {c.name!r} diverged at t = {exc.t:g} s (non-finite state){why}; nothing was judged or written{advice}")

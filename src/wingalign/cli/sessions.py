@@ -9,7 +9,7 @@ import typer
 from rich.markup import escape
 from rich.table import Table
 
-from wingalign.cli.common import app, console, err_console, handles_input_errors
+from wingalign.cli.common import out_path, app, console, err_console, handles_input_errors
 
 __all__ = ["sessions_app"]
 
@@ -84,7 +84,7 @@ def show_cmd(session: int = typer.Argument(..., help="Session id."), db: Path = 
 
 @sessions_app.command("export")
 @handles_input_errors
-def export_cmd(session: int = typer.Argument(..., help="Session id."), out: Path = typer.Option(..., "--out", "-o", help="Folder to write (atomically)."),
+def export_cmd(session: int = typer.Argument(..., help="Session id."), out: Path = typer.Option(..., "--out", "-o", parser=out_path, help="Folder to write (atomically)."),
                db: Path = _DB):
     """session.json, the referenced files (checked against their SHA-256) and report.html."""
     from wingalign.session.query import export_session

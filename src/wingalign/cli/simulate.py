@@ -6,7 +6,7 @@ from typing import Optional
 
 import typer
 
-from wingalign.cli.common import (AllowUncheckedOpt, CellArg, DistributionChoice, DistributionOpt, DurationOpt, ForceOpt, JsonOpt, MarginOpt,
+from wingalign.cli.common import (out_path, AllowUncheckedOpt, CellArg, DistributionChoice, DistributionOpt, DurationOpt, ForceOpt, JsonOpt, MarginOpt,
                                   PathChoice, PathOpt, RateOpt, app, check_distribution, finish, handles_input_errors, load_cell_arg,
                                   parse_margin_opt)
 from wingalign.cli.runs import apply_move_options, move_option_changes, print_peaks, run_and_write  # noqa: F401  (print_peaks: re-exported)
@@ -18,7 +18,7 @@ __all__ = ["simulate_cmd", "print_peaks", "apply_move_options", "run_and_write"]
 @handles_input_errors
 def simulate_cmd(
     cell: Optional[Path] = CellArg,
-    out: Path = typer.Option(Path("out/simulate"), "--out", "-o", help="Results folder (written atomically)."),
+    out: Path = typer.Option(Path("out/simulate"), "--out", "-o", parser=out_path, help="Results folder (written atomically)."),
     rate: Optional[float] = RateOpt,
     duration: Optional[str] = DurationOpt,
     path: Optional[PathChoice] = PathOpt,

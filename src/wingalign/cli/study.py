@@ -11,7 +11,7 @@ import typer
 from rich.markup import escape
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
-from wingalign.cli.common import CellArg, app, console, handles_input_errors, load_cell_arg
+from wingalign.cli.common import out_path, CellArg, app, console, handles_input_errors, load_cell_arg
 from wingalign.model.errors import InputError
 
 __all__ = ["study_cmd"]
@@ -33,7 +33,7 @@ def _scheduler(text: str) -> str:
 def study_cmd(
     cell: Optional[Path] = CellArg,
     runs: int = typer.Option(100, "--runs", "-n", help="Runs per study (per grid point with --sweep)."),
-    out: Path = typer.Option(Path("out/study"), "--out", "-o", help="Results folder (written atomically)."),
+    out: Path = typer.Option(Path("out/study"), "--out", "-o", parser=out_path, help="Results folder (written atomically)."),
     seed: int = typer.Option(0, "--seed", help="Study seed: run i draws from SeedSequence(seed).spawn(...)[i]."),
     study: Optional[Path] = typer.Option(None, "--study", help="Study file (TOML) of the distributions; default: the built-in defaults (docs/study.md)."),
     scheduler: str = typer.Option("local", "--scheduler", help="local (a Dask LocalCluster of this machine's cores), serial (this process) or tcp://HOST:8786."),

@@ -314,7 +314,9 @@ def read_joint_rows(path, names, unit: str = "mm") -> JointRows:
     names: the cell's N positioner names. An optional header names the columns
     ``<name>_x`` (or ``<name>_x_q``, as in simulate's trajectory.csv) and optionally ``t``
     (s); other columns are then ignored. Without a header each row has exactly 3N numbers.
-    Values in ``unit`` (default mm). Raises PointFileError naming file, line and column.
+    Values in ``unit`` (default mm), except the ``_q`` columns: simulate writes them in SI (m),
+    so what the tool writes it reads back whatever ``unit`` says. Raises PointFileError
+    naming file, line and column.
     """
     scale = length_unit(unit)
     p = Path(path)
@@ -328,11 +330,12 @@ def read_joint_rows(path, names, unit: str = "mm") -> JointRows:
     if all(_is_number(f) for f in first):
         cols = list(range(3 * N))
         labels = [f"{n}_{a}" for n in names for a in "xyz"]
+        scales = [scale] * (3 * N)
         width = 3 * N
         body = rows
     else:
         head = [f.lower() for f in first]
-        cols, labels, missing = [], [], []
+        cols, labels, scales, missing = [], [], [], []
         for n in names:
             for a in "xyz":
                 keys = [f"{n}_{a}".lower(), f"{n}_{a}_q".lower()]
@@ -342,6 +345,7 @@ def read_joint_rows(path, names, unit: str = "mm") -> JointRows:
                 else:
                     cols.append(hit)
                     labels.append(first[hit])
+                    scales.append(1.0 if head[hit].endswith("_q") else scale)  # simulate's columns are SI
         if missing:
             raise _err(p, f"line {rows[0][0]}: header lacks the joint columns {', '.join(missing)} (cell positioners: {', '.join(names)})")
         t_col = head.index("t") if "t" in head else None
@@ -354,7 +358,7 @@ def read_joint_rows(path, names, unit: str = "mm") -> JointRows:
         fields = [f.strip() for f in next(csv.reader([line]))]
         if len(fields) != width:
             raise _err(p, f"line {lineno}: {len(fields)} values, expected {width}" + ("" if t_col is not None or width != 3 * N else f" (3 x {N} positioners)"))
-        vals = [_number(p, f"line {lineno}", lab, fields[c], scale) for c, lab in zip(cols, labels)]
+        vals = [_number(p, f"line {lineno}", lab, fields[c], k) for c, lab, k in zip(cols, labels, scales)]
         if t_col is not None:
             T.append(_number(p, f"line {lineno}", "t", fields[t_col], 1.0))
         J.append(vals)

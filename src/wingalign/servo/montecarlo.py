@@ -114,7 +114,10 @@ def monte_carlo(
     max_error, cup_min, events = _run_parallel(base, _perturbed_tables(base, fk, offset), workers=workers, progress=progress)
     bad = events[:, K.EV_DIVERGED_AT] > 0
     if bad.any():
-        raise RuntimeError(f"monte_carlo: {int(bad.sum())} of {M} runs diverged (first: run {int(np.flatnonzero(bad)[0])})")
+        from wingalign.servo.run import ServoDiverged
+
+        first = int(np.flatnonzero(bad)[0])
+        raise ServoDiverged(f"monte_carlo: {int(bad.sum())} of {M} runs diverged (first: run {first})", float(events[first, K.EV_DIVERGED_AT]))
     settings = {"seed": seed, "gain_spread": gain_spread, "offset_spread_m": offset_spread, "friction_spread": friction_spread, "faults": [f.spec for f in base.faults], "period_s": base.period, "substeps": base.substeps, "duration_s": (base.n_ticks - 1) * base.period}
     return MonteCarlo(
         factors=fk,

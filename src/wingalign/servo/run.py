@@ -19,7 +19,16 @@ from wingalign.servo.axes import Gains, ServoError, axis_inertia, resolve_gains
 from wingalign.servo.inputs import ServoInputs, build_inputs
 from wingalign.servo.supervisor import STATES, cup_report, decode_events, internal_force_limit
 
-__all__ = ["ServoRun", "run_inputs", "simulate_servo", "step_response"]
+__all__ = ["ServoRun", "ServoDiverged", "run_inputs", "simulate_servo", "step_response"]
+
+
+class ServoDiverged(RuntimeError):
+    """The servo simulation's state became non-finite at ``t`` s: there is no result to judge
+    (a RuntimeError, as before; the CLI turns it into a refusal, never a pass)."""
+
+    def __init__(self, message: str, t: float):
+        super().__init__(message)
+        self.t = t
 
 
 @dataclass(frozen=True)
@@ -193,7 +202,8 @@ def _shape_run(inp, rec_axes, rec_force, rec_scalars, max_error, cup_min, events
     FM = np.einsum("tji,tnj->tni", R, rec_force)
     decoded = decode_events(inp, events)
     if decoded["diverged_at"] is not None:
-        raise RuntimeError(f"servo simulation diverged at t = {decoded['diverged_at']:g} s (non-finite state); reduce the servo period or gains, or add substeps")
+        raise ServoDiverged(f"servo simulation diverged at t = {decoded['diverged_at']:g} s (non-finite state); reduce the servo period or gains, "
+                            "or add substeps", decoded["diverged_at"])
     cup = cup_report(cell, t, FM, inp.release_at)
     return ServoRun(
         cell=cell,
