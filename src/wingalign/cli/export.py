@@ -7,7 +7,7 @@ from typing import Optional
 import typer
 from rich.markup import escape
 
-from wingalign.cli.common import out_path, PathChoice, CellArg, DurationOpt, PathOpt, app, console, err_console, fail, handles_input_errors, load_cell_arg
+from wingalign.cli.common import out_path, JsonOpt, PathChoice, CellArg, DurationOpt, PathOpt, app, console, err_console, fail, handles_input_errors, load_cell_arg
 from wingalign.cli.runs import apply_move_options
 
 __all__ = ["export_cmd"]
@@ -24,6 +24,7 @@ def export_cmd(
     duration: Optional[str] = DurationOpt,
     path: Optional[PathChoice] = PathOpt,
     force: bool = typer.Option(False, "--force", help="Export even if the check finds a broken limit."),
+    json_out: bool = JsonOpt,
 ):
     """Write the set-points of the checked move as CSV, Parquet or G-code files."""
     from wingalign.execute.export import FORMATS, export_program
@@ -43,4 +44,12 @@ def export_cmd(
         write_json(tmp / "check.json", prep.check.to_dict())
     if not prep.check.feasible:
         err_console.print("[bold yellow]--force[/]: the exported move breaks a limit", highlight=False)
+    if json_out:
+        import json
+
+        from wingalign.io.jsonplain import to_plain
+
+        typer.echo(json.dumps(to_plain({"out": str(out), "format": fmt, "files": [str(Path(f).name) for f in files],
+                                        "plan_hash": prep.program.plan_hash, "check": prep.check.to_dict()}), indent=1, allow_nan=False))
+        return
     console.print(f"{len(files)} {fmt} files in {escape(str(out))} (plan {prep.program.plan_hash[:16]})", highlight=False)

@@ -7,14 +7,18 @@ from __future__ import annotations
 
 import time
 
-from wingalign.cli.common import app, console, handles_input_errors
+import json
+
+import typer
+
+from wingalign.cli.common import JsonOpt, app, console, handles_input_errors
 
 __all__ = ["warm_cmd"]
 
 
 @app.command("warm")
 @handles_input_errors
-def warm_cmd():
+def warm_cmd(json_out: bool = JsonOpt):
     """Compile the simulation and servo kernels into numba's cache (a one-time cost after installing)."""
     import wingalign
     from wingalign.servo import api as S
@@ -25,4 +29,7 @@ def warm_cmd():
     t1 = time.perf_counter()
     S.run_inputs(S.build_inputs(cell.with_move(duration=0.2), []))
     t2 = time.perf_counter()
+    if json_out:
+        typer.echo(json.dumps({"inverse_pipeline_s": t1 - t0, "servo_kernel_s": t2 - t1}))
+        return
     console.print(f"compiled: inverse pipeline {t1 - t0:.1f} s, servo kernel {t2 - t1:.1f} s", highlight=False)
