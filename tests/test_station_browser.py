@@ -18,6 +18,8 @@ from wingalign.station.app import create_app
 from wingalign.station.settings import StationSettings
 
 TIMEOUT = 60_000  # ms, every wait
+# the page shown after the move (reloaded at its end): the execution record, no longer moving
+ENDED = "document.getElementById('execution') !== null && document.getElementById('state').textContent !== 'moving'"
 SPEED = 1.0  # simulated seconds per wall second: the paper cell's 20 s correction takes 20 s
 
 
@@ -185,7 +187,7 @@ def test_engineer_prepares_operator_executes_and_sees_the_verdict(tabs, station)
     xs = op.page.evaluate("() => Array.from(document.getElementById('live-joint').data[0].x)")
     assert all(b > a for a, b in zip(xs, xs[1:])), xs
     # the move ends, the wing is measured again, the page shows the verdict
-    op.wait("document.getElementById('execution') !== null", timeout=120_000)
+    op.wait(ENDED, timeout=120_000)
     op.wait("document.body.getAttribute('data-ready') === '1'")
     verdict = op.page.text_content("#verdict")
     assert "tolerance" in verdict, verdict
@@ -254,7 +256,7 @@ def test_the_stop_button_stops_a_running_move(tabs, station):
     assert "moving" in v.page.text_content("#stop-button"), f"the move ended before the stop: {job.stop_reason} {job.error} {job.result}"
     v.page.click("#stop-button")
     v.page.wait_for_url(re.compile(rf".*/sessions/{sid}#live$"))
-    op.wait("document.getElementById('execution') !== null", timeout=60_000)
+    op.wait(ENDED, timeout=60_000)
     d = app.state.station.service.detail(sid)
     ex = d["execution"]
     assert ex["completed"] is False and ex["stopped_at"] is not None and ex["stopped_at"] < 19.0, ex

@@ -231,8 +231,9 @@ class Service:
 
 
 def _verdict(d: dict) -> dict | None:
-    """The verdict after the last move: {kind: ok|bad, text}, or None before any move."""
-    if d["execution"] is None:
+    """The verdict after the last move: {kind: ok|bad, text}, or None before any move and
+    while one runs (an execution not ended has no verdict yet)."""
+    if d["execution"] is None or d["execution"]["ended_at"] is None:
         return None
     fit, tol = d["fit"], d["tolerance"]
     if d["outcome"] == "in_tolerance" or (fit and fit["in_tolerance"] and d["iterations"][-1]["fit"] is fit):
