@@ -167,7 +167,7 @@ class Alignments:
         p.planned = plan_correction(p.setup, p.measured, p.recorder, p.iteration)
         p.approved_by = None
         if p.planned.verdict != "go":
-            reason = f"the correction breaks a limit and was not sent: {p.planned.describe_violations()}"
+            reason = f"the correction is {p.planned.verdict} and was not sent: {p.planned.describe_violations()}"
             p.recorder.end_iteration(p.iteration, "no-go")
             p.recorder.end_session("stopped", reason, 1)
             self._drop(sid, p)

@@ -2,7 +2,7 @@
 
 awaiting_approval (a go plan nobody approved), approved (waiting for an operator),
 awaiting_measurement (moved on a real cell: the tracker's new file is to be uploaded),
-moving, no_go (the plan breaks a limit: nothing to approve), in_tolerance (no move
+moving, no_go (the plan is no-go or refused by the one verdict: nothing to approve), in_tolerance (no move
 needed or the last measurement is in tolerance), done (moved; see the verdict), or the
 session's outcome (stopped, not_reached, interrupted: a server that held it stopped).
 """
