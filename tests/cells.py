@@ -113,7 +113,7 @@ def cell_dict(
 
 
 def paper_dict() -> dict:
-    """The shared paper-2009 cell file, parsed (a fresh copy each call)."""
+    """The paper-2009 cell file copied into tests/data, parsed (a fresh copy each call)."""
     with open(PAPER_CELL, "rb") as fh:
         return tomllib.load(fh)
 

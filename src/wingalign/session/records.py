@@ -253,13 +253,14 @@ class Records:
 _UNSAFE = re.compile(r"[^A-Za-z0-9._-]+")
 
 
-def safe_file_name(name: str) -> str:
+def safe_file_name(name: str | None, default: str = "file") -> str:
     """A name to store a file under, from a name a user or a tool gave: its last path
     component only (no folders, no '..'), characters outside [A-Za-z0-9._-] replaced by
-    '_', no leading dot, at most 100 characters; 'file' when nothing is left."""
-    base = re.split(r"[/\\]", str(name))[-1]
+    '_', no leading dot, its last 100 characters (the suffix kept); ``default`` when
+    nothing is left."""
+    base = re.split(r"[/\\]", str(name or ""))[-1]
     base = _UNSAFE.sub("_", base).lstrip(".")[-100:]
-    return base if base.strip("._-") else "file"
+    return base if base.strip("._-") else default
 
 
 def _free_name(folder: Path, name: str) -> Path:

@@ -5,7 +5,6 @@ the two front ends render their own way (JSON or a page).
 """
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass
 
 from fastapi import HTTPException, Request
@@ -13,6 +12,7 @@ from starlette.concurrency import run_in_threadpool
 
 from wingalign.station import users as us
 from wingalign.station.deps import COOKIE, Station
+from wingalign.session.records import safe_file_name as safe_filename  # the one home of a stored name
 from wingalign.station.moves import MoveBusy
 from wingalign.station.security import LoginSession
 
@@ -91,15 +91,6 @@ def detail_or_404(st: Station, session_id: int) -> dict:
     return d
 
 
-_UNSAFE = re.compile(r"[^A-Za-z0-9._-]+")
-
-
-def safe_filename(name: str | None, default: str) -> str:
-    """A file name safe to store: the last path component, only ``A-Za-z0-9._-``, no
-    leading dots, at most 80 characters (``default`` if nothing is left)."""
-    base = re.split(r"[\\/]", name or "")[-1]
-    base = _UNSAFE.sub("_", base).lstrip(".")[:80]
-    return base or default
 
 
 async def _read_upload(st: Station, field: str, upload) -> tuple[str, bytes]:
