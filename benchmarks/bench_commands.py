@@ -7,8 +7,9 @@ interpreter) timed from start to exit, wall clock. The anchor is a fresh
 ``python -c "import numpy, scipy, matplotlib.pyplot"`` measured in the same rounds: every
 round runs the anchor and then each command once, so a change of the machine's load hits
 both. Printed per command: the median wall time over the rounds, the anchor's median, the
-ratio and its target; the CPU time (user + sys of the child) beside it, steadier than wall
-time when other jobs share the cores.
+ratio and its target; the CPU time (user + sys of the child, its drawing process included:
+the command waits for it) beside it, steadier than wall time when other jobs share the cores.
+``--figure-worker 0`` draws the figures in the command's process (report.worker).
 
 Warm: numba's on-disk cache of the compiled kernels exists (a run before the rounds fills
 it). Cold: the first run of ``simulate`` and of ``servo`` with an empty cache
@@ -91,7 +92,14 @@ def main() -> None:
     ap.add_argument("--rounds", type=int, default=5)
     ap.add_argument("--no-cold", action="store_true", help="skip the cold-cache first runs (they compile for a minute or more)")
     ap.add_argument("--only", default="", help="comma-separated words; run only the commands whose label contains one")
+    ap.add_argument("--figure-worker", choices=("auto", "0", "1"), default="auto",
+                    help="the commands' drawing process (report.worker): auto = as a user gets it (started when a core is free), "
+                         "0 = figures drawn in the command's process, 1 = always started")
     args = ap.parse_args()
+    if args.figure_worker == "auto":
+        os.environ.pop("WINGALIGN_FIGURE_WORKER", None)
+    else:
+        os.environ["WINGALIGN_FIGURE_WORKER"] = args.figure_worker
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp)
         words = args.only.split(",") if args.only else None
@@ -102,7 +110,7 @@ def main() -> None:
 
         cmds = round_commands("warm")
         print(f"wingalign whole commands, {args.rounds} rounds, python {sys.version.split()[0]}, "
-              f"load average {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores")
+              f"load average {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores, drawing process: {args.figure_worker}")
         for _, argv, _, ok in cmds:  # warm numba's cache and the OS file cache
             timed(argv, ok=ok)
         anchor, res = [], {c[0]: [] for c in cmds}

@@ -3,10 +3,18 @@
 Under CI (the CI environment variable set, as `.ci/run` is run) hypothesis draws its
 examples deterministically, so a submission's verdict does not depend on the draw; a
 developer's run (no CI) explores new random examples each time. Under CI a test whose
-engine or browser is missing fails instead of skipping (:mod:`needs`).
+engine or browser is missing fails instead of skipping (:mod:`needs`). The figures of the
+commands are drawn in their own process (no drawing process, report.worker).
 """
+import os
+
 from hypothesis import settings
 from needs import under_ci
+
+# Figures are drawn in the command's own process in every test (commands run in-process and
+# as subprocesses alike), so that monkeypatched drawing and the suite's load do not depend on
+# the machine's load average; tests/test_figure_worker.py starts the drawing process itself.
+os.environ["WINGALIGN_FIGURE_WORKER"] = "0"
 
 settings.register_profile("ci", derandomize=True, print_blob=True)
 if under_ci():

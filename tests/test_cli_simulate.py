@@ -164,7 +164,14 @@ def _broken_figure(*args, **kwargs):
 
 def test_failure_while_writing_leaves_no_folder(tmp_path, monkeypatch, tiny_run):
     # fails on the last file: trajectory.csv, summary.json, displacement.png are written
-    monkeypatch.setattr(plots, "torque_figure", _broken_figure)
+    draw = plots.axis_grids
+
+    def torque_breaks(t, names, pages, **kw):
+        draw(t, names, pages[:1], **kw)
+        assert pages[1]["path"].name == "torque.png"
+        _broken_figure()
+
+    monkeypatch.setattr(plots, "axis_grids", torque_breaks)
     out = tmp_path / "res"
     with pytest.raises(RuntimeError, match="disk full"):
         results.write_run(tiny_run, out)
@@ -176,7 +183,7 @@ def test_failure_while_writing_leaves_an_old_folder_untouched(tmp_path, monkeypa
     out = tmp_path / "res"
     results.write_run(tiny_run, out)  # an earlier run, with its manifest
     before = _tree(out)
-    monkeypatch.setattr(plots, "displacement_figure", _broken_figure)
+    monkeypatch.setattr(plots, "axis_grids", _broken_figure)
     with pytest.raises(RuntimeError):
         results.write_run(tiny_run, out, force=True)
     assert _tree(out) == before
@@ -220,7 +227,7 @@ def test_a_folder_that_is_not_a_results_folder_is_never_replaced(tmp_path, tiny_
 
 
 def test_command_line_failure_while_writing_leaves_no_folder(tmp_path, monkeypatch):
-    monkeypatch.setattr(plots, "displacement_figure", _broken_figure)
+    monkeypatch.setattr(plots, "axis_grids", _broken_figure)
     out = tmp_path / "res"
     res = runner.invoke(app, ["simulate", "--out", str(out), "--rate", "5", "--allow-unchecked"])
     # an unexpected exception is an internal error: one line, the details in a file, exit 70

@@ -59,6 +59,8 @@ def test_per_axis_sigma_units_column_order_bom_and_quotes(tmp_path):
         ("name,x,y,z\nA,1,2,3\nB,1,2,3\nA,4,5,6\n", "line 4: duplicate point name 'A' \\(first on line 2\\)"),
         ("name,x,y,z,sigma\nA,1,2,3,0\n", "point 'A': sigma = '0' must be positive"),
         ("name,x,y,z,sigma\nA,1,2,3,-1\n", "sigma = '-1' must be positive"),
+        ("P1\rname,x,y,z\nA,1,2,3\n", "line 1: not a CSV line \\(a carriage return inside the line"),  # found by tests/test_fuzz_cli.py
+        ("name,x,y,z\nA,1,2\r,3\n", "line 2: not a CSV line \\(a carriage return inside the line"),
     ],
 )
 def test_bad_point_files_name_file_line_and_value(tmp_path, text, match):

@@ -225,6 +225,35 @@ def test_quaternion_of_a_known_rotation():
     np.testing.assert_allclose(q, [0, 0, np.sqrt(0.5), np.sqrt(0.5)], atol=1e-15)
 
 
+def test_numpy_quaternion_and_rotvec_equal_scipys_on_every_branch():
+    """matrix_to_quaternion / _rotvec / quaternion_to_matrix are numpy (no scipy.spatial import
+    in a command): equal to scipy's on random rotations and on every branch of Shepperd's
+    method (largest of w, x, y, z), angles 0, tiny, 1e-3 (the series' edge) and pi included."""
+    rs = Rotation.random(2000, random_state=7)
+    special = [Rotation.from_rotvec(np.asarray(ax, float) * ang)
+               for ax in ([1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 0], [1, -2, 3])
+               for ang in (0.0, 1e-12, 1e-6, 1e-3 - 1e-12, 1e-3 + 1e-12, 0.3, np.pi / 2, 3.0, np.pi - 1e-9, np.pi)]
+    R = np.concatenate([rs.as_matrix(), np.stack([r.as_matrix() for r in special])])
+    q = matrix_to_quaternion(R)
+    branch = np.stack([R[:, 0, 0], R[:, 1, 1], R[:, 2, 2], np.trace(R, axis1=1, axis2=2)], -1).argmax(-1)
+    assert set(branch) == {0, 1, 2, 3}  # every branch is exercised
+    qs = Rotation.from_matrix(R).as_quat()
+    qs = np.where(qs[:, 3:] < 0, -qs, qs)
+    near_pi = np.abs(qs[:, 3]) < 1e-8  # w = 0: q and -q both have w >= 0; compare the rotation
+    np.testing.assert_allclose(q[~near_pi], qs[~near_pi], atol=2e-15)
+    np.testing.assert_allclose(quaternion_to_matrix(q), R, atol=2e-15)
+    np.testing.assert_allclose(quaternion_to_matrix(qs), Rotation.from_quat(qs).as_matrix(), atol=2e-15)
+    v, vs = matrix_to_rotvec(R), Rotation.from_matrix(R).as_rotvec()
+    np.testing.assert_allclose(v[~near_pi], vs[~near_pi], atol=5e-15)
+    np.testing.assert_allclose(np.linalg.norm(v[near_pi], axis=-1), np.linalg.norm(vs[near_pi], axis=-1), atol=5e-15)
+    np.testing.assert_allclose(rotvec_to_matrix(v), R, atol=5e-15)
+    # a nearly orthogonal matrix (a fit's round-off) gives scipy's quaternion too
+    noisy = R[:50] + 1e-9 * np.random.default_rng(3).standard_normal((50, 3, 3))
+    qn, qns = matrix_to_quaternion(noisy), Rotation.from_matrix(noisy).as_quat()
+    qns = np.where(qns[:, 3:] < 0, -qns, qns)
+    np.testing.assert_allclose(qn, qns, atol=1e-8)
+
+
 rotvec_norm = st.sampled_from([0.0, 1e-12, 1e-9, 1e-8, 2e-8, 1e-4, 0.5, 2.0, np.pi - 1e-6])
 
 

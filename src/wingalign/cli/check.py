@@ -15,7 +15,7 @@ from typing import Optional
 import typer
 from rich.table import Table
 
-from wingalign.cli.common import (out_path, DistributionChoice, PathChoice, AllowUncheckedOpt, ForceOpt, CellArg, DistributionOpt, DurationOpt, JsonOpt, MarginOpt, PathOpt, RateOpt, app,
+from wingalign.cli.common import (figures_beside, out_path, DistributionChoice, PathChoice, AllowUncheckedOpt, ForceOpt, CellArg, DistributionOpt, DurationOpt, JsonOpt, MarginOpt, PathOpt, RateOpt, app,
                                   check_distribution, console, esc, finish, handles_input_errors, load_cell_arg, parse_margin_opt,
                                   step_progress)
 from wingalign.cli.runs import apply_move_options
@@ -123,7 +123,6 @@ def check_cmd(
 ):
     """Check the move against every limit of the cell: strokes, speeds, forces, torques, cups."""
     from wingalign.check.limits import check_cell
-    from wingalign.check.fastest import fastest_duration
     from wingalign.check.verdict import Finding, combine
 
     distribution = check_distribution(distribution)
@@ -132,10 +131,13 @@ def check_cmd(
         from wingalign.io.results import claim
 
         claim(out, force=force)
+        figures_beside(True)
     c = load_cell_arg(cell)
     c = apply_move_options(c, rate=rate, duration=duration, path=path, distribution=distribution)
     fr = None
     if fastest:
+        from wingalign.check.fastest import fastest_duration  # scipy.optimize: about 0.3 s of imports, only when asked
+
         with step_progress("fastest duration") as tell:
             fr = fastest_duration(c, distribution=distribution, margin=req, progress=lambda n, what: tell(f"{what} (check {n})"))
         if fr.status == "FOUND":

@@ -139,8 +139,20 @@ def handles_input_errors(fn):
             from wingalign.io.folder import release_all
 
             release_all()
+            if "wingalign.report.worker" in sys.modules:
+                sys.modules["wingalign.report.worker"].stop()
 
     return wrapper
+
+
+def figures_beside(figures: bool) -> None:
+    """Start the drawing process (:mod:`wingalign.report.worker`) of a command that will
+    write figures, once its options are valid: it imports matplotlib while the command
+    computes. The command's ``handles_input_errors`` ends it."""
+    if figures:
+        from wingalign.report import worker
+
+        worker.start()
 
 
 def print_verdict(verdict) -> None:

@@ -9,7 +9,7 @@ from typing import List, Optional
 
 import typer
 
-from wingalign.cli.common import out_path, step_progress, CellArg, DurationOpt, ForceOpt, JsonOpt, app, console, err_console, esc, fail, finish, handles_input_errors, load_cell_arg
+from wingalign.cli.common import figures_beside, out_path, step_progress, CellArg, DurationOpt, ForceOpt, JsonOpt, app, console, err_console, esc, fail, finish, handles_input_errors, load_cell_arg
 
 #: bounds on the servo work (refused with the option's name, before any work)
 MAX_MONTE_CARLO = 100_000
@@ -111,6 +111,7 @@ def servo_cmd(
     for opt, v, hi in (("--gain-spread", gain_spread, 1.0), ("--friction-spread", friction_spread, 1.0), ("--offset-spread", offset_spread, math.inf)):
         if not (0 <= v < hi):
             fail(f"{opt} = {v!r}: must be in [0, {hi:g})" + ("" if hi < math.inf else " m"))
+    figures_beside(figures)
     import numpy as np
 
     from wingalign.servo import api as S

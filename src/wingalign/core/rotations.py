@@ -200,12 +200,32 @@ def skew(v):
 def matrix_to_quaternion(R):
     """Unit quaternion (x, y, z, w) of rotation matrices, w >= 0.
 
-    R: (..., 3, 3). Returns (..., 4).
+    R: (..., 3, 3). Returns (..., 4). Shepperd's method (the one scipy's
+    ``Rotation.from_matrix`` uses for a rotation matrix): the quaternion is built from the
+    largest of w^2, x^2, y^2, z^2, so no division by a small number. numpy only: no
+    scipy.spatial import, which costs a command about 0.1 s (``tests/test_rotations.py``
+    checks it against scipy).
     """
-    from scipy.spatial.transform import Rotation
-
     R = np.asarray(R, dtype=float)
-    q = Rotation.from_matrix(R.reshape(-1, 3, 3)).as_quat()
+    M = R.reshape(-1, 3, 3)
+    d = np.stack([M[:, 0, 0], M[:, 1, 1], M[:, 2, 2], M[:, 0, 0] + M[:, 1, 1] + M[:, 2, 2]], axis=-1)  # (K, 4)
+    pick = d.argmax(-1)
+    q = np.empty((len(M), 4))
+    for i in range(3):  # the largest is x, y or z (index i)
+        j, k = (i + 1) % 3, (i + 2) % 3
+        s = pick == i
+        m = M[s]
+        q[s, i] = 1 - d[s, 3] + 2 * m[:, i, i]
+        q[s, j] = m[:, j, i] + m[:, i, j]
+        q[s, k] = m[:, k, i] + m[:, i, k]
+        q[s, 3] = m[:, k, j] - m[:, j, k]
+    s = pick == 3  # the largest is w
+    m = M[s]
+    q[s, 0] = m[:, 2, 1] - m[:, 1, 2]
+    q[s, 1] = m[:, 0, 2] - m[:, 2, 0]
+    q[s, 2] = m[:, 1, 0] - m[:, 0, 1]
+    q[s, 3] = 1 + d[s, 3]
+    q /= np.linalg.norm(q, axis=-1, keepdims=True)
     q = np.where(q[:, 3:4] < 0, -q, q)
     return q.reshape(R.shape[:-2] + (4,))
 
@@ -215,10 +235,13 @@ def quaternion_to_matrix(q):
 
     q: (..., 4). Returns (..., 3, 3).
     """
-    from scipy.spatial.transform import Rotation
-
     q = np.asarray(q, dtype=float)
-    return Rotation.from_quat(q.reshape(-1, 4)).as_matrix().reshape(q.shape[:-1] + (3, 3))
+    x, y, z, w = np.moveaxis(q / np.linalg.norm(q, axis=-1, keepdims=True), -1, 0)
+    return np.stack([
+        np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)], -1),
+        np.stack([2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)], -1),
+        np.stack([2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)], -1),
+    ], -2)
 
 
 def rotvec_to_matrix(v):
@@ -239,9 +262,15 @@ def rotvec_to_matrix(v):
 def matrix_to_rotvec(R):
     """Rotation vector (axis * angle, angle in [0, pi]) of rotation matrices.
 
-    R: (..., 3, 3). Returns (..., 3) rad.
+    R: (..., 3, 3). Returns (..., 3) rad. From :func:`matrix_to_quaternion` (w >= 0):
+    angle = 2 atan2(|xyz|, w), with the series of angle / sin(angle / 2) near 0, as scipy's
+    ``as_rotvec`` does.
     """
-    from scipy.spatial.transform import Rotation
-
     R = np.asarray(R, dtype=float)
-    return Rotation.from_matrix(R.reshape(-1, 3, 3)).as_rotvec().reshape(R.shape[:-2] + (3,))
+    q = matrix_to_quaternion(R).reshape(-1, 4)
+    v, w = q[:, :3], q[:, 3]
+    angle = 2 * np.arctan2(np.linalg.norm(v, axis=-1), w)
+    small = angle <= 1e-3
+    a2 = angle**2
+    scale = np.where(small, 2 + a2 / 12 + 7 * a2 * a2 / 2880, angle / np.sin(np.where(small, 1.0, angle) / 2))
+    return (scale[:, None] * v).reshape(R.shape[:-2] + (3,))

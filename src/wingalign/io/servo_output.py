@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
-from wingalign.io.results import atomic_folder, write_csv, write_json
+from wingalign.io.results import atomic_folder, drawing, write_csv, write_json
 
 __all__ = ["write_servo", "write_monte_carlo", "write_servo_files", "write_monte_carlo_files"]
 
@@ -39,14 +39,14 @@ def _write_servo_csv(path: Path, run) -> None:
 def write_servo_files(folder: Path, run, *, figures: bool = True, verdict: dict | None = None) -> None:
     """servo.csv, servo.json (with the verdict, if given) and (figures) servo.png, servo_errors.png, servo_torque.png into folder."""
     folder = Path(folder)
-    _write_servo_csv(folder / "servo.csv", run)
-    write_json(folder / "servo.json", {**run.summary(), **({"verdict": verdict} if verdict else {})})
+    calls = ()
     if figures:
         from wingalign.report import servo_plots
 
-        servo_plots.overview_figure(run, folder / "servo.png")
-        servo_plots.error_figure(run, folder / "servo_errors.png")
-        servo_plots.torque_figure(run, folder / "servo_torque.png")
+        calls = servo_plots.servo_figure_calls(run, folder)
+    with drawing(calls):  # drawn beside servo.csv (report.worker)
+        _write_servo_csv(folder / "servo.csv", run)
+        write_json(folder / "servo.json", {**run.summary(), **({"verdict": verdict} if verdict else {})})
 
 
 def write_monte_carlo_files(folder: Path, mc, *, figures: bool = True) -> None:

@@ -124,6 +124,16 @@ def _text(path: Path) -> str:
         raise _err(path, f"not a CSV text file (not UTF-8 text at byte {exc.start}); {FORMAT_HELP}") from None
 
 
+def _fields(path: Path, lineno: int, line: str) -> list[str]:
+    """The CSV fields of one line; a line the csv module cannot split (a carriage return
+    inside it, an unclosed quote) is refused naming the file and the line."""
+    try:
+        return next(csv.reader([line]))
+    except csv.Error as exc:
+        why = "a carriage return inside the line" if "\r" in line.rstrip("\r\n") else str(exc)
+        raise _err(path, f"line {lineno}: not a CSV line ({why}: {line.strip()[:80]!r})") from None
+
+
 def read_points(path, unit: str = "mm") -> PointSet:
     """Read a point file. path: str or Path. unit: length unit of the numbers (default mm).
 
@@ -142,7 +152,7 @@ def read_points(path, unit: str = "mm") -> PointSet:
     if not rows:
         raise _err(p, f"empty point file (no header, no points); {FORMAT_HELP}")
     head_line, head = rows[0]
-    cols = [c.strip().lower() for c in next(csv.reader([head]))]
+    cols = [c.strip().lower() for c in _fields(p, head_line, head)]
     if "," not in head or not {"name", "x", "y", "z"} <= set(cols):
         shown = head.strip()[:80]
         raise _err(p, f"line {head_line}: not a point CSV header ({shown!r}); {FORMAT_HELP}")
@@ -159,7 +169,7 @@ def read_points(path, unit: str = "mm") -> PointSet:
     sig_cols = ["sigma"] if "sigma" in cols else per_axis
     names, xyz, sig, lines, first = [], [], [], [], {}
     for lineno, line in rows[1:]:
-        fields = next(csv.reader([line]))
+        fields = _fields(p, lineno, line)
         if len(fields) != len(cols):
             raise _err(p, f"line {lineno}: {len(fields)} fields, the header has {len(cols)} ({line.strip()[:80]!r})")
         rec = dict(zip(cols, (f.strip() for f in fields)))
@@ -325,7 +335,7 @@ def read_joint_rows(path, names, unit: str = "mm") -> JointRows:
     rows = [(i, ln) for i, ln in enumerate(io.StringIO(text), start=1) if ln.strip() and not ln.strip().startswith("#")]
     if not rows:
         raise _err(p, f"empty joint file (expected rows of {3 * N} joint values: " + ", ".join(f"{n}_{a}" for n in names for a in "xyz") + ")")
-    first = [f.strip() for f in next(csv.reader([rows[0][1]]))]
+    first = [f.strip() for f in _fields(p, rows[0][0], rows[0][1])]
     t_col = None
     if all(_is_number(f) for f in first):
         cols = list(range(3 * N))
@@ -355,7 +365,7 @@ def read_joint_rows(path, names, unit: str = "mm") -> JointRows:
         raise _err(p, "no joint rows (only a header)")
     J, T, lines = [], [], []
     for lineno, line in body:
-        fields = [f.strip() for f in next(csv.reader([line]))]
+        fields = [f.strip() for f in _fields(p, lineno, line)]
         if len(fields) != width:
             raise _err(p, f"line {lineno}: {len(fields)} values, expected {width}" + ("" if t_col is not None or width != 3 * N else f" (3 x {N} positioners)"))
         vals = [_number(p, f"line {lineno}", lab, fields[c], k) for c, lab, k in zip(cols, labels, scales)]

@@ -8,7 +8,8 @@ rotation about the {F} axes (rad). Every 6x6 covariance here is in that order
 from __future__ import annotations
 
 import numpy as np
-from scipy import special
+
+from wingalign.metrology.tails import chi2_sf, f_sf, norm_isf
 
 from wingalign.metrology.locks import at_posture, lock_model, small_euler313
 from wingalign.metrology.solve import information_matrices, solve_rigid
@@ -183,13 +184,13 @@ def outlier_scores(e, W, Jf, Cf, ssr, dof, *, relative):
     t2 = np.where(good, proj**2 / np.where(good, ev, 1.0), 0.0).sum(-1)
     with np.errstate(divide="ignore", invalid="ignore"):
         if not relative:
-            p = special.chdtrc(r, t2)
+            p = chi2_sf(r, t2)
         else:
             d2 = dof - r
             rest = (ssr - t2) / d2
             F = (t2 / np.maximum(r, 1)) / rest
-            p = np.where(rest > 1e-30 * max(ssr, 1e-300), special.fdtrc(r, np.maximum(d2, 1), F),
+            p = np.where(rest > 1e-30 * max(ssr, 1e-300), f_sf(r, np.maximum(d2, 1), F),
                          np.where(t2 <= 1e-30, 1.0, 0.0))
             p = np.where(d2 > 0, p, np.nan)
-    z = np.where(p < 1.0, -special.ndtri(np.maximum(p / 2.0, 1e-300)), 0.0)
+    z = np.where(p < 1.0, norm_isf(np.maximum(p / 2.0, 1e-300)), 0.0)
     return np.where((r > 0) & np.isfinite(p), z, np.nan)

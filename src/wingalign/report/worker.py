@@ -1,0 +1,226 @@
+"""Figures drawn on the second core: a drawing process started early, fed plain data.
+
+A command that writes figures spends most of its own time in matplotlib: importing it
+(about 0.45 s of CPU) and drawing (0.1-0.2 s a figure), while the rest of the command
+(numpy, the cell, the simulation, the CSV files) needs the other core for about as long.
+The command line therefore starts a drawing process as soon as its options are valid
+(:func:`start`); the process imports matplotlib while the command computes, then draws
+the figures it is sent while the command writes its other files. What the user waits for
+is the longer of the two, not their sum.
+
+A figure is a *call*: ``(name, args, kwargs)`` of a drawing function of
+:data:`CALLS` with plain arguments (arrays, strings, numbers, paths), the same call
+whether it runs in the drawing process or here (:func:`draw` runs it here when no process
+was started, e.g. in a library call or a test). The drawings are byte for byte the same
+either way (``tests/test_figure_worker.py``).
+
+Failing safe: the process draws into the results folder's temporary folder and the
+command waits for it (:meth:`Pending.wait`) before the folder is committed. A drawing
+error comes back as its traceback and is raised here; a process that died or never
+started is replaced by drawing here; when the command ends (or is killed) the process
+reads end-of-file and exits. Importing this module loads no numpy and no matplotlib.
+
+The protocol (stdin/stdout of the process, both binary): a batch is an 8-byte
+little-endian length and a pickle of a list of calls; the reply is one JSON line,
+``{"ok": true}`` or ``{"ok": false, "error": "<traceback>"}``.
+"""
+from __future__ import annotations
+
+import atexit
+import json
+import logging
+import os
+import pickle
+import subprocess
+import sys
+import threading
+
+__all__ = ["CALLS", "Pending", "start", "stop", "draw", "running", "enabled"]
+
+#: the drawing functions a call may name: "module:function" under wingalign.report
+CALLS = {
+    "axis_grids": "wingalign.report.plots:axis_grids",
+    "servo_overview": "wingalign.report.servo_plots:overview_from",
+}
+#: this environment variable set to 0 keeps every figure in the command's own process, set
+#: to 1 starts the drawing process even on a busy machine; unset: :func:`enabled` decides
+ENV = "WINGALIGN_FIGURE_WORKER"
+
+log = logging.getLogger("wingalign.figures")
+
+_lock = threading.Lock()
+_proc: subprocess.Popen | None = None
+_sent = 0  # batches sent to the running process
+
+
+def _resolve(name: str):
+    mod, _, fn = CALLS[name].partition(":")
+    import importlib
+
+    return getattr(importlib.import_module(mod), fn)
+
+
+def run_calls(calls) -> None:
+    """Run ``calls`` here, in order: [(name of :data:`CALLS`, args tuple, kwargs dict)]."""
+    for name, args, kwargs in calls:
+        _resolve(name)(*args, **kwargs)
+
+
+def enabled() -> bool:
+    """Whether :func:`start` starts a process. :data:`ENV` = 0: never; = 1: always; unset:
+    when matplotlib is not yet loaded here (a process that has it draws faster itself) and
+    a core is free (the load average of the last minute at most the cores less one: on a
+    busy machine a second process only waits for a core, and the command takes longer)."""
+    mode = os.environ.get(ENV, "")
+    if mode in ("0", "1"):
+        return mode == "1"
+    if "matplotlib.pyplot" in sys.modules:
+        return False
+    cores = os.cpu_count() or 1
+    try:
+        load = os.getloadavg()[0]
+    except OSError:
+        return False
+    return cores >= 2 and load <= cores - 1
+
+
+def start() -> bool:
+    """Start the drawing process (once; a no-op when not :func:`enabled`). Returns whether one runs."""
+    global _proc, _sent
+    with _lock:
+        if _proc is not None and _proc.poll() is None:
+            return True
+        if not enabled():
+            return False
+        src = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # the folder holding wingalign/
+        env = dict(os.environ, PYTHONPATH=os.pathsep.join(p for p in (src, os.environ.get("PYTHONPATH", "")) if p))
+        try:
+            _proc = subprocess.Popen([sys.executable, "-m", "wingalign.report.worker"], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                                     stderr=subprocess.DEVNULL, env=env, close_fds=True)  # its errors come back in the replies
+        except OSError:
+            _proc = None
+            return False
+        _sent = 0
+        log.info("figures: drawn by process %d beside the command", _proc.pid)
+        return True
+
+
+def running() -> bool:
+    """Whether a drawing process is running."""
+    return _proc is not None and _proc.poll() is None
+
+
+def stop() -> None:
+    """End the drawing process: at once when it was never sent anything, else after its
+    last batch (it reads end-of-file). Called when a command ends, and at exit."""
+    global _proc
+    with _lock:
+        p, _proc = _proc, None
+    if p is None:
+        return
+    try:
+        if _sent == 0:
+            p.kill()
+        p.stdin.close()
+    except OSError:
+        pass
+    try:
+        p.wait(timeout=30)
+    except subprocess.TimeoutExpired:
+        p.kill()
+        p.wait()
+    if p.stdout is not None:
+        p.stdout.close()
+
+
+atexit.register(stop)
+
+
+class Pending:
+    """Figures being drawn by the process; :meth:`wait` before the folder is committed."""
+
+    def __init__(self, calls, proc):
+        self._calls, self._proc, self._done = calls, proc, proc is None
+
+    def wait(self) -> None:
+        """Block until the figures are written; raise a drawing error as RuntimeError. A
+        process that died without answering is replaced by drawing here."""
+        if self._done:
+            return
+        self._done = True
+        try:
+            line = self._proc.stdout.readline()
+        except (OSError, ValueError):
+            line = b""
+        if not line:  # the process is gone: draw here
+            _forget(self._proc)
+            run_calls(self._calls)
+            return
+        reply = json.loads(line)
+        if not reply.get("ok"):
+            tb = reply.get("error", "").rstrip()
+            exc = RuntimeError(f"drawing the figures failed: {tb.splitlines()[-1] if tb else 'no reason given'}")
+            exc.add_note(f"in the drawing process:\n{tb}")  # the whole traceback, e.g. in an internal error's file
+            raise exc
+
+
+def _forget(proc) -> None:
+    global _proc
+    with _lock:
+        if _proc is proc:
+            _proc = None
+
+
+def draw(calls) -> Pending:
+    """Draw ``calls`` (see :func:`run_calls`): in the drawing process if one runs (returns at
+    once), else here (returns when done). Wait on the result before using the files."""
+    global _sent
+    calls = list(calls)
+    proc = _proc if running() else None
+    if proc is not None:
+        data = pickle.dumps(calls, protocol=pickle.HIGHEST_PROTOCOL)
+        try:
+            proc.stdin.write(len(data).to_bytes(8, "little") + data)
+            proc.stdin.flush()
+            _sent += 1
+            return Pending(calls, proc)
+        except (OSError, ValueError):  # it died: draw here
+            _forget(proc)
+    run_calls(calls)
+    return Pending(calls, None)
+
+
+def _serve() -> int:
+    """The drawing process: import matplotlib and the drawing modules, then draw batches until end-of-file."""
+    import traceback
+
+    inp, out = sys.stdin.buffer, sys.stdout.buffer
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg", force=True)
+        import matplotlib.pyplot  # noqa: F401  (the cost this process takes off the command)
+
+        for target in CALLS.values():
+            __import__(target.partition(":")[0])
+        while True:
+            head = inp.read(8)
+            if len(head) < 8:
+                return 0
+            n = int.from_bytes(head, "little")
+            calls = pickle.loads(inp.read(n))
+            try:
+                run_calls(calls)
+                reply = {"ok": True}
+            except Exception:  # noqa: BLE001  sent back whole: the command raises it
+                reply = {"ok": False, "error": traceback.format_exc()}
+            out.write((json.dumps(reply) + "\n").encode())
+            out.flush()
+    except (KeyboardInterrupt, BrokenPipeError):
+        return 0
+    except Exception:  # noqa: BLE001  it could not start or read: the command draws its figures itself
+        return 1
+
+
+if __name__ == "__main__":
+    sys.exit(_serve())
