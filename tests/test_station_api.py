@@ -181,6 +181,10 @@ def test_create_fits_plans_checks_and_waits_for_approval(station, records):
     assert [it["number"] for it in d["iterations"]] == [0]
     fit, plan = d["fit"], d["plan"]
     assert plan["verdict"] == "go" and plan["approved_by"] is None and len(plan["plan_hash"]) == 64
+    # the verdict in full, as the session recorded it (plans.decision) and `wingalign plan` computes it
+    assert "limits" in plan["checked"] and "measurement" in plan["checked"] and plan["reasons"] == []
+    page = c.get(f"/sessions/{sid}").text
+    assert 'id="plan-decision">checked: ' in page and "limits" in page.split('id="plan-decision">')[1].split("</p>")[0]
     # the example files: the wing at the paper's U0, target U = 0 (SPEC's move start)
     from wingalign.model.cell import load_cell
 

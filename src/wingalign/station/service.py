@@ -39,7 +39,9 @@ def _fit(f) -> dict | None:
 def _plan(p) -> dict | None:
     if p is None:
         return None
-    return {"id": p.id, "verdict": p.verdict, "violations": [_violation_text(v) for v in p.violations],
+    decision = p.decision or {}  # the verdict in full, as every command computes it (check.verdict)
+    return {"id": p.id, "verdict": p.verdict, "checked": list(decision.get("checked", [])), "reasons": list(decision.get("reasons", [])),
+            "violations": [_violation_text(v) for v in p.violations],
             "parameters": dict(p.parameters), "plan_hash": p.plan_hash, "start": list(p.start), "target": list(p.target),
             "approved_by": p.approved_by, "approved_at": p.approved_at, "at": p.at}
 
