@@ -1,4 +1,4 @@
 """``python -m wingalign``: the command line (the same as the ``wingalign`` script)."""
-from wingalign.cli import main
+from wingalign.cli import run
 
-main()
+run()

@@ -11,7 +11,7 @@ import pkgutil
 
 from wingalign.cli.common import app
 
-__all__ = ["app", "main"]
+__all__ = ["app", "main", "run"]
 
 for _mod in sorted(m.name for m in pkgutil.iter_modules(__path__)):
     if _mod != "common":
@@ -33,3 +33,42 @@ def main() -> None:  # console-script entry point
             internal_error(exc)
         except PASSTHROUGH as e:
             sys.exit(getattr(e, "exit_code", 70))
+
+
+def run() -> None:  # the console script and ``python -m wingalign``
+    """:func:`main`, then end the process without the interpreter's teardown.
+
+    Tearing down the modules of a command that loaded numpy, scipy, matplotlib, pydantic and
+    typer costs 0.15-0.25 s of CPU after the command is done (every module's namespace
+    emptied, a full garbage collection), nearly a fifth of a whole ``simulate``. Here the
+    command's exit code is taken, the ``atexit`` handlers run (logging's flush, the drawing
+    process's stop, ...), stdout and stderr are flushed, and the process ends with
+    :func:`os._exit`. Every file a command writes is closed by then (results folders are
+    committed inside the command; the records commit each step). Only when the main thread
+    is the last one: with other threads alive the interpreter's own exit waits for them.
+    """
+    import os
+    import sys
+    import threading
+
+    try:
+        main()
+        code = 0
+    except SystemExit as exc:
+        code = exc.code
+    if threading.active_count() > 1:
+        sys.exit(code)
+    if code is None:
+        code = 0
+    elif not isinstance(code, int):  # sys.exit("message"): printed, exit 1 (what the interpreter does)
+        print(code, file=sys.stderr)
+        code = 1
+    import atexit
+
+    atexit._run_exitfuncs()
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (OSError, ValueError):  # a closed pipe (``wingalign ... | head``): nothing more to say
+            pass
+    os._exit(code)
