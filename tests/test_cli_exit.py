@@ -17,7 +17,7 @@ def _run(code: str, *args, **kw):
 
 
 def test_console_script_is_run_and_json_arrives_whole(tmp_path):
-    assert "run()" in SCRIPT.read_text() or "import run" in SCRIPT.read_text()  # the installed entry point
+    assert 'wingalign = "wingalign.cli:run"' in (ROOT / "pyproject.toml").read_text()  # the console script's entry point
     for argv in ([str(SCRIPT)], [sys.executable, "-m", "wingalign"]):
         p = subprocess.run([*argv, "simulate", "--no-figures", "--json", "--out", str(tmp_path / argv[-1].replace("/", "_"))],
                            capture_output=True, text=True, cwd=ROOT, timeout=300)
