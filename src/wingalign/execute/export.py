@@ -20,6 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from wingalign.execute.program import ProgramError, SetpointProgram
+from wingalign.io.results import write_csv
 
 __all__ = ["FORMATS", "export_program", "decimate", "read_pvt", "read_gcode", "reinterpolate_pvt", "reinterpolate_gcode"]
 
@@ -63,10 +64,7 @@ def _positioners(program) -> list[str]:
 
 
 def _write_csv(path: Path, cols: dict) -> Path:
-    data = np.column_stack(list(cols.values()))
-    with open(path, "w", newline="") as fh:
-        fh.write(",".join(cols) + "\n")
-        np.savetxt(fh, data, delimiter=",", fmt="%.17g")
+    write_csv(path, list(cols), np.column_stack(list(cols.values())))
     return path
 
 

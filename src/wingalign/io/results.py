@@ -21,11 +21,34 @@ from wingalign.io.jsonplain import to_plain
 __all__ = ["atomic_folder", "claim", "note_input", "write_csv", "write_json", "summary", "write_run", "drawing"]
 
 
-def write_csv(path: Path, columns: list[str], data: np.ndarray) -> None:
-    """A CSV with a header line; numbers with 17 significant digits (round-trip exact)."""
+#: rows formatted per string operation (bounds the text held in memory)
+CSV_BLOCK_ROWS = 4096
+
+
+def write_csv(path: Path, columns: list[str], data: np.ndarray, *, fmt: str = "%.17g", text=None) -> None:
+    """A CSV with a header line; numbers with 17 significant digits by default (round-trip exact).
+
+    data: (T, C) numbers; fmt: their printf format; text: optional (T,) strings written as a
+    last column (its name the last of ``columns``). The text equals numpy's ``savetxt`` with
+    ``delimiter=","`` (tests/test_servo_csv.py), made one string operation per block of
+    :data:`CSV_BLOCK_ROWS` rows over all their values: savetxt formats row by row, about a
+    third slower."""
+    data = np.asarray(data, dtype=float).reshape(len(data), -1)
+    T, C = data.shape
+    row = ",".join([fmt] * C)
+    if text is not None:
+        cells = np.empty((T, C + 1), dtype=object)
+        cells[:, :C] = data
+        cells[:, C] = text
+        row += ",%s"
+    else:
+        cells = data
+    row += "\n"
     with open(path, "w", newline="") as fh:
         fh.write(",".join(columns) + "\n")
-        np.savetxt(fh, data, delimiter=",", fmt="%.17g")
+        for a in range(0, T, CSV_BLOCK_ROWS):
+            block = cells[a:a + CSV_BLOCK_ROWS]
+            fh.write((row * len(block)) % tuple(block.ravel().tolist()))
 
 
 def write_json(path: Path, obj) -> None:

@@ -7,33 +7,14 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import numpy as np
-
 from wingalign.io.results import atomic_folder, drawing, write_csv, write_json
 
 __all__ = ["write_servo", "write_monte_carlo", "write_servo_files", "write_monte_carlo_files"]
 
 
-#: rows formatted per string operation in servo.csv (bounds the text held in memory)
-CSV_BLOCK_ROWS = 4096
-
-
 def _write_servo_csv(path: Path, run) -> None:
-    """servo.csv: the numeric columns of ``run`` (``%.12g``) and the state as text, SI.
-
-    One string format per block of rows over all its values (numpy's savetxt formats row by
-    row; the text is the same, tests/test_servo_csv.py)."""
-    tab = run.numeric_table()
-    T, C = tab.shape
-    cells = np.empty((T, C + 1), dtype=object)
-    cells[:, :C] = tab
-    cells[:, C] = run.state_names()
-    row = ",".join(["%.12g"] * C) + ",%s\n"
-    with open(path, "w", newline="") as fh:
-        fh.write(",".join(run.columns) + "\n")
-        for a in range(0, T, CSV_BLOCK_ROWS):
-            block = cells[a:a + CSV_BLOCK_ROWS]
-            fh.write((row * len(block)) % tuple(block.ravel().tolist()))
+    """servo.csv: the numeric columns of ``run`` (``%.12g``) and the state as text, SI."""
+    write_csv(path, run.columns, run.numeric_table(), fmt="%.12g", text=run.state_names())
 
 
 def write_servo_files(folder: Path, run, *, figures: bool = True, verdict: dict | None = None) -> None:
