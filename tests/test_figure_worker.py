@@ -171,3 +171,14 @@ def test_auto_starts_only_when_a_core_is_free(monkeypatch):
         assert worker.enabled() is expected, (cores, load)
     monkeypatch.setenv(worker.ENV, "1")
     assert worker.enabled()  # forced, whatever the load
+
+
+def test_a_prepared_grid_gives_the_same_figures_and_no_reply(forced, run, tmp_path):
+    """prepare() makes the grid ahead in the process; it answers nothing (the next draw's reply is its own)."""
+    (tmp_path / "a").mkdir()
+    worker.run_calls(plots.run_figure_calls(run, tmp_path / "a"))
+    worker.prepare(plots.run_figure_prepare(run.cell.names))
+    worker.prepare([("prepare_grid", ("not a list of names", "bad dpi"), {})])  # an error in a hint is ignored
+    worker.draw(plots.run_figure_calls(run, tmp_path)).wait()
+    assert _pngs(tmp_path) == _pngs(tmp_path / "a")
+    assert worker.running()

@@ -155,6 +155,13 @@ def figures_beside(figures: bool) -> None:
         worker.start()
 
 
+def figures_prepare(calls) -> None:
+    """Once the cell is known: the drawing process (if one runs) makes what ``calls`` say
+    (a figure grid) while the command computes (:func:`wingalign.report.worker.prepare`)."""
+    if "wingalign.report.worker" in sys.modules:
+        sys.modules["wingalign.report.worker"].prepare(calls)
+
+
 def print_verdict(verdict) -> None:
     """The verdict's headline (and each reason) on stdout (also with -q)."""
     style = "bold green" if verdict.go else "bold red"

@@ -22,10 +22,12 @@ import numpy as np
 from wingalign.report.envelope import envelope
 from wingalign.report.ticks import draw_ticks, null_ticks, place_axis_labels
 
-__all__ = ["axis_grid", "axis_grids", "figure_grid", "draw_series", "save", "displacement_figure", "torque_figure", "run_figure_calls"]
+__all__ = ["axis_grid", "axis_grids", "figure_grid", "draw_series", "save", "displacement_figure", "torque_figure", "run_figure_calls", "run_figure_prepare", "prepare_grid", "RUN_DPI"]
 
 #: margins of a figure grid, inches: room for the tick labels, the axis labels and the titles
 _LEFT, _RIGHT, _BOTTOM, _TOP = 0.75, 0.2, 0.5, 0.55
+#: the resolution of displacement.png and torque.png, dots per inch
+RUN_DPI = 110
 #: PNG compression: zlib level 3 writes the figures about twice as fast as matplotlib's 6
 #: for files a few percent larger
 _PNG = {"compress_level": 3}
@@ -40,7 +42,7 @@ def _mpl():
     return plt
 
 
-def figure_grid(rows: int, cols: int, *, width: float = 11.0, row_height: float = 2.3, sharex: bool = True, dpi: int = 110):
+def figure_grid(rows: int, cols: int, *, width: float = 11.0, row_height: float = 2.3, sharex: bool = True, dpi: int = RUN_DPI):
     """A figure of rows x cols axes with fixed margins (inches): (fig, axes (rows, cols)).
 
     dpi: the resolution it will be saved at (the lines are thinned to its pixel columns)."""
@@ -75,7 +77,7 @@ def save(fig, path: Path) -> None:
     plt.close(fig)
 
 
-def axis_grid(t, values, names, *, title: str, ylabel: str, path: Path, limits=None, color="C0", reference=None, dpi: int = 110):
+def axis_grid(t, values, names, *, title: str, ylabel: str, path: Path, limits=None, color="C0", reference=None, dpi: int = RUN_DPI):
     """An N x 3 grid (positioner rows, axis columns) of time series.
 
     t: (T,) s. values: (T, N, 3) in display units. limits: optional (N, 3, 2) lines to
@@ -113,6 +115,13 @@ def _names_grid(names, dpi: int):
     return fig, axs
 
 
+def prepare_grid(names, dpi: int) -> None:
+    """Make the N x 3 grid of ``names`` at ``dpi`` now (:func:`_names_grid`), so that the next
+    :func:`axis_grids` of those names only draws its lines (the drawing process does this
+    while the command computes: :func:`wingalign.report.worker.prepare`)."""
+    _names_grid(list(names), dpi)
+
+
 #: the view's margin on each side, as a fraction of the data span (matplotlib's default)
 _MARGIN = 0.05
 
@@ -134,7 +143,7 @@ def _span(*arrays) -> tuple[float, float]:
     return lo - m, hi + m
 
 
-def axis_grids(t, names, pages, *, dpi: int = 110) -> None:
+def axis_grids(t, names, pages, *, dpi: int = RUN_DPI) -> None:
     """N x 3 grids of time series on the same times, drawn in turn on one reused figure.
 
     pages: dicts with the keyword arguments of :func:`axis_grid` (values, title, ylabel,
@@ -194,9 +203,14 @@ def torque_figure(run, path: Path) -> None:
     axis_grids(run.t, run.cell.names, [_torque_page(run, path)])
 
 
+def run_figure_prepare(names) -> list:
+    """The drawing calls that make displacement.png's and torque.png's grid ahead (report.worker.prepare)."""
+    return [("prepare_grid", (list(names), RUN_DPI), {})]
+
+
 def run_figure_calls(run, folder: Path) -> list:
     """displacement.png and torque.png of ``run`` into ``folder`` as drawing calls of
     :mod:`wingalign.report.worker` (plain data: no matplotlib is needed to make them)."""
     folder = Path(folder)
     pages = [_displacement_page(run, folder / "displacement.png"), _torque_page(run, folder / "torque.png")]
-    return [("axis_grids", (run.t, list(run.cell.names), pages), {})]
+    return [("axis_grids", (run.t, list(run.cell.names), pages), {"dpi": RUN_DPI})]

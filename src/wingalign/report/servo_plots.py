@@ -14,7 +14,7 @@ import numpy as np
 from wingalign.report.plots import _mpl, axis_grids, draw_series, figure_grid, save
 from wingalign.report.ticks import draw_ticks, null_ticks, place_axis_labels
 
-__all__ = ["overview_figure", "overview_data", "overview_from", "servo_figure_calls", "error_figure", "torque_figure", "monte_carlo_figure"]
+__all__ = ["overview_figure", "overview_data", "overview_from", "servo_figure_calls", "servo_figure_prepare", "SERVO_DPI", "error_figure", "torque_figure", "monte_carlo_figure"]
 
 
 def _events(ax, events):
@@ -48,7 +48,7 @@ def overview_figure(run, path: Path) -> None:
 def overview_from(d: dict, path: Path) -> None:
     """The overview figure of :func:`overview_data`'s values ``d``, written to ``path``."""
     t, names = d["t"], d["names"]
-    fig, axs = figure_grid(4, 1, row_height=2.55, dpi=100)
+    fig, axs = figure_grid(4, 1, row_height=2.55, dpi=SERVO_DPI)
     axs = axs[:, 0]
     ax = axs[0]
     fe = d["following_error"]
@@ -103,23 +103,32 @@ def _torque_page(run, path: Path) -> dict:
                 limits=np.stack([-mt, mt], axis=-1) * 1e3, color="C1", reference=plan.torque[u] * 1e3)
 
 
+#: the resolution of the servo figures, dots per inch
+SERVO_DPI = 100
+
+
+def servo_figure_prepare(names) -> list:
+    """The drawing calls that make servo_errors.png's and servo_torque.png's grid ahead (report.worker.prepare)."""
+    return [("prepare_grid", (list(names), SERVO_DPI), {})]
+
+
 def servo_figure_calls(run, folder: Path) -> list:
     """servo.png, servo_errors.png and servo_torque.png of ``run`` into ``folder`` as drawing
     calls of :mod:`wingalign.report.worker` (plain data)."""
     folder = Path(folder)
     pages = [_error_page(run, folder / "servo_errors.png"), _torque_page(run, folder / "servo_torque.png")]
     return [("servo_overview", (overview_data(run), folder / "servo.png"), {}),
-            ("axis_grids", (run.t, list(run.cell.names), pages), {"dpi": 100})]
+            ("axis_grids", (run.t, list(run.cell.names), pages), {"dpi": SERVO_DPI})]
 
 
 def error_figure(run, path: Path) -> None:
     """Following error per axis (µm), positioner rows, axis columns."""
-    axis_grids(run.t, run.cell.names, [_error_page(run, path)], dpi=100)
+    axis_grids(run.t, run.cell.names, [_error_page(run, path)], dpi=SERVO_DPI)
 
 
 def torque_figure(run, path: Path) -> None:
     """Motor torque per axis (N mm) with the inverse-dynamics torque dashed."""
-    axis_grids(run.t, run.cell.names, [_torque_page(run, path)], dpi=100)
+    axis_grids(run.t, run.cell.names, [_torque_page(run, path)], dpi=SERVO_DPI)
 
 
 def monte_carlo_figure(mc, path: Path) -> None:

@@ -35,12 +35,13 @@ import subprocess
 import sys
 import threading
 
-__all__ = ["CALLS", "Pending", "start", "stop", "draw", "running", "enabled"]
+__all__ = ["CALLS", "Pending", "start", "stop", "draw", "prepare", "running", "enabled"]
 
 #: the drawing functions a call may name: "module:function" under wingalign.report
 CALLS = {
     "axis_grids": "wingalign.report.plots:axis_grids",
     "servo_overview": "wingalign.report.servo_plots:overview_from",
+    "prepare_grid": "wingalign.report.plots:prepare_grid",
 }
 #: this environment variable set to 0 keeps every figure in the command's own process, set
 #: to 1 starts the drawing process even on a busy machine; unset: :func:`enabled` decides
@@ -171,23 +172,37 @@ def _forget(proc) -> None:
             _proc = None
 
 
+def _send(proc, calls, reply: bool) -> bool:
+    global _sent
+    data = pickle.dumps({"reply": reply, "calls": calls}, protocol=pickle.HIGHEST_PROTOCOL)
+    try:
+        proc.stdin.write(len(data).to_bytes(8, "little") + data)
+        proc.stdin.flush()
+    except (OSError, ValueError):  # it died
+        _forget(proc)
+        return False
+    _sent += 1
+    return True
+
+
 def draw(calls) -> Pending:
     """Draw ``calls`` (see :func:`run_calls`): in the drawing process if one runs (returns at
     once), else here (returns when done). Wait on the result before using the files."""
-    global _sent
     calls = list(calls)
     proc = _proc if running() else None
-    if proc is not None:
-        data = pickle.dumps(calls, protocol=pickle.HIGHEST_PROTOCOL)
-        try:
-            proc.stdin.write(len(data).to_bytes(8, "little") + data)
-            proc.stdin.flush()
-            _sent += 1
-            return Pending(calls, proc)
-        except (OSError, ValueError):  # it died: draw here
-            _forget(proc)
+    if proc is not None and _send(proc, calls, reply=True):
+        return Pending(calls, proc)
     run_calls(calls)
     return Pending(calls, None)
+
+
+def prepare(calls) -> None:
+    """Hint the drawing process to run ``calls`` now, while it waits for the figures (e.g. make
+    an N x 3 grid's axes, :func:`wingalign.report.plots.prepare_grid`); no answer, errors
+    ignored (the drawing that follows makes what is missing). Nothing without a process."""
+    proc = _proc if running() else None
+    if proc is not None:
+        _send(proc, list(calls), reply=False)
 
 
 def _serve() -> int:
@@ -208,14 +223,15 @@ def _serve() -> int:
             if len(head) < 8:
                 return 0
             n = int.from_bytes(head, "little")
-            calls = pickle.loads(inp.read(n))
+            batch = pickle.loads(inp.read(n))
             try:
-                run_calls(calls)
+                run_calls(batch["calls"])
                 reply = {"ok": True}
             except Exception:  # noqa: BLE001  sent back whole: the command raises it
                 reply = {"ok": False, "error": traceback.format_exc()}
-            out.write((json.dumps(reply) + "\n").encode())
-            out.flush()
+            if batch["reply"]:
+                out.write((json.dumps(reply) + "\n").encode())
+                out.flush()
     except (KeyboardInterrupt, BrokenPipeError):
         return 0
     except Exception:  # noqa: BLE001  it could not start or read: the command draws its figures itself
