@@ -40,3 +40,22 @@ def limits_program(limits_cell):
     from wingalign.execute.program import SetpointProgram
 
     return SetpointProgram.from_cell(limits_cell)
+
+
+@pytest.fixture
+def controller(tmp_path):
+    """A factory of `wingalign controller` subprocesses on free loopback ports
+    (:class:`controller_proc.ControllerProc`): controller(*args) starts one; all are
+    killed at teardown."""
+    from controller_proc import ControllerProc
+
+    procs = []
+
+    def start(*args, **kw):
+        p = ControllerProc(tmp_path, *args, **kw)
+        procs.append(p)
+        return p
+
+    yield start
+    for p in procs:
+        p.close()

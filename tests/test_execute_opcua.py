@@ -14,24 +14,9 @@ import time
 
 import numpy as np
 import pytest
-from controller_proc import WINGALIGN, ControllerProc, env, execute_cmd, run
+from controller_proc import WINGALIGN, env, execute_cmd, run
 
 from wingalign.execute.opcua_link import OpcUaLink
-
-
-@pytest.fixture
-def controller(tmp_path):
-    """A factory: controller(*args) starts one; all are killed at teardown."""
-    procs = []
-
-    def start(*args, **kw):
-        p = ControllerProc(tmp_path, *args, **kw)
-        procs.append(p)
-        return p
-
-    yield start
-    for p in procs:
-        p.close()
 
 
 def _record(out):

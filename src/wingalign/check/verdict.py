@@ -23,7 +23,9 @@ The parts: :func:`from_limits` (a :class:`~wingalign.check.limits.CheckResult`),
 :func:`from_measurement` (a metrology fit: outliers not rejected, rms above
 ``--max-rms``), :func:`from_servo` (``servo.json``'s summary: supervisor stop, cup limit,
 following error, internal force, torque saturation, Monte Carlo runs) and
-:func:`link_lost`; :func:`refused` is the verdict of a refusal that a command records
+:func:`link_lost`; :func:`from_execution` (a move carried out on a controller:
+``execution.json``'s record) and :func:`from_session` (an alignment session's outcome);
+:func:`refused` is the verdict of a refusal that a command records
 rather than raises (the session's correction that cannot be checked). The margin a check demands of every limit (``--margin 10%``) is
 parsed by :func:`parse_margin`; the check applies it (one home: a limit holds when its
 margin, as defined in :mod:`wingalign.check.limits`, is at least the required one).
@@ -42,7 +44,8 @@ from enum import IntEnum
 
 from wingalign.model.errors import InputError
 
-__all__ = ["Exit", "Finding", "Verdict", "combine", "from_limits", "from_measurement", "from_servo", "link_lost", "refused",
+__all__ = ["Exit", "Finding", "Verdict", "combine", "from_limits", "from_measurement", "from_servo", "from_execution", "from_session",
+           "link_lost", "refused",
            "parse_margin", "require_samples", "require_finite", "MIN_SAMPLES", "NonFiniteResult"]
 
 #: a move is checked at no fewer samples (both ends included). The check refines every
@@ -237,6 +240,31 @@ def from_servo(s: dict, monte_carlo: dict | None = None) -> list[Finding]:
             msg += f", and so did {monte_carlo.get('runs')} Monte Carlo runs"
         out.append(Finding("servo", True, msg))
     return out
+
+
+def from_execution(rec: dict) -> list[Finding]:
+    """Findings of a move carried out on a controller (``execution.json``'s content): the
+    link lost (exit 3), the move stopped (no-go: a fault, a trip, the operator), or
+    completed."""
+    if rec.get("link_lost_at") is not None:
+        return link_lost(f"the link to the controller was lost at t = {rec['link_lost_at']:.4g} s of the move "
+                         "(the controller stops the axes itself)")
+    if not rec.get("completed"):
+        at = "" if rec.get("stopped_at") is None else f", at standstill at t = {rec['stopped_at']:.4g} s"
+        return [Finding("execution", False, f"the move stopped: {rec.get('stop_reason')} (state {rec.get('state')}{at})",
+                        {"stop_reason": rec.get("stop_reason"), "state": rec.get("state")})]
+    return [Finding("execution", True, f"the move completed ({rec.get('samples', 0)} feedback samples, peak following error "
+                    f"{1e6 * (rec.get('max_following_error') or 0.0):.4g} µm)")]
+
+
+def from_session(outcome: str, reason: str | None, exit_code: int) -> list[Finding]:
+    """Findings of an alignment session's outcome (:mod:`wingalign.session.loop`): in
+    tolerance (go), not reached or stopped (no-go), or the link lost (exit code 3)."""
+    if int(exit_code) == Exit.LINK_LOST:
+        return link_lost(reason or "the link to the controller was lost")
+    ok = outcome == "in_tolerance" and int(exit_code) == Exit.GO
+    return [Finding("session", ok, "the wing is in tolerance" if ok else f"{outcome}: {reason or 'the session did not reach tolerance'}",
+                    {"outcome": outcome})]
 
 
 def refused(message: str) -> Verdict:

@@ -15,7 +15,8 @@ from rich.live import Live
 from rich.markup import escape
 from rich.table import Table
 
-from wingalign.cli.common import CellArg, DistributionChoice, PathChoice, app, choice, console, err_console, handles_input_errors, load_cell_arg
+from wingalign.cli.common import (CellArg, DistributionChoice, JsonOpt, PathChoice, app, choice, console, err_console, finish, handles_input_errors,
+                                  json_mode, load_cell_arg)
 from wingalign.cli.runs import duration_value, parse_lock, parse_max_rms, parse_posture, parse_value as _value
 from wingalign.model.errors import InputError
 
@@ -129,18 +130,20 @@ class _Display:
             self.live.__exit__(*exc)
 
 
-def _approver(mode_approve: bool, operator: str):
-    """approve(planned, measured) -> name or None: asks on the terminal when ``mode_approve``."""
+def _approver(mode_approve: bool, operator: str, to_stderr: bool = False):
+    """approve(planned, measured) -> name or None: asks on the terminal when ``mode_approve``
+    (on stderr with ``to_stderr``: --json keeps stdout for the JSON document)."""
     def approve(planned, measured):
         if not mode_approve:
             return operator
         tight = planned.check.tightest or {}
-        console.print(f"plan: move {measured.deviation.max * 1e3:.4f} mm worst point to the target in "
+        out = err_console if to_stderr else console
+        out.print(f"plan: move {measured.deviation.max * 1e3:.4f} mm worst point to the target in "
                       f"{planned.parameters['duration']:g} s; tightest margin "
                       f"{tight.get('margin_pct', float('nan')):.1f} % ({escape(str(tight.get('positioner', '-')))} "
                       f"{escape(str(tight.get('quantity', '-')))})", highlight=False)
-        console.print(f"verdict: [bold]{escape(planned.decision.headline())}[/]", highlight=False, soft_wrap=True)
-        return operator if typer.confirm("send this move to the controller?", default=False) else None
+        out.print(f"verdict: [bold]{escape(planned.decision.headline())}[/]", highlight=False, soft_wrap=True)
+        return operator if typer.confirm("send this move to the controller?", default=False, err=to_stderr) else None
     return approve
 
 
@@ -189,33 +192,47 @@ def align_cmd(
     max_reject: int = _MAXREJ,
     k: float = _K,
     allow_missing: bool = _MISSING,
+    as_json: bool = JsonOpt,
 ):
     """Measure, fit, plan, check, execute and re-measure until the wing is in tolerance; every step on record.
 
     Exit 0 in tolerance; 1 not reached within --max-iterations, or stopped; 2 bad input; 3 link lost.
+    --json: the session as recorded ('sessions show' without the measurements) with the verdict.
     """
     from wingalign.session.records import open_records
 
+    json_mode(as_json)
     if db is None:
         db = (Path(cell).parent if cell is not None else Path.cwd()) / "wingalign.db"
     password = os.environ.get(password_env)
     if resume is not None:
         with open_records(db) as rec:
             code = _resume(rec, resume, approve=approve, operator=operator, sim_fault=sim_fault, user=user, password=password,
-                           tracker_timeout=tracker_timeout, security=security)
-        raise typer.Exit(code)
+                           tracker_timeout=tracker_timeout, security=security, as_json=as_json)
+            _end(rec, resume, code, as_json)
     if nominal is None:
         raise InputError("--nominal NOMINAL.csv is required (the wing's points in {M}), unless --resume")
     # everything is read and checked before the database is opened: bad input leaves nothing behind
     setup, sim = _new_setup(cell, nominal, target_posture, tolerance, confidence, max_iterations, duration, rate, path,
                             distribution, unit, lock, reject, max_reject, k, allow_missing, controller, sim_start_posture, sim_seed,
                             sim_errors, sim_noise, sim_fault, sim_speed, margin, max_rms)
-    link, vc = _connect(setup, controller, tracker, sim, user, password, security)
+    link, vc = _connect(setup, controller, tracker, sim, user, password, security, as_json=as_json, db=db)
     tracker = tracker if tracker == "sim" else str(Path(tracker).resolve())  # recorded so: --resume from anywhere
     source = _source(tracker, vc, unit, tracker_timeout)
     with open_records(db) as rec:
-        code = _new(rec, setup, sim, link, source, tracker, tracker_timeout, controller, user, approve, operator, unit)
-    raise typer.Exit(code)
+        code, sid = _new(rec, setup, sim, link, source, tracker, tracker_timeout, controller, user, approve, operator, unit, as_json)
+        _end(rec, sid, code, as_json)
+
+
+def _end(rec, sid, code: int, as_json: bool):
+    """Exit with ``code``; with --json, first the session as recorded, with its verdict."""
+    if not as_json:
+        raise typer.Exit(code)
+    from wingalign.check.verdict import combine, from_session
+    from wingalign.session.query import show_session
+
+    d = show_session(rec, sid, full=False)
+    finish(combine(from_session(d["outcome"], d["stop_reason"], code)), {**d, "records": str(rec.url)})
 
 
 def _new_setup(cell_arg, nominal, target_posture, tolerance, confidence, max_iterations, duration, rate, path, distribution, unit,
@@ -256,7 +273,7 @@ def _new_setup(cell_arg, nominal, target_posture, tolerance, confidence, max_ite
     return setup, sim
 
 
-def _connect(setup, controller, tracker, sim, user, password, security=None):
+def _connect(setup, controller, tracker, sim, user, password, security=None, *, as_json=False, db=None):
     from wingalign.execute.link import LinkLost
     from wingalign.session.connect import make_link
 
@@ -266,6 +283,10 @@ def _connect(setup, controller, tracker, sim, user, password, security=None):
         return make_link(controller, setup.cell, sim, user=user, password=password, security=security)
     except LinkLost as exc:
         err_console.print(f"[bold red]link lost:[/] {escape(str(exc))}", highlight=False, soft_wrap=True)
+        if as_json:  # no session was begun
+            from wingalign.check.verdict import combine, link_lost
+
+            finish(combine(link_lost(str(exc))), {"id": None, "outcome": None, "controller": controller, "records": str(db)})
         raise typer.Exit(3) from None
 
 
@@ -277,7 +298,7 @@ def _source(tracker, vc, unit, timeout):
     return make_source(tracker, vc, unit=unit, timeout=timeout)
 
 
-def _new(rec, setup, sim, link, source, tracker, tracker_timeout, controller, user, approve, operator, unit) -> int:
+def _new(rec, setup, sim, link, source, tracker, tracker_timeout, controller, user, approve, operator, unit, as_json=False) -> tuple:
     from wingalign.session.recorder import DatabaseRecorder
     from wingalign.session.resume import session_info
 
@@ -288,10 +309,10 @@ def _new(rec, setup, sim, link, source, tracker, tracker_timeout, controller, us
     sid = recorder.begin_session(session_info(setup, operator=who, tracker=tracker, controller=controller, settings=settings))
     console.print(f"session {sid} in {escape(str(rec.url))}", highlight=False)
     ask = (controller != "sim") if approve is None else approve
-    return _run(setup, source, link, recorder, ask, who, controller, {})
+    return _run(setup, source, link, recorder, ask, who, controller, {}, as_json), sid
 
 
-def _resume(rec, sid, *, approve, operator, sim_fault, user, password, tracker_timeout, security=None) -> int:
+def _resume(rec, sid, *, approve, operator, sim_fault, user, password, tracker_timeout, security=None, as_json=False) -> int:
     from wingalign.execute.link import LinkLost
     from wingalign.session.connect import SimSettings, make_link
     from wingalign.session.query import get_session
@@ -336,7 +357,7 @@ def _resume(rec, sid, *, approve, operator, sim_fault, user, password, tracker_t
     console.print(f"resuming session {sid} at iteration {point['first_number']} ({point['moves_done']} moves made); measuring first",
                   highlight=False)
     ask = (controller != "sim") if approve is None else approve
-    return _run(setup, source, link, recorder, ask, who, controller, point)
+    return _run(setup, source, link, recorder, ask, who, controller, point, as_json)
 
 
 class _Interrupt:
@@ -360,7 +381,7 @@ class _Interrupt:
             self.moving = False
 
 
-def _run(setup, source, link, recorder, ask, who, controller, point) -> int:
+def _run(setup, source, link, recorder, ask, who, controller, point, as_json=False) -> int:
     import signal
 
     from wingalign.session.loop import align
@@ -368,12 +389,12 @@ def _run(setup, source, link, recorder, ask, who, controller, point) -> int:
     intr = _Interrupt()
     old = signal.signal(signal.SIGINT, intr)
     try:
-        with _Display(console.is_terminal and not ask) as disp:
+        with _Display(console.is_terminal and not ask and not as_json) as disp:
             def on_event(kind, info):
                 intr.event(kind, info)
                 disp.event(kind, info)
 
-            out = align(setup, source, link, recorder, approve=_approver(ask, who), controller=controller,
+            out = align(setup, source, link, recorder, approve=_approver(ask, who, as_json), controller=controller,
                         first_number=point.get("first_number", 0), moves_done=point.get("moves_done", 0), on_event=on_event,
                         should_stop=lambda: intr.requested)
     except KeyboardInterrupt:

@@ -22,8 +22,8 @@ from rich.markup import escape
 from wingalign.model.errors import InputError
 
 __all__ = ["app", "console", "err_console", "fail", "handles_input_errors", "load_cell_arg", "CellArg",
-           "RateOpt", "DurationOpt", "PathOpt", "DistributionOpt", "MarginOpt", "AllowUncheckedOpt", "JsonOpt", "ForceOpt", "PATHS", "DISTRIBUTIONS", "PathChoice", "DistributionChoice", "choice", "check_distribution", "step_progress",
-           "finish", "print_verdict", "internal_error", "esc", "out_path"]
+           "RateOpt", "DurationOpt", "PathOpt", "DistributionOpt", "MarginOpt", "AllowUncheckedOpt", "JsonOpt", "JsonDataOpt", "ForceOpt", "PATHS", "DISTRIBUTIONS", "PathChoice", "DistributionChoice", "choice", "check_distribution", "step_progress",
+           "finish", "emit_json", "json_mode", "folder_files", "print_verdict", "internal_error", "esc", "out_path"]
 
 #: escape a user-supplied name (cell, positioner, point, file) for rich markup
 esc = escape
@@ -62,6 +62,8 @@ MarginOpt = typer.Option(None, "--margin", help="Margin every limit must keep, a
 AllowUncheckedOpt = typer.Option(False, "--allow-unchecked", help="Accept a run in which nothing could be checked (exit 0, not 1).")
 ForceOpt = typer.Option(False, "--force", help="Replace a results folder that holds another run's files (all of them go).")
 JsonOpt = typer.Option(False, "--json", help="Print one JSON object (SI units, with the verdict) on stdout instead of the tables.")
+#: the --json of a command that judges nothing (records, users, studies): no verdict key
+JsonDataOpt = typer.Option(False, "--json", help="Print one JSON object on stdout instead of the tables (SI units, ISO 8601 UTC times).")
 
 
 def fail(message: str, code: int = 2):
@@ -183,12 +185,39 @@ def _print_verdict(verdict, style, head, rest) -> None:
             console.print(f"  ... and {len(reasons) - 20} more (--json lists them all)", highlight=False)
 
 
+def emit_json(doc, *, line: bool = False) -> None:
+    """The one JSON emitter of every ``--json``: ``doc`` as one JSON document on stdout
+    (plain types, SI units, no NaN). line: on one line, flushed (the JSON Lines of the
+    long-running servers: one line when listening, one when stopped)."""
+    from wingalign.io.jsonplain import to_plain
+
+    typer.echo(json.dumps(to_plain(doc), indent=None if line else 1, allow_nan=False))
+    if line:
+        sys.stdout.flush()
+
+
+def folder_files(folder) -> list[str]:
+    """The files of a results folder, relative to it, as its manifest.json lists them (with
+    the manifest itself): what a --json document names as written."""
+    from wingalign.io.folder import MANIFEST, read_manifest
+
+    man = read_manifest(Path(folder)) or {}
+    return sorted([f["path"] for f in man.get("files", [])] + ([MANIFEST] if man else []))
+
+
+def json_mode(on: bool) -> bool:
+    """With --json (``on``), stdout holds the JSON document only: the tables and lines a
+    command prints on :data:`console` are silenced (stderr, errors and prompts remain).
+    Returns ``on``."""
+    if on:
+        console.quiet = True
+    return on
+
+
 def finish(verdict, json_doc: dict | None = None):
     """End a command: print the verdict (or ``json_doc`` with it, for --json) and exit with its code."""
     if json_doc is not None:
-        from wingalign.io.jsonplain import to_plain
-
-        typer.echo(json.dumps(to_plain({**json_doc, "verdict": verdict.to_dict()}), indent=1, allow_nan=False))
+        emit_json({**json_doc, "verdict": verdict.to_dict()})
     else:
         print_verdict(verdict)
     raise typer.Exit(int(verdict.exit_code))

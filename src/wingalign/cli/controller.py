@@ -1,4 +1,9 @@
-"""``wingalign controller``: the virtual positioners' controller, an OPC UA server."""
+"""``wingalign controller``: the virtual positioners' controller, an OPC UA server.
+
+``--json``: JSON Lines on stdout, one object a line: ``{"event": "listening", "endpoint",
+"port", ...}`` once it listens, ``{"event": "stopped", "steps", "overruns"}`` when it
+stops (SIGTERM or Ctrl-C); with ``--make-certificates``, one object naming the files.
+"""
 from __future__ import annotations
 
 import logging
@@ -8,7 +13,7 @@ from typing import List, Optional
 
 import typer
 
-from wingalign.cli.common import CellArg, app, console, err_console, fail, handles_input_errors, load_cell_arg
+from wingalign.cli.common import CellArg, app, console, emit_json, err_console, fail, handles_input_errors, json_mode, load_cell_arg
 from wingalign.cli.runs import parse_posture, read_password
 
 __all__ = ["controller_cmd"]
@@ -31,6 +36,7 @@ def controller_cmd(
     user: Optional[str] = typer.Option(None, help="With --make-certificates: add this user (password: WINGALIGN_PASSWORD or a prompt)."),
     allow_remote_insecure: bool = typer.Option(False, help="Allow an unsecured endpoint on a non-loopback address (never on a network you do not own)."),
     port_file: Optional[Path] = typer.Option(None, help="Write the bound port to this file once listening."),
+    as_json: bool = typer.Option(False, "--json", help="JSON Lines on stdout: one object when listening (endpoint, port), one when stopped."),
 ):
     """Serve a virtual cell as an OPC UA controller (OPC 40502 names where the spec has them)."""
     from wingalign.execute.opcua_server import ServerSecurity, make_certificates as make_certs
@@ -38,8 +44,12 @@ def controller_cmd(
     from wingalign.virtual.geometry import parse_calibration_errors
 
     logging.getLogger("asyncua").setLevel(logging.ERROR)
+    json_mode(as_json)
     if make_certificates is not None:
         files = make_certs(make_certificates, user=user, password=(read_password(user) if user else None))
+        if as_json:
+            emit_json({"certificates": {what: str(p) for what, p in files.items()}})
+            return
         for what, p in files.items():
             console.print(f"{what}: {p}", highlight=False)
         return
@@ -58,6 +68,11 @@ def controller_cmd(
         url = f"opc.tcp://{host}:{srv.port}"
         if port_file is not None:
             port_file.write_text(f"{srv.port}\n")
+        if as_json:
+            emit_json({"event": "listening", "endpoint": url, "host": host, "port": srv.port, "cell": c.name,
+                       "security": "Basic256Sha256 SignAndEncrypt" if security else None, "speed": speed, "watchdog_s": watchdog,
+                       "max_samples": max_samples}, line=True)
+            return
         console.print(f"listening on {url} ({'Basic256Sha256 Sign & Encrypt, user and password' if security else 'no security: the virtual cell on loopback only'}); "
                       f"speed x{speed:g}, watchdog {watchdog:g} s; Ctrl-C stops", highlight=False)
         sys.stdout.flush()
@@ -65,6 +80,9 @@ def controller_cmd(
     from wingalign.execute.serve import serve
 
     stats = serve(ctl, endpoint, security=security, on_ready=ready)
+    if as_json:
+        emit_json({"event": "stopped", "steps": stats["steps"], "busy_s": stats.get("busy_s"), "overruns": stats["overruns"]}, line=True)
+        return
     err_console.print(f"controller stopped after {stats['steps']} loop turns ({stats['overruns']} overran their {5:g} ms)", highlight=False)
 
 

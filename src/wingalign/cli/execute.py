@@ -1,8 +1,11 @@
 """``wingalign execute``: carry a planned, checked move out on a controller over OPC UA.
 
-Exit codes: 0 completed; 1 stopped (a limit refused it before anything was sent, a
-fault the controller reported, the station's own trip, or Ctrl-C); 2 bad input; 3 the
-link was lost (the controller unreachable, or no feedback for longer than the watchdog).
+Exit codes (the verdict's, :func:`wingalign.execute.runner.execution_verdict`): 0
+completed; 1 stopped (a limit refused it before anything was sent, a fault the controller
+reported, the station's own trip, or Ctrl-C) or executed with ``--force`` although it
+breaks a limit; 2 bad input; 3 the link was lost (the controller unreachable, or no
+feedback for longer than the watchdog). ``--json``: one JSON object on stdout (the
+execution record, the program sent, the check, the verdict).
 """
 from __future__ import annotations
 
@@ -15,7 +18,8 @@ import typer
 from rich.markup import escape
 from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
-from wingalign.cli.common import out_path, PathChoice, CellArg, DurationOpt, PathOpt, app, console, err_console, fail, handles_input_errors, load_cell_arg
+from wingalign.cli.common import (out_path, PathChoice, CellArg, DurationOpt, JsonOpt, PathOpt, app, console, err_console, fail, finish,
+                                  handles_input_errors, json_mode, load_cell_arg)
 
 __all__ = ["execute_cmd"]
 
@@ -35,14 +39,16 @@ def execute_cmd(
     max_start_offset: float = typer.Option(1.0, help="Largest shift (mm) of the program to the actual joint positions."),
     link_timeout: Optional[float] = typer.Option(None, help="Seconds without new feedback while moving that count as a lost link (default: the controller's watchdog time)."),
     progress: bool = typer.Option(True, help="Show a progress bar."),
+    as_json: bool = JsonOpt,
 ):
     """Check the move, load it, start it, heartbeat, record the feedback; stop on a trip."""
     from wingalign.cli.runs import apply_move_options, read_password
     from wingalign.execute.link import LinkLost
     from wingalign.execute.opcua_link import OpcUaLink
-    from wingalign.execute.runner import execute_to_folder, exit_code, prepare
+    from wingalign.execute.runner import execute_to_folder, execution_verdict, prepare
     from wingalign.execute.serve import check_endpoint
 
+    json_mode(as_json)
     logging.getLogger("asyncua").setLevel(logging.ERROR)  # its warnings are not the operator's business
     check_endpoint(endpoint)
     c = apply_move_options(load_cell_arg(cell), duration=duration, path=path)
@@ -50,12 +56,19 @@ def execute_cmd(
     if not prep.check.feasible:
         _print_violations(prep.check)
         if not force:
+            if as_json:
+                finish(execution_verdict(prep.check, None), _doc(prep, None, None))
             fail("the move breaks a limit (above): nothing was sent; --force executes it anyway", code=1)
         err_console.print("[bold yellow]--force[/]: executing a move that breaks a limit", highlight=False)
     password = read_password(user) if user else None
     try:
         link = OpcUaLink(endpoint, user=user, password=password, security=secure, cell=c)
     except LinkLost as exc:
+        if as_json:
+            from wingalign.check.verdict import combine, link_lost
+
+            err_console.print(f"[bold red]link lost:[/] {escape(str(exc))}", highlight=False, soft_wrap=True)
+            finish(combine(prep.check.verdict_findings(), link_lost(str(exc))), _doc(prep, None, None))
         fail(str(exc), code=3)
     stop_flag = {"asked": False}
 
@@ -72,14 +85,35 @@ def execute_cmd(
                                     max_start_offset=max_start_offset * 1e-3, link_timeout=link_timeout, on_link_lost=bar.link_lost)
     except KeyboardInterrupt:
         err_console.print(f"interrupted: the record is in {escape(str(out))}", highlight=False)
+        if as_json and (out / "execution.json").is_file():
+            import json
+
+            record = json.loads((out / "execution.json").read_text(encoding="utf-8"))
+            finish(execution_verdict(prep.check, record), _doc(prep, out, record))
         raise typer.Exit(1)
     finally:
         signal.signal(signal.SIGINT, old)
         link.close()
     if stop_flag["asked"] and not rec.stop_reason:
         rec.stop_reason = "operator"
+    record = rec.to_dict()
+    verdict = execution_verdict(prep.check, record)
+    if as_json:
+        if rec.link_lost_at is not None:
+            err_console.print(f"the last feedback before the link was lost: t = {rec.link_lost_at:.3f} s", highlight=False)
+        finish(verdict, _doc(prep, out, record))
     _report(rec, out)
-    raise typer.Exit(exit_code(rec))
+    finish(verdict)
+
+
+def _doc(prep, out, record) -> dict:
+    """The --json document: the results folder (None: nothing was sent, nothing written),
+    the program sent, the execution record (execution.json's content) and the check."""
+    prog = prep.program
+    return {"out": None if out is None else str(out), "record": None if out is None else str(out / "execution.json"),
+            "sent": record is not None, "program": {"samples": len(prog.t), "axes": list(prog.axes), "duration_s": prog.duration,
+                                                    "period_s": prog.period, "plan_hash": prog.plan_hash},
+            "execution": record, "check": prep.check.to_dict()}
 
 
 def _print_violations(res) -> None:

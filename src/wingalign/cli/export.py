@@ -7,7 +7,7 @@ from typing import Optional
 import typer
 from rich.markup import escape
 
-from wingalign.cli.common import out_path, JsonOpt, PathChoice, CellArg, DurationOpt, PathOpt, app, console, err_console, fail, handles_input_errors, load_cell_arg
+from wingalign.cli.common import out_path, JsonOpt, PathChoice, CellArg, DurationOpt, PathOpt, app, console, emit_json, err_console, fail, finish, handles_input_errors, json_mode, load_cell_arg
 from wingalign.cli.runs import apply_move_options
 
 __all__ = ["export_cmd"]
@@ -35,7 +35,13 @@ def export_cmd(
         fail(f"--format {fmt!r}: choose one of {', '.join(FORMATS)}")
     c = apply_move_options(load_cell_arg(cell), duration=duration, path=path)
     prep = prepare(c, plan)
+    json_mode(json_out)
     if not prep.check.feasible and not force:
+        if json_out:  # the refusal as a document: the check and its no-go verdict (exit 1)
+            from wingalign.check.verdict import combine
+
+            finish(combine(prep.check.verdict_findings()), {"out": None, "format": fmt, "files": [], "plan_hash": prep.program.plan_hash,
+                                                            "check": prep.check.to_dict()})
         worst = prep.check.violations[0]
         fail(f"the move breaks a limit ({worst['positioner']} {worst['axis']} {worst['quantity']}, margin {worst['margin_pct']:.3g} %; wingalign check lists all): "
              "nothing was exported; --force exports it anyway", code=1)
@@ -45,11 +51,7 @@ def export_cmd(
     if not prep.check.feasible:
         err_console.print("[bold yellow]--force[/]: the exported move breaks a limit", highlight=False)
     if json_out:
-        import json
-
-        from wingalign.io.jsonplain import to_plain
-
-        typer.echo(json.dumps(to_plain({"out": str(out), "format": fmt, "files": [str(Path(f).name) for f in files],
-                                        "plan_hash": prep.program.plan_hash, "check": prep.check.to_dict()}), indent=1, allow_nan=False))
+        emit_json({"out": str(out), "format": fmt, "files": [str(Path(f).name) for f in files], "plan_hash": prep.program.plan_hash,
+                   "check": prep.check.to_dict()})
         return
     console.print(f"{len(files)} {fmt} files in {escape(str(out))} (plan {prep.program.plan_hash[:16]})", highlight=False)

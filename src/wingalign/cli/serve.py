@@ -1,7 +1,10 @@
 """``wingalign serve --db FILE``: the operator station (a web page) over the records.
 
-Listens on 127.0.0.1:8000 unless told otherwise. TLS: pass uvicorn's certificate options
-(``--ssl-certfile``, ``--ssl-keyfile``); cookies are then marked Secure.
+Listens on 127.0.0.1:8000 unless told otherwise (``--port 0``: a free port, printed). TLS:
+pass uvicorn's certificate options (``--ssl-certfile``, ``--ssl-keyfile``); cookies are
+then marked Secure. ``--json``: JSON Lines on stdout, ``{"event": "listening", "url",
+"port", ...}`` once it listens and ``{"event": "stopped", ...}`` when it stops; uvicorn's
+log is on stderr.
 """
 from __future__ import annotations
 
@@ -10,7 +13,7 @@ from typing import List, Optional
 
 import typer
 
-from wingalign.cli.common import app, console, fail, handles_input_errors
+from wingalign.cli.common import app, console, emit_json, fail, handles_input_errors, json_mode
 
 __all__ = ["serve_cmd", "parse_cells"]
 
@@ -33,36 +36,48 @@ def parse_cells(items: list[str]) -> dict[str, Path]:
 @handles_input_errors
 def serve_cmd(db: Path = typer.Option(..., "--db", help="The records database (SQLite file; made if missing)."),
               host: str = typer.Option("127.0.0.1", help="Address to listen on (default loopback only)."),
-              port: int = typer.Option(8000, help="TCP port."),
+              port: int = typer.Option(8000, help="TCP port (0: a free port, printed once listening)."),
               cell: List[str] = typer.Option([], "--cell", help="A cell offered for new sessions: NAME=FILE or FILE (named by its [cell] name; repeat). "
                                                                 "Default: the built-in paper-2009 case."),
               controller: str = typer.Option("virtual", help="'virtual' (the virtual cell) or an OPC UA endpoint opc.tcp://..."),
               seed: int = typer.Option(0, help="Seed of the virtual cell (its calibration errors and tracker noise)."),
               ssl_certfile: Optional[Path] = typer.Option(None, "--ssl-certfile", help="TLS certificate (PEM), passed to uvicorn."),
-              ssl_keyfile: Optional[Path] = typer.Option(None, "--ssl-keyfile", help="TLS private key (PEM), passed to uvicorn.")):
+              ssl_keyfile: Optional[Path] = typer.Option(None, "--ssl-keyfile", help="TLS private key (PEM), passed to uvicorn."),
+              as_json: bool = typer.Option(False, "--json", help="JSON Lines on stdout: one object when listening (url, port), one when stopped.")):
     """Serve the operator station: log-ins, sessions, approvals, moves with a live view."""
-    import uvicorn
-
     from wingalign.session.records import open_records
     from wingalign.station.app import create_app
+    from wingalign.station.server import run_server
     from wingalign.station.settings import StationSettings
 
+    json_mode(as_json)
     if (ssl_certfile is None) != (ssl_keyfile is None):
         fail("--ssl-certfile and --ssl-keyfile go together")
     for opt, p in (("--ssl-certfile", ssl_certfile), ("--ssl-keyfile", ssl_keyfile)):
         if p is not None and not p.is_file():
             fail(f"{opt} {p}: no such file")
-    if not (0 < port < 65536):
-        fail(f"--port {port}: must be 1 to 65535")
+    if not (0 <= port < 65536):
+        fail(f"--port {port}: must be 0 (a free port) to 65535")
     settings = StationSettings(cells=parse_cells(cell), controller=controller, virtual_seed=seed,
                                secure_cookies=ssl_certfile is not None)
     records = open_records(db)
     scheme = "https" if ssl_certfile else "http"
-    console.print(f"wingalign station on {scheme}://{host}:{port}/ (records {db})", highlight=False)
-    if host not in ("127.0.0.1", "localhost", "::1"):
-        console.print(f"[yellow]note:[/] listening on {host}: reachable from other machines", highlight=False)
+    remote = host not in ("127.0.0.1", "localhost", "::1")
+
+    def ready(bound: int) -> None:
+        url = f"{scheme}://{host}:{bound}/"
+        if as_json:
+            emit_json({"event": "listening", "url": url, "host": host, "port": bound, "db": str(db), "tls": ssl_certfile is not None,
+                       "cells": sorted(settings.cells), "controller": controller}, line=True)
+            return
+        console.print(f"wingalign station on {url} (records {db})", highlight=False)
+        if remote:
+            console.print(f"[yellow]note:[/] listening on {host}: reachable from other machines", highlight=False)
+
     try:
-        uvicorn.run(create_app(records, settings), host=host, port=port, ssl_certfile=ssl_certfile and str(ssl_certfile),
-                    ssl_keyfile=ssl_keyfile and str(ssl_keyfile), log_level="info", timeout_graceful_shutdown=5)
+        res = run_server(create_app(records, settings), host=host, port=port, ssl_certfile=ssl_certfile, ssl_keyfile=ssl_keyfile,
+                         on_ready=ready)
     finally:
         records.close()
+    if as_json:
+        emit_json({"event": "stopped", "port": res["port"]}, line=True)

@@ -1,7 +1,6 @@
 """``wingalign sessions list|show|export|verify``: the records of alignment sessions."""
 from __future__ import annotations
 
-import json
 from pathlib import Path
 from typing import Optional
 
@@ -9,7 +8,7 @@ import typer
 from rich.markup import escape
 from rich.table import Table
 
-from wingalign.cli.common import out_path, app, console, err_console, handles_input_errors
+from wingalign.cli.common import JsonDataOpt, JsonOpt, out_path, app, console, emit_json, err_console, folder_files, finish, handles_input_errors, json_mode
 
 __all__ = ["sessions_app"]
 
@@ -17,7 +16,6 @@ sessions_app = typer.Typer(help="The records of alignment sessions (list, show, 
 app.add_typer(sessions_app, name="sessions")
 
 _DB = typer.Option(Path("wingalign.db"), "--db", help="Records database (SQLite file or SQLAlchemy URL).")
-_JSON = typer.Option(False, "--json", help="Print one JSON object on stdout (SI units, ISO times).")
 
 
 def _open(db):
@@ -29,22 +27,16 @@ def _open(db):
     return open_records(db)
 
 
-def _echo_json(obj) -> None:
-    from wingalign.io.jsonplain import to_plain
-
-    typer.echo(json.dumps(to_plain(obj), indent=1, allow_nan=False))
-
-
 @sessions_app.command("list")
 @handles_input_errors
-def list_cmd(db: Path = _DB, as_json: bool = _JSON):
+def list_cmd(db: Path = _DB, as_json: bool = JsonDataOpt):
     """Every session: id, cell, operator, started, outcome (in_tolerance, not_reached, stopped, interrupted, running)."""
     from wingalign.session.query import list_sessions
 
     with _open(db) as rec:
         rows = list_sessions(rec)
-    if as_json:
-        _echo_json({"sessions": rows})
+    if json_mode(as_json):
+        emit_json({"sessions": rows, "db": str(db)})
         return
     t = Table(title=f"sessions in {escape(str(db))}")
     for c in ("id", "cell", "operator", "started", "outcome", "iterations", "last step"):
@@ -56,14 +48,14 @@ def list_cmd(db: Path = _DB, as_json: bool = _JSON):
 
 @sessions_app.command("show")
 @handles_input_errors
-def show_cmd(session: int = typer.Argument(..., help="Session id."), db: Path = _DB, as_json: bool = _JSON):
+def show_cmd(session: int = typer.Argument(..., help="Session id."), db: Path = _DB, as_json: bool = JsonDataOpt):
     """One session: its iterations (deviation before the move, plan verdict, execution), problems, events, files."""
     from wingalign.session.query import show_session
 
     with _open(db) as rec:
         d = show_session(rec, session, full=as_json)
-    if as_json:
-        _echo_json(d)
+    if json_mode(as_json):
+        emit_json(d)
         return
     console.print(f"session {d['id']}: cell {escape(d['cell'])}, operator {escape(d['operator'])}, {d['started']} - "
                   f"{d['ended'] or '...'}: [bold]{escape(d['outcome'])}[/]" + (f" ({escape(d['stop_reason'])})" if d["stop_reason"] else ""),
@@ -85,29 +77,34 @@ def show_cmd(session: int = typer.Argument(..., help="Session id."), db: Path = 
 @sessions_app.command("export")
 @handles_input_errors
 def export_cmd(session: int = typer.Argument(..., help="Session id."), out: Path = typer.Option(..., "--out", "-o", parser=out_path, help="Folder to write (atomically)."),
-               db: Path = _DB):
+               db: Path = _DB, as_json: bool = JsonDataOpt):
     """session.json, the referenced files (checked against their SHA-256) and report.html."""
     from wingalign.session.query import export_session
 
     with _open(db) as rec:
         folder = export_session(rec, session, out)
+    if json_mode(as_json):
+        emit_json({"session": session, "out": str(folder), "files": folder_files(folder),
+                   "db": str(db)})
+        return
     console.print(f"wrote {escape(str(folder))}: session.json, files/, report.html", highlight=False)
 
 
 @sessions_app.command("verify")
 @handles_input_errors
 def verify_cmd(db: Path = _DB, session: Optional[int] = typer.Option(None, "--session", help="Only this session's files."),
-               as_json: bool = _JSON):
+               as_json: bool = JsonOpt):
     """Every referenced file exists and matches its SHA-256 (exit 1 if not)."""
+    from wingalign.session.records import verify_verdict
+
     with _open(db) as rec:
         rows = rec.verify(session)
     bad = [r for r in rows if not r["ok"]]
-    if as_json:
-        _echo_json({"ok": not bad, "files": len(rows), "problems": bad})
-    else:
-        for r in bad:
-            err_console.print(f"[bold red]{escape(r['problem'])}:[/] {escape(r['path'])} (session {r['session_id']}, {escape(r['kind'])})",
-                              highlight=False, soft_wrap=True)
-        console.print(f"{len(rows) - len(bad)} of {len(rows)} referenced files present and matching their SHA-256", highlight=False)
-    if bad:
-        raise typer.Exit(1)
+    verdict = verify_verdict(rows)
+    if json_mode(as_json):
+        finish(verdict, {"ok": not bad, "files": len(rows), "problems": bad, "checked": rows, "session": session, "db": str(db)})
+    for r in bad:
+        err_console.print(f"[bold red]{escape(r['problem'])}:[/] {escape(r['path'])} (session {r['session_id']}, {escape(r['kind'])})",
+                          highlight=False, soft_wrap=True)
+    console.print(f"{len(rows) - len(bad)} of {len(rows)} referenced files present and matching their SHA-256", highlight=False)
+    raise typer.Exit(int(verdict.exit_code))

@@ -2,7 +2,6 @@
 Dask (:mod:`wingalign.study`)."""
 from __future__ import annotations
 
-import json
 import time
 from pathlib import Path
 from typing import List, Optional
@@ -11,15 +10,16 @@ import typer
 from rich.markup import escape
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
-from wingalign.cli.common import out_path, CellArg, app, console, handles_input_errors, load_cell_arg
+from wingalign.cli.common import out_path, CellArg, JsonDataOpt, app, console, emit_json, folder_files, err_console, handles_input_errors, json_mode, load_cell_arg
 from wingalign.model.errors import InputError
 
 __all__ = ["study_cmd"]
 
 
 def _progress_bar():
+    """The runs' progress, on stderr (stdout keeps the results, or the --json document)."""
     return Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(), TimeRemainingColumn(),
-                    console=console, transient=False, disable=not console.is_terminal)
+                    console=err_console, transient=False, disable=not err_console.is_terminal)
 
 
 def _scheduler(text: str) -> str:
@@ -42,12 +42,14 @@ def study_cmd(
     sweep: Optional[List[str]] = typer.Option(None, "--sweep", help="KEY=V1,V2,...: a cell or study parameter over a grid (at most two --sweep)."),
     only: Optional[int] = typer.Option(None, "--only", help="Redo run INDEX alone (prints its row as JSON, writes nothing)."),
     figures: bool = typer.Option(True, help="Write the figures."),
+    as_json: bool = JsonDataOpt,
 ):
     """Monte Carlo of the whole alignment session: how often tolerance is reached in 1, 2, 3 moves, how close the cups come to slipping."""
     from wingalign.study import runner
     from wingalign.study.output import grid, write_study, write_sweep
     from wingalign.study.spec import load_spec, parse_sweep, with_value
 
+    json_mode(as_json)
     c = load_cell_arg(cell)
     spec = load_spec(study)
     sched = _scheduler(scheduler)
@@ -61,9 +63,7 @@ def study_cmd(
         if only < 0:
             raise InputError(f"--only {only}: a run index is >= 0")
         t = runner.run_study(c, spec, seed, [only], scheduler="serial")
-        from wingalign.io.jsonplain import to_plain
-
-        typer.echo(json.dumps(to_plain({k: v[0] for k, v in t.items()}), indent=1, allow_nan=False))
+        emit_json({k: v[0] for k, v in t.items()})
         return
     sweeps = [parse_sweep(s) for s in (sweep or [])]
     if len(sweeps) > 2:
@@ -91,11 +91,17 @@ def study_cmd(
     meta.update(wall_s=wall, seconds_per_run=wall / (runs * len(points)))
     if sweeps:
         d = write_sweep(out, results, meta, figures=figures)
+        if as_json:
+            emit_json({"out": str(out), "files": folder_files(out), **d})
+            return
         for pt in d["points"]:
             p1 = pt["summary"]["tolerance_probability"][0]["probability"]
             console.print(f"{escape(str(pt['values']))}: P(in tolerance after 1 move) = {p1:.3f}", highlight=False)
     else:
         s = write_study(out, results[0][1], results[0][2], meta, figures=figures)
+        if as_json:
+            emit_json({"out": str(out), "files": folder_files(out), **s})
+            return
         for p in s["tolerance_probability"]:
             console.print(f"P(in tolerance after {p['iterations']} move(s)) = {p['probability']:.3f} "
                           f"[{p['ci_low']:.3f}, {p['ci_high']:.3f}]", highlight=False)

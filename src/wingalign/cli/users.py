@@ -14,7 +14,7 @@ import typer
 from rich.markup import escape
 from rich.table import Table
 
-from wingalign.cli.common import app, console, fail, handles_input_errors
+from wingalign.cli.common import JsonDataOpt, app, console, emit_json, fail, handles_input_errors, json_mode
 
 __all__ = ["users_app"]
 
@@ -54,7 +54,8 @@ def _password(from_stdin: bool) -> str:
 def add_cmd(name: str = typer.Argument(..., help="The log-in name (letters, digits, . _ - @)."),
             role: str = typer.Option(..., "--role", help="viewer, operator, engineer or admin."),
             db: Path = DbOpt,
-            password_stdin: bool = typer.Option(False, "--password-stdin", help="Read the password from standard input.")):
+            password_stdin: bool = typer.Option(False, "--password-stdin", help="Read the password from standard input."),
+            as_json: bool = JsonDataOpt):
     """Add a user (the password is stored as an argon2 hash)."""
     from wingalign.station import users as us
 
@@ -62,17 +63,23 @@ def add_cmd(name: str = typer.Argument(..., help="The log-in name (letters, digi
     password = _password(password_stdin)
     with _open(db) as records:
         info = us.add_user(records, name, role, password, actor=_actor())
+    if json_mode(as_json):
+        emit_json({"action": "added", "user": info.to_dict(), "db": str(db)})
+        return
     console.print(f"added {escape(info.name)} ({info.role})", highlight=False)
 
 
 @users_app.command("list")
 @handles_input_errors
-def list_cmd(db: Path = DbOpt):
+def list_cmd(db: Path = DbOpt, as_json: bool = JsonDataOpt):
     """List the users (name, role, since when)."""
     from wingalign.station import users as us
 
     with _open(db) as records:
         rows = us.list_users(records)
+    if json_mode(as_json):
+        emit_json({"users": [u.to_dict() for u in rows], "db": str(db)})
+        return
     t = Table("name", "role", "created (UTC)")
     for u in rows:
         t.add_row(escape(u.name), u.role, u.created_at.strftime("%Y-%m-%d %H:%M:%S"))
@@ -81,10 +88,13 @@ def list_cmd(db: Path = DbOpt):
 
 @users_app.command("remove")
 @handles_input_errors
-def remove_cmd(name: str = typer.Argument(..., help="The log-in name."), db: Path = DbOpt):
+def remove_cmd(name: str = typer.Argument(..., help="The log-in name."), db: Path = DbOpt, as_json: bool = JsonDataOpt):
     """Remove a user."""
     from wingalign.station import users as us
 
     with _open(db) as records:
         info = us.remove_user(records, name, actor=_actor())
+    if json_mode(as_json):
+        emit_json({"action": "removed", "user": info.to_dict(), "db": str(db)})
+        return
     console.print(f"removed {escape(info.name)} ({info.role})", highlight=False)

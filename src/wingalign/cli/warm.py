@@ -7,18 +7,14 @@ from __future__ import annotations
 
 import time
 
-import json
-
-import typer
-
-from wingalign.cli.common import JsonOpt, app, console, handles_input_errors
+from wingalign.cli.common import JsonDataOpt, app, console, emit_json, handles_input_errors
 
 __all__ = ["warm_cmd"]
 
 
 @app.command("warm")
 @handles_input_errors
-def warm_cmd(json_out: bool = JsonOpt):
+def warm_cmd(json_out: bool = JsonDataOpt):
     """Compile the simulation and servo kernels into numba's cache (a one-time cost after installing)."""
     import wingalign
     from wingalign.servo import api as S
@@ -30,6 +26,6 @@ def warm_cmd(json_out: bool = JsonOpt):
     S.run_inputs(S.build_inputs(cell.with_move(duration=0.2), []))
     t2 = time.perf_counter()
     if json_out:
-        typer.echo(json.dumps({"inverse_pipeline_s": t1 - t0, "servo_kernel_s": t2 - t1}))
+        emit_json({"inverse_pipeline_s": t1 - t0, "servo_kernel_s": t2 - t1})
         return
     console.print(f"compiled: inverse pipeline {t1 - t0:.1f} s, servo kernel {t2 - t1:.1f} s", highlight=False)

@@ -4,8 +4,10 @@
 executes a program through a link with a journal beside the output folder (it survives
 ``kill -9``) and writes the results folder atomically when the move has ended, whatever
 the ending (completed, stopped, link lost, interrupted): ``execution.csv``,
-``execution.json``, ``check.json`` and ``journal.jsonl``. :func:`exit_code` maps a record
-to the command's exit code: 0 completed, 1 stopped, 3 link lost.
+``execution.json``, ``check.json`` and ``journal.jsonl``. :func:`execution_verdict` is the
+command's one verdict (:mod:`wingalign.check.verdict`) of the check and the record: 0
+completed (and every checked limit held), 1 stopped, or a move executed with ``--force``
+although it breaks a limit, 3 link lost.
 """
 from __future__ import annotations
 
@@ -16,7 +18,7 @@ from pathlib import Path
 from wingalign.execute.program import ProgramError, SetpointProgram
 from wingalign.execute.record import ExecutionRecord
 
-__all__ = ["Prepared", "prepare", "execute_to_folder", "exit_code", "journal_path"]
+__all__ = ["Prepared", "prepare", "execute_to_folder", "execution_verdict", "journal_path"]
 
 
 @dataclass
@@ -95,8 +97,10 @@ def execute_to_folder(link, prepared: Prepared, out, *, endpoint: str, on_feedba
     return rec
 
 
-def exit_code(rec: ExecutionRecord) -> int:
-    """0 completed, 3 the link was lost, 1 otherwise (stopped)."""
-    if rec.link_lost_at is not None:
-        return 3
-    return 0 if rec.completed else 1
+def execution_verdict(check, record: dict | None):
+    """The verdict of ``wingalign execute``: the check's findings (``check`` a CheckResult)
+    and, when the move was sent, the execution's (``record``: execution.json's content;
+    None: nothing was sent). A lost link outranks the rest (exit 3)."""
+    from wingalign.check.verdict import combine, from_execution
+
+    return combine(check.verdict_findings(), [] if record is None else from_execution(record))

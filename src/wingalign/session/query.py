@@ -95,11 +95,14 @@ def _iteration(it: m.Iteration) -> dict:
 
 def show_session(rec, session_id: int, *, full: bool = True) -> dict:
     """One session: its row, iterations (each with deviation_max before the move,
-    plan_verdict, execution_completed, and with ``full`` the measurements, fits, plans
+    deviation_after it (the next iteration's measurement; None without a move or a next
+    measurement), plan_verdict, execution_completed, and with ``full`` the measurements, fits, plans
     and executions), problems, events and files."""
     with rec.session() as s:
         r = get_session(s, session_id)
         its = [_iteration(it) for it in r.iterations]
+        for it, nxt in zip(its, its[1:] + [None]):  # the deviation the move left: the next iteration measured it
+            it["deviation_after"] = None if nxt is None or it["execution_completed"] is None else nxt["deviation_max"]
         if not full:
             for it in its:
                 for k in ("measurements", "fits", "plans", "executions"):

@@ -36,7 +36,7 @@ from wingalign.session.models import *  # noqa: F401,F403 - the models are part 
 from wingalign.session.models import Base, File, Session, utcnow
 
 __all__ = ["Records", "RecordsError", "open_records", "sha256_file", "is_alive", "MIGRATIONS", "head_revision",
-           "upgrade", "effective_outcome"]
+           "upgrade", "effective_outcome", "verify_verdict"]
 
 #: the packaged Alembic script location
 MIGRATIONS = "wingalign.session:migrations"
@@ -248,6 +248,19 @@ class Records:
                 out.append({"id": f.id, "path": str(p), "kind": f.kind, "session_id": f.session_id, "ok": problem is None,
                             "problem": problem})
         return out
+
+
+def verify_verdict(rows: list[dict]):
+    """The verdict (:mod:`wingalign.check.verdict`) of :meth:`Records.verify`'s rows: a
+    no-go when any referenced file is missing or changed; no file to check passes."""
+    from wingalign.check.verdict import Finding, combine
+
+    bad = [r for r in rows if not r["ok"]]
+    findings = [Finding("records", False, f"{r['path']}: {r['problem']} (session {r['session_id']}, {r['kind']})",
+                        {"id": r["id"], "session_id": r["session_id"]}) for r in bad]
+    if not bad:
+        findings.append(Finding("records", True, f"{len(rows)} referenced file(s) present and matching their SHA-256"))
+    return combine(findings)
 
 
 _UNSAFE = re.compile(r"[^A-Za-z0-9._-]+")

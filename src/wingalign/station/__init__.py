@@ -9,6 +9,7 @@
 - :mod:`~wingalign.station.moves`: moves in a background thread, the live feed, the
   dead-man (no live view watching: the move stops);
 - :mod:`~wingalign.station.api` (JSON) and :mod:`~wingalign.station.pages` (HTML).
+- :mod:`~wingalign.station.server`: uvicorn serving the app, with a hook once it listens.
 
 May import :mod:`wingalign.session`, :mod:`wingalign.virtual`, :mod:`wingalign.execute`,
 :mod:`wingalign.report`, :mod:`wingalign.metrology`, :mod:`wingalign.model`; never the

@@ -36,6 +36,11 @@ class UserInfo:
     role: str
     created_at: object
 
+    def to_dict(self) -> dict:
+        """{"id", "name", "role", "created_at" (ISO 8601 UTC)}: what ``wingalign users --json`` prints (never the hash)."""
+        return {"id": self.id, "name": self.name, "role": self.role,
+                "created_at": None if self.created_at is None else self.created_at.isoformat()}
+
 
 def _info(u: User) -> UserInfo:
     return UserInfo(u.id, u.name, u.role, u.created_at)
