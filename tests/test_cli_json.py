@@ -201,6 +201,13 @@ def test_align_json_not_reached_and_link_lost_and_refusals(tmp_path):
     assert r.returncode == 1 and d["outcome"] == "not_reached" == rows(db, "SELECT outcome FROM sessions")[0][0]
     assert d["verdict"]["label"] == "NO-GO" and d["iterations"][0]["execution_completed"] is None
     assert rows(db, "SELECT exit_code FROM sessions") == [(1,)]
+    # --resume --json: the same session, one more measurement, still not reached (no move allowed)
+    r = run([*WINGALIGN, "align", "--resume", str(d["id"]), "--db", str(db), "--json"], timeout=300)
+    d2 = doc_of(r)
+    assert r.returncode == 1 and d2["id"] == d["id"] and d2["outcome"] == "not_reached"
+    assert d2["resumed"] == rows(db, "SELECT resumed_count FROM sessions")[0][0] == 1
+    assert [i["number"] for i in d2["iterations"]] == [n for (n,) in rows(db, "SELECT number FROM iterations ORDER BY number")]
+    assert len(d2["iterations"]) == len(d["iterations"]) + 1
     # a controller nobody serves: the link is lost before a session begins
     tracker = tmp_path / "tracker"
     tracker.mkdir()
@@ -256,6 +263,11 @@ def test_execute_json_stopped_refused_and_link_lost(controller, tmp_path):
     assert r.returncode == 3 and d["verdict"]["label"] == "LINK LOST" and not d["sent"] and not (tmp_path / "none").exists()
     refused(run([*execute_cmd("http://example.org", tmp_path / "none"), "--json"]))
     refused(run([*execute_cmd(ctl2.endpoint, tmp_path / "none", "--duration", "2 kg"), "--json"]))
+
+
+def test_a_nul_in_out_is_a_refusal(tmp_path):
+    refused(invoke("simulate", CELL, "--out", f"{tmp_path}/x\x00", "--no-figures", "--json"))  # found by test_fuzz_cli (was exit 70)
+    refused(invoke("check", CELL, "--out", "\x00", "--json"))
 
 
 def test_export_json_files_and_refusal(tmp_path):

@@ -81,6 +81,8 @@ def out_path(value) -> Path:
         return value
     if str(value).strip() == "":
         fail(f"--out = {value!r}: give a folder (or file) name")
+    if "\x00" in str(value):  # the OS refuses it deep inside path resolution (ValueError): name it here
+        fail(f"--out = {value!r}: a file name cannot hold a NUL character")
     return Path(value)
 
 
