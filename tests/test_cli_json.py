@@ -16,6 +16,7 @@ import sqlite3
 import subprocess
 import threading
 import urllib.request
+from pathlib import Path
 
 import pytest
 import typer
@@ -369,6 +370,11 @@ def test_controller_json_lines(tmp_path):
             p.kill()
             p.wait(timeout=10)
     refused(run([*WINGALIGN, "controller", "--speed", "0", "--json"]))
+    certs = tmp_path / "certs"
+    d = doc_of(invoke("controller", "--make-certificates", certs, "--json"))
+    written = [Path(p) for p in d["certificates"].values()]
+    assert set(d) == {"certificates"} and written and all(p.parent == certs and p.is_file() for p in written)
+    assert {"server-cert.der", "client-cert.der", "users.json"} <= {p.name for p in written}
 
 
 def test_serve_json_lines(tmp_path):
