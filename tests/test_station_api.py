@@ -110,6 +110,7 @@ TABLE = [
     row("POST", "/sessions/{s}/measure", "form-measure", 401, 403, 409, 409, 403),
     row("POST", "/users/add", "form-user", 401, 403, 403, 403, 303),
     row("POST", "/users/remove", "form-user", 401, 403, 403, 403, 303),
+    row("POST", "/logout", "form-logout", 401, 303, 303, 303, 303),  # each role logs in again after it
     row("POST", "/api/logout", "api", 401, 204, 204, 204, 204),
 ]
 
@@ -150,11 +151,20 @@ def test_route_role_table_in_full(station):
             r = _request(c, csrf, method, p, kind, who)
             got[(method, path, who)] = r.status_code
             want[(method, path, who)] = expected[who]
+            if kind == "form-logout" and who != ANON:
+                assert c.get("/sessions", follow_redirects=False).status_code == 303  # logged out
+                c = client(station)
+                clients[who] = (c, log_in(c, who))
     wrong = {k: (got[k], want[k]) for k in want if got[k] != want[k]}
     assert wrong == {}, "\n".join(f"{m} {p} as {w}: got {g}, want {e}" for (m, p, w), (g, e) in wrong.items())
     # every route of the app is in the table (nothing unlisted slips through)
     listed = {(m, re.sub(r"\{[sawn]\}", "{session_id}", p.split("?")[0])) for m, p, _, _ in TABLE}
-    routes = {(m, r.path) for r in station.routes for m in getattr(r, "methods", ()) if m in ("GET", "POST")}
+    # the included routers' own routes: FastAPI 0.110 lists them in app.routes, newer releases
+    # keep them inside an included-router object there
+    from wingalign.station import api, pages
+
+    every = [*station.routes, *api.router.routes, *pages.router.routes]
+    routes = {(m, r.path) for r in every for m in getattr(r, "methods", ()) if m in ("GET", "POST")}
     routes.discard(("GET", "/login"))
     assert routes - listed - {("POST", "/login"), ("POST", "/api/login")} == set()
     _wait_idle(station)
