@@ -92,14 +92,18 @@ def test_controller_killed_mid_move(controller, tmp_path):
                 if not line:
                     break
         rc = proc.wait(timeout=60)
-        exited = time.monotonic() - t_kill
         err += proc.stderr.read()
     finally:
         if proc.poll() is None:
             proc.kill()
     assert rc == 3, err
+    # the one wall-clock bound, a documented promise (README, `wingalign execute`: "said within
+    # 2 s"): the operator learns at once that the axes are out of the station's supervision.
+    # asyncua >= 2.0 fails the pending request when the socket closes (said ~0 s); 1.x only at
+    # the request's own timeout (REQUEST_TIMEOUT + 0.5 s = 1.5 s). The process's exit after it is
+    # no safety matter (the record is written first, checked below): the bounded wait above keeps
+    # the test from hanging (interpreter shut-down alone took 0.4 s to 2.5 s on a loaded machine).
     assert said is not None and said < 2.0, err
-    assert exited < 10.0
     d = _record(out)
     assert d["link_lost_at"] is not None and not d["completed"] and d["samples"] > 0
     assert 0.5 < d["link_lost_at"] < 10.0
