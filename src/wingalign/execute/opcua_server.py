@@ -118,8 +118,10 @@ class _Users:
     def get_user(self, iserver, username=None, password=None, certificate=None):
         from argon2.exceptions import VerificationError, InvalidHashError
 
-        # asyncua's home of User and UserRole (asyncua 1.1.6's permission_rules does not re-export User)
-        from asyncua.server.users import User, UserRole
+        try:  # asyncua 1.1.8 and 2.x hold them here, 1.1.6 (the floor) in asyncua.server.users only
+            from asyncua.crypto.permission_rules import User, UserRole
+        except ImportError:
+            from asyncua.server.users import User, UserRole
 
         h = self._hashes.get((username or "").lower())
         if h is None or password is None:
