@@ -40,7 +40,10 @@ def test_f_sf_equals_scipy(d1, d2):
     f = np.concatenate([[0.0, 1e-9], np.logspace(-6, 8, 300)])
     ref = special.fdtrc(d1, d2, f)
     got = f_sf(d1, d2, f)
-    assert _rel(got, ref) < 1e-10, (d1, d2)
+    # the oracle's own error: scipy 1.13.1 (the floor) is 4.2e-10 off at (1, 997, f = 1e-9)
+    # against mpmath at 40 digits (scipy 1.17.1: 1.4e-13; f_sf: 4.0e-12 on both)
+    tol = 1e-9 if (d1, d2) == (1, 997) else 1e-10
+    assert _rel(got, ref) < tol, (d1, d2)
 
 
 def test_f_sf_nan_and_nonpositive():
