@@ -149,23 +149,27 @@ def test_no_drawing_process_outlives_the_command(tmp_path, how):
 
 
 def test_cli_figures_equal_with_and_without_the_drawing_process(tmp_path):
-    """The real command: -v says the drawing process drew; its files equal those drawn in one process."""
+    """The real command (servo starts the process): -v says the drawing process drew; its
+    files equal those drawn in one process; simulate draws in its own process."""
     exe = Path(sys.executable).with_name("wingalign")
     outs = {}
     for mode in ("1", "0"):
         env = dict(os.environ, **{worker.ENV: mode})
-        p = subprocess.run([str(exe), "-v", "simulate", "--out", str(tmp_path / mode)], env=env, capture_output=True, text=True, cwd=ROOT)
+        p = subprocess.run([str(exe), "-v", "servo", "--duration", "2", "--out", str(tmp_path / mode)], env=env, capture_output=True, text=True, cwd=ROOT)
         assert p.returncode in (0, 1), p.stderr
         assert ("drawn by process" in p.stderr) == (mode == "1"), p.stderr
         outs[mode] = _pngs(tmp_path / mode)
-    assert sorted(outs["1"]) == ["displacement.png", "torque.png"]
+    assert sorted(outs["1"]) == ["servo.png", "servo_errors.png", "servo_torque.png"]
     assert outs["1"] == outs["0"]
+    env = dict(os.environ, **{worker.ENV: "1"})
+    p = subprocess.run([str(exe), "-v", "simulate", "--out", str(tmp_path / "sim")], env=env, capture_output=True, text=True, cwd=ROOT)
+    assert p.returncode in (0, 1) and "drawn by process" not in p.stderr, p.stderr
 
 
 def test_auto_starts_only_when_a_core_is_free(monkeypatch):
     monkeypatch.delenv(worker.ENV, raising=False)
     monkeypatch.delitem(sys.modules, "matplotlib.pyplot", raising=False)
-    for cores, load, expected in ((2, 0.3, True), (2, 1.0, True), (2, 1.6, False), (1, 0.0, False), (8, 6.5, True), (8, 7.5, False)):
+    for cores, load, expected in ((2, 0.3, True), (2, 1.5, True), (2, 1.6, False), (1, 0.0, False), (8, 7.5, True), (8, 7.6, False)):
         monkeypatch.setattr(worker.os, "cpu_count", lambda c=cores: c)
         monkeypatch.setattr(worker.os, "getloadavg", lambda x=load: (x, x, x))
         assert worker.enabled() is expected, (cores, load)
@@ -177,7 +181,7 @@ def test_a_prepared_grid_gives_the_same_figures_and_no_reply(forced, run, tmp_pa
     """prepare() makes the grid ahead in the process; it answers nothing (the next draw's reply is its own)."""
     (tmp_path / "a").mkdir()
     worker.run_calls(plots.run_figure_calls(run, tmp_path / "a"))
-    worker.prepare(plots.run_figure_prepare(run.cell.names))
+    worker.prepare([("prepare_grid", (list(run.cell.names), plots.RUN_DPI), {})])
     worker.prepare([("prepare_grid", ("not a list of names", "bad dpi"), {})])  # an error in a hint is ignored
     worker.draw(plots.run_figure_calls(run, tmp_path)).wait()
     assert _pngs(tmp_path) == _pngs(tmp_path / "a")

@@ -15,7 +15,7 @@ from typing import Optional
 import typer
 from rich.table import Table
 
-from wingalign.cli.common import (figures_beside, out_path, DistributionChoice, PathChoice, AllowUncheckedOpt, ForceOpt, CellArg, DistributionOpt, DurationOpt, JsonOpt, MarginOpt, PathOpt, RateOpt, app,
+from wingalign.cli.common import (out_path, DistributionChoice, PathChoice, AllowUncheckedOpt, ForceOpt, CellArg, DistributionOpt, DurationOpt, JsonOpt, MarginOpt, PathOpt, RateOpt, app,
                                   check_distribution, console, esc, finish, handles_input_errors, load_cell_arg, parse_margin_opt,
                                   step_progress)
 from wingalign.cli.runs import apply_move_options
@@ -131,7 +131,6 @@ def check_cmd(
         from wingalign.io.results import claim
 
         claim(out, force=force)
-        figures_beside(True)
     c = load_cell_arg(cell)
     c = apply_move_options(c, rate=rate, duration=duration, path=path, distribution=distribution)
     fr = None

@@ -152,7 +152,13 @@ def handles_input_errors(fn):
 def figures_beside(figures: bool) -> None:
     """Start the drawing process (:mod:`wingalign.report.worker`) of a command that will
     write figures, once its options are valid: it imports matplotlib while the command
-    computes. The command's ``handles_input_errors`` ends it."""
+    computes. The command's ``handles_input_errors`` ends it.
+
+    Worth it where the command computes for longer than the process needs to start and
+    import matplotlib (about 0.6 s): ``servo`` (1.77 s against 2.13 s, wall, quiet
+    machine). ``simulate``, ``check``, ``plan`` and ``report`` are ready to draw after about
+    0.5 s, and drawing in their own process is faster (1.01 s against 1.18 s for
+    ``simulate``): they do not call this (docs/performance.md)."""
     if figures:
         from wingalign.report import worker
 

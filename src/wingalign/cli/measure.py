@@ -16,7 +16,7 @@ import typer
 from rich.markup import escape
 
 from wingalign.cli.runs import parse_lock, parse_max_rms, parse_posture, parse_value as _value  # noqa: F401 (parse_lock, parse_posture: part of this module's API)
-from wingalign.cli.common import (figures_beside, out_path, AllowUncheckedOpt, CellArg, DistributionChoice, DistributionOpt, DurationOpt, ForceOpt, MarginOpt, PathChoice,
+from wingalign.cli.common import (out_path, AllowUncheckedOpt, CellArg, DistributionChoice, DistributionOpt, DurationOpt, ForceOpt, MarginOpt, PathChoice,
                                   RateOpt, app, check_distribution, choice, console, err_console, finish, handles_input_errors, load_cell_arg,
                                   parse_margin_opt)
 from wingalign.model.errors import InputError
@@ -280,7 +280,6 @@ def plan_cmd(
     req = parse_margin_opt(margin)
     gate = _max_rms(max_rms, unit)
     claim(out, force=force)
-    figures_beside(figures)
     c = load_cell_arg(cell)
     if target_posture is not None and target is not None:
         raise InputError("give either --target-posture or --target, not both")

@@ -12,7 +12,7 @@ from typing import Optional
 
 import typer
 
-from wingalign.cli.common import (figures_beside, out_path, AllowUncheckedOpt, CellArg, DistributionChoice, DistributionOpt, DurationOpt, ForceOpt, JsonOpt, MarginOpt,
+from wingalign.cli.common import (out_path, AllowUncheckedOpt, CellArg, DistributionChoice, DistributionOpt, DurationOpt, ForceOpt, JsonOpt, MarginOpt,
                                   PathChoice, PathOpt, RateOpt, app, check_distribution, console, esc, fail, finish, handles_input_errors,
                                   load_cell_arg, parse_margin_opt)
 from wingalign.cli.runs import apply_move_options, report_files, run_and_write  # noqa: F401  (report_files: re-exported)
@@ -47,7 +47,6 @@ def report_cmd(
     distribution = check_distribution(distribution)
     req = parse_margin_opt(margin)
     claim(out, force=force)
-    figures_beside(figures)
     c = load_cell_arg(cell)
     c = apply_move_options(c, rate=rate, duration=duration, path=path, distribution=distribution)
     run, verdict, doc = run_and_write(c, out, distribution=distribution, figures=figures, report=True, margin=req, allow_unchecked=allow_unchecked,

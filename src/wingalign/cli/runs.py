@@ -13,7 +13,7 @@ from rich.progress import BarColumn, Progress, SpinnerColumn, TextColumn, TimeEl
 from rich.table import Table
 
 from wingalign.model.errors import InputError
-from wingalign.cli.common import PATHS, check_distribution, figures_prepare, choice, console, err_console, esc, fail, step_progress
+from wingalign.cli.common import PATHS, check_distribution, choice, console, err_console, esc, fail, step_progress
 
 __all__ = ["apply_move_options", "duration_value", "run_and_write", "print_peaks", "report_files", "REPORT_STEPS", "parse_value", "parse_posture",
            "read_password", "parse_lock", "move_changes"]
@@ -101,10 +101,6 @@ def run_and_write(c, out: Path, *, distribution: str = "min-norm", figures: bool
 
     distribution = check_distribution(distribution)
     claim(out, force=force)
-    if figures:
-        from wingalign.report.plots import run_figure_prepare
-
-        figures_prepare(run_figure_prepare(c.names))  # the figure grid made beside the simulation (report.worker)
     with step_progress("simulate") as tell:
         tell(f"{c.move.samples} samples x {c.n} positioners, {distribution} distribution")
         run = simulate(c, distribution=distribution, engine="auto")  # numpy for small runs: no kernel to load

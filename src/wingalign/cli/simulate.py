@@ -6,7 +6,7 @@ from typing import Optional
 
 import typer
 
-from wingalign.cli.common import (figures_beside, out_path, AllowUncheckedOpt, CellArg, DistributionChoice, DistributionOpt, DurationOpt, ForceOpt, JsonOpt, MarginOpt,
+from wingalign.cli.common import (out_path, AllowUncheckedOpt, CellArg, DistributionChoice, DistributionOpt, DurationOpt, ForceOpt, JsonOpt, MarginOpt,
                                   PathChoice, PathOpt, RateOpt, app, check_distribution, finish, handles_input_errors, load_cell_arg,
                                   parse_margin_opt)
 from wingalign.cli.runs import apply_move_options, move_option_changes, print_peaks, run_and_write  # noqa: F401  (print_peaks: re-exported)
@@ -34,7 +34,6 @@ def simulate_cmd(
     distribution = check_distribution(distribution)
     move_option_changes(rate=rate, duration=duration, path=path)  # bad options refused before the cell and the math load
     req = parse_margin_opt(margin)
-    figures_beside(figures)
     c = load_cell_arg(cell)
     c = apply_move_options(c, rate=rate, duration=duration, path=path, distribution=distribution)
     run, verdict, doc = run_and_write(c, out, distribution=distribution, figures=figures, report=report, margin=req,

@@ -22,7 +22,7 @@ import numpy as np
 from wingalign.report.envelope import envelope
 from wingalign.report.ticks import draw_ticks, null_ticks, place_axis_labels
 
-__all__ = ["axis_grid", "axis_grids", "figure_grid", "draw_series", "save", "displacement_figure", "torque_figure", "run_figure_calls", "run_figure_prepare", "prepare_grid", "RUN_DPI"]
+__all__ = ["axis_grid", "axis_grids", "figure_grid", "draw_series", "save", "displacement_figure", "torque_figure", "run_figure_calls", "prepare_grid", "RUN_DPI"]
 
 #: margins of a figure grid, inches: room for the tick labels, the axis labels and the titles
 _LEFT, _RIGHT, _BOTTOM, _TOP = 0.75, 0.2, 0.5, 0.55
@@ -201,11 +201,6 @@ def displacement_figure(run, path: Path) -> None:
 def torque_figure(run, path: Path) -> None:
     """Motor torques in N mm, like the paper's Fig. 5."""
     axis_grids(run.t, run.cell.names, [_torque_page(run, path)])
-
-
-def run_figure_prepare(names) -> list:
-    """The drawing calls that make displacement.png's and torque.png's grid ahead (report.worker.prepare)."""
-    return [("prepare_grid", (list(names), RUN_DPI), {})]
 
 
 def run_figure_calls(run, folder: Path) -> list:

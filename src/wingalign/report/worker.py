@@ -1,12 +1,14 @@
 """Figures drawn on the second core: a drawing process started early, fed plain data.
 
-A command that writes figures spends most of its own time in matplotlib: importing it
-(about 0.45 s of CPU) and drawing (0.1-0.2 s a figure), while the rest of the command
-(numpy, the cell, the simulation, the CSV files) needs the other core for about as long.
-The command line therefore starts a drawing process as soon as its options are valid
-(:func:`start`); the process imports matplotlib while the command computes, then draws
-the figures it is sent while the command writes its other files. What the user waits for
-is the longer of the two, not their sum.
+A command that writes figures spends a large part of its time in matplotlib: importing it
+(about 0.45 s of CPU) and drawing (0.1-0.2 s a figure). Where the rest of the command
+needs longer than that (``servo``: numba, the servo run and servo.csv, about 1.4 s), the
+command starts a drawing process as soon as its options are valid (:func:`start`); the
+process imports matplotlib while the command computes, makes the figure grids it is told
+to prepare (:func:`prepare`), then draws the figures it is sent while the command writes
+its other files. What the user waits for is the longer of the two, not their sum. (The
+commands that are ready to draw within about 0.5 s draw in their own process: there the
+drawing process would be the longer of the two; docs/performance.md has the figures.)
 
 A figure is a *call*: ``(name, args, kwargs)`` of a drawing function of
 :data:`CALLS` with plain arguments (arrays, strings, numbers, paths), the same call
@@ -70,8 +72,8 @@ def run_calls(calls) -> None:
 def enabled() -> bool:
     """Whether :func:`start` starts a process. :data:`ENV` = 0: never; = 1: always; unset:
     when matplotlib is not yet loaded here (a process that has it draws faster itself) and
-    a core is free (the load average of the last minute at most the cores less one: on a
-    busy machine a second process only waits for a core, and the command takes longer)."""
+    a core is free (the load average of the last minute at most the cores less a half: on
+    a busy machine a second process only waits for a core, and the command takes longer)."""
     mode = os.environ.get(ENV, "")
     if mode in ("0", "1"):
         return mode == "1"
@@ -82,7 +84,7 @@ def enabled() -> bool:
         load = os.getloadavg()[0]
     except OSError:
         return False
-    return cores >= 2 and load <= cores - 1
+    return cores >= 2 and load <= cores - 0.5
 
 
 def start() -> bool:
