@@ -79,8 +79,8 @@ def cold_runs(out: Path) -> None:
         with tempfile.TemporaryDirectory() as cache:
             env = dict(os.environ, NUMBA_CACHE_DIR=cache)
             a0 = timed(ANCHOR)
-            cold = timed(argv, env)
-            warm = timed(argv, env)  # the same cache, now filled
+            cold = timed(argv, env, ok=GO_NOGO)
+            warm = timed([*argv, "--force"], env, ok=GO_NOGO)  # the same cache, now filled (the same folder: --force)
             a1 = timed(ANCHOR)
         anchor = (a0[0] + a1[0]) / 2
         print(f"  {label:<40s} cold {cold[0]:7.2f} s wall ({cold[1]:6.2f} s cpu), then warm {warm[0]:5.2f} s; "
@@ -91,6 +91,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--rounds", type=int, default=5)
     ap.add_argument("--no-cold", action="store_true", help="skip the cold-cache first runs (they compile for a minute or more)")
+    ap.add_argument("--cold-only", action="store_true", help="only the cold-cache first runs")
     ap.add_argument("--only", default="", help="comma-separated words; run only the commands whose label contains one")
     ap.add_argument("--figure-worker", choices=("auto", "0", "1"), default="auto",
                     help="the commands' drawing process (report.worker): auto = as a user gets it (started when a core is free), "
@@ -102,6 +103,9 @@ def main() -> None:
         os.environ["WINGALIGN_FIGURE_WORKER"] = args.figure_worker
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp)
+        if args.cold_only:
+            cold_runs(out)
+            return
         words = args.only.split(",") if args.only else None
 
         def round_commands(k):  # every run writes a new folder (a results folder is one run)
