@@ -7,7 +7,6 @@ bad input.
 """
 from __future__ import annotations
 
-import json
 import math
 from pathlib import Path
 from typing import Optional
