@@ -186,3 +186,19 @@ def test_a_prepared_grid_gives_the_same_figures_and_no_reply(forced, run, tmp_pa
     worker.draw(plots.run_figure_calls(run, tmp_path)).wait()
     assert _pngs(tmp_path) == _pngs(tmp_path / "a")
     assert worker.running()
+
+
+def test_a_failing_block_does_not_draw_what_the_dead_process_left(forced, run, tmp_path, monkeypatch):
+    """Ctrl-C reaches the drawing process too: the command then does not draw the figures
+    itself (the folder goes anyway); outside a failure it does (the dead-process test above)."""
+    here = []
+    monkeypatch.setattr(worker, "run_calls", lambda calls: here.append(calls))
+    with pytest.raises(KeyboardInterrupt):
+        with drawing(plots.run_figure_calls(run, tmp_path)):
+            forced.kill()
+            forced.wait()
+            raise KeyboardInterrupt
+    assert here == []
+    with drawing(plots.run_figure_calls(run, tmp_path)):  # no process now: drawn here
+        pass
+    assert len(here) == 1

@@ -104,7 +104,7 @@ def drawing(calls):
         yield
     except BaseException:
         try:
-            pending.wait()
+            pending.wait(fallback=False)  # nothing is drawn for a folder that goes
         except Exception:  # noqa: BLE001  the block's own error is the one to raise
             pass
         raise

@@ -145,9 +145,10 @@ class Pending:
     def __init__(self, calls, proc):
         self._calls, self._proc, self._done = calls, proc, proc is None
 
-    def wait(self) -> None:
+    def wait(self, *, fallback: bool = True) -> None:
         """Block until the figures are written; raise a drawing error as RuntimeError. A
-        process that died without answering is replaced by drawing here."""
+        process that died without answering is replaced by drawing here (``fallback``;
+        not when the command is failing anyway, e.g. on Ctrl-C, which the process got too)."""
         if self._done:
             return
         self._done = True
@@ -157,7 +158,8 @@ class Pending:
             line = b""
         if not line:  # the process is gone: draw here
             _forget(self._proc)
-            run_calls(self._calls)
+            if fallback:
+                run_calls(self._calls)
             return
         reply = json.loads(line)
         if not reply.get("ok"):
