@@ -17,8 +17,8 @@ import pytest
 
 import wingalign
 from wingalign.core.simulate import simulate
-from wingalign.io.results import drawing
 from wingalign.report import plots, worker
+from wingalign.report.worker import drawing
 
 ROOT = Path(__file__).resolve().parents[1]
 

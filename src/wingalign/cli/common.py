@@ -168,8 +168,9 @@ def figures_beside(figures: bool) -> None:
 def figures_prepare(calls) -> None:
     """Once the cell is known: the drawing process (if one runs) makes what ``calls`` say
     (a figure grid) while the command computes (:func:`wingalign.report.worker.prepare`)."""
-    if "wingalign.report.worker" in sys.modules:
-        sys.modules["wingalign.report.worker"].prepare(calls)
+    from wingalign.report import worker
+
+    worker.prepare(calls)  # nothing without a drawing process
 
 
 def print_verdict(verdict) -> None:

@@ -8,7 +8,6 @@ themselves are :func:`wingalign.core.run.summary`, re-exported as ``summary``).
 """
 from __future__ import annotations
 
-import contextlib
 import json
 from pathlib import Path
 
@@ -18,7 +17,7 @@ from wingalign.core.run import Run, summary
 from wingalign.io.folder import atomic_folder, claim, note_input  # noqa: F401  (re-exported)
 from wingalign.io.jsonplain import to_plain
 
-__all__ = ["atomic_folder", "claim", "note_input", "write_csv", "write_json", "summary", "write_run", "drawing"]
+__all__ = ["atomic_folder", "claim", "note_input", "write_csv", "write_json", "summary", "write_run"]
 
 
 #: rows formatted per string operation (bounds the text held in memory)
@@ -70,7 +69,14 @@ def write_run(run: Run, out: str | Path, *, figures: bool = True, extra_files=No
     out = Path(out)
     verdict = (extra_summary or {}).get("verdict")
     with atomic_folder(out, force=force, manifest={"verdict": verdict} if verdict else None) as tmp:
-        with drawing(run_figure_calls(run, tmp) if figures else ()):  # drawn beside the rest (report.worker)
+        calls = ()
+        if figures:
+            from wingalign.report import plots
+
+            calls = plots.run_figure_calls(run, tmp)
+        from wingalign.report.worker import drawing
+
+        with drawing(calls):  # drawn beside the rest (report.worker)
             cols, data = run.to_table()
             write_csv(tmp / "trajectory.csv", cols, data)
             s = summary(run)
@@ -82,30 +88,3 @@ def write_run(run: Run, out: str | Path, *, figures: bool = True, extra_files=No
                 extra_files(tmp)
     return out
 
-
-def run_figure_calls(run: Run, folder: Path) -> list:
-    """The drawing calls of displacement.png and torque.png (:func:`wingalign.report.plots.run_figure_calls`)."""
-    from wingalign.report import plots
-
-    return plots.run_figure_calls(run, folder)
-
-
-@contextlib.contextmanager
-def drawing(calls):
-    """Draw ``calls`` (:func:`wingalign.report.worker.draw`) while the block runs; wait for them
-    at its end, also when it raises (no figure is left being written into a folder that goes)."""
-    if not calls:
-        yield
-        return
-    from wingalign.report import worker
-
-    pending = worker.draw(calls)
-    try:
-        yield
-    except BaseException:
-        try:
-            pending.wait(fallback=False)  # nothing is drawn for a folder that goes
-        except Exception:  # noqa: BLE001  the block's own error is the one to raise
-            pass
-        raise
-    pending.wait()

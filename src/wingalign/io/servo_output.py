@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from wingalign.io.results import atomic_folder, drawing, write_csv, write_json
+from wingalign.io.results import atomic_folder, write_csv, write_json
 
 __all__ = ["write_servo", "write_monte_carlo", "write_servo_files", "write_monte_carlo_files"]
 
@@ -25,6 +25,8 @@ def write_servo_files(folder: Path, run, *, figures: bool = True, verdict: dict 
         from wingalign.report import servo_plots
 
         calls = servo_plots.servo_figure_calls(run, folder)
+    from wingalign.report.worker import drawing
+
     with drawing(calls):  # drawn beside servo.csv (report.worker)
         _write_servo_csv(folder / "servo.csv", run)
         write_json(folder / "servo.json", {**run.summary(), **({"verdict": verdict} if verdict else {})})

@@ -25,7 +25,7 @@ from statistics import NormalDist
 
 import numpy as np
 
-__all__ = ["chi2_sf", "f_sf", "norm_isf"]
+__all__ = ["chi2_sf", "f_sf", "betainc", "norm_isf"]
 
 _EPS = 1e-16
 _TINY = 1e-300
@@ -39,7 +39,6 @@ def chi2_sf(r, x):
     r, y = np.broadcast_arrays(r, y)
     if r.size and (np.any(r < 0) or np.any(r != np.round(r))):
         raise ValueError("chi2_sf: the degrees of freedom must be integers >= 0")
-    out = np.ones(y.shape)
     odd = r % 2 == 1
     q = np.where(odd, np.vectorize(math.erfc, otypes=[float])(np.sqrt(y)) if y.size else y, np.exp(-y))
     s = np.where(odd, 0.5, 1.0)
@@ -51,7 +50,7 @@ def chi2_sf(r, x):
         q = np.where(step, q + term, q)
         s = np.where(step, s + 1.0, s)
         term = np.where(step, term * y / s, term)
-    return np.where(r == 0, out, np.minimum(q, 1.0))
+    return np.where(r == 0, 1.0, np.minimum(q, 1.0))
 
 
 def _betacf(a, b, x):

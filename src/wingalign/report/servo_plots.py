@@ -14,7 +14,7 @@ import numpy as np
 from wingalign.report.plots import _mpl, axis_grids, draw_series, figure_grid, save
 from wingalign.report.ticks import draw_ticks, null_ticks, place_axis_labels
 
-__all__ = ["overview_figure", "overview_data", "overview_from", "servo_figure_calls", "servo_figure_prepare", "SERVO_DPI", "error_figure", "torque_figure", "monte_carlo_figure"]
+__all__ = ["overview_figure", "overview_data", "overview_from", "servo_figure_calls", "servo_figure_prepare", "SERVO_DPI", "monte_carlo_figure"]
 
 
 def _events(ax, events):
@@ -119,16 +119,6 @@ def servo_figure_calls(run, folder: Path) -> list:
     pages = [_error_page(run, folder / "servo_errors.png"), _torque_page(run, folder / "servo_torque.png")]
     return [("servo_overview", (overview_data(run), folder / "servo.png"), {}),
             ("axis_grids", (run.t, list(run.cell.names), pages), {"dpi": SERVO_DPI})]
-
-
-def error_figure(run, path: Path) -> None:
-    """Following error per axis (µm), positioner rows, axis columns."""
-    axis_grids(run.t, run.cell.names, [_error_page(run, path)], dpi=SERVO_DPI)
-
-
-def torque_figure(run, path: Path) -> None:
-    """Motor torque per axis (N mm) with the inverse-dynamics torque dashed."""
-    axis_grids(run.t, run.cell.names, [_torque_page(run, path)], dpi=SERVO_DPI)
 
 
 def monte_carlo_figure(mc, path: Path) -> None:

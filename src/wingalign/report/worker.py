@@ -29,6 +29,7 @@ little-endian length and a pickle of a list of calls; the reply is one JSON line
 from __future__ import annotations
 
 import atexit
+import contextlib
 import json
 import logging
 import os
@@ -37,7 +38,7 @@ import subprocess
 import sys
 import threading
 
-__all__ = ["CALLS", "Pending", "start", "stop", "draw", "prepare", "running", "enabled"]
+__all__ = ["CALLS", "Pending", "start", "stop", "draw", "drawing", "prepare", "running", "enabled"]
 
 #: the drawing functions a call may name: "module:function" under wingalign.report
 CALLS = {
@@ -207,6 +208,25 @@ def prepare(calls) -> None:
     proc = _proc if running() else None
     if proc is not None:
         _send(proc, list(calls), reply=False)
+
+
+@contextlib.contextmanager
+def drawing(calls):
+    """Draw ``calls`` (:func:`draw`) while the block runs; wait for them at its end, also when
+    it raises (no figure is left being written into a folder that goes). Empty: nothing."""
+    if not calls:
+        yield
+        return
+    pending = draw(calls)
+    try:
+        yield
+    except BaseException:
+        try:
+            pending.wait(fallback=False)  # nothing is drawn for a folder that goes
+        except Exception:  # noqa: BLE001  the block's own error is the one to raise
+            pass
+        raise
+    pending.wait()
 
 
 def _serve() -> int:
