@@ -87,7 +87,9 @@ POS_SCREW = 14  # 3 slots: k = l eta / 2 pi, the screw ratio, m/rad
 POS_ROTOR_OVER_SCREW = 17  # 3 slots: J / k, rotor inertia over the screw ratio, kg m
 POS_LEN = 20
 
-_JIT = dict(cache=True, error_model="numpy")  # numpy's error model: no zero-division checks in the loop
+# numpy's error model: no zero-division checks in the loop; "contract": a * b + c may be one
+# fused multiply-add (one rounding instead of two; about a tenth of the run time)
+_JIT = dict(cache=True, error_model="numpy", fastmath={"contract"})
 
 
 # ---------------------------------------------------------------------------
@@ -106,6 +108,31 @@ def _sgn(v, deadband):
 
 
 @njit(**_JIT)
+def _cos_sin(x):
+    """(cos x, sin x) to about 1 ulp: for |x| <= pi/4 their Taylor series through x^16 and
+    x^15 (truncation below 1e-17 there), otherwise the C library. In the sample loop the
+    series costs a fraction of the library's sincos call, which also spills every live
+    register."""
+    if not abs(x) <= 0.7853981633974483:  # pi / 4 (and NaN)
+        return math.cos(x), math.sin(x)
+    z = x * x
+    c = z * (1.0 / 20922789888000.0) - 1.0 / 87178291200.0  # 1/16!, 1/14!
+    c = c * z + 1.0 / 479001600.0
+    c = c * z - 1.0 / 3628800.0
+    c = c * z + 1.0 / 40320.0
+    c = c * z - 1.0 / 720.0
+    c = c * z + 1.0 / 24.0
+    c = c * z - 0.5
+    s = z * (-1.0 / 1307674368000.0) + 1.0 / 6227020800.0  # 1/15!, 1/13!
+    s = s * z - 1.0 / 39916800.0
+    s = s * z + 1.0 / 362880.0
+    s = s * z - 1.0 / 5040.0
+    s = s * z + 1.0 / 120.0
+    s = s * z - 1.0 / 6.0
+    return 1.0 + z * c, x + x * z * s
+
+
+@njit(**_JIT)
 def _samples(lo, hi, t, move, body, pos, Wp, geodesic, friction,
              U, Ud, Udd, R, omega, omegad, P, joint, disp, vel, acc, force, torque, hF, fM, internal):
     """Evaluate the whole pipeline at samples lo..hi-1 (times t, s) and write those rows of
@@ -120,6 +147,8 @@ def _samples(lo, hi, t, move, body, pos, Wp, geodesic, friction,
     """
     deadband = body[BODY_DEADBAND]
     tf = move[MOVE_DURATION]
+    inv_tf = 1.0 / tf  # (no division in the loop)
+    inv_tf2 = inv_tf * inv_tf
     m_B, g0 = body[BODY_MASS], body[BODY_GRAVITY]
     c0, c1, c2 = body[BODY_COM], body[BODY_COM + 1], body[BODY_COM + 2]
     I00, I01, I02 = body[BODY_INERTIA], body[BODY_INERTIA + 1], body[BODY_INERTIA + 2]
@@ -128,11 +157,11 @@ def _samples(lo, hi, t, move, body, pos, Wp, geodesic, friction,
     N = pos.shape[0]
     for i in range(lo, hi):
         # --- time law (trajectory.quintic): sigma(s), s = t / tf, and its time derivatives ---
-        s = t[i] / tf
+        s = t[i] * inv_tf
         s2 = s * s
         sigma = s2 * s * (10.0 - 15.0 * s + 6.0 * s2)
-        sigma_t = 30.0 * s2 * (1.0 - 2.0 * s + s2) / tf
-        sigma_tt = 60.0 * s * (1.0 - 3.0 * s + 2.0 * s2) / (tf * tf)
+        sigma_t = 30.0 * s2 * (1.0 - 2.0 * s + s2) * inv_tf
+        sigma_tt = 60.0 * s * (1.0 - 3.0 * s + 2.0 * s2) * inv_tf2
         for k in range(6):
             delta = move[MOVE_DELTA + k]
             U[i, k] = move[MOVE_START + k] + sigma * delta
@@ -146,9 +175,9 @@ def _samples(lo, hi, t, move, body, pos, Wp, geodesic, friction,
             phi, theta, psi = U[i, 3], U[i, 4], U[i, 5]
             phi_d, theta_d, psi_d = Ud[i, 3], Ud[i, 4], Ud[i, 5]
             phi_dd, theta_dd, psi_dd = Udd[i, 3], Udd[i, 4], Udd[i, 5]
-            cos_phi, sin_phi = math.cos(phi), math.sin(phi)
-            cos_th, sin_th = math.cos(theta), math.sin(theta)
-            cos_psi, sin_psi = math.cos(psi), math.sin(psi)
+            cos_phi, sin_phi = _cos_sin(phi)
+            cos_th, sin_th = _cos_sin(theta)
+            cos_psi, sin_psi = _cos_sin(psi)
             R00 = cos_psi * cos_phi - sin_psi * cos_th * sin_phi
             R01 = -cos_psi * sin_phi - sin_psi * cos_th * cos_phi
             R02 = sin_psi * sin_th
@@ -430,6 +459,36 @@ def _cell_constants(cell):
     return W, Wp, _body_row(cell), _pos_rows(cell)
 
 
+#: the Cell fields :func:`_cell_constants` reads (``dynamics.wrench_matrix`` reads attach and com)
+_CONSTANT_FIELDS = ("mass", "gravity", "com", "inertia", "attach", "base_origin", "base_yaw", "masses", "lead",
+                    "reduction", "rotor_inertia", "friction")
+_last_constants = (None, None)  # (the cell, its constants): the last cell's, reused while it is the same object
+
+
+def _frozen(cell) -> bool:
+    """True if none of the fields the constants are made of can change: a Cell is a frozen
+    dataclass, and its arrays are read-only copies that own their data (``hardware._ro``)."""
+    for name in _CONSTANT_FIELDS:
+        a = getattr(cell, name)
+        if isinstance(a, np.ndarray) and (a.flags.writeable or not a.flags.owndata):
+            return False
+    return True
+
+
+def _constants_of(cell):
+    """:func:`_cell_constants` of ``cell``, kept for the next call with the same cell object
+    (repeated runs of one cell skip the 40-80 us of the pseudoinverse and the rows) when its
+    arrays cannot change; any other cell is computed afresh."""
+    global _last_constants
+    last_cell, constants = _last_constants
+    if last_cell is cell:
+        return constants
+    constants = _cell_constants(cell)
+    if _frozen(cell):
+        _last_constants = (cell, constants)
+    return constants
+
+
 # ---------------------------------------------------------------------------
 # One move -> Run
 # ---------------------------------------------------------------------------
@@ -444,13 +503,13 @@ _OUTPUTS = {"U": (6,), "Ud": (6,), "Udd": (6,), "R": (3, 3), "omega": (3,), "ome
 def _output_views(T: int, N: int) -> dict:
     """Every output of one run as a C-contiguous (T, ...) view into one float64 block
     (None in :data:`_OUTPUTS`: per positioner and axis, (T, N, 3))."""
-    shapes = {name: ((N, 3) if tail is None else tail) for name, tail in _OUTPUTS.items()}
-    sizes = {name: int(np.prod(shape)) * T for name, shape in shapes.items()}
-    block = np.empty(sum(sizes.values()))
+    shapes = [(name, (T, N, 3) if tail is None else (T, *tail)) for name, tail in _OUTPUTS.items()]
+    block = np.empty(sum(math.prod(shape) for _, shape in shapes))
     views, off = {}, 0
-    for name, shape in shapes.items():
-        views[name] = block[off:off + sizes[name]].reshape((T,) + shape)
-        off += sizes[name]
+    for name, shape in shapes:
+        size = math.prod(shape)
+        views[name] = block[off:off + size].reshape(shape)
+        off += size
     return views
 
 
@@ -475,7 +534,7 @@ def run_kernel(cell, rate: float | None = None, *, friction: bool = True, parall
     geodesic = move.path == "geodesic"
     t = trajectory.sample_times(move.duration, r)
     T, N = t.shape[0], cell.n
-    _, Wp, body, pos = _cell_constants(cell)
+    _, Wp, body, pos = _constants_of(cell)
     move_row = _move_rows(move.start[None], move.target[None], np.array([move.duration]), geodesic)[0]
     v = _output_views(T, N)
     args = (t, move_row, body, pos, Wp, geodesic, bool(friction), *(v[name] for name in _OUTPUTS))
@@ -576,7 +635,7 @@ def simulate_many(cell, starts, targets, durations, samples: int, *, path: str |
     if path not in ("euler313", "geodesic"):
         raise InputError(f"simulate_many: path = {path!r}: must be 'euler313' or 'geodesic'")
     N = cell.n
-    _, Wp, body, pos = _cell_constants(cell)
+    _, Wp, body, pos = _constants_of(cell)
     moves = _move_rows(starts, targets, durations, path == "geodesic")
     want = np.array([o in outputs for o in BATCH_OUTPUTS])
     dummy = np.empty((0, T, N, 3))
