@@ -260,27 +260,35 @@ def _samples(lo, hi, t, move, body, pos, Wp, geodesic, friction,
         P4 = (I10 * wd0 + I11 * wd1 + I12 * wd2) + (w2 * Iw0 - w0 * Iw2)
         P5 = (I20 * wd0 + I21 * wd1 + I22 * wd2) + (w0 * Iw1 - w1 * Iw0)
         P[i, 0], P[i, 1], P[i, 2], P[i, 3], P[i, 4], P[i, 5] = P0, P1, P2, P3, P4, P5
+        # omega and omega' in {F}, for the attachment points' velocities and accelerations
+        wF0 = R00 * w0 + R01 * w1 + R02 * w2
+        wF1 = R10 * w0 + R11 * w1 + R12 * w2
+        wF2 = R20 * w0 + R21 * w1 + R22 * w2
+        wdF0 = R00 * wd0 + R01 * wd1 + R02 * wd2
+        wdF1 = R10 * wd0 + R11 * wd1 + R12 * wd2
+        wdF2 = R20 * wd0 + R21 * wd1 + R22 * wd2
         # --- per positioner: kinematics, f = (W+ P)_n, axis forces, torques ---
         for n in range(N):
             rx, ry, rz = pos[n, POS_ATTACH], pos[n, POS_ATTACH + 1], pos[n, POS_ATTACH + 2]
             cos_yaw, sin_yaw = pos[n, POS_COS_YAW], pos[n, POS_SIN_YAW]
-            # velocity and acceleration of the attachment point relative to X, in {M}
-            vx = w1 * rz - w2 * ry
-            vy = w2 * rx - w0 * rz
-            vz = w0 * ry - w1 * rx
-            ax = (wd1 * rz - wd2 * ry) + (w1 * vz - w2 * vy)
-            ay = (wd2 * rx - wd0 * rz) + (w2 * vx - w0 * vz)
-            az = (wd0 * ry - wd1 * rx) + (w0 * vy - w1 * vx)
+            # rho = R r_n, the attachment point relative to X in {F}, its velocity
+            # omega x rho and acceleration omega' x rho + omega x (omega x rho)
+            rho_x = R00 * rx + R01 * ry + R02 * rz
+            rho_y = R10 * rx + R11 * ry + R12 * rz
+            rho_z = R20 * rx + R21 * ry + R22 * rz
+            ux = wF1 * rho_z - wF2 * rho_y
+            uy = wF2 * rho_x - wF0 * rho_z
+            uz = wF0 * rho_y - wF1 * rho_x
             # q_n - b_n and its time derivatives, in {F}
-            qx = R00 * rx + R01 * ry + R02 * rz + X0 - pos[n, POS_BASE]
-            qy = R10 * rx + R11 * ry + R12 * rz + X1 - pos[n, POS_BASE + 1]
-            qz = R20 * rx + R21 * ry + R22 * rz + X2 - pos[n, POS_BASE + 2]
-            qdx = R00 * vx + R01 * vy + R02 * vz + Xd0
-            qdy = R10 * vx + R11 * vy + R12 * vz + Xd1
-            qdz = R20 * vx + R21 * vy + R22 * vz + Xd2
-            qddx = R00 * ax + R01 * ay + R02 * az + Xdd0
-            qddy = R10 * ax + R11 * ay + R12 * az + Xdd1
-            qddz = R20 * ax + R21 * ay + R22 * az + Xdd2
+            qx = rho_x + X0 - pos[n, POS_BASE]
+            qy = rho_y + X1 - pos[n, POS_BASE + 1]
+            qz = rho_z + X2 - pos[n, POS_BASE + 2]
+            qdx = ux + Xd0
+            qdy = uy + Xd1
+            qdz = uz + Xd2
+            qddx = (wdF1 * rho_z - wdF2 * rho_y) + (wF1 * uz - wF2 * uy) + Xdd0
+            qddy = (wdF2 * rho_x - wdF0 * rho_z) + (wF2 * ux - wF0 * uz) + Xdd1
+            qddz = (wdF0 * rho_y - wdF1 * rho_x) + (wF0 * uy - wF1 * ux) + Xdd2
             # in the positioner's yawed axes
             jx = cos_yaw * qx + sin_yaw * qy
             jy = -sin_yaw * qx + cos_yaw * qy
