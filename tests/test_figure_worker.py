@@ -202,3 +202,67 @@ def test_a_failing_block_does_not_draw_what_the_dead_process_left(forced, run, t
     with drawing(plots.run_figure_calls(run, tmp_path)):  # no process now: drawn here
         pass
     assert len(here) == 1
+
+
+def test_a_prepared_overview_gives_the_same_servo_figures(forced, tmp_path):
+    """servo_figure_prepare makes servo.png's axes and the grids ahead, in the process and here alike."""
+    from wingalign.report import servo_plots
+    from wingalign.servo import api as S
+
+    c = wingalign.load_cell(None).with_move(duration=1.0)
+    srun = S.simulate_servo(c, [])
+    for name in ("plain", "here", "there"):
+        (tmp_path / name).mkdir()
+    worker.run_calls(servo_plots.servo_figure_calls(srun, tmp_path / "plain"))
+    worker.run_calls(servo_plots.servo_figure_prepare(c.names))
+    assert plots._PREPARED  # made ahead, taken by the next overview
+    worker.run_calls(servo_plots.servo_figure_calls(srun, tmp_path / "here"))
+    assert not plots._PREPARED
+    worker.prepare(servo_plots.servo_figure_prepare(c.names))
+    worker.draw(servo_plots.servo_figure_calls(srun, tmp_path / "there")).wait()
+    assert _pngs(tmp_path / "plain") == _pngs(tmp_path / "here") == _pngs(tmp_path / "there")
+
+
+def test_servo_starts_its_drawing_process_before_parsing(monkeypatch):
+    """cli.run starts servo's drawing process first thing, not for --no-figures, --help or other commands."""
+    from wingalign import cli
+
+    started = []
+    monkeypatch.setattr(worker, "start", lambda: started.append(True) or True)
+    for argv, expected in ((["servo", "--out", "x"], True), (["-v", "servo"], True), (["servo", "--no-figures"], False),
+                           (["servo", "--help"], False), (["simulate", "--out", "x"], False), ([], False), (["-v"], False)):
+        started.clear()
+        cli._draw_early(argv)
+        assert bool(started) is expected, argv
+    monkeypatch.undo()
+    monkeypatch.setenv(worker.ENV, "1")
+    worker.stop()
+    try:
+        cli._draw_early(["servo", "--tail", "-2"])  # what the refused command below starts
+        assert worker.running()
+    finally:
+        worker.stop()
+
+
+def test_a_refused_servo_leaves_no_drawing_process(tmp_path):
+    """The drawing process started before the options were read ends with the refused command."""
+    mark = f"wingalign-test-{os.getpid()}-{time.monotonic_ns()}"
+    exe = Path(sys.executable).with_name("wingalign")
+    env = dict(os.environ, **{worker.ENV: "1", "WINGALIGN_TEST_MARK": mark})
+    p = subprocess.run([str(exe), "servo", "--tail", "-2", "--out", str(tmp_path / "x")], env=env, capture_output=True, text=True, cwd=ROOT)
+    assert p.returncode == 2 and "--tail" in p.stderr and not (tmp_path / "x").exists()
+
+    def marked():
+        found = []
+        for d in Path("/proc").iterdir():
+            try:
+                if d.name.isdigit() and mark.encode() in (d / "environ").read_bytes():
+                    found.append(int(d.name))
+            except OSError:
+                pass
+        return found
+
+    deadline = time.monotonic() + 30
+    while marked() and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert not marked()

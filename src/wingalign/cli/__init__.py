@@ -35,6 +35,22 @@ def main() -> None:  # console-script entry point
             sys.exit(getattr(e, "exit_code", 70))
 
 
+#: commands whose figures are their last step's critical path: their drawing process starts
+#: before the command line is even parsed (cli.common.figures_beside starts it otherwise)
+DRAW_EARLY = ("servo",)
+
+
+def _draw_early(argv) -> None:
+    """Start the drawing process (report.worker) of a :data:`DRAW_EARLY` command at once: its
+    matplotlib import then runs while this process loads the command line (about 0.2 s) and
+    computes. A refused command ends it with itself (it was sent nothing: killed at exit)."""
+    command = next((a for a in argv if not a.startswith("-")), None)  # after the global options (-v, -q)
+    if command in DRAW_EARLY and not {"--no-figures", "--help", "-h"} & set(argv):
+        from wingalign.report import worker
+
+        worker.start()
+
+
 def run() -> None:  # the console script and ``python -m wingalign``
     """:func:`main`, then end the process without the interpreter's teardown.
 
@@ -51,6 +67,7 @@ def run() -> None:  # the console script and ``python -m wingalign``
     import sys
     import threading
 
+    _draw_early(sys.argv[1:])
     try:
         main()
         code = 0

@@ -162,7 +162,8 @@ def figures_beside(figures: bool) -> None:
     if figures:
         from wingalign.report import worker
 
-        worker.start()
+        if worker.start():  # (already running when cli.run started it early)
+            logging.getLogger("wingalign.figures").info("figures: drawn by process %d beside the command", worker.pid())
 
 
 def figures_prepare(calls) -> None:

@@ -41,12 +41,11 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-import numba
 import numpy as np
-from numba import njit, prange
 
 from wingalign.core import distribution, dynamics, trajectory
 from wingalign.core.actuators import SPEED_DEADBAND
+from wingalign.core.compiled import call, njit, num_threads, prange
 from wingalign.core.run import Run
 from wingalign.model.errors import InputError
 from wingalign.core.rotations import euler313_to_matrix, matrix_to_rotvec
@@ -132,7 +131,7 @@ def _cos_sin(x):
     return 1.0 + z * c, x + x * z * s
 
 
-@njit(**_JIT)
+@njit(ahead=True, **_JIT)
 def _samples(lo, hi, t, move, body, pos, Wp, geodesic, friction,
              U, Ud, Udd, R, omega, omegad, P, joint, disp, vel, acc, force, torque, hF, fM, internal):
     """Evaluate the whole pipeline at samples lo..hi-1 (times t, s) and write those rows of
@@ -547,9 +546,9 @@ def run_kernel(cell, rate: float | None = None, *, friction: bool = True, parall
     v = _output_views(T, N)
     args = (t, move_row, body, pos, Wp, geodesic, bool(friction), *(v[name] for name in _OUTPUTS))
     if parallel and T > 1:
-        _drive_parallel(numba.get_num_threads(), *args)
+        _drive_parallel(num_threads(), *args)
     else:
-        _samples(0, T, *args)
+        call(_samples, 0, T, *args)  # its ahead-of-time build where there is one (core.compiled)
     U, Ud, Udd = v["U"], v["Ud"], v["Udd"]
     if geodesic:
         # the Euler-313 output (I/O only) of the kernel's R, exactly as trajectory.plan makes it;
@@ -650,7 +649,7 @@ def simulate_many(cell, starts, targets, durations, samples: int, *, path: str |
     arrays = [np.empty((M, T, N, 3)) if w else dummy for w in want]
     if M:
         if parallel:
-            nchunks = min(M, 8 * numba.get_num_threads())
+            nchunks = min(M, 8 * num_threads())
             _batch_parallel(nchunks, T, moves, body, pos, Wp, path == "geodesic", bool(friction), want, *arrays)
         else:
             _batch_chunk(0, M, T, moves, body, pos, Wp, path == "geodesic", bool(friction), want, *arrays)

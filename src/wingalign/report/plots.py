@@ -22,7 +22,7 @@ import numpy as np
 from wingalign.report.envelope import envelope
 from wingalign.report.ticks import draw_ticks, null_ticks, place_axis_labels
 
-__all__ = ["axis_grid", "axis_grids", "figure_grid", "draw_series", "save", "displacement_figure", "torque_figure", "run_figure_calls", "prepare_grid", "RUN_DPI"]
+__all__ = ["axis_grid", "axis_grids", "figure_grid", "draw_series", "save", "displacement_figure", "torque_figure", "run_figure_calls", "prepare_grid", "prepare_figure", "RUN_DPI"]
 
 #: margins of a figure grid, inches: room for the tick labels, the axis labels and the titles
 _LEFT, _RIGHT, _BOTTOM, _TOP = 0.75, 0.2, 0.5, 0.55
@@ -42,10 +42,18 @@ def _mpl():
     return plt
 
 
+#: figures made ahead by :func:`prepare_figure`, each taken by the next :func:`figure_grid` of its shape
+_PREPARED: dict = {}
+
+
 def figure_grid(rows: int, cols: int, *, width: float = 11.0, row_height: float = 2.3, sharex: bool = True, dpi: int = RUN_DPI):
     """A figure of rows x cols axes with fixed margins (inches): (fig, axes (rows, cols)).
 
-    dpi: the resolution it will be saved at (the lines are thinned to its pixel columns)."""
+    dpi: the resolution it will be saved at (the lines are thinned to its pixel columns).
+    The figure :func:`prepare_figure` made ahead with the same arguments, if there is one."""
+    made = _PREPARED.pop((rows, cols, width, row_height, sharex, dpi), None)
+    if made is not None:
+        return made
     plt = _mpl()
     height = row_height * rows + 0.8
     fig, axs = plt.subplots(rows, cols, figsize=(width, height), sharex=sharex, squeeze=False, dpi=dpi)
@@ -57,6 +65,14 @@ def figure_grid(rows: int, cols: int, *, width: float = 11.0, row_height: float 
         for axis in (ax.xaxis, ax.yaxis):
             axis.set_major_locator(MaxNLocator(nbins=5, steps=[1, 2, 2.5, 5, 10]))
     return fig, axs
+
+
+def prepare_figure(rows: int, cols: int, *, width: float = 11.0, row_height: float = 2.3, sharex: bool = True, dpi: int = RUN_DPI) -> None:
+    """Make the next :func:`figure_grid` of these arguments now (the drawing process does this
+    while the command computes: :func:`wingalign.report.worker.prepare`); one is kept per shape."""
+    key = (rows, cols, width, row_height, sharex, dpi)
+    if key not in _PREPARED:
+        _PREPARED[key] = figure_grid(rows, cols, width=width, row_height=row_height, sharex=sharex, dpi=dpi)
 
 
 def _columns(ax) -> int:

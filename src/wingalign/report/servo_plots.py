@@ -48,7 +48,7 @@ def overview_figure(run, path: Path) -> None:
 def overview_from(d: dict, path: Path) -> None:
     """The overview figure of :func:`overview_data`'s values ``d``, written to ``path``."""
     t, names = d["t"], d["names"]
-    fig, axs = figure_grid(4, 1, row_height=2.55, dpi=SERVO_DPI)
+    fig, axs = figure_grid(4, 1, **_OVERVIEW_GRID)
     axs = axs[:, 0]
     ax = axs[0]
     fe = d["following_error"]
@@ -105,11 +105,14 @@ def _torque_page(run, path: Path) -> dict:
 
 #: the resolution of the servo figures, dots per inch
 SERVO_DPI = 100
+#: the overview's axes: 4 rows of one
+_OVERVIEW_GRID = dict(row_height=2.55, dpi=SERVO_DPI)
 
 
 def servo_figure_prepare(names) -> list:
-    """The drawing calls that make servo_errors.png's and servo_torque.png's grid ahead (report.worker.prepare)."""
-    return [("prepare_grid", (list(names), SERVO_DPI), {})]
+    """The drawing calls that make servo.png's axes and servo_errors.png's and servo_torque.png's
+    grid ahead (report.worker.prepare)."""
+    return [("prepare_figure", (4, 1), dict(_OVERVIEW_GRID)), ("prepare_grid", (list(names), SERVO_DPI), {})]
 
 
 def servo_figure_calls(run, folder: Path) -> list:

@@ -38,13 +38,14 @@ import subprocess
 import sys
 import threading
 
-__all__ = ["CALLS", "Pending", "start", "stop", "draw", "drawing", "prepare", "running", "enabled"]
+__all__ = ["CALLS", "Pending", "start", "stop", "draw", "drawing", "prepare", "running", "pid", "enabled"]
 
 #: the drawing functions a call may name: "module:function" under wingalign.report
 CALLS = {
     "axis_grids": "wingalign.report.plots:axis_grids",
     "servo_overview": "wingalign.report.servo_plots:overview_from",
     "prepare_grid": "wingalign.report.plots:prepare_grid",
+    "prepare_figure": "wingalign.report.plots:prepare_figure",
 }
 #: this environment variable set to 0 keeps every figure in the command's own process, set
 #: to 1 starts the drawing process even on a busy machine; unset: :func:`enabled` decides
@@ -105,13 +106,18 @@ def start() -> bool:
             _proc = None
             return False
         _sent = 0
-        log.info("figures: drawn by process %d beside the command", _proc.pid)
         return True
 
 
 def running() -> bool:
     """Whether a drawing process is running."""
     return _proc is not None and _proc.poll() is None
+
+
+def pid() -> int | None:
+    """The running drawing process's id, or None."""
+    p = _proc
+    return p.pid if p is not None and p.poll() is None else None
 
 
 def stop() -> None:
@@ -141,10 +147,21 @@ atexit.register(stop)
 
 
 class Pending:
-    """Figures being drawn by the process; :meth:`wait` before the folder is committed."""
+    """Figures being drawn by the process; :meth:`wait` before the folder is committed.
+
+    The batch is sent from a thread (a servo run's figures are several MB through a pipe the
+    process reads once it has drawn what it was doing), so the command goes on meanwhile."""
 
     def __init__(self, calls, proc):
         self._calls, self._proc, self._done = calls, proc, proc is None
+        self._sent = None
+        self._sender = None
+        if proc is not None:
+            self._sender = threading.Thread(target=self._send, name="wingalign-figures-send", daemon=True)
+            self._sender.start()
+
+    def _send(self) -> None:
+        self._sent = _send(self._proc, self._calls, reply=True)
 
     def wait(self, *, fallback: bool = True) -> None:
         """Block until the figures are written; raise a drawing error as RuntimeError. A
@@ -153,10 +170,13 @@ class Pending:
         if self._done:
             return
         self._done = True
-        try:
-            line = self._proc.stdout.readline()
-        except (OSError, ValueError):
-            line = b""
+        self._sender.join()
+        line = b""
+        if self._sent:
+            try:
+                line = self._proc.stdout.readline()
+            except (OSError, ValueError):
+                pass
         if not line:  # the process is gone: draw here
             _forget(self._proc)
             if fallback:
@@ -195,8 +215,8 @@ def draw(calls) -> Pending:
     once), else here (returns when done). Wait on the result before using the files."""
     calls = list(calls)
     proc = _proc if running() else None
-    if proc is not None and _send(proc, calls, reply=True):
-        return Pending(calls, proc)
+    if proc is not None:
+        return Pending(calls, proc)  # sent from a thread; a failed send is drawn here in wait()
     run_calls(calls)
     return Pending(calls, None)
 

@@ -43,7 +43,7 @@ from wingalign.servo.faults import Fault  # noqa: F401
 from wingalign.servo.inputs import FRICTION_SPEED, ServoInputs, build_inputs, initial_wing_pose, servo_plan  # noqa: F401
 from wingalign.servo.montecarlo import MonteCarlo, monte_carlo  # noqa: F401
 from wingalign.io.servo_output import write_monte_carlo, write_monte_carlo_files, write_servo, write_servo_files  # noqa: F401
-from wingalign.servo.run import ServoDiverged, ServoRun, run_inputs, simulate_servo, step_response  # noqa: F401
+from wingalign.servo.run import ServoDiverged, ServoRun, run_inputs, simulate_servo, step_response, warm_up  # noqa: F401
 from wingalign.servo.supervisor import REASONS, STANDSTILL_SPEED, STATES, VACUUM_SWITCH_DELAY, cup_margins  # noqa: F401
 
 __all__ = [
@@ -60,6 +60,7 @@ __all__ = [
     "simulate_servo",
     "step_response",
     "run_inputs",
+    "warm_up",
     "cup_margins",
     "monte_carlo",
     "write_servo",

@@ -48,7 +48,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+from wingalign.core.compiled import njit
 
 GAMMA = 1.0 + 1.0 / math.sqrt(2.0)
 
@@ -967,7 +967,7 @@ STEP_REFINE_UNTIL = 9  # finer integration steps until then, s
 STEP_SLOTS = 10
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, ahead=True)
 def simulate_kernel(axis_params, positioner_params, G, base_origin, rho, cup_normal, inertia, inertia_inv, gravity, scalars, cup_limits, B, plan, axis_faults, release_at, supervisor, position0, rotation0, integrator0, substeps, n_ticks, record, rec_axes, rec_force, rec_scalars, max_error, cup_min, events):
     """Run the servo loop for n_ticks servo periods (rows t = 0, Ts, ..., (n_ticks - 1) Ts).
 

@@ -14,12 +14,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from wingalign.core import compiled
 from wingalign.servo import kernel as K
 from wingalign.servo.axes import Gains, ServoError, axis_inertia, resolve_gains
 from wingalign.servo.inputs import ServoInputs, build_inputs
 from wingalign.servo.supervisor import STATES, cup_report, decode_events, internal_force_limit
 
-__all__ = ["ServoRun", "ServoDiverged", "run_inputs", "simulate_servo", "step_response"]
+__all__ = ["ServoRun", "ServoDiverged", "run_inputs", "simulate_servo", "step_response", "warm_up"]
 
 
 class ServoDiverged(RuntimeError):
@@ -189,8 +190,29 @@ def run_inputs(inp: ServoInputs, *, record: bool = True) -> ServoRun:
     max_error = np.zeros((N, 3))
     cup_min = np.zeros((N, K.MARGIN_SLOTS))
     events = np.zeros(K.EV_SLOTS)
-    K.simulate_kernel(*inp.kernel_args(), inp.substeps, T, record, rec_axes, rec_force, rec_scalars, max_error, cup_min, events)
+    # its ahead-of-time build where there is one: no numba to start (wingalign.core.compiled)
+    compiled.call(K.simulate_kernel, *inp.kernel_args(), inp.substeps, T, record, rec_axes, rec_force, rec_scalars, max_error, cup_min, events)
     return _shape_run(inp, rec_axes, rec_force, rec_scalars, max_error, cup_min, events)
+
+
+def warm_up() -> dict:
+    """Make the servo loop ready in both forms: its ahead-of-time build (what a run uses, built
+    when missing) and numba's JIT of it (Monte Carlo's threads and the station's stepper; the
+    JIT releases the GIL, the build does not). Returns the seconds of each, and whether a
+    build is there (``ahead``: False where it could not be made, see core.compiled)."""
+    import time
+
+    from wingalign.model.cell import load_cell
+
+    inp = build_inputs(load_cell(None).with_move(duration=0.2), [])
+    t0 = time.perf_counter()
+    run_inputs(inp)
+    t1 = time.perf_counter()
+    N, T = inp.cell.n, inp.n_ticks
+    records = (np.empty((T, N, 3, K.AXIS_REC_SLOTS)), np.empty((T, N, 3)), np.empty((T, K.REC_SLOTS)), np.zeros((N, 3)), np.zeros((N, K.MARGIN_SLOTS)), np.zeros(K.EV_SLOTS))
+    args = (*inp.kernel_args(), inp.substeps, T, True, *records)
+    K.simulate_kernel(*args)  # the JIT
+    return {"ahead_s": t1 - t0, "jit_s": time.perf_counter() - t1, "ahead": compiled.built(K.simulate_kernel)}
 
 
 def _shape_run(inp, rec_axes, rec_force, rec_scalars, max_error, cup_min, events) -> ServoRun:
