@@ -14,14 +14,15 @@ inputs. A kernel declared ``njit(..., ahead=True)`` (it must return nothing) can
 run from an ahead-of-time build instead: :func:`call` compiles it once per argument-type
 signature with numba's ``pycc`` into a small extension module that needs no numba to
 load, and later processes load that module in milliseconds. The build is the kernel's
-own numba code for the generic x86-64 (or the machine's generic) CPU, so it gives the same
-bits as the JIT (``tests/test_compiled.py`` checks this) at the JIT's speed within a few
-per cent (docs/performance.md).
+own numba code compiled as numba's JIT compiles it (the same flags: error model, fastmath;
+this machine's CPU and its instruction sets), so it gives the JIT's bits
+(``tests/test_compiled.py`` checks this) at the JIT's speed (docs/performance.md).
 
 Where the builds live: ``$NUMBA_CACHE_DIR/wingalign-aot`` if that is set, else the kernel
 module's ``__pycache__`` when it is writable, else ``~/.cache/wingalign/aot``. A build's
 name carries a digest of the kernel module's source, this module's source, the argument
-types and numpy's and Python's versions, so an edit of the kernel is never run stale.
+types, numpy's and Python's versions and the CPU, so an edit of the kernel is never run
+stale and a build never runs on another processor.
 
 The environment variable ``WINGALIGN_AOT`` = ``0`` never uses a build (numba's JIT
 throughout); unset or ``1`` uses one and builds it when it is missing. A build that
@@ -32,6 +33,7 @@ This module imports numpy only; numba is imported when a kernel is first compile
 """
 from __future__ import annotations
 
+import contextlib
 import functools
 import hashlib
 import importlib.machinery
@@ -192,11 +194,12 @@ def _source_digest(path: str) -> bytes:
 
 def _build_stem(kernel: LazyKernel) -> str:
     """The name all builds of ``kernel``'s current source share: the module, the function,
-    a digest of the kernel module's and this module's sources, numpy's and Python's versions."""
+    a digest of the kernel module's and this module's sources, numpy's and Python's versions
+    and this machine's CPU."""
     h = hashlib.sha256()
     h.update(_source_digest(sys.modules[kernel.py_func.__module__].__file__))
     h.update(_source_digest(__file__))
-    h.update(repr((kernel.py_func.__qualname__, np.__version__, sys.version, sys.platform)).encode())
+    h.update(repr((kernel.py_func.__qualname__, np.__version__, sys.version, sys.platform, _host_id())).encode())
     return f"wa_{kernel.py_func.__module__.replace('.', '_')}_{kernel.py_func.__name__.strip('_')}_{h.hexdigest()[:16]}"
 
 
@@ -221,6 +224,41 @@ def _load(name: str, path: Path):
     return module.kernel
 
 
+@functools.lru_cache(maxsize=None)
+def _host_id() -> str:
+    """This machine's CPU, as the builds are compiled for it (name and instruction sets)."""
+    import platform
+
+    try:
+        lines = Path("/proc/cpuinfo").read_text().splitlines()
+        keep = [ln for ln in lines if ln.split(":")[0].strip() in ("vendor_id", "model name", "flags", "Features", "CPU part")]
+        ident = "\n".join(dict.fromkeys(keep))  # the first core's lines (the others repeat them)
+    except OSError:
+        ident = platform.processor()
+    return f"{platform.machine()}\n{ident}"
+
+
+@contextlib.contextmanager
+def _as_numbas_jit(dispatcher):
+    """pycc compiling as the JIT does: ``dispatcher``'s flags (error model, fastmath, ...) and
+    this machine's CPU with its instruction sets, so the build gives the JIT's bits."""
+    from numba.core import codegen, compiler
+    from numba.pycc import compiler as pycc_compiler
+
+    def flags():
+        f = compiler.Flags()
+        dispatcher.targetdescr.options.parse_as_flags(f, dispatcher.targetoptions)
+        return f
+
+    saved = pycc_compiler.Flags, codegen.AOTCPUCodegen._customize_tm_features
+    pycc_compiler.Flags = flags
+    codegen.AOTCPUCodegen._customize_tm_features = codegen.CPUCodegen._get_host_cpu_features
+    try:
+        yield
+    finally:
+        pycc_compiler.Flags, codegen.AOTCPUCodegen._customize_tm_features = saved
+
+
 def _build(kernel: LazyKernel, codes: tuple, name: str, path: Path) -> None:
     """Compile ``kernel`` for the argument types ``codes`` into the extension module ``path``."""
     with warnings.catch_warnings():
@@ -228,16 +266,17 @@ def _build(kernel: LazyKernel, codes: tuple, name: str, path: Path) -> None:
         from numba import types
         from numba.pycc import CC
 
-        kernel.jit()  # the module's other kernels as numba dispatchers: the build inlines and calls them
+        dispatcher = kernel.jit()  # the module's other kernels as numba dispatchers: the build inlines and calls them
         path.parent.mkdir(parents=True, exist_ok=True)
         tmp = Path(tempfile.mkdtemp(prefix=".build-", dir=path.parent))
         try:
             cc = CC(name, source_module=sys.modules[kernel.py_func.__module__])
             cc.output_dir = str(tmp)
+            cc.target_cpu = "host"
             cc.export("kernel", types.void(*(_numba_type(c) for c in codes)))(kernel.py_func)
-            cc.compile()
-            built = tmp / path.name
-            os.replace(built, path)  # whole or absent: another process may load it at once
+            with _as_numbas_jit(dispatcher):
+                cc.compile()
+            os.replace(tmp / path.name, path)  # whole or absent: another process may load it at once
         finally:
             shutil.rmtree(tmp, ignore_errors=True)
 

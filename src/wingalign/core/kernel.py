@@ -27,7 +27,10 @@ per-sample loop :func:`_samples`; the ``parallel=True`` driver splits the sample
 range per thread (numba ``prange``) and runs the same loop on each. Compiled
 functions are cached on disk (``cache=True``, in ``__pycache__`` next to this file); each
 compiles for exactly one signature (the integer arguments are always int64, the flags
-bool), so the first run compiles each function once.
+bool), so the first run compiles each function once. The functions are decorated by
+``wingalign.core.compiled.njit`` (numba's, applied on first use: importing this module
+starts no numba), and the serial path runs :func:`_samples` from its ahead-of-time build
+where there is one (:func:`wingalign.core.compiled.call`; the same bits).
 
 The constant inputs travel as three float64 rows whose slots are named below
 (``MOVE_*``, ``BODY_*``, ``POS_*``): numba freezes module constants at compile time, so

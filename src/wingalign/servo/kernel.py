@@ -41,7 +41,9 @@ kernel the physics keeps the paper's symbols (G, rho, R, K, C, tau, x, v).
 The kernel stays in this one file on purpose, slot constants included: Numba's on-disk
 cache (``cache=True``) keys on this file and does not see changes in functions or
 constants defined in other files, so a kernel split over several modules could silently
-run stale compiled code after an edit.
+run stale compiled code after an edit (the ahead-of-time build of :func:`simulate_kernel`,
+:mod:`wingalign.core.compiled`, keys on this file's whole source too). The functions are
+decorated by ``wingalign.core.compiled.njit``: importing this module starts no numba.
 """
 from __future__ import annotations
 
