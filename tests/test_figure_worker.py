@@ -10,6 +10,7 @@ import os
 import signal
 import subprocess
 import sys
+import textwrap
 import time
 from pathlib import Path
 
@@ -266,3 +267,28 @@ def test_a_refused_servo_leaves_no_drawing_process(tmp_path):
     while marked() and time.monotonic() < deadline:
         time.sleep(0.05)
     assert not marked()
+
+
+def test_matplotlib_without_set_docstrings_draws_the_same_bytes(tmp_path):
+    """A command's process imports pyplot without the artists' set() docstrings
+    (report.batch_process): the same PNG bytes as matplotlib imported as usual; kwdoc is back after."""
+    code = textwrap.dedent("""
+        import sys
+        import wingalign, wingalign.report as report
+        report.batch_process = sys.argv[2] == "1"
+        from wingalign.core.simulate import simulate
+        from wingalign.report import plots, worker
+        worker.run_calls(plots.run_figure_calls(simulate(wingalign.load_cell(None), engine="numpy"), __import__("pathlib").Path(sys.argv[1])))
+        import matplotlib.artist as artist
+        from matplotlib.lines import Line2D
+        print(len(Line2D.set.__doc__), len(artist.kwdoc(Line2D)) > 1000)
+    """)
+    docs = {}
+    for flag in ("1", "0"):
+        (tmp_path / flag).mkdir()
+        p = subprocess.run([sys.executable, "-c", code, str(tmp_path / flag), flag], capture_output=True, text=True, cwd=ROOT)
+        assert p.returncode == 0, p.stderr
+        docs[flag] = p.stdout.split()
+    assert _pngs(tmp_path / "1") == _pngs(tmp_path / "0") and len(_pngs(tmp_path / "1")) == 2
+    assert int(docs["1"][0]) < 600 < 2000 < int(docs["0"][0])  # the property list is left out in the command's process only
+    assert docs["1"][1] == docs["0"][1] == "True"  # matplotlib's own kwdoc is back after the import

@@ -67,6 +67,9 @@ def run() -> None:  # the console script and ``python -m wingalign``
     import sys
     import threading
 
+    import wingalign.report
+
+    wingalign.report.batch_process = True  # matplotlib without its artists' set() docstrings (report.plots._mpl)
     _draw_early(sys.argv[1:])
     try:
         main()

@@ -13,6 +13,7 @@ Never imported by the math modules.
 """
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 
 from wingalign.report.escape import mpl as _M
@@ -37,9 +38,29 @@ def _mpl():
     import matplotlib
 
     matplotlib.use("Agg", force=True)
+    import wingalign.report as report
+
+    if report.batch_process and "matplotlib.pyplot" not in sys.modules:
+        _import_pyplot_without_set_docstrings()
     import matplotlib.pyplot as plt
 
     return plt
+
+
+def _import_pyplot_without_set_docstrings() -> None:
+    """Import pyplot as matplotlib does, less the docstring it builds for each artist class's
+    ``set`` method (``matplotlib.artist.kwdoc``: every setter inspected, about 0.1 s of CPU,
+    a fifth of the import). Only in a command's or the drawing process's own process
+    (:data:`wingalign.report.batch_process`); the function is put back after the import,
+    so only the classes made during it lack the list. The figures are the same bytes."""
+    import matplotlib.artist as artist
+
+    kwdoc = artist.kwdoc
+    artist.kwdoc = lambda _artist: ""
+    try:
+        import matplotlib.pyplot  # noqa: F401
+    finally:
+        artist.kwdoc = kwdoc
 
 
 #: figures made ahead by :func:`prepare_figure`, each taken by the next :func:`figure_grid` of its shape

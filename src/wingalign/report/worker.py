@@ -255,10 +255,11 @@ def _serve() -> int:
 
     inp, out = sys.stdin.buffer, sys.stdout.buffer
     try:
-        import matplotlib
+        import wingalign.report as report
+        from wingalign.report.plots import _mpl
 
-        matplotlib.use("Agg", force=True)
-        import matplotlib.pyplot  # noqa: F401  (the cost this process takes off the command)
+        report.batch_process = True
+        _mpl()  # matplotlib, Agg: the cost this process takes off the command
 
         for target in CALLS.values():
             __import__(target.partition(":")[0])
