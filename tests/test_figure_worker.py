@@ -292,3 +292,20 @@ def test_matplotlib_without_set_docstrings_draws_the_same_bytes(tmp_path):
     assert _pngs(tmp_path / "1") == _pngs(tmp_path / "0") and len(_pngs(tmp_path / "1")) == 2
     assert int(docs["1"][0]) < 600 < 2000 < int(docs["0"][0])  # the property list is left out in the command's process only
     assert docs["1"][1] == docs["0"][1] == "True"  # matplotlib's own kwdoc is back after the import
+
+
+def test_stop_kills_a_process_that_owes_nothing_and_lets_one_finish_that_does(forced, run, tmp_path):
+    """stop() after every answer was read kills the process (its teardown is not waited
+    for); with an answer still owed the process finishes the batch first."""
+    (tmp_path / "a").mkdir()
+    (tmp_path / "b").mkdir()
+    worker.draw(plots.run_figure_calls(run, tmp_path / "a")).wait()
+    proc = worker._proc
+    worker.stop()
+    assert proc.returncode == -signal.SIGKILL
+    assert worker.start()
+    proc = worker._proc
+    worker.draw(plots.run_figure_calls(run, tmp_path / "b"))  # not waited on
+    worker.stop()
+    assert proc.returncode == 0  # read end-of-file after drawing
+    assert sorted(_pngs(tmp_path / "b")) == ["displacement.png", "torque.png"]

@@ -55,7 +55,8 @@ log = logging.getLogger("wingalign.figures")
 
 _lock = threading.Lock()
 _proc: subprocess.Popen | None = None
-_sent = 0  # batches sent to the running process
+_awaiting = 0  # batches sent whose answer the command has not read yet
+_senders: list = []  # the threads sending them
 
 
 def _resolve(name: str):
@@ -91,7 +92,7 @@ def enabled() -> bool:
 
 def start() -> bool:
     """Start the drawing process (once; a no-op when not :func:`enabled`). Returns whether one runs."""
-    global _proc, _sent
+    global _proc, _awaiting
     with _lock:
         if _proc is not None and _proc.poll() is None:
             return True
@@ -105,7 +106,7 @@ def start() -> bool:
         except OSError:
             _proc = None
             return False
-        _sent = 0
+        _awaiting = 0
         return True
 
 
@@ -121,15 +122,20 @@ def pid() -> int | None:
 
 
 def stop() -> None:
-    """End the drawing process: at once when it was never sent anything, else after its
-    last batch (it reads end-of-file). Called when a command ends, and at exit."""
+    """End the drawing process. It has answered every batch the command waited on (each
+    :class:`Pending`), so it is killed at once: what it may still do is a hint (:func:`prepare`)
+    or its own interpreter's teardown (about 0.15 s, which the command would wait for).
+    With an answer still owed (a :meth:`Pending.wait` not called yet) it gets end-of-file and
+    finishes first. Called when a command ends, and at exit."""
     global _proc
     with _lock:
         p, _proc = _proc, None
     if p is None:
         return
+    while _senders:  # a batch still being sent is owed an answer too
+        _senders.pop().join(timeout=30)
     try:
-        if _sent == 0:
+        if _awaiting == 0:
             p.kill()
         p.stdin.close()
     except OSError:
@@ -159,6 +165,7 @@ class Pending:
         if proc is not None:
             self._sender = threading.Thread(target=self._send, name="wingalign-figures-send", daemon=True)
             self._sender.start()
+            _senders.append(self._sender)
 
     def _send(self) -> None:
         self._sent = _send(self._proc, self._calls, reply=True)
@@ -177,6 +184,7 @@ class Pending:
                 line = self._proc.stdout.readline()
             except (OSError, ValueError):
                 pass
+            _answered()
         if not line:  # the process is gone: draw here
             _forget(self._proc)
             if fallback:
@@ -190,6 +198,11 @@ class Pending:
             raise exc
 
 
+def _answered() -> None:
+    global _awaiting
+    _awaiting = max(_awaiting - 1, 0)
+
+
 def _forget(proc) -> None:
     global _proc
     with _lock:
@@ -198,7 +211,7 @@ def _forget(proc) -> None:
 
 
 def _send(proc, calls, reply: bool) -> bool:
-    global _sent
+    global _awaiting
     data = pickle.dumps({"reply": reply, "calls": calls}, protocol=pickle.HIGHEST_PROTOCOL)
     try:
         proc.stdin.write(len(data).to_bytes(8, "little") + data)
@@ -206,7 +219,8 @@ def _send(proc, calls, reply: bool) -> bool:
     except (OSError, ValueError):  # it died
         _forget(proc)
         return False
-    _sent += 1
+    if reply:
+        _awaiting += 1
     return True
 
 
@@ -284,4 +298,6 @@ def _serve() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(_serve())
+    code = _serve()
+    sys.stdout.flush()
+    os._exit(code)  # no interpreter teardown (matplotlib's, numpy's): nothing is left to close
