@@ -3,7 +3,7 @@
 
 The same mathematics as the numpy reference (:func:`wingalign.core.simulate.simulate_numpy`,
 the test oracle of this module), but written per sample on scalar components, so that
-nothing but the outputs touches memory:
+nothing but the outputs and a 21 kB scratch block (in L1) touches memory:
 
 * the time law (quintic, Eq. 14) and the orientation path ("euler313": R, omega, omega'
   from Eq. 19/20; "geodesic": R = R0 exp(sigma [w]x), omega = sigma' w);
@@ -89,6 +89,21 @@ POS_SCREW = 14  # 3 slots: k = l eta / 2 pi, the screw ratio, m/rad
 POS_ROTOR_OVER_SCREW = 17  # 3 slots: J / k, rotor inertia over the screw ratio, kg m
 POS_LEN = 20
 
+# Slots of the scratch block H of _samples' pass 1: quantity `slot` of the block's sample j is
+# H[_BLOCK * slot + j] (each quantity contiguous over the block's samples)
+HEAD_U = 0  # 6 slots: U, m and rad
+HEAD_UD = 6  # 6 slots: U'
+HEAD_UDD = 12  # 6 slots: U''
+HEAD_SIGMA = 18  # 3 slots: sigma, sigma', sigma'' (the time law)
+HEAD_R = 21  # 9 slots: R, row-major
+HEAD_OMEGA = 30  # 3 slots: omega in {M}, rad/s
+HEAD_OMEGAD = 33  # 3 slots: omega' in {M}, rad/s^2
+HEAD_P = 36  # 6 slots: P, the required wrench in {M} (N, N m)
+HEAD_LEN = 42
+_BLOCK = 64  # samples per block: H (HEAD_LEN x _BLOCK float64) is 21 kB, in L1; 16-64 measured alike, 256 slower
+#: rad: the largest Euler angle the kernel takes (its sin/cos, :func:`_cos_sin`, measured within 2 ulp to 1e7)
+TRIG_REACH = 1.0e6
+
 # numpy's error model: no zero-division checks in the loop; "contract": a * b + c may be one
 # fused multiply-add (one rounding instead of two; about a tenth of the run time)
 _JIT = dict(cache=True, error_model="numpy", fastmath={"contract"})
@@ -111,13 +126,15 @@ def _sgn(v, deadband):
 
 @njit(**_JIT)
 def _cos_sin(x):
-    """(cos x, sin x) to about 1 ulp: for |x| <= pi/4 their Taylor series through x^16 and
-    x^15 (truncation below 1e-17 there), otherwise the C library. In the sample loop the
-    series costs a fraction of the library's sincos call, which also spills every live
-    register."""
-    if not abs(x) <= 0.7853981633974483:  # pi / 4 (and NaN)
-        return math.cos(x), math.sin(x)
-    z = x * x
+    """(cos x, sin x) within 2 ulp for |x| <= TRIG_REACH, with no branch and no call, so
+    that a loop of it vectorises (the C library's sincos does not): x = k pi/2 + r with
+    |r| <= pi/4 (pi/2 in three parts, k pi/2 exact to far beyond TRIG_REACH), the Taylor
+    series of cos r and sin r through r^16 and r^15 (truncation below 1e-17 there), then
+    k mod 4 quarter turns. For |x| <= pi/4, k = 0 and r = x."""
+    k = math.floor(x * 0.6366197723675814 + 0.5)  # the nearest multiple of pi/2 (int): x 2/pi
+    kf = float(k)
+    r = ((x - kf * 1.5707963267341256) - kf * 6.077100506303966e-11) - kf * 2.0222662487959506e-21
+    z = r * r
     c = z * (1.0 / 20922789888000.0) - 1.0 / 87178291200.0  # 1/16!, 1/14!
     c = c * z + 1.0 / 479001600.0
     c = c * z - 1.0 / 3628800.0
@@ -131,7 +148,14 @@ def _cos_sin(x):
     s = s * z - 1.0 / 5040.0
     s = s * z + 1.0 / 120.0
     s = s * z - 1.0 / 6.0
-    return 1.0 + z * c, x + x * z * s
+    c = 1.0 + z * c
+    s = r + r * z * s
+    odd = (k & 1) != 0  # k mod 4 quarter turns (two's complement: also for k < 0)
+    cq = s if odd else c
+    sq = c if odd else s
+    cq = -cq if ((k + 1) & 2) != 0 else cq  # k mod 4 = 1, 2
+    sq = -sq if (k & 2) != 0 else sq  # k mod 4 = 2, 3
+    return cq, sq
 
 
 @njit(ahead=True, **_JIT)
@@ -139,9 +163,17 @@ def _samples(lo, hi, t, move, body, pos, Wp, geodesic, friction,
              U, Ud, Udd, R, omega, omegad, P, joint, disp, vel, acc, force, torque, hF, fM, internal):
     """Evaluate the whole pipeline at samples lo..hi-1 (times t, s) and write those rows of
     every output. The displacement reads joint[0]: sample 0 must be done first (or be in
-    this range). The per-sample code is written inline in the loop on purpose: a called
+    this range). The per-sample code is written inline in the loops on purpose: a called
     (or numba-inlined) function taking the arrays costs an atomic reference-count update
     per array per sample, which doubled the run time.
+
+    Blocks of _BLOCK samples, in two passes. Pass 1 computes the wing's motion and the
+    required wrench of the block's samples into the scratch block H (the HEAD_* slots), in
+    loops that read and write nothing but t and H and have no branch and no call, so that
+    LLVM vectorises them across samples (4 at a time); only the geodesic path's
+    orientation (sqrt, sin, cos of the angle so far) stays one sample at a time. Pass 2
+    copies each sample's values to the outputs and does the positioners, from H (still
+    in L1).
 
     Symbols as in the paper: X (position of {M}), R (its rotation), omega and omega' (its
     angular velocity and acceleration in {M}), P the required wrench, f_n = (W+ P)_n the
@@ -156,189 +188,222 @@ def _samples(lo, hi, t, move, body, pos, Wp, geodesic, friction,
     I00, I01, I02 = body[BODY_INERTIA], body[BODY_INERTIA + 1], body[BODY_INERTIA + 2]
     I10, I11, I12 = body[BODY_INERTIA + 3], body[BODY_INERTIA + 4], body[BODY_INERTIA + 5]
     I20, I21, I22 = body[BODY_INERTIA + 6], body[BODY_INERTIA + 7], body[BODY_INERTIA + 8]
+    start0, start1, start2 = move[MOVE_START], move[MOVE_START + 1], move[MOVE_START + 2]
+    start3, start4, start5 = move[MOVE_START + 3], move[MOVE_START + 4], move[MOVE_START + 5]
+    delta0, delta1, delta2 = move[MOVE_DELTA], move[MOVE_DELTA + 1], move[MOVE_DELTA + 2]
+    delta3, delta4, delta5 = move[MOVE_DELTA + 3], move[MOVE_DELTA + 4], move[MOVE_DELTA + 5]
+    w_0, w_1, w_2 = move[MOVE_AXIS_ANGLE], move[MOVE_AXIS_ANGLE + 1], move[MOVE_AXIS_ANGLE + 2]
+    Q00, Q01, Q02 = move[MOVE_R0], move[MOVE_R0 + 1], move[MOVE_R0 + 2]  # R0 (geodesic path)
+    Q10, Q11, Q12 = move[MOVE_R0 + 3], move[MOVE_R0 + 4], move[MOVE_R0 + 5]
+    Q20, Q21, Q22 = move[MOVE_R0 + 6], move[MOVE_R0 + 7], move[MOVE_R0 + 8]
     N = pos.shape[0]
-    for i in range(lo, hi):
-        # --- time law (trajectory.quintic): sigma(s), s = t / tf, and its time derivatives ---
-        s = t[i] * inv_tf
-        s2 = s * s
-        sigma = s2 * s * (10.0 - 15.0 * s + 6.0 * s2)
-        sigma_t = 30.0 * s2 * (1.0 - 2.0 * s + s2) * inv_tf
-        sigma_tt = 60.0 * s * (1.0 - 3.0 * s + 2.0 * s2) * inv_tf2
-        for k in range(6):
-            delta = move[MOVE_DELTA + k]
-            U[i, k] = move[MOVE_START + k] + sigma * delta
-            Ud[i, k] = sigma_t * delta
-            Udd[i, k] = sigma_tt * delta
-        X0, X1, X2 = U[i, 0], U[i, 1], U[i, 2]
-        Xd0, Xd1, Xd2 = Ud[i, 0], Ud[i, 1], Ud[i, 2]
-        Xdd0, Xdd1, Xdd2 = Udd[i, 0], Udd[i, 1], Udd[i, 2]
-        # --- orientation: R, omega, omega' (in {M}) ---
+    H = np.empty(_BLOCK * HEAD_LEN)
+    for blo in range(lo, hi, _BLOCK):
+        nb = min(_BLOCK, hi - blo)
+        # --- pass 1a: time law (trajectory.quintic): sigma(s), s = t / tf, its time derivatives, U ---
+        for j in range(nb):
+            s = t[blo + j] * inv_tf
+            s2 = s * s
+            sigma = s2 * s * (10.0 - 15.0 * s + 6.0 * s2)
+            sigma_t = 30.0 * s2 * (1.0 - 2.0 * s + s2) * inv_tf
+            sigma_tt = 60.0 * s * (1.0 - 3.0 * s + 2.0 * s2) * inv_tf2
+            H[_BLOCK * HEAD_SIGMA + j], H[_BLOCK * (HEAD_SIGMA + 1) + j], H[_BLOCK * (HEAD_SIGMA + 2) + j] = sigma, sigma_t, sigma_tt
+            H[_BLOCK * HEAD_U + j], H[_BLOCK * (HEAD_U + 1) + j], H[_BLOCK * (HEAD_U + 2) + j] = start0 + sigma * delta0, start1 + sigma * delta1, start2 + sigma * delta2
+            H[_BLOCK * (HEAD_U + 3) + j], H[_BLOCK * (HEAD_U + 4) + j], H[_BLOCK * (HEAD_U + 5) + j] = start3 + sigma * delta3, start4 + sigma * delta4, start5 + sigma * delta5
+            H[_BLOCK * HEAD_UD + j], H[_BLOCK * (HEAD_UD + 1) + j], H[_BLOCK * (HEAD_UD + 2) + j] = sigma_t * delta0, sigma_t * delta1, sigma_t * delta2
+            H[_BLOCK * (HEAD_UD + 3) + j], H[_BLOCK * (HEAD_UD + 4) + j], H[_BLOCK * (HEAD_UD + 5) + j] = sigma_t * delta3, sigma_t * delta4, sigma_t * delta5
+            H[_BLOCK * HEAD_UDD + j], H[_BLOCK * (HEAD_UDD + 1) + j], H[_BLOCK * (HEAD_UDD + 2) + j] = sigma_tt * delta0, sigma_tt * delta1, sigma_tt * delta2
+            H[_BLOCK * (HEAD_UDD + 3) + j], H[_BLOCK * (HEAD_UDD + 4) + j], H[_BLOCK * (HEAD_UDD + 5) + j] = sigma_tt * delta3, sigma_tt * delta4, sigma_tt * delta5
+        # --- pass 1b: orientation: R, omega, omega' (in {M}) ---
         if not geodesic:
-            phi, theta, psi = U[i, 3], U[i, 4], U[i, 5]
-            phi_d, theta_d, psi_d = Ud[i, 3], Ud[i, 4], Ud[i, 5]
-            phi_dd, theta_dd, psi_dd = Udd[i, 3], Udd[i, 4], Udd[i, 5]
-            cos_phi, sin_phi = _cos_sin(phi)
-            cos_th, sin_th = _cos_sin(theta)
-            cos_psi, sin_psi = _cos_sin(psi)
-            R00 = cos_psi * cos_phi - sin_psi * cos_th * sin_phi
-            R01 = -cos_psi * sin_phi - sin_psi * cos_th * cos_phi
-            R02 = sin_psi * sin_th
-            R10 = sin_psi * cos_phi + cos_psi * cos_th * sin_phi
-            R11 = -sin_psi * sin_phi + cos_psi * cos_th * cos_phi
-            R12 = -cos_psi * sin_th
-            R20 = sin_th * sin_phi
-            R21 = sin_th * cos_phi
-            R22 = cos_th
-            w0 = psi_d * sin_th * sin_phi + theta_d * cos_phi
-            w1 = psi_d * sin_th * cos_phi - theta_d * sin_phi
-            w2 = psi_d * cos_th + phi_d
-            wd0 = (psi_dd * sin_th * sin_phi + psi_d * (theta_d * cos_th * sin_phi + phi_d * sin_th * cos_phi)
-                   + theta_dd * cos_phi - theta_d * phi_d * sin_phi)
-            wd1 = (psi_dd * sin_th * cos_phi + psi_d * (theta_d * cos_th * cos_phi - phi_d * sin_th * sin_phi)
-                   - theta_dd * sin_phi - theta_d * phi_d * cos_phi)
-            wd2 = psi_dd * cos_th - psi_d * theta_d * sin_th + phi_dd
+            for j in range(nb):
+                phi, theta, psi = H[_BLOCK * (HEAD_U + 3) + j], H[_BLOCK * (HEAD_U + 4) + j], H[_BLOCK * (HEAD_U + 5) + j]
+                phi_d, theta_d, psi_d = H[_BLOCK * (HEAD_UD + 3) + j], H[_BLOCK * (HEAD_UD + 4) + j], H[_BLOCK * (HEAD_UD + 5) + j]
+                phi_dd, theta_dd, psi_dd = H[_BLOCK * (HEAD_UDD + 3) + j], H[_BLOCK * (HEAD_UDD + 4) + j], H[_BLOCK * (HEAD_UDD + 5) + j]
+                cos_phi, sin_phi = _cos_sin(phi)
+                cos_th, sin_th = _cos_sin(theta)
+                cos_psi, sin_psi = _cos_sin(psi)
+                H[_BLOCK * HEAD_R + j] = cos_psi * cos_phi - sin_psi * cos_th * sin_phi
+                H[_BLOCK * (HEAD_R + 1) + j] = -cos_psi * sin_phi - sin_psi * cos_th * cos_phi
+                H[_BLOCK * (HEAD_R + 2) + j] = sin_psi * sin_th
+                H[_BLOCK * (HEAD_R + 3) + j] = sin_psi * cos_phi + cos_psi * cos_th * sin_phi
+                H[_BLOCK * (HEAD_R + 4) + j] = -sin_psi * sin_phi + cos_psi * cos_th * cos_phi
+                H[_BLOCK * (HEAD_R + 5) + j] = -cos_psi * sin_th
+                H[_BLOCK * (HEAD_R + 6) + j] = sin_th * sin_phi
+                H[_BLOCK * (HEAD_R + 7) + j] = sin_th * cos_phi
+                H[_BLOCK * (HEAD_R + 8) + j] = cos_th
+                H[_BLOCK * HEAD_OMEGA + j] = psi_d * sin_th * sin_phi + theta_d * cos_phi
+                H[_BLOCK * (HEAD_OMEGA + 1) + j] = psi_d * sin_th * cos_phi - theta_d * sin_phi
+                H[_BLOCK * (HEAD_OMEGA + 2) + j] = psi_d * cos_th + phi_d
+                H[_BLOCK * HEAD_OMEGAD + j] = (psi_dd * sin_th * sin_phi + psi_d * (theta_d * cos_th * sin_phi + phi_d * sin_th * cos_phi)
+                                      + theta_dd * cos_phi - theta_d * phi_d * sin_phi)
+                H[_BLOCK * (HEAD_OMEGAD + 1) + j] = (psi_dd * sin_th * cos_phi + psi_d * (theta_d * cos_th * cos_phi - phi_d * sin_th * sin_phi)
+                                          - theta_dd * sin_phi - theta_d * phi_d * cos_phi)
+                H[_BLOCK * (HEAD_OMEGAD + 2) + j] = psi_dd * cos_th - psi_d * theta_d * sin_th + phi_dd
         else:
-            w_0, w_1, w_2 = move[MOVE_AXIS_ANGLE], move[MOVE_AXIS_ANGLE + 1], move[MOVE_AXIS_ANGLE + 2]
-            a0, a1, a2 = sigma * w_0, sigma * w_1, sigma * w_2  # the rotation vector so far
-            angle = math.sqrt(a0 * a0 + a1 * a1 + a2 * a2)
-            if angle < 1e-8:
-                sin_over = 1.0 - angle**2 / 6  # sin(a) / a
-                vers_over = 0.5 - angle**2 / 24  # (1 - cos a) / a^2
-            else:
-                sin_over = math.sin(angle) / angle
-                vers_over = (1 - math.cos(angle)) / angle**2
-            # exp([a]x) = I + sin_over [a]x + vers_over [a]x^2, with [a]x^2 = a a^T - |a|^2 I
-            K00 = -(a1 * a1 + a2 * a2)
-            K11 = -(a0 * a0 + a2 * a2)
-            K22 = -(a0 * a0 + a1 * a1)
-            K01 = a0 * a1
-            K02 = a0 * a2
-            K12 = a1 * a2
-            E00 = 1.0 + vers_over * K00
-            E01 = -sin_over * a2 + vers_over * K01
-            E02 = sin_over * a1 + vers_over * K02
-            E10 = sin_over * a2 + vers_over * K01
-            E11 = 1.0 + vers_over * K11
-            E12 = -sin_over * a0 + vers_over * K12
-            E20 = -sin_over * a1 + vers_over * K02
-            E21 = sin_over * a0 + vers_over * K12
-            E22 = 1.0 + vers_over * K22
-            Q00, Q01, Q02 = move[MOVE_R0], move[MOVE_R0 + 1], move[MOVE_R0 + 2]  # R0
-            Q10, Q11, Q12 = move[MOVE_R0 + 3], move[MOVE_R0 + 4], move[MOVE_R0 + 5]
-            Q20, Q21, Q22 = move[MOVE_R0 + 6], move[MOVE_R0 + 7], move[MOVE_R0 + 8]
-            R00 = Q00 * E00 + Q01 * E10 + Q02 * E20
-            R01 = Q00 * E01 + Q01 * E11 + Q02 * E21
-            R02 = Q00 * E02 + Q01 * E12 + Q02 * E22
-            R10 = Q10 * E00 + Q11 * E10 + Q12 * E20
-            R11 = Q10 * E01 + Q11 * E11 + Q12 * E21
-            R12 = Q10 * E02 + Q11 * E12 + Q12 * E22
-            R20 = Q20 * E00 + Q21 * E10 + Q22 * E20
-            R21 = Q20 * E01 + Q21 * E11 + Q22 * E21
-            R22 = Q20 * E02 + Q21 * E12 + Q22 * E22
-            w0, w1, w2 = sigma_t * w_0, sigma_t * w_1, sigma_t * w_2
-            wd0, wd1, wd2 = sigma_tt * w_0, sigma_tt * w_1, sigma_tt * w_2
-        R[i, 0, 0], R[i, 0, 1], R[i, 0, 2] = R00, R01, R02
-        R[i, 1, 0], R[i, 1, 1], R[i, 1, 2] = R10, R11, R12
-        R[i, 2, 0], R[i, 2, 1], R[i, 2, 2] = R20, R21, R22
-        omega[i, 0], omega[i, 1], omega[i, 2] = w0, w1, w2
-        omegad[i, 0], omegad[i, 1], omegad[i, 2] = wd0, wd1, wd2
-        # --- required wrench P about the centre of mass, in {M} (dynamics.required_wrench) ---
-        wc0 = w1 * c2 - w2 * c1  # omega x c
-        wc1 = w2 * c0 - w0 * c2
-        wc2 = w0 * c1 - w1 * c0
-        b0 = (wd1 * c2 - wd2 * c1) + (w1 * wc2 - w2 * wc1)  # omega' x c + omega x (omega x c)
-        b1 = (wd2 * c0 - wd0 * c2) + (w2 * wc0 - w0 * wc2)
-        b2 = (wd0 * c1 - wd1 * c0) + (w0 * wc1 - w1 * wc0)
-        ac0 = Xdd0 + (R00 * b0 + R01 * b1 + R02 * b2)  # acceleration of the com plus g, in {F}
-        ac1 = Xdd1 + (R10 * b0 + R11 * b1 + R12 * b2)
-        ac2 = Xdd2 + (R20 * b0 + R21 * b1 + R22 * b2) + g0
-        P0 = m_B * (R00 * ac0 + R10 * ac1 + R20 * ac2)
-        P1 = m_B * (R01 * ac0 + R11 * ac1 + R21 * ac2)
-        P2 = m_B * (R02 * ac0 + R12 * ac1 + R22 * ac2)
-        Iw0 = I00 * w0 + I01 * w1 + I02 * w2
-        Iw1 = I10 * w0 + I11 * w1 + I12 * w2
-        Iw2 = I20 * w0 + I21 * w1 + I22 * w2
-        P3 = (I00 * wd0 + I01 * wd1 + I02 * wd2) + (w1 * Iw2 - w2 * Iw1)
-        P4 = (I10 * wd0 + I11 * wd1 + I12 * wd2) + (w2 * Iw0 - w0 * Iw2)
-        P5 = (I20 * wd0 + I21 * wd1 + I22 * wd2) + (w0 * Iw1 - w1 * Iw0)
-        P[i, 0], P[i, 1], P[i, 2], P[i, 3], P[i, 4], P[i, 5] = P0, P1, P2, P3, P4, P5
-        # omega and omega' in {F}, for the attachment points' velocities and accelerations
-        wF0 = R00 * w0 + R01 * w1 + R02 * w2
-        wF1 = R10 * w0 + R11 * w1 + R12 * w2
-        wF2 = R20 * w0 + R21 * w1 + R22 * w2
-        wdF0 = R00 * wd0 + R01 * wd1 + R02 * wd2
-        wdF1 = R10 * wd0 + R11 * wd1 + R12 * wd2
-        wdF2 = R20 * wd0 + R21 * wd1 + R22 * wd2
-        # --- per positioner: kinematics, f = (W+ P)_n, axis forces, torques ---
-        for n in range(N):
-            rx, ry, rz = pos[n, POS_ATTACH], pos[n, POS_ATTACH + 1], pos[n, POS_ATTACH + 2]
-            cos_yaw, sin_yaw = pos[n, POS_COS_YAW], pos[n, POS_SIN_YAW]
-            # rho = R r_n, the attachment point relative to X in {F}, its velocity
-            # omega x rho and acceleration omega' x rho + omega x (omega x rho)
-            rho_x = R00 * rx + R01 * ry + R02 * rz
-            rho_y = R10 * rx + R11 * ry + R12 * rz
-            rho_z = R20 * rx + R21 * ry + R22 * rz
-            ux = wF1 * rho_z - wF2 * rho_y
-            uy = wF2 * rho_x - wF0 * rho_z
-            uz = wF0 * rho_y - wF1 * rho_x
-            # q_n - b_n and its time derivatives, in {F}
-            qx = rho_x + X0 - pos[n, POS_BASE]
-            qy = rho_y + X1 - pos[n, POS_BASE + 1]
-            qz = rho_z + X2 - pos[n, POS_BASE + 2]
-            qdx = ux + Xd0
-            qdy = uy + Xd1
-            qdz = uz + Xd2
-            qddx = (wdF1 * rho_z - wdF2 * rho_y) + (wF1 * uz - wF2 * uy) + Xdd0
-            qddy = (wdF2 * rho_x - wdF0 * rho_z) + (wF2 * ux - wF0 * uz) + Xdd1
-            qddz = (wdF0 * rho_y - wdF1 * rho_x) + (wF0 * uy - wF1 * ux) + Xdd2
-            # in the positioner's yawed axes
-            jx = cos_yaw * qx + sin_yaw * qy
-            jy = -sin_yaw * qx + cos_yaw * qy
-            joint[i, n, 0], joint[i, n, 1], joint[i, n, 2] = jx, jy, qz
-            disp[i, n, 0] = jx - joint[0, n, 0]
-            disp[i, n, 1] = jy - joint[0, n, 1]
-            disp[i, n, 2] = qz - joint[0, n, 2]
-            jvx = cos_yaw * qdx + sin_yaw * qdy
-            jvy = -sin_yaw * qdx + cos_yaw * qdy
-            jvz = qdz
-            vel[i, n, 0], vel[i, n, 1], vel[i, n, 2] = jvx, jvy, jvz
-            jax = cos_yaw * qddx + sin_yaw * qddy
-            jay = -sin_yaw * qddx + cos_yaw * qddy
-            jaz = qddz
-            acc[i, n, 0], acc[i, n, 1], acc[i, n, 2] = jax, jay, jaz
-            # contact force f_n = (W+ P)[3n:3n+3] in {M}, then h_n in {F} and in the positioner's axes
-            r0, r1, r2 = 3 * n, 3 * n + 1, 3 * n + 2
-            f0 = Wp[r0, 0] * P0 + Wp[r0, 1] * P1 + Wp[r0, 2] * P2 + Wp[r0, 3] * P3 + Wp[r0, 4] * P4 + Wp[r0, 5] * P5
-            f1 = Wp[r1, 0] * P0 + Wp[r1, 1] * P1 + Wp[r1, 2] * P2 + Wp[r1, 3] * P3 + Wp[r1, 4] * P4 + Wp[r1, 5] * P5
-            f2 = Wp[r2, 0] * P0 + Wp[r2, 1] * P1 + Wp[r2, 2] * P2 + Wp[r2, 3] * P3 + Wp[r2, 4] * P4 + Wp[r2, 5] * P5
-            fM[i, n, 0], fM[i, n, 1], fM[i, n, 2] = f0, f1, f2
-            h0 = R00 * f0 + R01 * f1 + R02 * f2
-            h1 = R10 * f0 + R11 * f1 + R12 * f2
-            h2 = R20 * f0 + R21 * f1 + R22 * f2
-            hF[i, n, 0], hF[i, n, 1], hF[i, n, 2] = h0, h1, h2
-            hx = cos_yaw * h0 + sin_yaw * h1
-            hy = -sin_yaw * h0 + cos_yaw * h1
-            hz = h2
-            # axis forces (Eq. 22)
-            m_x, m_y, m_z = pos[n, POS_MASS_X], pos[n, POS_MASS_Y], pos[n, POS_MASS_Z]
-            Fx = m_x * jax + hx
-            Fy = m_y * jay + hy
-            Fz = m_z * jaz + hz + m_z * g0
-            if friction:
-                normal_x = m_x * g0 + hz + m_z * jaz
-                normal_y = m_y * g0 + hz + m_z * jaz
-                Fx += pos[n, POS_FRICTION] * _sgn(jvx, deadband) * normal_x
-                Fy += pos[n, POS_FRICTION + 1] * _sgn(jvy, deadband) * normal_y
-                mu_z = pos[n, POS_FRICTION + 2] * _sgn(jvz, deadband)
-                if mu_z != 0.0:  # (the side load's sqrt is the costliest term; 0 * it adds nothing)
-                    Fz += mu_z * math.sqrt(hx * hx + hy * hy)
-            force[i, n, 0], force[i, n, 1], force[i, n, 2] = Fx, Fy, Fz
-            # motor torques (Eq. 26)
-            torque[i, n, 0] = pos[n, POS_SCREW] * Fx + pos[n, POS_ROTOR_OVER_SCREW] * jax
-            torque[i, n, 1] = pos[n, POS_SCREW + 1] * Fy + pos[n, POS_ROTOR_OVER_SCREW + 1] * jay
-            torque[i, n, 2] = pos[n, POS_SCREW + 2] * Fz + pos[n, POS_ROTOR_OVER_SCREW + 2] * jaz
-        # --- internal (null-space) part of F = W+ P: zero by construction (see the module doc) ---
-        internal[i] = 0.0
+            for j in range(nb):
+                sigma, sigma_t, sigma_tt = H[_BLOCK * HEAD_SIGMA + j], H[_BLOCK * (HEAD_SIGMA + 1) + j], H[_BLOCK * (HEAD_SIGMA + 2) + j]
+                a0, a1, a2 = sigma * w_0, sigma * w_1, sigma * w_2  # the rotation vector so far
+                angle = math.sqrt(a0 * a0 + a1 * a1 + a2 * a2)
+                if angle < 1e-8:
+                    sin_over = 1.0 - angle**2 / 6  # sin(a) / a
+                    vers_over = 0.5 - angle**2 / 24  # (1 - cos a) / a^2
+                else:
+                    sin_over = math.sin(angle) / angle
+                    vers_over = (1 - math.cos(angle)) / angle**2
+                # exp([a]x) = I + sin_over [a]x + vers_over [a]x^2, with [a]x^2 = a a^T - |a|^2 I
+                K00 = -(a1 * a1 + a2 * a2)
+                K11 = -(a0 * a0 + a2 * a2)
+                K22 = -(a0 * a0 + a1 * a1)
+                K01 = a0 * a1
+                K02 = a0 * a2
+                K12 = a1 * a2
+                E00 = 1.0 + vers_over * K00
+                E01 = -sin_over * a2 + vers_over * K01
+                E02 = sin_over * a1 + vers_over * K02
+                E10 = sin_over * a2 + vers_over * K01
+                E11 = 1.0 + vers_over * K11
+                E12 = -sin_over * a0 + vers_over * K12
+                E20 = -sin_over * a1 + vers_over * K02
+                E21 = sin_over * a0 + vers_over * K12
+                E22 = 1.0 + vers_over * K22
+                H[_BLOCK * HEAD_R + j] = Q00 * E00 + Q01 * E10 + Q02 * E20
+                H[_BLOCK * (HEAD_R + 1) + j] = Q00 * E01 + Q01 * E11 + Q02 * E21
+                H[_BLOCK * (HEAD_R + 2) + j] = Q00 * E02 + Q01 * E12 + Q02 * E22
+                H[_BLOCK * (HEAD_R + 3) + j] = Q10 * E00 + Q11 * E10 + Q12 * E20
+                H[_BLOCK * (HEAD_R + 4) + j] = Q10 * E01 + Q11 * E11 + Q12 * E21
+                H[_BLOCK * (HEAD_R + 5) + j] = Q10 * E02 + Q11 * E12 + Q12 * E22
+                H[_BLOCK * (HEAD_R + 6) + j] = Q20 * E00 + Q21 * E10 + Q22 * E20
+                H[_BLOCK * (HEAD_R + 7) + j] = Q20 * E01 + Q21 * E11 + Q22 * E21
+                H[_BLOCK * (HEAD_R + 8) + j] = Q20 * E02 + Q21 * E12 + Q22 * E22
+                H[_BLOCK * HEAD_OMEGA + j], H[_BLOCK * (HEAD_OMEGA + 1) + j], H[_BLOCK * (HEAD_OMEGA + 2) + j] = sigma_t * w_0, sigma_t * w_1, sigma_t * w_2
+                H[_BLOCK * HEAD_OMEGAD + j], H[_BLOCK * (HEAD_OMEGAD + 1) + j], H[_BLOCK * (HEAD_OMEGAD + 2) + j] = sigma_tt * w_0, sigma_tt * w_1, sigma_tt * w_2
+        # --- pass 1c: required wrench P about the centre of mass, in {M} (dynamics.required_wrench) ---
+        for j in range(nb):
+            R00, R01, R02 = H[_BLOCK * HEAD_R + j], H[_BLOCK * (HEAD_R + 1) + j], H[_BLOCK * (HEAD_R + 2) + j]
+            R10, R11, R12 = H[_BLOCK * (HEAD_R + 3) + j], H[_BLOCK * (HEAD_R + 4) + j], H[_BLOCK * (HEAD_R + 5) + j]
+            R20, R21, R22 = H[_BLOCK * (HEAD_R + 6) + j], H[_BLOCK * (HEAD_R + 7) + j], H[_BLOCK * (HEAD_R + 8) + j]
+            w0, w1, w2 = H[_BLOCK * HEAD_OMEGA + j], H[_BLOCK * (HEAD_OMEGA + 1) + j], H[_BLOCK * (HEAD_OMEGA + 2) + j]
+            wd0, wd1, wd2 = H[_BLOCK * HEAD_OMEGAD + j], H[_BLOCK * (HEAD_OMEGAD + 1) + j], H[_BLOCK * (HEAD_OMEGAD + 2) + j]
+            wc0 = w1 * c2 - w2 * c1  # omega x c
+            wc1 = w2 * c0 - w0 * c2
+            wc2 = w0 * c1 - w1 * c0
+            b0 = (wd1 * c2 - wd2 * c1) + (w1 * wc2 - w2 * wc1)  # omega' x c + omega x (omega x c)
+            b1 = (wd2 * c0 - wd0 * c2) + (w2 * wc0 - w0 * wc2)
+            b2 = (wd0 * c1 - wd1 * c0) + (w0 * wc1 - w1 * wc0)
+            ac0 = H[_BLOCK * HEAD_UDD + j] + (R00 * b0 + R01 * b1 + R02 * b2)  # acceleration of the com plus g, in {F}
+            ac1 = H[_BLOCK * (HEAD_UDD + 1) + j] + (R10 * b0 + R11 * b1 + R12 * b2)
+            ac2 = H[_BLOCK * (HEAD_UDD + 2) + j] + (R20 * b0 + R21 * b1 + R22 * b2) + g0
+            H[_BLOCK * HEAD_P + j] = m_B * (R00 * ac0 + R10 * ac1 + R20 * ac2)
+            H[_BLOCK * (HEAD_P + 1) + j] = m_B * (R01 * ac0 + R11 * ac1 + R21 * ac2)
+            H[_BLOCK * (HEAD_P + 2) + j] = m_B * (R02 * ac0 + R12 * ac1 + R22 * ac2)
+            Iw0 = I00 * w0 + I01 * w1 + I02 * w2
+            Iw1 = I10 * w0 + I11 * w1 + I12 * w2
+            Iw2 = I20 * w0 + I21 * w1 + I22 * w2
+            H[_BLOCK * (HEAD_P + 3) + j] = (I00 * wd0 + I01 * wd1 + I02 * wd2) + (w1 * Iw2 - w2 * Iw1)
+            H[_BLOCK * (HEAD_P + 4) + j] = (I10 * wd0 + I11 * wd1 + I12 * wd2) + (w2 * Iw0 - w0 * Iw2)
+            H[_BLOCK * (HEAD_P + 5) + j] = (I20 * wd0 + I21 * wd1 + I22 * wd2) + (w0 * Iw1 - w1 * Iw0)
+        # --- pass 2: each sample's row to the outputs, then the positioners ---
+        for j in range(nb):
+            i = blo + j
+            for k in range(6):
+                U[i, k] = H[_BLOCK * (HEAD_U + k) + j]
+                Ud[i, k] = H[_BLOCK * (HEAD_UD + k) + j]
+                Udd[i, k] = H[_BLOCK * (HEAD_UDD + k) + j]
+                P[i, k] = H[_BLOCK * (HEAD_P + k) + j]
+            for k in range(3):
+                R[i, 0, k] = H[_BLOCK * (HEAD_R + k) + j]
+                R[i, 1, k] = H[_BLOCK * (HEAD_R + 3 + k) + j]
+                R[i, 2, k] = H[_BLOCK * (HEAD_R + 6 + k) + j]
+                omega[i, k] = H[_BLOCK * (HEAD_OMEGA + k) + j]
+                omegad[i, k] = H[_BLOCK * (HEAD_OMEGAD + k) + j]
+            X0, X1, X2 = H[_BLOCK * HEAD_U + j], H[_BLOCK * (HEAD_U + 1) + j], H[_BLOCK * (HEAD_U + 2) + j]
+            Xd0, Xd1, Xd2 = H[_BLOCK * HEAD_UD + j], H[_BLOCK * (HEAD_UD + 1) + j], H[_BLOCK * (HEAD_UD + 2) + j]
+            Xdd0, Xdd1, Xdd2 = H[_BLOCK * HEAD_UDD + j], H[_BLOCK * (HEAD_UDD + 1) + j], H[_BLOCK * (HEAD_UDD + 2) + j]
+            R00, R01, R02 = H[_BLOCK * HEAD_R + j], H[_BLOCK * (HEAD_R + 1) + j], H[_BLOCK * (HEAD_R + 2) + j]
+            R10, R11, R12 = H[_BLOCK * (HEAD_R + 3) + j], H[_BLOCK * (HEAD_R + 4) + j], H[_BLOCK * (HEAD_R + 5) + j]
+            R20, R21, R22 = H[_BLOCK * (HEAD_R + 6) + j], H[_BLOCK * (HEAD_R + 7) + j], H[_BLOCK * (HEAD_R + 8) + j]
+            w0, w1, w2 = H[_BLOCK * HEAD_OMEGA + j], H[_BLOCK * (HEAD_OMEGA + 1) + j], H[_BLOCK * (HEAD_OMEGA + 2) + j]
+            wd0, wd1, wd2 = H[_BLOCK * HEAD_OMEGAD + j], H[_BLOCK * (HEAD_OMEGAD + 1) + j], H[_BLOCK * (HEAD_OMEGAD + 2) + j]
+            P0, P1, P2 = H[_BLOCK * HEAD_P + j], H[_BLOCK * (HEAD_P + 1) + j], H[_BLOCK * (HEAD_P + 2) + j]
+            P3, P4, P5 = H[_BLOCK * (HEAD_P + 3) + j], H[_BLOCK * (HEAD_P + 4) + j], H[_BLOCK * (HEAD_P + 5) + j]
+            # omega and omega' in {F}, for the attachment points' velocities and accelerations
+            wF0 = R00 * w0 + R01 * w1 + R02 * w2
+            wF1 = R10 * w0 + R11 * w1 + R12 * w2
+            wF2 = R20 * w0 + R21 * w1 + R22 * w2
+            wdF0 = R00 * wd0 + R01 * wd1 + R02 * wd2
+            wdF1 = R10 * wd0 + R11 * wd1 + R12 * wd2
+            wdF2 = R20 * wd0 + R21 * wd1 + R22 * wd2
+            # --- per positioner: kinematics, f = (W+ P)_n, axis forces, torques ---
+            for n in range(N):
+                rx, ry, rz = pos[n, POS_ATTACH], pos[n, POS_ATTACH + 1], pos[n, POS_ATTACH + 2]
+                cos_yaw, sin_yaw = pos[n, POS_COS_YAW], pos[n, POS_SIN_YAW]
+                # rho = R r_n, the attachment point relative to X in {F}, its velocity
+                # omega x rho and acceleration omega' x rho + omega x (omega x rho)
+                rho_x = R00 * rx + R01 * ry + R02 * rz
+                rho_y = R10 * rx + R11 * ry + R12 * rz
+                rho_z = R20 * rx + R21 * ry + R22 * rz
+                ux = wF1 * rho_z - wF2 * rho_y
+                uy = wF2 * rho_x - wF0 * rho_z
+                uz = wF0 * rho_y - wF1 * rho_x
+                # q_n - b_n and its time derivatives, in {F}
+                qx = rho_x + X0 - pos[n, POS_BASE]
+                qy = rho_y + X1 - pos[n, POS_BASE + 1]
+                qz = rho_z + X2 - pos[n, POS_BASE + 2]
+                qdx = ux + Xd0
+                qdy = uy + Xd1
+                qdz = uz + Xd2
+                qddx = (wdF1 * rho_z - wdF2 * rho_y) + (wF1 * uz - wF2 * uy) + Xdd0
+                qddy = (wdF2 * rho_x - wdF0 * rho_z) + (wF2 * ux - wF0 * uz) + Xdd1
+                qddz = (wdF0 * rho_y - wdF1 * rho_x) + (wF0 * uy - wF1 * ux) + Xdd2
+                # in the positioner's yawed axes
+                jx = cos_yaw * qx + sin_yaw * qy
+                jy = -sin_yaw * qx + cos_yaw * qy
+                joint[i, n, 0], joint[i, n, 1], joint[i, n, 2] = jx, jy, qz
+                disp[i, n, 0] = jx - joint[0, n, 0]
+                disp[i, n, 1] = jy - joint[0, n, 1]
+                disp[i, n, 2] = qz - joint[0, n, 2]
+                jvx = cos_yaw * qdx + sin_yaw * qdy
+                jvy = -sin_yaw * qdx + cos_yaw * qdy
+                jvz = qdz
+                vel[i, n, 0], vel[i, n, 1], vel[i, n, 2] = jvx, jvy, jvz
+                jax = cos_yaw * qddx + sin_yaw * qddy
+                jay = -sin_yaw * qddx + cos_yaw * qddy
+                jaz = qddz
+                acc[i, n, 0], acc[i, n, 1], acc[i, n, 2] = jax, jay, jaz
+                # contact force f_n = (W+ P)[3n:3n+3] in {M}, then h_n in {F} and in the positioner's axes
+                r0, r1, r2 = 3 * n, 3 * n + 1, 3 * n + 2
+                f0 = Wp[r0, 0] * P0 + Wp[r0, 1] * P1 + Wp[r0, 2] * P2 + Wp[r0, 3] * P3 + Wp[r0, 4] * P4 + Wp[r0, 5] * P5
+                f1 = Wp[r1, 0] * P0 + Wp[r1, 1] * P1 + Wp[r1, 2] * P2 + Wp[r1, 3] * P3 + Wp[r1, 4] * P4 + Wp[r1, 5] * P5
+                f2 = Wp[r2, 0] * P0 + Wp[r2, 1] * P1 + Wp[r2, 2] * P2 + Wp[r2, 3] * P3 + Wp[r2, 4] * P4 + Wp[r2, 5] * P5
+                fM[i, n, 0], fM[i, n, 1], fM[i, n, 2] = f0, f1, f2
+                h0 = R00 * f0 + R01 * f1 + R02 * f2
+                h1 = R10 * f0 + R11 * f1 + R12 * f2
+                h2 = R20 * f0 + R21 * f1 + R22 * f2
+                hF[i, n, 0], hF[i, n, 1], hF[i, n, 2] = h0, h1, h2
+                hx = cos_yaw * h0 + sin_yaw * h1
+                hy = -sin_yaw * h0 + cos_yaw * h1
+                hz = h2
+                # axis forces (Eq. 22)
+                m_x, m_y, m_z = pos[n, POS_MASS_X], pos[n, POS_MASS_Y], pos[n, POS_MASS_Z]
+                Fx = m_x * jax + hx
+                Fy = m_y * jay + hy
+                Fz = m_z * jaz + hz + m_z * g0
+                if friction:
+                    normal_x = m_x * g0 + hz + m_z * jaz
+                    normal_y = m_y * g0 + hz + m_z * jaz
+                    Fx += pos[n, POS_FRICTION] * _sgn(jvx, deadband) * normal_x
+                    Fy += pos[n, POS_FRICTION + 1] * _sgn(jvy, deadband) * normal_y
+                    mu_z = pos[n, POS_FRICTION + 2] * _sgn(jvz, deadband)
+                    if mu_z != 0.0:  # (the side load's sqrt is the costliest term; 0 * it adds nothing)
+                        Fz += mu_z * math.sqrt(hx * hx + hy * hy)
+                force[i, n, 0], force[i, n, 1], force[i, n, 2] = Fx, Fy, Fz
+                # motor torques (Eq. 26)
+                torque[i, n, 0] = pos[n, POS_SCREW] * Fx + pos[n, POS_ROTOR_OVER_SCREW] * jax
+                torque[i, n, 1] = pos[n, POS_SCREW + 1] * Fy + pos[n, POS_ROTOR_OVER_SCREW + 1] * jay
+                torque[i, n, 2] = pos[n, POS_SCREW + 2] * Fz + pos[n, POS_ROTOR_OVER_SCREW + 2] * jaz
+            # --- internal (null-space) part of F = W+ P: zero by construction (see the module doc) ---
+            internal[i] = 0.0
 
 
 # ---------------------------------------------------------------------------
@@ -542,6 +607,9 @@ def run_kernel(cell, rate: float | None = None, *, friction: bool = True, parall
     if move.path not in ("euler313", "geodesic"):
         raise ValueError(f"plan: path must be 'euler313' or 'geodesic', got {move.path!r}")
     geodesic = move.path == "geodesic"
+    if not geodesic and max(abs(float(a)) for a in (*move.start[3:], *move.target[3:])) > TRIG_REACH:
+        raise InputError(f"run_kernel: Euler angles beyond {TRIG_REACH:g} rad (start {move.start[3:].tolist()}, "
+                         f"target {move.target[3:].tolist()}): outside the kernel's sin/cos; use simulate_numpy")
     t = trajectory.sample_times(move.duration, r)
     T, N = t.shape[0], cell.n
     _, Wp, body, pos = _constants_of(cell)
@@ -644,6 +712,13 @@ def simulate_many(cell, starts, targets, durations, samples: int, *, path: str |
     path = cell.move.path if path is None else path
     if path not in ("euler313", "geodesic"):
         raise InputError(f"simulate_many: path = {path!r}: must be 'euler313' or 'geodesic'")
+    if path == "euler313":
+        for name, a in (("starts", starts), ("targets", targets)):
+            bad = np.argwhere(np.abs(a[:, 3:]) > TRIG_REACH)
+            if bad.size:
+                m, k = int(bad[0, 0]), 3 + int(bad[0, 1])
+                raise InputError(f"simulate_many: {name}[{m}, {k}] = {float(a[m, k])!r}: an Euler angle beyond "
+                                 f"{TRIG_REACH:g} rad, outside the kernel's sin/cos")
     N = cell.n
     _, Wp, body, pos = _constants_of(cell)
     moves = _move_rows(starts, targets, durations, path == "geodesic")
