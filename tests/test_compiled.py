@@ -220,3 +220,17 @@ def test_a_servo_command_from_builds_starts_no_numba(tmp_path):
     assert again.returncode == 0, again.stderr
     assert again.stdout.strip().splitlines()[-1] == "False"
     assert (tmp_path / "b" / "servo.csv").read_text() == (tmp_path / "a" / "servo.csv").read_text()
+
+
+def test_warm_builds_both_kernels_and_says_so():
+    import json
+
+    from wingalign.core import kernel as CK
+    from wingalign.servo import kernel as K
+
+    p = subprocess.run([sys.executable, "-m", "wingalign", "warm", "--json"], capture_output=True, text=True, env=dict(os.environ))
+    assert p.returncode == 0, p.stderr
+    doc = json.loads(p.stdout)
+    assert doc["ahead_of_time"] == {"inverse_pipeline": True, "servo_kernel": True}
+    assert doc["servo_jit_s"] >= 0 and doc["servo_kernel_s"] >= 0
+    assert compiled.built(CK._samples) and compiled.built(K.simulate_kernel)
