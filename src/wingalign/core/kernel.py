@@ -90,7 +90,7 @@ POS_ROTOR_OVER_SCREW = 17  # 3 slots: J / k, rotor inertia over the screw ratio,
 POS_LEN = 20
 
 # Slots of the scratch block H of _samples' pass 1: quantity `slot` of the block's sample j is
-# H[_BLOCK * slot + j] (each quantity contiguous over the block's samples)
+# H[slot, j] (each quantity contiguous over the block's samples)
 HEAD_U = 0  # 6 slots: U, m and rad
 HEAD_UD = 6  # 6 slots: U'
 HEAD_UDD = 12  # 6 slots: U''
@@ -188,16 +188,12 @@ def _samples(lo, hi, t, move, body, pos, Wp, geodesic, friction,
     I00, I01, I02 = body[BODY_INERTIA], body[BODY_INERTIA + 1], body[BODY_INERTIA + 2]
     I10, I11, I12 = body[BODY_INERTIA + 3], body[BODY_INERTIA + 4], body[BODY_INERTIA + 5]
     I20, I21, I22 = body[BODY_INERTIA + 6], body[BODY_INERTIA + 7], body[BODY_INERTIA + 8]
-    start0, start1, start2 = move[MOVE_START], move[MOVE_START + 1], move[MOVE_START + 2]
-    start3, start4, start5 = move[MOVE_START + 3], move[MOVE_START + 4], move[MOVE_START + 5]
-    delta0, delta1, delta2 = move[MOVE_DELTA], move[MOVE_DELTA + 1], move[MOVE_DELTA + 2]
-    delta3, delta4, delta5 = move[MOVE_DELTA + 3], move[MOVE_DELTA + 4], move[MOVE_DELTA + 5]
     w_0, w_1, w_2 = move[MOVE_AXIS_ANGLE], move[MOVE_AXIS_ANGLE + 1], move[MOVE_AXIS_ANGLE + 2]
     Q00, Q01, Q02 = move[MOVE_R0], move[MOVE_R0 + 1], move[MOVE_R0 + 2]  # R0 (geodesic path)
     Q10, Q11, Q12 = move[MOVE_R0 + 3], move[MOVE_R0 + 4], move[MOVE_R0 + 5]
     Q20, Q21, Q22 = move[MOVE_R0 + 6], move[MOVE_R0 + 7], move[MOVE_R0 + 8]
     N = pos.shape[0]
-    H = np.empty(_BLOCK * HEAD_LEN)
+    H = np.empty((HEAD_LEN, _BLOCK))
     for blo in range(lo, hi, _BLOCK):
         nb = min(_BLOCK, hi - blo)
         # --- pass 1a: time law (trajectory.quintic): sigma(s), s = t / tf, its time derivatives, U ---
@@ -207,42 +203,45 @@ def _samples(lo, hi, t, move, body, pos, Wp, geodesic, friction,
             sigma = s2 * s * (10.0 - 15.0 * s + 6.0 * s2)
             sigma_t = 30.0 * s2 * (1.0 - 2.0 * s + s2) * inv_tf
             sigma_tt = 60.0 * s * (1.0 - 3.0 * s + 2.0 * s2) * inv_tf2
-            H[_BLOCK * HEAD_SIGMA + j], H[_BLOCK * (HEAD_SIGMA + 1) + j], H[_BLOCK * (HEAD_SIGMA + 2) + j] = sigma, sigma_t, sigma_tt
-            H[_BLOCK * HEAD_U + j], H[_BLOCK * (HEAD_U + 1) + j], H[_BLOCK * (HEAD_U + 2) + j] = start0 + sigma * delta0, start1 + sigma * delta1, start2 + sigma * delta2
-            H[_BLOCK * (HEAD_U + 3) + j], H[_BLOCK * (HEAD_U + 4) + j], H[_BLOCK * (HEAD_U + 5) + j] = start3 + sigma * delta3, start4 + sigma * delta4, start5 + sigma * delta5
-            H[_BLOCK * HEAD_UD + j], H[_BLOCK * (HEAD_UD + 1) + j], H[_BLOCK * (HEAD_UD + 2) + j] = sigma_t * delta0, sigma_t * delta1, sigma_t * delta2
-            H[_BLOCK * (HEAD_UD + 3) + j], H[_BLOCK * (HEAD_UD + 4) + j], H[_BLOCK * (HEAD_UD + 5) + j] = sigma_t * delta3, sigma_t * delta4, sigma_t * delta5
-            H[_BLOCK * HEAD_UDD + j], H[_BLOCK * (HEAD_UDD + 1) + j], H[_BLOCK * (HEAD_UDD + 2) + j] = sigma_tt * delta0, sigma_tt * delta1, sigma_tt * delta2
-            H[_BLOCK * (HEAD_UDD + 3) + j], H[_BLOCK * (HEAD_UDD + 4) + j], H[_BLOCK * (HEAD_UDD + 5) + j] = sigma_tt * delta3, sigma_tt * delta4, sigma_tt * delta5
+            H[HEAD_SIGMA, j] = sigma
+            H[HEAD_SIGMA + 1, j] = sigma_t
+            H[HEAD_SIGMA + 2, j] = sigma_tt
+            for k in range(6):
+                delta = move[MOVE_DELTA + k]
+                H[HEAD_U + k, j] = move[MOVE_START + k] + sigma * delta
+                H[HEAD_UD + k, j] = sigma_t * delta
+                H[HEAD_UDD + k, j] = sigma_tt * delta
         # --- pass 1b: orientation: R, omega, omega' (in {M}) ---
         if not geodesic:
             for j in range(nb):
-                phi, theta, psi = H[_BLOCK * (HEAD_U + 3) + j], H[_BLOCK * (HEAD_U + 4) + j], H[_BLOCK * (HEAD_U + 5) + j]
-                phi_d, theta_d, psi_d = H[_BLOCK * (HEAD_UD + 3) + j], H[_BLOCK * (HEAD_UD + 4) + j], H[_BLOCK * (HEAD_UD + 5) + j]
-                phi_dd, theta_dd, psi_dd = H[_BLOCK * (HEAD_UDD + 3) + j], H[_BLOCK * (HEAD_UDD + 4) + j], H[_BLOCK * (HEAD_UDD + 5) + j]
+                phi, theta, psi = H[HEAD_U + 3, j], H[HEAD_U + 4, j], H[HEAD_U + 5, j]
+                phi_d, theta_d, psi_d = H[HEAD_UD + 3, j], H[HEAD_UD + 4, j], H[HEAD_UD + 5, j]
+                phi_dd, theta_dd, psi_dd = H[HEAD_UDD + 3, j], H[HEAD_UDD + 4, j], H[HEAD_UDD + 5, j]
                 cos_phi, sin_phi = _cos_sin(phi)
                 cos_th, sin_th = _cos_sin(theta)
                 cos_psi, sin_psi = _cos_sin(psi)
-                H[_BLOCK * HEAD_R + j] = cos_psi * cos_phi - sin_psi * cos_th * sin_phi
-                H[_BLOCK * (HEAD_R + 1) + j] = -cos_psi * sin_phi - sin_psi * cos_th * cos_phi
-                H[_BLOCK * (HEAD_R + 2) + j] = sin_psi * sin_th
-                H[_BLOCK * (HEAD_R + 3) + j] = sin_psi * cos_phi + cos_psi * cos_th * sin_phi
-                H[_BLOCK * (HEAD_R + 4) + j] = -sin_psi * sin_phi + cos_psi * cos_th * cos_phi
-                H[_BLOCK * (HEAD_R + 5) + j] = -cos_psi * sin_th
-                H[_BLOCK * (HEAD_R + 6) + j] = sin_th * sin_phi
-                H[_BLOCK * (HEAD_R + 7) + j] = sin_th * cos_phi
-                H[_BLOCK * (HEAD_R + 8) + j] = cos_th
-                H[_BLOCK * HEAD_OMEGA + j] = psi_d * sin_th * sin_phi + theta_d * cos_phi
-                H[_BLOCK * (HEAD_OMEGA + 1) + j] = psi_d * sin_th * cos_phi - theta_d * sin_phi
-                H[_BLOCK * (HEAD_OMEGA + 2) + j] = psi_d * cos_th + phi_d
-                H[_BLOCK * HEAD_OMEGAD + j] = (psi_dd * sin_th * sin_phi + psi_d * (theta_d * cos_th * sin_phi + phi_d * sin_th * cos_phi)
-                                      + theta_dd * cos_phi - theta_d * phi_d * sin_phi)
-                H[_BLOCK * (HEAD_OMEGAD + 1) + j] = (psi_dd * sin_th * cos_phi + psi_d * (theta_d * cos_th * cos_phi - phi_d * sin_th * sin_phi)
-                                          - theta_dd * sin_phi - theta_d * phi_d * cos_phi)
-                H[_BLOCK * (HEAD_OMEGAD + 2) + j] = psi_dd * cos_th - psi_d * theta_d * sin_th + phi_dd
+                H[HEAD_R, j] = cos_psi * cos_phi - sin_psi * cos_th * sin_phi
+                H[HEAD_R + 1, j] = -cos_psi * sin_phi - sin_psi * cos_th * cos_phi
+                H[HEAD_R + 2, j] = sin_psi * sin_th
+                H[HEAD_R + 3, j] = sin_psi * cos_phi + cos_psi * cos_th * sin_phi
+                H[HEAD_R + 4, j] = -sin_psi * sin_phi + cos_psi * cos_th * cos_phi
+                H[HEAD_R + 5, j] = -cos_psi * sin_th
+                H[HEAD_R + 6, j] = sin_th * sin_phi
+                H[HEAD_R + 7, j] = sin_th * cos_phi
+                H[HEAD_R + 8, j] = cos_th
+                H[HEAD_OMEGA, j] = psi_d * sin_th * sin_phi + theta_d * cos_phi
+                H[HEAD_OMEGA + 1, j] = psi_d * sin_th * cos_phi - theta_d * sin_phi
+                H[HEAD_OMEGA + 2, j] = psi_d * cos_th + phi_d
+                H[HEAD_OMEGAD, j] = (psi_dd * sin_th * sin_phi
+                                     + psi_d * (theta_d * cos_th * sin_phi + phi_d * sin_th * cos_phi)
+                                     + theta_dd * cos_phi - theta_d * phi_d * sin_phi)
+                H[HEAD_OMEGAD + 1, j] = (psi_dd * sin_th * cos_phi
+                                         + psi_d * (theta_d * cos_th * cos_phi - phi_d * sin_th * sin_phi)
+                                         - theta_dd * sin_phi - theta_d * phi_d * cos_phi)
+                H[HEAD_OMEGAD + 2, j] = psi_dd * cos_th - psi_d * theta_d * sin_th + phi_dd
         else:
             for j in range(nb):
-                sigma, sigma_t, sigma_tt = H[_BLOCK * HEAD_SIGMA + j], H[_BLOCK * (HEAD_SIGMA + 1) + j], H[_BLOCK * (HEAD_SIGMA + 2) + j]
+                sigma, sigma_t, sigma_tt = H[HEAD_SIGMA, j], H[HEAD_SIGMA + 1, j], H[HEAD_SIGMA + 2, j]
                 a0, a1, a2 = sigma * w_0, sigma * w_1, sigma * w_2  # the rotation vector so far
                 angle = math.sqrt(a0 * a0 + a1 * a1 + a2 * a2)
                 if angle < 1e-8:
@@ -267,66 +266,67 @@ def _samples(lo, hi, t, move, body, pos, Wp, geodesic, friction,
                 E20 = -sin_over * a1 + vers_over * K02
                 E21 = sin_over * a0 + vers_over * K12
                 E22 = 1.0 + vers_over * K22
-                H[_BLOCK * HEAD_R + j] = Q00 * E00 + Q01 * E10 + Q02 * E20
-                H[_BLOCK * (HEAD_R + 1) + j] = Q00 * E01 + Q01 * E11 + Q02 * E21
-                H[_BLOCK * (HEAD_R + 2) + j] = Q00 * E02 + Q01 * E12 + Q02 * E22
-                H[_BLOCK * (HEAD_R + 3) + j] = Q10 * E00 + Q11 * E10 + Q12 * E20
-                H[_BLOCK * (HEAD_R + 4) + j] = Q10 * E01 + Q11 * E11 + Q12 * E21
-                H[_BLOCK * (HEAD_R + 5) + j] = Q10 * E02 + Q11 * E12 + Q12 * E22
-                H[_BLOCK * (HEAD_R + 6) + j] = Q20 * E00 + Q21 * E10 + Q22 * E20
-                H[_BLOCK * (HEAD_R + 7) + j] = Q20 * E01 + Q21 * E11 + Q22 * E21
-                H[_BLOCK * (HEAD_R + 8) + j] = Q20 * E02 + Q21 * E12 + Q22 * E22
-                H[_BLOCK * HEAD_OMEGA + j], H[_BLOCK * (HEAD_OMEGA + 1) + j], H[_BLOCK * (HEAD_OMEGA + 2) + j] = sigma_t * w_0, sigma_t * w_1, sigma_t * w_2
-                H[_BLOCK * HEAD_OMEGAD + j], H[_BLOCK * (HEAD_OMEGAD + 1) + j], H[_BLOCK * (HEAD_OMEGAD + 2) + j] = sigma_tt * w_0, sigma_tt * w_1, sigma_tt * w_2
+                H[HEAD_R, j] = Q00 * E00 + Q01 * E10 + Q02 * E20
+                H[HEAD_R + 1, j] = Q00 * E01 + Q01 * E11 + Q02 * E21
+                H[HEAD_R + 2, j] = Q00 * E02 + Q01 * E12 + Q02 * E22
+                H[HEAD_R + 3, j] = Q10 * E00 + Q11 * E10 + Q12 * E20
+                H[HEAD_R + 4, j] = Q10 * E01 + Q11 * E11 + Q12 * E21
+                H[HEAD_R + 5, j] = Q10 * E02 + Q11 * E12 + Q12 * E22
+                H[HEAD_R + 6, j] = Q20 * E00 + Q21 * E10 + Q22 * E20
+                H[HEAD_R + 7, j] = Q20 * E01 + Q21 * E11 + Q22 * E21
+                H[HEAD_R + 8, j] = Q20 * E02 + Q21 * E12 + Q22 * E22
+                H[HEAD_OMEGA, j], H[HEAD_OMEGA + 1, j], H[HEAD_OMEGA + 2, j] = sigma_t * w_0, sigma_t * w_1, sigma_t * w_2
+                H[HEAD_OMEGAD, j], H[HEAD_OMEGAD + 1, j] = sigma_tt * w_0, sigma_tt * w_1
+                H[HEAD_OMEGAD + 2, j] = sigma_tt * w_2
         # --- pass 1c: required wrench P about the centre of mass, in {M} (dynamics.required_wrench) ---
         for j in range(nb):
-            R00, R01, R02 = H[_BLOCK * HEAD_R + j], H[_BLOCK * (HEAD_R + 1) + j], H[_BLOCK * (HEAD_R + 2) + j]
-            R10, R11, R12 = H[_BLOCK * (HEAD_R + 3) + j], H[_BLOCK * (HEAD_R + 4) + j], H[_BLOCK * (HEAD_R + 5) + j]
-            R20, R21, R22 = H[_BLOCK * (HEAD_R + 6) + j], H[_BLOCK * (HEAD_R + 7) + j], H[_BLOCK * (HEAD_R + 8) + j]
-            w0, w1, w2 = H[_BLOCK * HEAD_OMEGA + j], H[_BLOCK * (HEAD_OMEGA + 1) + j], H[_BLOCK * (HEAD_OMEGA + 2) + j]
-            wd0, wd1, wd2 = H[_BLOCK * HEAD_OMEGAD + j], H[_BLOCK * (HEAD_OMEGAD + 1) + j], H[_BLOCK * (HEAD_OMEGAD + 2) + j]
+            R00, R01, R02 = H[HEAD_R, j], H[HEAD_R + 1, j], H[HEAD_R + 2, j]
+            R10, R11, R12 = H[HEAD_R + 3, j], H[HEAD_R + 4, j], H[HEAD_R + 5, j]
+            R20, R21, R22 = H[HEAD_R + 6, j], H[HEAD_R + 7, j], H[HEAD_R + 8, j]
+            w0, w1, w2 = H[HEAD_OMEGA, j], H[HEAD_OMEGA + 1, j], H[HEAD_OMEGA + 2, j]
+            wd0, wd1, wd2 = H[HEAD_OMEGAD, j], H[HEAD_OMEGAD + 1, j], H[HEAD_OMEGAD + 2, j]
             wc0 = w1 * c2 - w2 * c1  # omega x c
             wc1 = w2 * c0 - w0 * c2
             wc2 = w0 * c1 - w1 * c0
             b0 = (wd1 * c2 - wd2 * c1) + (w1 * wc2 - w2 * wc1)  # omega' x c + omega x (omega x c)
             b1 = (wd2 * c0 - wd0 * c2) + (w2 * wc0 - w0 * wc2)
             b2 = (wd0 * c1 - wd1 * c0) + (w0 * wc1 - w1 * wc0)
-            ac0 = H[_BLOCK * HEAD_UDD + j] + (R00 * b0 + R01 * b1 + R02 * b2)  # acceleration of the com plus g, in {F}
-            ac1 = H[_BLOCK * (HEAD_UDD + 1) + j] + (R10 * b0 + R11 * b1 + R12 * b2)
-            ac2 = H[_BLOCK * (HEAD_UDD + 2) + j] + (R20 * b0 + R21 * b1 + R22 * b2) + g0
-            H[_BLOCK * HEAD_P + j] = m_B * (R00 * ac0 + R10 * ac1 + R20 * ac2)
-            H[_BLOCK * (HEAD_P + 1) + j] = m_B * (R01 * ac0 + R11 * ac1 + R21 * ac2)
-            H[_BLOCK * (HEAD_P + 2) + j] = m_B * (R02 * ac0 + R12 * ac1 + R22 * ac2)
+            ac0 = H[HEAD_UDD, j] + (R00 * b0 + R01 * b1 + R02 * b2)  # acceleration of the com plus g, in {F}
+            ac1 = H[HEAD_UDD + 1, j] + (R10 * b0 + R11 * b1 + R12 * b2)
+            ac2 = H[HEAD_UDD + 2, j] + (R20 * b0 + R21 * b1 + R22 * b2) + g0
+            H[HEAD_P, j] = m_B * (R00 * ac0 + R10 * ac1 + R20 * ac2)
+            H[HEAD_P + 1, j] = m_B * (R01 * ac0 + R11 * ac1 + R21 * ac2)
+            H[HEAD_P + 2, j] = m_B * (R02 * ac0 + R12 * ac1 + R22 * ac2)
             Iw0 = I00 * w0 + I01 * w1 + I02 * w2
             Iw1 = I10 * w0 + I11 * w1 + I12 * w2
             Iw2 = I20 * w0 + I21 * w1 + I22 * w2
-            H[_BLOCK * (HEAD_P + 3) + j] = (I00 * wd0 + I01 * wd1 + I02 * wd2) + (w1 * Iw2 - w2 * Iw1)
-            H[_BLOCK * (HEAD_P + 4) + j] = (I10 * wd0 + I11 * wd1 + I12 * wd2) + (w2 * Iw0 - w0 * Iw2)
-            H[_BLOCK * (HEAD_P + 5) + j] = (I20 * wd0 + I21 * wd1 + I22 * wd2) + (w0 * Iw1 - w1 * Iw0)
+            H[HEAD_P + 3, j] = (I00 * wd0 + I01 * wd1 + I02 * wd2) + (w1 * Iw2 - w2 * Iw1)
+            H[HEAD_P + 4, j] = (I10 * wd0 + I11 * wd1 + I12 * wd2) + (w2 * Iw0 - w0 * Iw2)
+            H[HEAD_P + 5, j] = (I20 * wd0 + I21 * wd1 + I22 * wd2) + (w0 * Iw1 - w1 * Iw0)
         # --- pass 2: each sample's row to the outputs, then the positioners ---
         for j in range(nb):
             i = blo + j
             for k in range(6):
-                U[i, k] = H[_BLOCK * (HEAD_U + k) + j]
-                Ud[i, k] = H[_BLOCK * (HEAD_UD + k) + j]
-                Udd[i, k] = H[_BLOCK * (HEAD_UDD + k) + j]
-                P[i, k] = H[_BLOCK * (HEAD_P + k) + j]
+                U[i, k] = H[HEAD_U + k, j]
+                Ud[i, k] = H[HEAD_UD + k, j]
+                Udd[i, k] = H[HEAD_UDD + k, j]
+                P[i, k] = H[HEAD_P + k, j]
             for k in range(3):
-                R[i, 0, k] = H[_BLOCK * (HEAD_R + k) + j]
-                R[i, 1, k] = H[_BLOCK * (HEAD_R + 3 + k) + j]
-                R[i, 2, k] = H[_BLOCK * (HEAD_R + 6 + k) + j]
-                omega[i, k] = H[_BLOCK * (HEAD_OMEGA + k) + j]
-                omegad[i, k] = H[_BLOCK * (HEAD_OMEGAD + k) + j]
-            X0, X1, X2 = H[_BLOCK * HEAD_U + j], H[_BLOCK * (HEAD_U + 1) + j], H[_BLOCK * (HEAD_U + 2) + j]
-            Xd0, Xd1, Xd2 = H[_BLOCK * HEAD_UD + j], H[_BLOCK * (HEAD_UD + 1) + j], H[_BLOCK * (HEAD_UD + 2) + j]
-            Xdd0, Xdd1, Xdd2 = H[_BLOCK * HEAD_UDD + j], H[_BLOCK * (HEAD_UDD + 1) + j], H[_BLOCK * (HEAD_UDD + 2) + j]
-            R00, R01, R02 = H[_BLOCK * HEAD_R + j], H[_BLOCK * (HEAD_R + 1) + j], H[_BLOCK * (HEAD_R + 2) + j]
-            R10, R11, R12 = H[_BLOCK * (HEAD_R + 3) + j], H[_BLOCK * (HEAD_R + 4) + j], H[_BLOCK * (HEAD_R + 5) + j]
-            R20, R21, R22 = H[_BLOCK * (HEAD_R + 6) + j], H[_BLOCK * (HEAD_R + 7) + j], H[_BLOCK * (HEAD_R + 8) + j]
-            w0, w1, w2 = H[_BLOCK * HEAD_OMEGA + j], H[_BLOCK * (HEAD_OMEGA + 1) + j], H[_BLOCK * (HEAD_OMEGA + 2) + j]
-            wd0, wd1, wd2 = H[_BLOCK * HEAD_OMEGAD + j], H[_BLOCK * (HEAD_OMEGAD + 1) + j], H[_BLOCK * (HEAD_OMEGAD + 2) + j]
-            P0, P1, P2 = H[_BLOCK * HEAD_P + j], H[_BLOCK * (HEAD_P + 1) + j], H[_BLOCK * (HEAD_P + 2) + j]
-            P3, P4, P5 = H[_BLOCK * (HEAD_P + 3) + j], H[_BLOCK * (HEAD_P + 4) + j], H[_BLOCK * (HEAD_P + 5) + j]
+                R[i, 0, k] = H[HEAD_R + k, j]
+                R[i, 1, k] = H[HEAD_R + 3 + k, j]
+                R[i, 2, k] = H[HEAD_R + 6 + k, j]
+                omega[i, k] = H[HEAD_OMEGA + k, j]
+                omegad[i, k] = H[HEAD_OMEGAD + k, j]
+            X0, X1, X2 = H[HEAD_U, j], H[HEAD_U + 1, j], H[HEAD_U + 2, j]
+            Xd0, Xd1, Xd2 = H[HEAD_UD, j], H[HEAD_UD + 1, j], H[HEAD_UD + 2, j]
+            Xdd0, Xdd1, Xdd2 = H[HEAD_UDD, j], H[HEAD_UDD + 1, j], H[HEAD_UDD + 2, j]
+            R00, R01, R02 = H[HEAD_R, j], H[HEAD_R + 1, j], H[HEAD_R + 2, j]
+            R10, R11, R12 = H[HEAD_R + 3, j], H[HEAD_R + 4, j], H[HEAD_R + 5, j]
+            R20, R21, R22 = H[HEAD_R + 6, j], H[HEAD_R + 7, j], H[HEAD_R + 8, j]
+            w0, w1, w2 = H[HEAD_OMEGA, j], H[HEAD_OMEGA + 1, j], H[HEAD_OMEGA + 2, j]
+            wd0, wd1, wd2 = H[HEAD_OMEGAD, j], H[HEAD_OMEGAD + 1, j], H[HEAD_OMEGAD + 2, j]
+            P0, P1, P2 = H[HEAD_P, j], H[HEAD_P + 1, j], H[HEAD_P + 2, j]
+            P3, P4, P5 = H[HEAD_P + 3, j], H[HEAD_P + 4, j], H[HEAD_P + 5, j]
             # omega and omega' in {F}, for the attachment points' velocities and accelerations
             wF0 = R00 * w0 + R01 * w1 + R02 * w2
             wF1 = R10 * w0 + R11 * w1 + R12 * w2
