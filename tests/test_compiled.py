@@ -68,12 +68,14 @@ def test_import_of_a_kernel_module_starts_no_numba():
 def test_a_kernel_compiles_on_first_use_and_is_numbas_own_then():
     from wingalign.servo import kernel as K
 
-    fn = K.contact_forces
+    fn = K.contact_forces  # a LazyKernel, or numba's dispatcher already where another test ran the servo here
+    lazy = compiled._lazy_of.get(fn, fn)
+    assert isinstance(lazy, compiled.LazyKernel)
     assert fn.signatures is not None  # an attribute of numba's dispatcher: compiles the module's kernels
     import numba
 
     assert isinstance(K.contact_forces, numba.core.registry.CPUDispatcher)
-    assert fn.jit() is K.contact_forces
+    assert lazy.jit() is K.contact_forces and lazy.signatures == K.contact_forces.signatures
 
 
 def test_a_build_is_made_once_loaded_and_gives_the_kernels_result(tiny, tmp_path):
