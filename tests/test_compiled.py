@@ -120,7 +120,20 @@ def test_other_argument_types_get_their_own_build_or_the_jit(tiny, tmp_path):
     assert compiled._arg_code(ro) == "d1Cr"
 
 
-def test_no_compiler_means_the_jit_and_one_note(tiny, tmp_path, monkeypatch, caplog):
+def test_no_compiler_means_the_jit_and_one_note(tiny, tmp_path, monkeypatch):
+    import logging
+
+    said = []
+    handler = logging.Handler()
+    handler.emit = lambda record: said.append(record.getMessage())
+    logging.getLogger(compiled.__name__).addHandler(handler)  # whatever the "wingalign" logger's set-up (a CLI test may stop propagation)
+    try:
+        _no_compiler(tiny, tmp_path, monkeypatch, said)
+    finally:
+        logging.getLogger(compiled.__name__).removeHandler(handler)
+
+
+def _no_compiler(tiny, tmp_path, monkeypatch, said):
     mod = tiny(2.0)
     monkeypatch.setenv("CC", "/bin/false")  # distutils' compiler: every compile fails
     monkeypatch.setenv("LDSHARED", "/bin/false")
@@ -129,7 +142,7 @@ def test_no_compiler_means_the_jit_and_one_note(tiny, tmp_path, monkeypatch, cap
     assert np.array_equal(out, 2.0 * x)  # numba's JIT ran it
     notes = list((tmp_path / "cache" / "wingalign-aot").glob("*.failed"))
     assert len(notes) == 1 and notes[0].read_text().strip()
-    assert "JIT runs instead" in caplog.text
+    assert len(said) == 1 and "JIT runs instead" in said[0]
     compiled._loaded.clear()  # a new process does not try again for the same source
     calls = []
     monkeypatch.setattr(compiled, "_build", lambda *a: calls.append(a))

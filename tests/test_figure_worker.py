@@ -290,7 +290,7 @@ def test_matplotlib_without_set_docstrings_draws_the_same_bytes(tmp_path):
         assert p.returncode == 0, p.stderr
         docs[flag] = p.stdout.split()
     assert _pngs(tmp_path / "1") == _pngs(tmp_path / "0") and len(_pngs(tmp_path / "1")) == 2
-    assert int(docs["1"][0]) < 600 < 2000 < int(docs["0"][0])  # the property list is left out in the command's process only
+    assert int(docs["1"][0]) + 1000 < int(docs["0"][0])  # the property list (1,400-3,000 characters) is left out in the command's process only
     assert docs["1"][1] == docs["0"][1] == "True"  # matplotlib's own kwdoc is back after the import
 
 
