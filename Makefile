@@ -33,12 +33,12 @@ $(RUN_STAMP): pyproject.toml requirements-lock.txt
 	$(MAKE) --no-print-directory warm
 	touch $(RUN_STAMP)
 
-# numba compiles the kernels on first use (docs/setup.md gives the cost); warm the cache once
+# the kernels are built on first use (docs/setup.md gives the cost): build them once
 warm:
-	@echo "warming numba's compiled cache (a one-time cost, see docs/setup.md)"
+	@echo "building the compiled kernels (a one-time cost, see docs/setup.md)"
 	@start=$$(date +%s); \
 	$(RUN_VENV)/bin/wingalign warm && \
-	echo "compiled cache warm after $$(( $$(date +%s) - start )) s"
+	echo "compiled kernels ready after $$(( $$(date +%s) - start )) s"
 
 run: $(RUN_STAMP)
 	$(RUN_VENV)/bin/wingalign simulate cells/paper-2009-limits.toml --out out/paper-2009 --report --force
