@@ -211,6 +211,8 @@ def test_units_in_the_header(tmp_path, paper):
     (lambda t: t.replace("C1,P2,", "C1,P1,", 1), "measured twice"),
     (lambda t: t.replace(",0.010000,", ",-0.010000,", 1), "sigma must be positive"),
     (lambda t: t.replace(",0.010000,", ",nan,", 1), "is not finite"),
+    (lambda t: t.replace("C1,P2,", "C1,P\r2,", 1), "a carriage return inside the line"),  # csv.Error, named (pointfile._fields)
+    (lambda t: t.replace("x [mm]", "x\r [mm]", 1), "line 2: not a CSV line"),  # the header (line 1 is a comment)
 ])
 def test_bad_measurement_files_exit_2_and_write_nothing(tmp_path, paper, design, edit, message):
     _, _, meas, ers = _write_case(tmp_path, paper, design)

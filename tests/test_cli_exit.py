@@ -4,6 +4,7 @@ thread alive the normal exit waits for it. Real subprocesses of the real entry p
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -59,5 +60,13 @@ def test_another_thread_alive_gets_the_normal_exit(tmp_path):
 
 
 def test_a_closed_pipe_is_no_traceback():
-    p = subprocess.run(f"'{SCRIPT}' --help | head -c 10", shell=True, capture_output=True, text=True, cwd=ROOT, timeout=120)
-    assert "Traceback" not in p.stderr and "Exception ignored" not in p.stderr
+    """stdout a pipe whose reader is gone before anything is written (``wingalign ... | head``
+    after head exited): every write fails (click turns the first into exit 1; cli.run's last
+    flush must not raise either), and the command ends without a traceback."""
+    read, write = os.pipe()
+    os.close(read)
+    try:
+        p = subprocess.run([str(SCRIPT), "--help"], stdout=write, stderr=subprocess.PIPE, text=True, cwd=ROOT, timeout=120)
+    finally:
+        os.close(write)
+    assert p.returncode == 1 and "Traceback" not in p.stderr and "Exception ignored" not in p.stderr, p.stderr

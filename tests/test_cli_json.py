@@ -150,8 +150,8 @@ def test_align_json_is_the_session_as_recorded(aligned):
     assert len(its) >= 2
     got = [(it["number"], it["deviation_max"], it["in_tolerance"], it["plan_verdict"], it["execution_completed"]) for it in d["iterations"]]
     assert got == [(n, dev, None if tol is None else bool(tol), pv, None if done is None else bool(done)) for n, dev, tol, pv, done in its]
-    for it, nxt in zip(d["iterations"], d["iterations"][1:]):  # after a move: the next measurement
-        assert it["deviation_after"] == (nxt["deviation_max"] if it["execution_completed"] is not None else None)
+    for it, (_, _, _, _, done), (_, dev_next, _, _, _) in zip(d["iterations"], its, its[1:]):  # after a move: the next measurement, as recorded
+        assert it["deviation_after"] == (dev_next if done is not None else None)
     assert d["iterations"][-1]["deviation_after"] is None
     assert d["iterations"][0]["deviation_after"] < d["iterations"][0]["deviation_max"]
     assert {f["path"] for f in d["files"]} == {p for (p,) in rows(db, "SELECT path FROM files WHERE session_id = ?", sid)}

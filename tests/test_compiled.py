@@ -181,27 +181,26 @@ def test_only_kernels_declared_ahead_are_built(tiny):
 
 
 def _servo_records(inp, fn):
-    from wingalign.servo import kernel as K
+    from wingalign.servo.run import kernel_outputs
 
-    N, T = inp.cell.n, inp.n_ticks
-    rec = [np.full((T, N, 3, K.AXIS_REC_SLOTS), np.nan), np.full((T, N, 3), np.nan), np.full((T, K.REC_SLOTS), np.nan),
-           np.zeros((N, 3)), np.zeros((N, K.MARGIN_SLOTS)), np.zeros(K.EV_SLOTS)]
-    fn(*inp.kernel_args(), inp.substeps, T, True, *rec)
+    rec = kernel_outputs(inp)
+    fn(*inp.kernel_args(), inp.substeps, inp.n_ticks, True, *rec)
     return rec
 
 
 def test_the_servo_loops_build_equals_its_jit_bit_for_bit():
     from wingalign.servo import api as S
     from wingalign.servo import kernel as K
+    from wingalign.servo.run import kernel_outputs
 
     cell = wingalign.load_cell(None).with_move(duration=4.0)
     inp = S.build_inputs(cell, ["P2.z:stall@1s", "P1.x:offset=0.1mm"])
-    args = (*inp.kernel_args(), inp.substeps, inp.n_ticks, True)
-    aot = compiled.ahead(K.simulate_kernel, args + tuple(_servo_records(inp, lambda *a: None)))
+    aot = compiled.ahead(K.simulate_kernel, (*inp.kernel_args(), inp.substeps, inp.n_ticks, True, *kernel_outputs(inp)))
     assert aot is not None
-    for a, b in zip(_servo_records(inp, aot), _servo_records(inp, K.simulate_kernel)):  # calling the kernel is the JIT
+    built = _servo_records(inp, aot)
+    for a, b in zip(built, _servo_records(inp, K.simulate_kernel)):  # calling the kernel is the JIT
         assert np.array_equal(a, b, equal_nan=True)
-    assert 1.0 < _servo_records(inp, aot)[5][K.EV_DETECTED_AT] < 4.0  # the stall tripped the supervisor: its paths ran
+    assert 1.0 < built[5][K.EV_DETECTED_AT] < 4.0  # the stall tripped the supervisor: its paths ran
 
 
 @pytest.mark.parametrize("path", ["euler313", "geodesic"])

@@ -62,7 +62,7 @@ def test_angles_beyond_the_kernels_sin_cos_are_refused():
     cell = wingalign.load_cell(None).with_move(rate=20.0)
     far = np.array(cell.move.start)
     far[4] = 2 * kernel.TRIG_REACH
-    with pytest.raises(InputError, match="Euler angles beyond"):
+    with pytest.raises(InputError, match="an Euler angle beyond"):
         kernel.run_kernel(cell.with_move(start=far))
     kernel.run_kernel(cell.with_move(start=far, path="geodesic"))  # the geodesic path has no Euler sin/cos
     starts = np.zeros((2, 6))
@@ -81,6 +81,7 @@ def test_cell_constants_reused_only_for_the_same_frozen_cell():
     loose = dataclasses.replace(cell, attach=np.array(cell.attach) * 1.01)
     assert not kernel._frozen(loose)
     got = kernel._constants_of(loose)
+    assert got is not first and kernel._last_constants[0] is not loose  # computed, not kept
     for a, b in zip(got, kernel._cell_constants(loose)):
         np.testing.assert_array_equal(a, b)
     loose.attach[0, 0] += 0.05  # changed in place: the next run must see it
@@ -90,5 +91,7 @@ def test_cell_constants_reused_only_for_the_same_frozen_cell():
     # another cell object with the same content is computed afresh, to the same constants
     other = cell.with_move(rate=20.0)
     assert other is not cell
-    for a, b in zip(kernel._constants_of(other), first):
+    again = kernel._constants_of(other)
+    assert again is not first and kernel._last_constants[0] is other  # computed for it, and kept for it
+    for a, b in zip(again, first):
         np.testing.assert_array_equal(a, b)

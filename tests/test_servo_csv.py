@@ -37,3 +37,12 @@ def test_numeric_csv_is_savetxt_text_and_round_trips(tmp_path, T):
     assert text == "a,b,c,d\n" + buf.getvalue()
     back = np.loadtxt(tmp_path / "t.csv", delimiter=",", skiprows=1, ndmin=2)
     assert np.array_equal(back, tab)  # 17 digits: exact
+
+
+def test_an_empty_table_is_the_header_alone_and_one_column_is_a_column(tmp_path):
+    results.write_csv(tmp_path / "e.csv", ["a", "b"], np.empty((0, 2)))
+    buf = io.StringIO()
+    np.savetxt(buf, np.empty((0, 2)), delimiter=",", header="a,b", comments="")
+    assert (tmp_path / "e.csv").read_text() == buf.getvalue() == "a,b\n"
+    results.write_csv(tmp_path / "one.csv", ["x"], np.array([1.5, -2.0]))
+    assert (tmp_path / "one.csv").read_text() == "x\n1.5\n-2\n"

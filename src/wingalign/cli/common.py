@@ -151,27 +151,19 @@ def handles_input_errors(fn):
 
 def figures_beside(figures: bool) -> None:
     """Start the drawing process (:mod:`wingalign.report.worker`) of a command that will
-    write figures, once its options are valid: it imports matplotlib while the command
-    computes. The command's ``handles_input_errors`` ends it.
+    write figures, once its options are valid (``cli.run`` has usually started it already,
+    before parsing: :data:`wingalign.cli.DRAW_EARLY`); it imports matplotlib while the
+    command computes. The command's ``handles_input_errors`` ends it.
 
     Worth it where the command computes for longer than the process needs to start and
-    import matplotlib (about 0.6 s): ``servo`` (1.77 s against 2.13 s, wall, quiet
-    machine). ``simulate``, ``check``, ``plan`` and ``report`` are ready to draw after about
-    0.5 s, and drawing in their own process is faster (1.01 s against 1.18 s for
-    ``simulate``): they do not call this (docs/performance.md)."""
+    import matplotlib: ``servo``. ``simulate``, ``check``, ``plan`` and ``report`` are
+    ready to draw sooner, and drawing in their own process is faster for them: they do not
+    call this (docs/performance.md has the figures)."""
     if figures:
         from wingalign.report import worker
 
         if worker.start():  # (already running when cli.run started it early)
             logging.getLogger("wingalign.figures").info("figures: drawn by process %d beside the command", worker.pid())
-
-
-def figures_prepare(calls) -> None:
-    """Once the cell is known: the drawing process (if one runs) makes what ``calls`` say
-    (a figure grid) while the command computes (:func:`wingalign.report.worker.prepare`)."""
-    from wingalign.report import worker
-
-    worker.prepare(calls)  # nothing without a drawing process
 
 
 def print_verdict(verdict) -> None:

@@ -16,7 +16,7 @@ import typer
 from rich.markup import escape
 
 from wingalign.cli.runs import parse_lock, parse_max_rms, parse_posture, parse_value as _value  # noqa: F401 (parse_lock, parse_posture: part of this module's API)
-from wingalign.cli.common import (out_path, AllowUncheckedOpt, CellArg, DistributionChoice, DistributionOpt, DurationOpt, ForceOpt, MarginOpt, PathChoice,
+from wingalign.cli.common import (out_path, AllowUncheckedOpt, JsonOpt, CellArg, DistributionChoice, DistributionOpt, DurationOpt, ForceOpt, MarginOpt, PathChoice,
                                   RateOpt, app, check_distribution, choice, console, err_console, finish, handles_input_errors, load_cell_arg,
                                   parse_margin_opt)
 from wingalign.model.errors import InputError
@@ -134,7 +134,6 @@ _MAXREJ = typer.Option(1, "--max-reject", min=0, help="With --reject: at most th
 _K = typer.Option(3.0, "--k", help="Outlier threshold, in sigmas.")
 _FRAME = typer.Option(None, "--frame", help="MONUMENTS_NOMINAL.csv MONUMENTS_MEASURED.csv: register the tracker to the floor monuments first.")
 _MISSING = typer.Option(False, "--allow-missing", help="Fit the common points when some names are in one file only.")
-_JSON = typer.Option(False, "--json", help="Print one JSON object (SI units, with the verdict) on stdout.")
 _MAXRMS = typer.Option("1 mm", "--max-rms", help="Largest acceptable fit rms (plain number: --unit); above it the verdict is NO-GO. 'none': no gate.")
 
 
@@ -154,7 +153,7 @@ def measure_cmd(
     nominal: Path = typer.Argument(..., help="Nominal points in the wing frame {M} (CSV name,x,y,z[,sigma|sx,sy,sz])."),
     measured: Path = typer.Argument(..., help="Measured points in {F} (or in the tracker frame with --frame)."),
     unit: str = _UNIT,
-    as_json: bool = _JSON,
+    as_json: bool = JsonOpt,
     lock: Optional[str] = _LOCK,
     reject: bool = _REJECT,
     max_reject: int = _MAXREJ,
@@ -196,7 +195,7 @@ def fk_cmd(
     joints: Path = typer.Argument(..., help="Joint readings: one row of 3N values per line (P1 x, y, z, P2 ...), optional header."),
     unit: str = _UNIT,
     threshold: str = typer.Option("0.1 mm", "--threshold", help="Rigidity residual above which a row is flagged (plain number: --unit)."),
-    as_json: bool = _JSON,
+    as_json: bool = JsonOpt,
 ):
     """The posture from joint readings, with each row's rigidity residual (exit 1 if a row is flagged)."""
     import numpy as np
@@ -264,7 +263,7 @@ def plan_cmd(
     margin: Optional[str] = MarginOpt,
     allow_unchecked: bool = AllowUncheckedOpt,
     force: bool = ForceOpt,
-    as_json: bool = _JSON,
+    as_json: bool = JsonOpt,
 ):
     """Plan the move from the measured posture to a target, check it, and write everything simulate writes.
 

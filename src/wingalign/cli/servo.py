@@ -9,7 +9,7 @@ from typing import List, Optional
 
 import typer
 
-from wingalign.cli.common import figures_beside, figures_prepare, out_path, step_progress, CellArg, DurationOpt, ForceOpt, JsonOpt, app, console, err_console, esc, fail, finish, handles_input_errors, load_cell_arg
+from wingalign.cli.common import figures_beside, out_path, step_progress, CellArg, DurationOpt, ForceOpt, JsonOpt, app, console, err_console, esc, fail, finish, handles_input_errors, load_cell_arg
 
 #: bounds on the servo work (refused with the option's name, before any work)
 MAX_MONTE_CARLO = 100_000
@@ -123,9 +123,10 @@ def servo_cmd(
     c = load_cell_arg(cell)
     c = apply_move_options(c, duration=duration)
     if figures:
+        from wingalign.report import worker
         from wingalign.report.servo_plots import servo_figure_prepare
 
-        figures_prepare(servo_figure_prepare(c.names))  # the error and torque grids' axes, made beside the servo run
+        worker.prepare(servo_figure_prepare(c.names))  # the figures' axes, made by the drawing process (if one runs) beside the servo run
     ticks = (c.move.duration + tail) / c.servo.period + 1
     require_memory(ticks * c.n * SERVO_BYTES_PER_TICK_POSITIONER, f"a servo run of {ticks:.4g} periods x {c.n} positioners",
                    "--duration or --tail (or the cell's servo.period)")

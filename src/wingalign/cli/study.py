@@ -89,22 +89,18 @@ def study_cmd(
             results.append((values, table, s))
     wall = time.perf_counter() - t0
     meta.update(wall_s=wall, seconds_per_run=wall / (runs * len(points)))
+    d = write_sweep(out, results, meta, figures=figures) if sweeps else write_study(out, results[0][1], results[0][2], meta, figures=figures)
+    if as_json:
+        emit_json({"out": str(out), "files": folder_files(out), **d})
+        return
     if sweeps:
-        d = write_sweep(out, results, meta, figures=figures)
-        if as_json:
-            emit_json({"out": str(out), "files": folder_files(out), **d})
-            return
         for pt in d["points"]:
             p1 = pt["summary"]["tolerance_probability"][0]["probability"]
             console.print(f"{escape(str(pt['values']))}: P(in tolerance after 1 move) = {p1:.3f}", highlight=False)
     else:
-        s = write_study(out, results[0][1], results[0][2], meta, figures=figures)
-        if as_json:
-            emit_json({"out": str(out), "files": folder_files(out), **s})
-            return
-        for p in s["tolerance_probability"]:
+        for p in d["tolerance_probability"]:
             console.print(f"P(in tolerance after {p['iterations']} move(s)) = {p['probability']:.3f} "
                           f"[{p['ci_low']:.3f}, {p['ci_high']:.3f}]", highlight=False)
-        if s["errors"]:
-            console.print(f"[yellow]{s['errors']} run(s) raised an error[/] (see study.parquet, column error)")
+        if d["errors"]:
+            console.print(f"[yellow]{d['errors']} run(s) raised an error[/] (see study.parquet, column error)")
     console.print(f"{runs * len(points)} runs in {wall:.1f} s ({wall / (runs * len(points)):.3f} s per run); wrote {escape(str(out))}", highlight=False)

@@ -281,13 +281,13 @@ def _build(kernel: LazyKernel, codes: tuple, name: str, path: Path) -> None:
             shutil.rmtree(tmp, ignore_errors=True)
 
 
-def ahead(kernel: LazyKernel, args: tuple, *, build: bool = True):
+def ahead(kernel: LazyKernel, args: tuple):
     """The ahead-of-time build of ``kernel`` (a :class:`LazyKernel` or the numba dispatcher
     made from one) for the types of ``args``, or None.
 
     None where ``kernel`` is not declared ``ahead=True``, an argument's type has no build
-    (see :func:`_arg_code`), ``WINGALIGN_AOT=0``, or the build is missing and ``build`` is
-    False or fails (the failure is noted beside the build and logged once).
+    (see :func:`_arg_code`), ``WINGALIGN_AOT=0``, or the build is missing and cannot be made
+    (the failure is noted beside the build and logged once). Built when missing.
     """
     if not isinstance(kernel, LazyKernel):
         kernel = _lazy_of.get(kernel)  # the module is compiled: its globals are numba's dispatchers
@@ -306,7 +306,7 @@ def ahead(kernel: LazyKernel, args: tuple, *, build: bool = True):
         path = build_dir(kernel) / (name + importlib.machinery.EXTENSION_SUFFIXES[0])
         failed = path.with_name(name + ".failed")
         fn = None
-        if not path.exists() and build and not failed.exists():
+        if not path.exists() and not failed.exists():
             try:
                 _build(kernel, codes, name, path)
             except Exception as exc:  # no compiler, a full disk: the JIT runs instead
@@ -320,15 +320,14 @@ def ahead(kernel: LazyKernel, args: tuple, *, build: bool = True):
                 fn = _load(name, path)
             except Exception as exc:  # a damaged file: the JIT runs instead
                 _log.warning("could not load %s (%s); numba's JIT runs instead", path, exc)
-        if fn is not None or build:
-            _loaded[key] = fn
+        _loaded[key] = fn
         return fn
 
 
-def call(kernel: LazyKernel, *args, build: bool = True):
+def call(kernel: LazyKernel, *args):
     """Run ``kernel(*args)`` from its ahead-of-time build where there is one (see :func:`ahead`),
     else through numba's JIT. Both give the same bits."""
-    fn = ahead(kernel, args, build=build)
+    fn = ahead(kernel, args)
     if fn is None:
         return kernel(*args)
     return fn(*args)

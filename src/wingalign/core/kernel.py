@@ -527,6 +527,17 @@ def _move_rows(starts, targets, durations, geodesic: bool) -> np.ndarray:
     return rows
 
 
+def _refuse_far_angles(where: str, **postures) -> None:
+    """InputError naming the first Euler angle beyond :data:`TRIG_REACH` (the kernel's sin/cos
+    reach) in ``postures``: name -> (M, 6) postures, angles in columns 3..5, rad."""
+    for name, a in postures.items():
+        bad = np.argwhere(np.abs(a[:, 3:]) > TRIG_REACH)
+        if bad.size:
+            m, k = int(bad[0, 0]), 3 + int(bad[0, 1])
+            raise InputError(f"{where}: {name}[{m}, {k}] = {float(a[m, k])!r}: an Euler angle beyond {TRIG_REACH:g} rad, "
+                             "outside the kernel's sin/cos (simulate_numpy takes it)")
+
+
 def _cell_constants(cell):
     """(W (6, 3N), W+ (3N, 6), body row, positioner rows): O(N) to build."""
     W = dynamics.wrench_matrix(cell)
@@ -534,20 +545,14 @@ def _cell_constants(cell):
     return W, Wp, _body_row(cell), _pos_rows(cell)
 
 
-#: the Cell fields :func:`_cell_constants` reads (``dynamics.wrench_matrix`` reads attach and com)
-_CONSTANT_FIELDS = ("mass", "gravity", "com", "inertia", "attach", "base_origin", "base_yaw", "masses", "lead",
-                    "reduction", "rotor_inertia", "friction")
 _last_constants = (None, None)  # (the cell, its constants): the last cell's, reused while it is the same object
 
 
 def _frozen(cell) -> bool:
-    """True if none of the fields the constants are made of can change: a Cell is a frozen
-    dataclass, and its arrays are read-only copies that own their data (``hardware._ro``)."""
-    for name in _CONSTANT_FIELDS:
-        a = getattr(cell, name)
-        if isinstance(a, np.ndarray) and (a.flags.writeable or not a.flags.owndata):
-            return False
-    return True
+    """True if none of the cell's arrays can change: a Cell is a frozen dataclass, and its
+    arrays are read-only copies that own their data (``hardware._ro``). Every array field is
+    checked, not a list of those the constants read, which could fall behind them."""
+    return not any(isinstance(a, np.ndarray) and (a.flags.writeable or not a.flags.owndata) for a in vars(cell).values())
 
 
 def _constants_of(cell):
@@ -607,9 +612,8 @@ def run_kernel(cell, rate: float | None = None, *, friction: bool = True, parall
     if move.path not in ("euler313", "geodesic"):
         raise ValueError(f"plan: path must be 'euler313' or 'geodesic', got {move.path!r}")
     geodesic = move.path == "geodesic"
-    if not geodesic and max(abs(float(a)) for a in (*move.start[3:], *move.target[3:])) > TRIG_REACH:
-        raise InputError(f"run_kernel: Euler angles beyond {TRIG_REACH:g} rad (start {move.start[3:].tolist()}, "
-                         f"target {move.target[3:].tolist()}): outside the kernel's sin/cos; use simulate_numpy")
+    if not geodesic:
+        _refuse_far_angles("run_kernel", start=move.start[None], target=move.target[None])
     t = trajectory.sample_times(move.duration, r)
     T, N = t.shape[0], cell.n
     _, Wp, body, pos = _constants_of(cell)
@@ -713,12 +717,7 @@ def simulate_many(cell, starts, targets, durations, samples: int, *, path: str |
     if path not in ("euler313", "geodesic"):
         raise InputError(f"simulate_many: path = {path!r}: must be 'euler313' or 'geodesic'")
     if path == "euler313":
-        for name, a in (("starts", starts), ("targets", targets)):
-            bad = np.argwhere(np.abs(a[:, 3:]) > TRIG_REACH)
-            if bad.size:
-                m, k = int(bad[0, 0]), 3 + int(bad[0, 1])
-                raise InputError(f"simulate_many: {name}[{m}, {k}] = {float(a[m, k])!r}: an Euler angle beyond "
-                                 f"{TRIG_REACH:g} rad, outside the kernel's sin/cos")
+        _refuse_far_angles("simulate_many", starts=starts, targets=targets)
     N = cell.n
     _, Wp, body, pos = _constants_of(cell)
     moves = _move_rows(starts, targets, durations, path == "geodesic")

@@ -32,7 +32,9 @@ def write_csv(path: Path, columns: list[str], data: np.ndarray, *, fmt: str = "%
     ``delimiter=","`` (tests/test_servo_csv.py), made one string operation per block of
     :data:`CSV_BLOCK_ROWS` rows over all their values: savetxt formats row by row, about a
     third slower."""
-    data = np.asarray(data, dtype=float).reshape(len(data), -1)
+    data = np.asarray(data, dtype=float)
+    if data.ndim == 1:  # one column
+        data = data[:, None]
     T, C = data.shape
     row = ",".join([fmt] * C)
     if text is not None:

@@ -124,14 +124,15 @@ def _text(path: Path) -> str:
         raise _err(path, f"not a CSV text file (not UTF-8 text at byte {exc.start}); {FORMAT_HELP}") from None
 
 
-def _fields(path: Path, lineno: int, line: str) -> list[str]:
+def _fields(path: Path, lineno: int, line: str, error=PointFileError) -> list[str]:
     """The CSV fields of one line; a line the csv module cannot split (a carriage return
-    inside it, an unclosed quote) is refused naming the file and the line."""
+    inside it, an unclosed quote) is refused naming the file and the line, as ``error``
+    (the measurements files of study.calfile read their lines with this too)."""
     try:
         return next(csv.reader([line]))
     except csv.Error as exc:
         why = "a carriage return inside the line" if "\r" in line.rstrip("\r\n") else str(exc)
-        raise _err(path, f"line {lineno}: not a CSV line ({why}: {line.strip()[:80]!r})") from None
+        raise error(f"{path}: line {lineno}: not a CSV line ({why}: {line.strip()[:80]!r})") from None
 
 
 def read_points(path, unit: str = "mm") -> PointSet:

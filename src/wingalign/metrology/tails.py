@@ -32,6 +32,10 @@ _TINY = 1e-300
 _MAX_TERMS = 2000
 
 
+_erfc = np.vectorize(math.erfc, otypes=[float])
+_lgamma = np.vectorize(math.lgamma, otypes=[float])
+
+
 def chi2_sf(r, x):
     """P(chi2_r > x) for integer degrees of freedom r >= 0 (1 where r = 0). Broadcasts; (...) arrays."""
     r = np.asarray(r)
@@ -40,9 +44,10 @@ def chi2_sf(r, x):
     if r.size and (np.any(r < 0) or np.any(r != np.round(r))):
         raise ValueError("chi2_sf: the degrees of freedom must be integers >= 0")
     odd = r % 2 == 1
-    q = np.where(odd, np.vectorize(math.erfc, otypes=[float])(np.sqrt(y)) if y.size else y, np.exp(-y))
+    e = np.exp(-y)
+    q = np.where(odd, _erfc(np.sqrt(y)) if y.size else y, e)
     s = np.where(odd, 0.5, 1.0)
-    term = np.where(odd, np.sqrt(y / math.pi) * 2.0, y) * np.exp(-y)  # y^s e^-y / Gamma(s + 1) for s = 1/2 or 1
+    term = np.where(odd, np.sqrt(y / math.pi) * 2.0, y) * e  # y^s e^-y / Gamma(s + 1) for s = 1/2 or 1
     # q holds Q(s, y) with s = 1/2 or 1; step s -> s + 1 until s = r / 2
     top = int(r.max()) if r.size else 0
     for _ in range(top // 2):
@@ -79,8 +84,7 @@ def _betacf(a, b, x):
 
 
 def _lbeta(a, b):
-    lg = np.vectorize(math.lgamma, otypes=[float])
-    return lg(a) + lg(b) - lg(a + b)
+    return _lgamma(a) + _lgamma(b) - _lgamma(a + b)
 
 
 def betainc(a, b, x, xc=None):

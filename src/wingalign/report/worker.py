@@ -2,9 +2,9 @@
 
 A command that writes figures spends a large part of its time in matplotlib: importing it
 (about 0.45 s of CPU) and drawing (0.1-0.2 s a figure). Where the rest of the command
-needs longer than that (``servo``: numba, the servo run and servo.csv, about 1.4 s), the
-command starts a drawing process as soon as its options are valid (:func:`start`); the
-process imports matplotlib while the command computes, makes the figure grids it is told
+needs longer than that (``servo``: its inputs, the servo run and servo.csv), the command
+starts a drawing process (:func:`start`; ``cli.run`` starts ``servo``'s before the command
+line is parsed); the process imports matplotlib while the command computes, makes the figure grids it is told
 to prepare (:func:`prepare`), then draws the figures it is sent while the command writes
 its other files. What the user waits for is the longer of the two, not their sum. (The
 commands that are ready to draw within about 0.5 s draw in their own process: there the
@@ -19,8 +19,8 @@ either way (``tests/test_figure_worker.py``).
 Failing safe: the process draws into the results folder's temporary folder and the
 command waits for it (:meth:`Pending.wait`) before the folder is committed. A drawing
 error comes back as its traceback and is raised here; a process that died or never
-started is replaced by drawing here; when the command ends (or is killed) the process
-reads end-of-file and exits. Importing this module loads no numpy and no matplotlib.
+started is replaced by drawing here; when the command ends the process is killed once it
+owes no answer (:func:`stop`), and a command that is killed leaves it end-of-file: it exits. Importing this module loads no numpy and no matplotlib.
 
 The protocol (stdin/stdout of the process, both binary): a batch is an 8-byte
 little-endian length and a pickle of a list of calls; the reply is one JSON line,
@@ -31,7 +31,6 @@ from __future__ import annotations
 import atexit
 import contextlib
 import json
-import logging
 import os
 import pickle
 import subprocess
@@ -51,12 +50,9 @@ CALLS = {
 #: to 1 starts the drawing process even on a busy machine; unset: :func:`enabled` decides
 ENV = "WINGALIGN_FIGURE_WORKER"
 
-log = logging.getLogger("wingalign.figures")
-
 _lock = threading.Lock()
 _proc: subprocess.Popen | None = None
-_awaiting = 0  # batches sent whose answer the command has not read yet
-_senders: list = []  # the threads sending them
+_owed: set = set()  # the Pending batches sent (or being sent) whose answer the command has not read
 
 
 def _resolve(name: str):
@@ -92,7 +88,7 @@ def enabled() -> bool:
 
 def start() -> bool:
     """Start the drawing process (once; a no-op when not :func:`enabled`). Returns whether one runs."""
-    global _proc, _awaiting
+    global _proc
     with _lock:
         if _proc is not None and _proc.poll() is None:
             return True
@@ -106,13 +102,12 @@ def start() -> bool:
         except OSError:
             _proc = None
             return False
-        _awaiting = 0
         return True
 
 
 def running() -> bool:
     """Whether a drawing process is running."""
-    return _proc is not None and _proc.poll() is None
+    return pid() is not None
 
 
 def pid() -> int | None:
@@ -132,10 +127,11 @@ def stop() -> None:
         p, _proc = _proc, None
     if p is None:
         return
-    while _senders:  # a batch still being sent is owed an answer too
-        _senders.pop().join(timeout=30)
+    owed = list(_owed)
+    for pending in owed:  # a batch still being sent must be whole before end-of-file
+        pending._sender.join(timeout=30)
     try:
-        if _awaiting == 0:
+        if not owed:
             p.kill()
         p.stdin.close()
     except OSError:
@@ -163,9 +159,9 @@ class Pending:
         self._sent = None
         self._sender = None
         if proc is not None:
+            _owed.add(self)
             self._sender = threading.Thread(target=self._send, name="wingalign-figures-send", daemon=True)
             self._sender.start()
-            _senders.append(self._sender)
 
     def _send(self) -> None:
         self._sent = _send(self._proc, self._calls, reply=True)
@@ -184,7 +180,7 @@ class Pending:
                 line = self._proc.stdout.readline()
             except (OSError, ValueError):
                 pass
-            _answered()
+        _owed.discard(self)
         if not line:  # the process is gone: draw here
             _forget(self._proc)
             if fallback:
@@ -198,11 +194,6 @@ class Pending:
             raise exc
 
 
-def _answered() -> None:
-    global _awaiting
-    _awaiting = max(_awaiting - 1, 0)
-
-
 def _forget(proc) -> None:
     global _proc
     with _lock:
@@ -211,7 +202,6 @@ def _forget(proc) -> None:
 
 
 def _send(proc, calls, reply: bool) -> bool:
-    global _awaiting
     data = pickle.dumps({"reply": reply, "calls": calls}, protocol=pickle.HIGHEST_PROTOCOL)
     try:
         proc.stdin.write(len(data).to_bytes(8, "little") + data)
@@ -219,8 +209,6 @@ def _send(proc, calls, reply: bool) -> bool:
     except (OSError, ValueError):  # it died
         _forget(proc)
         return False
-    if reply:
-        _awaiting += 1
     return True
 
 

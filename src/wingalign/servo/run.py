@@ -20,7 +20,7 @@ from wingalign.servo.axes import Gains, ServoError, axis_inertia, resolve_gains
 from wingalign.servo.inputs import ServoInputs, build_inputs
 from wingalign.servo.supervisor import STATES, cup_report, decode_events, internal_force_limit
 
-__all__ = ["ServoRun", "ServoDiverged", "run_inputs", "simulate_servo", "step_response", "warm_up"]
+__all__ = ["ServoRun", "ServoDiverged", "run_inputs", "kernel_outputs", "simulate_servo", "step_response", "warm_up"]
 
 
 class ServoDiverged(RuntimeError):
@@ -182,17 +182,21 @@ def _summary_stop(run: ServoRun) -> dict:
 
 def run_inputs(inp: ServoInputs, *, record: bool = True) -> ServoRun:
     """Run the kernel on prepared inputs and shape a :class:`ServoRun`."""
-    N, T = inp.cell.n, inp.n_ticks
-    rows = T if record else 1
-    rec_axes = np.full((rows, N, 3, K.AXIS_REC_SLOTS), np.nan)
-    rec_force = np.full((rows, N, 3), np.nan)
-    rec_scalars = np.full((rows, K.REC_SLOTS), np.nan)
-    max_error = np.zeros((N, 3))
-    cup_min = np.zeros((N, K.MARGIN_SLOTS))
-    events = np.zeros(K.EV_SLOTS)
+    outputs = kernel_outputs(inp, record=record)
     # its ahead-of-time build where there is one: no numba to start (wingalign.core.compiled)
-    compiled.call(K.simulate_kernel, *inp.kernel_args(), inp.substeps, T, record, rec_axes, rec_force, rec_scalars, max_error, cup_min, events)
-    return _shape_run(inp, rec_axes, rec_force, rec_scalars, max_error, cup_min, events)
+    compiled.call(K.simulate_kernel, *inp.kernel_args(), inp.substeps, inp.n_ticks, record, *outputs)
+    return _shape_run(inp, *outputs)
+
+
+def kernel_outputs(inp: ServoInputs, *, record: bool = True) -> tuple:
+    """The output arrays of :func:`~wingalign.servo.kernel.simulate_kernel` for ``inp``, in its
+    order: rec_axes (T, N, 3, AXIS_REC_SLOTS), rec_force (T, N, 3), rec_scalars (T, REC_SLOTS)
+    (NaN until written; one row when not ``record``), max_error (N, 3), cup_min
+    (N, MARGIN_SLOTS), events (EV_SLOTS)."""
+    N = inp.cell.n
+    rows = inp.n_ticks if record else 1
+    return (np.full((rows, N, 3, K.AXIS_REC_SLOTS), np.nan), np.full((rows, N, 3), np.nan), np.full((rows, K.REC_SLOTS), np.nan),
+            np.zeros((N, 3)), np.zeros((N, K.MARGIN_SLOTS)), np.zeros(K.EV_SLOTS))
 
 
 def warm_up() -> dict:
@@ -208,10 +212,7 @@ def warm_up() -> dict:
     t0 = time.perf_counter()
     run_inputs(inp)
     t1 = time.perf_counter()
-    N, T = inp.cell.n, inp.n_ticks
-    records = (np.empty((T, N, 3, K.AXIS_REC_SLOTS)), np.empty((T, N, 3)), np.empty((T, K.REC_SLOTS)), np.zeros((N, 3)), np.zeros((N, K.MARGIN_SLOTS)), np.zeros(K.EV_SLOTS))
-    args = (*inp.kernel_args(), inp.substeps, T, True, *records)
-    K.simulate_kernel(*args)  # the JIT
+    K.simulate_kernel(*inp.kernel_args(), inp.substeps, inp.n_ticks, True, *kernel_outputs(inp))  # the JIT
     return {"ahead_s": t1 - t0, "jit_s": time.perf_counter() - t1, "ahead": compiled.built(K.simulate_kernel)}
 
 

@@ -24,7 +24,6 @@ Every problem raises :class:`CalibrationFileError` (exit 2) naming file, line an
 """
 from __future__ import annotations
 
-import csv
 import io
 import math
 import re
@@ -32,7 +31,7 @@ from pathlib import Path
 
 import numpy as np
 
-from wingalign.metrology.pointfile import PointFileError, _text, length_unit
+from wingalign.metrology.pointfile import PointFileError, _fields, _text, length_unit
 from wingalign.model.errors import InputError
 from wingalign.study.calibration import PARAMS, Measurements
 
@@ -49,7 +48,7 @@ class CalibrationFileError(InputError):
 def _columns(path, head_line, head, names, unit):
     """Column name -> (index, metres per unit)."""
     cols = {}
-    for i, raw in enumerate(next(csv.reader([head]))):
+    for i, raw in enumerate(_fields(path, head_line, head, CalibrationFileError)):
         m = _HEAD.match(raw)
         if not m:
             raise CalibrationFileError(f"{path}: line {head_line}: cannot read column {raw!r}; {FORMAT_HELP}")
@@ -110,7 +109,7 @@ def read_measurements(path, names, *, nominal=None, unit: str = "mm") -> Measure
     configs, joint, seen = [], [], {}
     ball, ers, lines = [], [], []
     for lineno, line in rows[1:]:
-        f = [x.strip() for x in next(csv.reader([line]))]
+        f = [x.strip() for x in _fields(p, lineno, line, CalibrationFileError)]
         if len(f) != width:
             raise CalibrationFileError(f"{p}: line {lineno}: {len(f)} fields, the header has {width}")
 
