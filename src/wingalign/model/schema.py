@@ -138,14 +138,14 @@ class CellFile(_Strict):
     servo: _Servo = _Servo()
 
 
-def _loc(loc: tuple, data: dict) -> str:
+def _loc(loc: tuple, data: dict, named: tuple = ("positioner",)) -> str:
     out = ""
     for i, part in enumerate(loc):
         if isinstance(part, int):
             out += f"[{part}]"
-            if i > 0 and loc[i - 1] == "positioner":
+            if i == 1 and loc[0] in named:  # a named table of an array (positioner[1] (P2))
                 try:
-                    out += f" ({data['positioner'][part]['name']})"
+                    out += f" ({data[loc[0]][part]['name']})"
                 except (KeyError, IndexError, TypeError):
                     pass
         else:
@@ -155,11 +155,13 @@ def _loc(loc: tuple, data: dict) -> str:
     return out
 
 
-def format_validation(exc: ValidationError, data: dict, source: str) -> str:
+def format_validation(exc: ValidationError, data: dict, source: str, named: tuple = ("positioner",)) -> str:
+    """pydantic's errors as lines "<source>: <key> = <value>: <why>"; the entries of the
+    arrays of tables ``named`` carry their ``name`` in brackets (``positioner[1] (P2)``)."""
     lines = []
     seen = set()
     for err in exc.errors():
-        key = _loc(err["loc"], data)
+        key = _loc(err["loc"], data, named)
         if key in seen:
             continue
         seen.add(key)
