@@ -29,7 +29,9 @@ class SimSettings:
     """seed; errors: (position m, angle rad) calibration sigmas; noise: (constant m, per
     metre) of the tracker's MPE (0, 0: noiseless); start_posture: (6,) or None (the
     cell's move start); faults: servo fault specs applied to every move; speed: simulated
-    seconds per wall second (inf: as fast as possible); dropout: tracker point loss."""
+    seconds per wall second (inf: as fast as possible); dropout: tracker point loss;
+    mating_error, mating_drift: (6,) or None, the mating part's error and its drift per
+    measurement (translation m, rotation vector rad; :mod:`wingalign.virtual.mating`)."""
 
     seed: int = 0
     errors: tuple = (2e-4, math.radians(0.002))
@@ -38,18 +40,22 @@ class SimSettings:
     faults: tuple = ()
     speed: float = math.inf
     dropout: float = 0.0
+    mating_error: tuple | None = None
+    mating_drift: tuple | None = None
 
     def to_dict(self) -> dict:
         return {"seed": self.seed, "errors": list(self.errors), "noise": list(self.noise),
                 "start_posture": None if self.start_posture is None else list(self.start_posture), "faults": list(self.faults),
-                "speed": None if math.isinf(self.speed) else self.speed, "dropout": self.dropout}
+                "speed": None if math.isinf(self.speed) else self.speed, "dropout": self.dropout,
+                **{k: list(getattr(self, k)) for k in ("mating_error", "mating_drift") if getattr(self, k) is not None}}
 
     @classmethod
     def from_dict(cls, d: dict) -> "SimSettings":
         sp = d.get("speed")
         return cls(seed=int(d.get("seed", 0)), errors=tuple(d.get("errors", cls.errors)), noise=tuple(d.get("noise", cls.noise)),
                    start_posture=None if d.get("start_posture") is None else tuple(d["start_posture"]),
-                   faults=tuple(d.get("faults", ())), speed=math.inf if sp is None else float(sp), dropout=float(d.get("dropout", 0.0)))
+                   faults=tuple(d.get("faults", ())), speed=math.inf if sp is None else float(sp), dropout=float(d.get("dropout", 0.0)),
+                   **{k: tuple(d[k]) for k in ("mating_error", "mating_drift") if d.get(k) is not None})
 
 
 def make_virtual_cell(cell, sim: SimSettings, *, last_joint: dict | None = None):

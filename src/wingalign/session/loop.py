@@ -22,12 +22,19 @@ is the measurement (an outlier score above k sigma that was not rejected: about 
 the virtual tracker's readings of the paper's eight points at k = 3, or the rms above
 ``--max-rms``), nothing moves and the next iteration measures again, at most
 :data:`REMEASURE` times in a row, then the session stops.
+
+With a join (``setup.join``, :mod:`wingalign.session.join`) each measurement reads the
+mating part too and sets that iteration's target; in tolerance is every key
+characteristic in its zone with the required confidence; when no posture of the wing
+can bring every characteristic into its zone (the fit to tolerance's objective above 1)
+the session stops (nothing moves).
 """
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 
 from wingalign.model.errors import InputError
+from wingalign.session.join import combined_nominal, measure_join, unreachable_zones
 from wingalign.session.steps import Setup, execute_plan, measure_and_fit, plan_correction
 
 __all__ = ["Outcome", "align", "EXIT_CODES"]
@@ -103,9 +110,11 @@ def align(setup: Setup, source, link, recorder, *, approve, controller: str = ""
         row = {"number": number, "plan_verdict": None, "execution_completed": None}
         out.iterations.append(row)
         wait = getattr(source, "waiting_for", None)
-        tell("measuring", {"number": number, "waiting_for": wait(setup.nominal) if wait is not None else None})
+        asked = setup.nominal if setup.join is None else combined_nominal(setup)  # a join: both parts in one reading
+        tell("measuring", {"number": number, "waiting_for": wait(asked) if wait is not None else None})
+        measure = measure_and_fit if setup.join is None else measure_join
         try:
-            meas = measure_and_fit(setup, source, recorder, it, on_refused=lambda k, msg, p: tell("refused", {"kind": k, "message": msg}))
+            meas = measure(setup, source, recorder, it, on_refused=lambda k, msg, p: tell("refused", {"kind": k, "message": msg}))
         except MeasurementTimeout as exc:
             return finish("stopped", str(exc), 1, it, "no measurement", kind="timeout")
         except InputError as exc:
@@ -117,6 +126,8 @@ def align(setup: Setup, source, link, recorder, *, approve, controller: str = ""
         if dev.in_tolerance:
             out.moves = moves - moves_done
             return finish("in_tolerance", None, 0, it, "done: in tolerance")
+        if meas.joined is not None and meas.joined.target.objective > 1:  # no posture meets every zone: moving cannot help
+            return finish("stopped", unreachable_zones(meas.joined), 1, it, "zones unreachable", kind="zones_unreachable")
         if moves >= setup.max_iterations:
             out.moves = moves - moves_done
             reason = (f"not in tolerance after {moves} correcting moves (--max-iterations {setup.max_iterations}): largest "

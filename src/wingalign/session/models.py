@@ -26,7 +26,7 @@ from sqlalchemy.orm import DeclarativeBase, Mapped, mapped_column, relationship
 from sqlalchemy.types import TypeDecorator
 
 __all__ = ["Base", "Session", "Iteration", "Measurement", "Point", "FitRecord", "Plan", "Execution", "Command",
-           "StateChange", "File", "User", "Event", "Problem", "ROLES", "OUTCOMES", "utcnow"]
+           "StateChange", "File", "User", "Event", "Problem", "MatingFit", "KeyCharacteristic", "ROLES", "OUTCOMES", "utcnow"]
 
 #: roles of station users, least to most privileged
 ROLES = ("viewer", "operator", "engineer", "admin")
@@ -143,6 +143,7 @@ class Iteration(Base):
     fits: Mapped[list["FitRecord"]] = relationship(order_by="FitRecord.id", cascade="all, delete-orphan")
     plans: Mapped[list["Plan"]] = relationship(order_by="Plan.id", cascade="all, delete-orphan")
     executions: Mapped[list["Execution"]] = relationship(order_by="Execution.id", cascade="all, delete-orphan")
+    mating_fits: Mapped[list["MatingFit"]] = relationship(order_by="MatingFit.id", cascade="all, delete-orphan")
 
 
 class File(Base):
@@ -228,6 +229,59 @@ class FitRecord(Base):
     in_tolerance: Mapped[bool]
     confidence: Mapped[float] = mapped_column(Float)
     detail: Mapped[dict[str, Any]]
+
+
+class MatingFit(Base):
+    """The part the wing joins, measured with the wing (a session with a join file;
+    migration 0009): its fitted posture and covariance, and the wing's target posture
+    computed from the key characteristics.
+
+    name: the mating part's; posture (6,) in {F}; covariance (6, 6); residuals {name: [dx,
+    dy, dz] m}; rejected [names]; rms m; target (6,) the wing's target posture; method
+    "tolerance" or "least-squares"; objective: the largest normalised deviation at the
+    target (<= 1: every zone can be met); moved: {"translation" m, "rotation" rad} since
+    the previous iteration's measurement of it (null for the first); detail: the rest.
+    """
+
+    __tablename__ = "mating_fits"
+
+    id: Mapped[int] = mapped_column(primary_key=True)
+    iteration_id: Mapped[int] = _fk("iterations.id")
+    measurement_id: Mapped[int] = _fk("measurements.id")
+    fit_id: Mapped[Optional[int]] = mapped_column(ForeignKey("fits.id"), nullable=True)
+    at: Mapped[dt.datetime]
+    name: Mapped[str] = mapped_column(String(200))
+    posture: Mapped[list[Any]]
+    covariance: Mapped[list[Any]]
+    residuals: Mapped[dict[str, Any]]
+    rejected: Mapped[list[Any]]
+    rms: Mapped[float] = mapped_column(Float)
+    target: Mapped[list[Any]]
+    method: Mapped[str] = mapped_column(String(20))
+    objective: Mapped[float] = mapped_column(Float)
+    moved: Mapped[Optional[dict[str, Any]]]
+    detail: Mapped[dict[str, Any]]
+
+    characteristics: Mapped[list["KeyCharacteristic"]] = relationship(order_by="KeyCharacteristic.id", cascade="all, delete-orphan")
+
+
+class KeyCharacteristic(Base):
+    """A key characteristic judged at one measurement (migration 0009): deviation (3,) m in
+    the mating part's frame {J}, zone (3,) m half-widths, sigma (3,) m, normalised (the
+    largest fraction of the zone used), in_zone (the estimate), confidence (the
+    probability that the true deviation is in the zone)."""
+
+    __tablename__ = "key_characteristics"
+
+    id: Mapped[int] = mapped_column(primary_key=True)
+    mating_fit_id: Mapped[int] = _fk("mating_fits.id")
+    name: Mapped[str] = mapped_column(String(200))
+    deviation: Mapped[list[Any]]
+    zone: Mapped[list[Any]]
+    sigma: Mapped[list[Any]]
+    normalised: Mapped[float] = mapped_column(Float)
+    in_zone: Mapped[bool]
+    confidence: Mapped[float] = mapped_column(Float)
 
 
 class Plan(Base):

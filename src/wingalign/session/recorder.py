@@ -37,6 +37,7 @@ class Recorder(Protocol):
     def begin_iteration(self, number: int, joint_before: dict | None) -> int: ...
     def measurement(self, iteration: int, reading) -> int: ...
     def fit(self, iteration: int, measurement: int, fit, deviation) -> int: ...
+    # a session with a join file also calls join(iteration, measurement, fit, joined) -> int
     def plan(self, iteration: int, fit: int | None, planned) -> int: ...
     def approval(self, plan: int, actor: str) -> None: ...
     def begin_execution(self, iteration: int, plan: int, controller: str, approved_by: str | None) -> int: ...
@@ -203,6 +204,28 @@ class DatabaseRecorder:
             it.in_tolerance, it.confidence = deviation.in_tolerance, deviation.confidence
             s.flush()
             self._step(s, f"iteration {it.number}: fitted")
+            return row.id
+
+    def join(self, iteration: int, measurement: int, fit: int | None, joined) -> int:
+        """The mating part's fit and the key characteristics (a session with a join file).
+        joined: a :class:`wingalign.session.join.Joined` (.name, .fit, .target, .posture,
+        .zones, .moved)."""
+        with self._tx() as s:
+            f, z = joined.fit, joined.zones
+            row = m.MatingFit(iteration_id=iteration, measurement_id=measurement, fit_id=fit, at=utcnow(), name=joined.name,
+                              posture=_plain(f.U), covariance=_plain(f.covariance),
+                              residuals={n: _plain(e) for n, e in zip(f.names, f.residual)}, rejected=list(f.rejected),
+                              rms=float(f.rms), target=_plain(joined.posture), method=joined.target.method,
+                              objective=float(joined.target.objective), moved=_plain(joined.moved),
+                              detail={**_fit_detail(f), "rounds": joined.target.rounds, "solver": joined.target.status,
+                                      "required": z.required, "in_tolerance": z.in_tolerance})
+            row.characteristics = [m.KeyCharacteristic(name=c["name"], deviation=c["deviation"], zone=c["zone"], sigma=c["sigma"],
+                                                       normalised=c["normalised"], in_zone=c["in_zone"], confidence=c["confidence"])
+                                   for c in z.to_list()]
+            s.add(row)
+            s.flush()
+            it = s.get(m.Iteration, iteration)
+            self._step(s, f"iteration {it.number}: joined")
             return row.id
 
     def plan(self, iteration: int, fit: int | None, planned) -> int:
@@ -393,6 +416,10 @@ class MemoryRecorder:
     def fit(self, iteration, measurement, fit, deviation):
         self.iterations[iteration].update(fit=fit, deviation=deviation, step="fitted")
         return self._add("fit", iteration=iteration)
+
+    def join(self, iteration, measurement, fit, joined):
+        self.iterations[iteration].update(joined=joined)
+        return self._add("join", iteration=iteration)
 
     def plan(self, iteration, fit, planned):
         self.iterations[iteration].update(plan=planned, step="planned")

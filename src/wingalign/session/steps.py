@@ -80,7 +80,9 @@ class PlanOptions:
 @dataclass(frozen=True)
 class Setup:
     """What a session aligns: the (nominal) cell, the nominal points ({M}, m), the target
-    posture (6,), the tolerance, the fit and plan options, the most correcting moves."""
+    posture (6,), the tolerance, the fit and plan options, the most correcting moves;
+    join: a :class:`wingalign.session.join.Join` (the target then comes from the mating
+    part, measured each iteration, and ``target`` is the wing's nominal posture)."""
 
     cell: object
     nominal: PointSet
@@ -89,13 +91,17 @@ class Setup:
     fit: FitOptions = FitOptions()
     plan: PlanOptions = PlanOptions()
     max_iterations: int = 5
+    join: object = None
 
 
 @dataclass(frozen=True)
 class Measured:
     """reading (:class:`~wingalign.session.tracker.Reading`), fit
     (:class:`~wingalign.metrology.fit.Fit`), deviation (:class:`Deviation`), posture (6,)
-    on the Euler branch nearest the target's; measurement_id, fit_id: the records."""
+    on the Euler branch nearest the target's; measurement_id, fit_id: the records.
+    target: (6,) the target of this measurement when it is not the setup's (a join: from
+    the mating part, :mod:`wingalign.session.join`); joined: that join's
+    :class:`~wingalign.session.join.Joined`."""
 
     reading: object
     fit: object
@@ -103,6 +109,8 @@ class Measured:
     posture: np.ndarray
     measurement_id: int | None = None
     fit_id: int | None = None
+    target: np.ndarray | None = None
+    joined: object = None
 
 
 @dataclass
@@ -195,7 +203,7 @@ def plan_correction(setup: Setup, measured: Measured, recorder=None, iteration: 
 
     o = setup.plan
     start = np.asarray(measured.posture, dtype=float)
-    target = np.asarray(setup.target, dtype=float)
+    target = np.asarray(setup.target if measured.target is None else measured.target, dtype=float)
     changes = {"start": start, "target": target, "path": o.path}
     if o.duration is not None:
         changes["duration"] = float(o.duration)

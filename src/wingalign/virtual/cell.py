@@ -75,6 +75,7 @@ class VirtualCell:
         self._integ = None  # drive integrators carried from a completed move (drives on)
         self.moves = 0
         self.active: ServoStepper | None = None
+        self.mating = None  # the part the wing joins (wingalign.virtual.mating.MatingPart), when a session has one
 
     # ------------------------------------------------------------------ state
     @property
