@@ -174,6 +174,10 @@ def align_cmd(
     sim_noise: str = typer.Option("15 um, 6 um", "--sim-noise", help="Virtual tracker MPE: 'CONSTANT, PER_METRE' (ASME B89.4.19 style, MPE = 2 sigma), or 0."),
     sim_fault: Optional[list[str]] = typer.Option(None, "--sim-fault", help="Servo fault of the virtual cell on every move (as 'wingalign servo --fault'), repeatable; 'none' clears the recorded ones on --resume."),
     sim_speed: float = typer.Option(0.0, "--sim-speed", help="Simulated seconds per wall second (0: as fast as possible)."),
+    join: Optional[Path] = typer.Option(None, "--join", help="Join file (TOML, docs/join.md): align to the mating part measured each iteration, its key characteristics each in its zone (instead of --target-posture)."),
+    join_fit: str = typer.Option("tolerance", "--join-fit", help="The wing's target from the characteristics: 'tolerance' (minimise the largest normalised zone deviation) or 'least-squares' (weighted by the zones)."),
+    sim_mating_error: Optional[str] = typer.Option(None, "--sim-mating-error", help="The virtual mating part's error from its nominal: 'x,y,z,rx,ry,rz' (translation, then a rotation vector; lengths in --unit, angles rad unless a unit is given)."),
+    sim_mating_drift: Optional[str] = typer.Option(None, "--sim-mating-drift", help="The virtual mating part's drift per measurement, six values as --sim-mating-error."),
     margin: Optional[str] = typer.Option(None, "--margin", help="Margin every limit of a correction must keep, e.g. '10%' (as 'check --margin'; default 0 %).", show_default=False),
     max_rms: str = typer.Option("1 mm", "--max-rms", help="Largest fit rms from which a correction may be planned (plain number: --unit); above it the plan's verdict is NO-GO. 'none': no gate."),
     tolerance: str = typer.Option("0.1 mm", "--tolerance", help="Tolerance on the position of every target point, optionally then an angle: '0.05 mm' or '0.05 mm, 0.01 deg'."),
@@ -215,7 +219,8 @@ def align_cmd(
     # everything is read and checked before the database is opened: bad input leaves nothing behind
     setup, sim = _new_setup(cell, nominal, target_posture, tolerance, confidence, max_iterations, duration, rate, path,
                             distribution, unit, lock, reject, max_reject, k, allow_missing, controller, sim_start_posture, sim_seed,
-                            sim_errors, sim_noise, sim_fault, sim_speed, margin, max_rms)
+                            sim_errors, sim_noise, sim_fault, sim_speed, margin, max_rms,
+                            join=(join, join_fit, sim_mating_error, sim_mating_drift))
     link, vc = _connect(setup, controller, tracker, sim, user, password, security, as_json=as_json, db=db)
     tracker = tracker if tracker == "sim" else str(Path(tracker).resolve())  # recorded so: --resume from anywhere
     source = _source(tracker, vc, unit, tracker_timeout)
@@ -237,8 +242,9 @@ def _end(rec, sid, code: int, as_json: bool):
 
 def _new_setup(cell_arg, nominal, target_posture, tolerance, confidence, max_iterations, duration, rate, path, distribution, unit,
                lock, reject, max_reject, k, allow_missing, controller, sim_start, seed, errors, noise, faults, speed, margin=None,
-               max_rms="1 mm"):
-    """(Setup, SimSettings or None) from the command line; InputError for anything wrong."""
+               max_rms="1 mm", join=(None, "tolerance", None, None)):
+    """(Setup, SimSettings or None) from the command line; InputError for anything wrong.
+    join: (--join, --join-fit, --sim-mating-error, --sim-mating-drift)."""
     import numpy as np
 
     from wingalign.check.verdict import parse_margin, require_samples
@@ -264,13 +270,48 @@ def _new_setup(cell_arg, nominal, target_posture, tolerance, confidence, max_ite
                   fit=FitOptions(lock=parse_lock(lock, unit), k=k, reject=reject, max_reject=max_reject, allow_missing=allow_missing,
                                  max_rms=parse_max_rms(max_rms, unit)),
                   plan=PlanOptions(duration=duration, rate=rate, path=path, distribution=distribution, margin=parse_margin(margin)),
-                  max_iterations=max_iterations)
+                  max_iterations=max_iterations, join=_join(join, target_posture, nom, unit))
     sim = _sim_settings(unit, seed, errors, noise, sim_start, faults, speed) if controller == "sim" else None
+    if sim is not None and setup.join is not None:
+        from dataclasses import replace
+
+        sim = replace(sim, **{k: None if v is None else tuple(parse_six(v, unit, f"--sim-{k.replace('_', '-')}").tolist())
+                              for k, v in (("mating_error", join[2]), ("mating_drift", join[3]))})
+    elif join[2] is not None or join[3] is not None:
+        raise InputError("--sim-mating-error and --sim-mating-drift place the virtual cell's mating part: they need --join and "
+                         "--controller sim")
     if sim is not None and sim.faults:
         from wingalign.servo.faults import parse_faults
 
         parse_faults(sim.faults, c.names)
     return setup, sim
+
+
+def parse_six(text: str, unit: str, option: str):
+    """``"2 mm,1 mm,-1.5 mm,0.5 mrad,0.3 mrad,-0.8 mrad"`` (a translation, then a rotation
+    vector) -> (6,) m, rad; plain lengths in ``unit``, plain angles rad."""
+    import numpy as np
+
+    parts = [p.strip() for p in text.split(",")]
+    if len(parts) != 6 or not all(parts):
+        raise InputError(f"{option} {text!r}: expected six values 'x,y,z,rx,ry,rz' (a translation, then a rotation vector), "
+                         "e.g. '2 mm,1 mm,-1.5 mm,0.5 mrad,0.3 mrad,-0.8 mrad'")
+    return np.array([_value(p, "length" if i < 3 else "angle", unit, option) for i, p in enumerate(parts)])
+
+
+def _join(join, target_posture, nominal, unit):
+    """The session's :class:`~wingalign.session.join.Join` of --join (None without)."""
+    path, method = join[0], choice(join[1])
+    if path is None:
+        if method != "tolerance":
+            raise InputError("--join-fit chooses how the target comes from a join file: it needs --join")
+        return None
+    if target_posture:
+        raise InputError("--join and --target-posture: give one (with --join the target comes from the mating part, measured "
+                         "each iteration; the wing's nominal is the cell's [move] to)")
+    from wingalign.session.join import load_join
+
+    return load_join(path, nominal, unit=unit, method=method)
 
 
 def _connect(setup, controller, tracker, sim, user, password, security=None, *, as_json=False, db=None):
@@ -280,7 +321,9 @@ def _connect(setup, controller, tracker, sim, user, password, security=None, *, 
     if tracker == "sim" and controller != "sim":
         raise InputError("--tracker sim measures the virtual cell: it needs --controller sim (give the folder a real tracker writes into)")
     try:
-        return make_link(controller, setup.cell, sim, user=user, password=password, security=security)
+        link, vc = make_link(controller, setup.cell, sim, user=user, password=password, security=security)
+        _attach(vc, setup, sim)
+        return link, vc
     except LinkLost as exc:
         err_console.print(f"[bold red]link lost:[/] {escape(str(exc))}", highlight=False, soft_wrap=True)
         if as_json:  # no session was begun
@@ -288,6 +331,14 @@ def _connect(setup, controller, tracker, sim, user, password, security=None, *, 
 
             finish(combine(link_lost(str(exc))), {"id": None, "outcome": None, "controller": controller, "records": str(db)})
         raise typer.Exit(3) from None
+
+
+def _attach(vc, setup, sim) -> None:
+    """The virtual cell's mating part, when the session has a join."""
+    if vc is not None and setup.join is not None:
+        from wingalign.session.join import attach_mating
+
+        attach_mating(vc, setup.join, sim.mating_error, sim.mating_drift)
 
 
 def _source(tracker, vc, unit, timeout):
@@ -349,6 +400,7 @@ def _resume(rec, sid, *, approve, operator, sim_fault, user, password, tracker_t
     try:
         link, vc = make_link(controller, setup.cell, sim, virtual_cell=vc, user=user or settings.get("user"), password=password,
                              security=security)
+        _attach(vc, setup, sim)
     except LinkLost as exc:
         recorder.end_session("stopped", f"link lost: {exc}", 3)
         err_console.print(f"[bold red]link lost:[/] {escape(str(exc))}", highlight=False, soft_wrap=True)
@@ -423,6 +475,27 @@ def _final_table(out, setup) -> None:
     console.print(t)
     if out.last is not None:
         f, d = out.last.fit, out.last.deviation
+        tol = (f"tolerance {setup.tolerance.position * 1e3:g} mm" if out.last.joined is None else
+               "from the target the mating part gives; the verdict is the zones'")
         console.print(f"last measurement: {len(f.names)} points, fit rms {f.rms * 1e3:.4f} mm (raw residuals), "
-                      f"largest target-point deviation {d.max * 1e3:.4f} mm (tolerance {setup.tolerance.position * 1e3:g} mm), "
-                      f"in tolerance with confidence {d.confidence:.3f}", highlight=False)
+                      f"largest target-point deviation {d.max * 1e3:.4f} mm ({tol}), "
+                      f"in tolerance with confidence {d.confidence:.3f}" + (" (the least of the zones')" if out.last.joined else ""),
+                      highlight=False)
+        if out.last.joined is not None:
+            _zones_table(out.last.joined)
+
+
+def _zones_table(joined) -> None:
+    """The key characteristics of the last measurement, each in its zone (mm, {J})."""
+    t = Table(title=f"key characteristics against {escape(joined.name)} (deviation and zone in mm, its frame {{J}})")
+    for c in ("characteristic", "dx", "dy", "dz", "zone +-x, y, z", "used of zone", "in zone", "confidence"):
+        t.add_column(c, justify="right")
+    for c in joined.zones.to_list():
+        d, z = (f"{v * 1e3:.4f}" for v in c["deviation"]), ", ".join(f"{v * 1e3:g}" for v in c["zone"])
+        t.add_row(escape(c["name"]), *d, z, f"{c['normalised']:.2f}", "yes" if c["in_zone"] else "no", f"{c['confidence']:.3f}")
+    console.print(t)
+    moved = joined.moved
+    console.print(f"{escape(joined.name)}: fit rms {joined.fit.rms * 1e3:.4f} mm; the wing's target from the characteristics "
+                  f"({joined.target.method} fit, largest {joined.target.objective:.3f} of a zone)"
+                  + ("" if moved is None else f"; it moved {moved['translation'] * 1e3:.4f} mm, {moved['rotation'] * 1e3:.4f} mrad "
+                                              "since the previous measurement"), highlight=False)

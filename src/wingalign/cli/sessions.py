@@ -70,8 +70,21 @@ def show_cmd(session: int = typer.Argument(..., help="Session id."), db: Path = 
                   str(it["plan_verdict"] or "-"), str(it["execution_completed"] if it["execution_completed"] is not None else "-"),
                   escape(str(it["step"])))
     console.print(t)
+    if d.get("key_characteristics"):
+        _zones(d)
     for p in d["problems"]:
         console.print(f"[yellow]{escape(p['kind'])}:[/] {escape(p['message'])}", highlight=False, soft_wrap=True)
+
+
+def _zones(d: dict) -> None:
+    """The last measurement's key characteristics, each in its zone (a session with a join)."""
+    t = Table(title="key characteristics, last measurement (mm, in the mating part's frame {J})")
+    for c in ("characteristic", "dx", "dy", "dz", "zone +-x, y, z", "in zone", "confidence"):
+        t.add_column(c, justify="right")
+    for c in d["key_characteristics"]:
+        t.add_row(escape(str(c["name"])), *(f"{v * 1e3:.4f}" for v in c["deviation"]), ", ".join(f"{v * 1e3:g}" for v in c["zone"]),
+                  "yes" if c["in_zone"] else "no", f"{c['confidence']:.3f}")
+    console.print(t)
 
 
 @sessions_app.command("export")

@@ -31,6 +31,7 @@ def get_session(s, session_id: int) -> m.Session:
         selectinload(m.Session.iterations).selectinload(m.Iteration.plans),
         selectinload(m.Session.iterations).selectinload(m.Iteration.executions).selectinload(m.Execution.commands),
         selectinload(m.Session.iterations).selectinload(m.Iteration.executions).selectinload(m.Execution.state_changes),
+        selectinload(m.Session.iterations).selectinload(m.Iteration.mating_fits).selectinload(m.MatingFit.characteristics),
     )).one_or_none()
     if row is None:
         raise InputError(f"session {session_id}: no such session in this database")
@@ -79,9 +80,25 @@ def _execution(e: m.Execution) -> dict:
                                "controller_time": c.controller_time, "reason": c.reason} for c in e.state_changes]}
 
 
+def _characteristics(mf: m.MatingFit | None) -> list | None:
+    """[{"name", "deviation" (m, {J}), "zone" (m), "sigma" (m), "normalised", "in_zone", "confidence"}] or None."""
+    if mf is None:
+        return None
+    return [{"name": c.name, "deviation": c.deviation, "zone": c.zone, "sigma": c.sigma, "normalised": c.normalised,
+             "in_zone": c.in_zone, "confidence": c.confidence} for c in mf.characteristics]
+
+
+def _mating(mf: m.MatingFit | None) -> dict | None:
+    if mf is None:
+        return None
+    return {"name": mf.name, "posture": mf.posture, "covariance": mf.covariance, "rms": mf.rms, "residuals": mf.residuals,
+            "rejected": mf.rejected, "target": mf.target, "method": mf.method, "objective": mf.objective, "moved": mf.moved}
+
+
 def _iteration(it: m.Iteration) -> dict:
     plan = it.plans[-1] if it.plans else None
     ex = it.executions[-1] if it.executions else None
+    mf = it.mating_fits[-1] if it.mating_fits else None
     return {"number": it.number, "started_at": _iso(it.started_at), "ended_at": _iso(it.ended_at), "step": it.step,
             "joint_before": it.joint_before, "deviation_max": it.deviation_max, "angle_deviation": it.angle_deviation,
             "in_tolerance": it.in_tolerance, "confidence": it.confidence,
@@ -89,8 +106,19 @@ def _iteration(it: m.Iteration) -> dict:
             "plan_reasons": None if plan is None else list((plan.decision or {}).get("reasons", [])),
             "execution_completed": None if ex is None else ex.completed,
             "stop_reason": None if ex is None else ex.stop_reason,
+            "posture": it.fits[-1].posture if it.fits else None,
+            "mating": _mating(mf), "key_characteristics": _characteristics(mf),
             "measurements": [_measurement(x) for x in it.measurements], "fits": [_fit(x) for x in it.fits],
             "plans": [_plan(x) for x in it.plans], "executions": [_execution(x) for x in it.executions]}
+
+
+def _final(its: list) -> dict:
+    """final_posture: the wing's last fitted posture (6,) (None before any fit);
+    key_characteristics: the last measurement's (None without a join)."""
+    fitted = [it for it in its if it.get("posture") is not None]
+    last = fitted[-1] if fitted else None
+    return {"final_posture": None if last is None else last["posture"],
+            "key_characteristics": None if last is None else last.get("key_characteristics")}
 
 
 def show_session(rec, session_id: int, *, full: bool = True) -> dict:
@@ -120,6 +148,7 @@ def show_session(rec, session_id: int, *, full: bool = True) -> dict:
             "last_step": r.last_step, "target": r.target, "tolerance": r.tolerance, "max_iterations": r.max_iterations,
             "tracker": r.tracker, "controller": r.controller, "settings": r.settings, "resumed": r.resumed_count,
             "nominal": r.nominal, "iterations": its, "problems": problems, "events": events, "files": files,
+            **_final(its),
             **({"cell_text": r.cell_text} if full else {}),
         })
 

@@ -44,7 +44,8 @@ def session_info(setup: Setup, *, operator: str, tracker: str, controller: str, 
         "max_iterations": int(setup.max_iterations),
         "nominal": {"names": list(nom.names), "xyz": nom.xyz, "sigma": nom.sigma, "source": nom.source, "unit": nom.unit},
         "tracker": tracker, "controller": controller,
-        "settings": {**settings, "fit": setup.fit.to_dict(), "plan": setup.plan.to_dict()},
+        "settings": {**settings, "fit": setup.fit.to_dict(), "plan": setup.plan.to_dict(),
+                     **({} if setup.join is None else {"join": setup.join.to_dict()})},
     }
 
 
@@ -61,8 +62,14 @@ def setup_from_session(row) -> Setup:
                        lines=tuple(range(2, 2 + len(n["names"]))), source=n.get("source", "nominal"), unit=n.get("unit", "mm"))
     tol = Tolerance(**row.tolerance)
     s = row.settings or {}
+    join = None
+    if s.get("join"):
+        from wingalign.session.join import join_from_dict
+
+        join = join_from_dict(s["join"], nominal)
     return Setup(cell=cell, nominal=nominal, target=np.array(row.target, dtype=float), tolerance=tol,
-                 fit=FitOptions(**s.get("fit", {})), plan=PlanOptions(**s.get("plan", {})), max_iterations=row.max_iterations)
+                 fit=FitOptions(**s.get("fit", {})), plan=PlanOptions(**s.get("plan", {})), max_iterations=row.max_iterations,
+                 join=join)
 
 
 def resume_point(row) -> dict:
