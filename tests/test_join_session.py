@@ -247,3 +247,41 @@ def test_bad_join_options_exit_2_and_write_nothing(tmp_path, extra, message):
     assert r.returncode == 2, (r.stdout, r.stderr)
     assert message in " ".join(r.stderr.split()), r.stderr
     assert "Traceback" not in r.stderr and not db.exists()
+
+
+def test_the_station_shows_each_characteristic_in_its_zone_escaped(limits_cell, tmp_path):
+    """The station's session page: a small table of the last measurement's characteristics;
+    names from the join file are escaped."""
+    import html
+
+    from station_kit import CELLS, client, log_in, make_records
+    from wingalign.station.app import create_app
+    from wingalign.station.settings import StationSettings
+
+    (tmp_path / "mating-nominal.csv").write_text((REPO / "examples" / "mating-nominal.csv").read_text())
+    text = JOIN.read_text().replace('name = "KC1"', 'name = "<i>KC1</i>"').replace('name = "center-box"', 'name = "box<script>x</script>"')
+    jf = tmp_path / "join.toml"
+    jf.write_text(text)
+    records = make_records(tmp_path)
+    join = load_join(jf, NOMINAL)
+    setup = Setup(cell=limits_cell, nominal=NOMINAL, target=np.zeros(6), tolerance=Tolerance(1e-4), plan=PlanOptions(duration=3.0),
+                  max_iterations=0, join=join)
+    sim = SimSettings(seed=1, start_posture=START, mating_error=tuple(ERROR))
+    link, vc = make_link("sim", limits_cell, sim)
+    attach_mating(vc, join, sim.mating_error)
+    recorder = DatabaseRecorder(records)
+    recorder.begin_session(session_info(setup, operator="tester", tracker="sim", controller="sim", settings={"sim": sim.to_dict()}))
+    out = align(setup, make_source("sim", vc), link, recorder, approve=lambda p, mm: "tester", controller="sim")
+    assert out.outcome == "not_reached"  # no move allowed: measured once, the wing millimetres off
+    app = create_app(records, StationSettings(cells=CELLS, speed=50.0, deadman=30.0, start_grace=30.0))
+    try:
+        c = client(app)
+        log_in(c, "viewer")
+        page = c.get(f"/sessions/{recorder.session_id}").text
+    finally:
+        app.state.station.moves.shutdown()
+        records.close()
+    section = page.split('id="key-characteristics"')[1].split("</section>")[0]
+    assert "&lt;i&gt;KC1&lt;/i&gt;" in section and "<i>KC1" not in section
+    assert "box&lt;script&gt;" in section and "<script>x" not in page
+    assert section.count('class="bad"') >= 1 and "KC3" in section  # millimetres off: outside the zones

@@ -70,6 +70,17 @@ def _iteration(it) -> dict:
             "execution": _execution(it.executions[-1] if it.executions else None)}
 
 
+def _characteristics(rows) -> tuple:
+    """(mating part's name, [{"name", "deviation", "zone", "in_zone", "confidence"}]) of the
+    last measurement of a session with a join (issue 25), else (None, [])."""
+    fits = [mf for it in rows for mf in it.mating_fits]
+    if not fits:
+        return None, []
+    mf = fits[-1]
+    return mf.name, [{"name": c.name, "deviation": list(c.deviation), "zone": list(c.zone), "in_zone": c.in_zone,
+                      "confidence": c.confidence} for c in mf.characteristics]
+
+
 def _deviation_rows(iterations: list[dict], names) -> list[dict]:
     """Per target point: the deviation measured first (before any move) and last (after)."""
     fits = [it["fit"] for it in iterations if it["fit"] is not None]
@@ -132,6 +143,7 @@ class Service:
                  "deviations": _deviation_rows(its, names), "fit": fits[-1] if fits else None,
                  "plan": with_plan[-1]["plan"] if with_plan else None,
                  "execution": with_exec[-1]["execution"] if with_exec else None}
+            d["mating_name"], d["key_characteristics"] = _characteristics(row.iterations)
         d["events"] = list_events(self.records, session_id=session_id, limit=200)
         job = self.moves_job(session_id)
         p = self.alignments.pending(session_id)
