@@ -174,3 +174,13 @@ def test_zone_confidence_noiseless_and_judge():
                     t, 0.95)
     assert z.in_tolerance and z.in_zone.all() and (z.confidence > 0.99).all()
     assert z.to_list()[0]["name"] == "KC0"
+
+
+def test_in_tolerance_needs_every_zone():
+    """One characteristic out of its zone (the others well inside) is not in tolerance."""
+    P, Mp, offset, t, R_J, X_J, R_W, X_W = _case(2, inconsistent=0.0)
+    off = offset.copy()
+    off[1, 2] += 3 * t[1, 2]  # characteristic 1 three half-widths off across
+    z = judge_zones([f"KC{i}" for i in range(len(P))], R_W, X_W, np.eye(6) * 1e-14, R_J, X_J, np.eye(6) * 1e-14, P, Mp, off, t, 0.95)
+    assert not z.in_tolerance and list(z.in_zone) == [i != 1 for i in range(len(P))]
+    assert z.confidence[1] < 1e-6 and np.delete(z.confidence, 1).min() > 0.99

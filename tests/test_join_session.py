@@ -285,3 +285,65 @@ def test_the_station_shows_each_characteristic_in_its_zone_escaped(limits_cell, 
     assert "&lt;i&gt;KC1&lt;/i&gt;" in section and "<i>KC1" not in section
     assert "box&lt;script&gt;" in section and "<script>x" not in page
     assert section.count('class="bad"') >= 1 and "KC3" in section  # millimetres off: outside the zones
+
+
+def test_zones_no_posture_can_meet_stop_the_session_before_any_move(limits_cell, tmp_path):
+    """KC3's offset 2 mm longer than the nominal placement gives: the fit to tolerance
+    leaves more than a whole zone whatever the posture; the session stops, nothing moves."""
+    (tmp_path / "mating-nominal.csv").write_text((REPO / "examples" / "mating-nominal.csv").read_text())
+    jf = tmp_path / "join.toml"
+    jf.write_text(JOIN.read_text().replace('offset = ["0 mm", "950 mm", "0 mm"]', 'offset = ["0 mm", "952 mm", "0 mm"]'))
+    join = load_join(jf, NOMINAL)
+    setup = Setup(cell=limits_cell, nominal=NOMINAL, target=np.zeros(6), tolerance=Tolerance(1e-4), plan=PlanOptions(duration=3.0),
+                  join=join)
+    sim = SimSettings(seed=1, start_posture=START, mating_error=tuple(ERROR))
+    link, vc = make_link("sim", limits_cell, sim)
+    attach_mating(vc, join, sim.mating_error)
+    rec = MemoryRecorder()
+    rec.begin_session({})
+    out = align(setup, make_source("sim", vc), link, rec, approve=lambda p, mm: "tester", controller="sim")
+    assert (out.outcome, out.exit_code, out.moves) == ("stopped", 1, 0)
+    assert "no posture of the wing brings every key characteristic into its zone" in out.reason
+    assert [p["kind"] for p in rec.problems] == ["zones_unreachable"]
+    assert out.last.joined.target.objective > 1
+    assert vc.moves == 0
+
+
+def test_a_tracker_folder_file_holding_both_parts(limits_cell, tmp_path):
+    """--tracker DIR with a join: one new file with the wing's and the mating part's points;
+    a file with the wing's points only is refused (the mating part's named) and the wait goes on."""
+    import threading
+    import time
+
+    from wingalign.metrology.pointfile import PointSet, write_points
+    from wingalign.session.join import measure_join
+    from wingalign.session.tracker import FolderSource
+    from wingalign.virtual.cell import VirtualCell
+
+    join = load_join(JOIN, NOMINAL)
+    setup = Setup(cell=limits_cell, nominal=NOMINAL, target=np.zeros(6), tolerance=Tolerance(1e-4), join=join)
+    vc = VirtualCell(limits_cell, seed=4, start_posture=START)
+    attach_mating(vc, join, ERROR)
+    a, b = vc.measure(NOMINAL), vc.mating.measure(vc.tracker)
+    both = PointSet(names=a.names + b.names, xyz=np.concatenate([a.xyz, b.xyz]), sigma=np.concatenate([a.sigma, b.sigma]),
+                    lines=(), source="t", unit="m")
+    folder = tmp_path / "tracker"
+    folder.mkdir()
+
+    def drop():
+        time.sleep(0.5)
+        write_points(folder / "wing-only.csv", a, "mm")
+        time.sleep(1.0)
+        write_points(folder / "both.csv", both, "mm")
+
+    refused = []
+    th = threading.Thread(target=drop)
+    th.start()
+    meas = measure_join(setup, FolderSource(folder, timeout=30, poll=0.05, settle=0.2), on_refused=lambda k, msg, p: refused.append((k, msg)))
+    th.join()
+    assert [k for k, _ in refused] == ["other_points"] and "J1" in refused[0][1]
+    assert meas.reading.source.endswith("both.csv")
+    assert meas.joined.fit.names == join.mating.names and meas.fit.names == NOMINAL.names
+    # the mating part's fit finds its true error (2 mm, 1 mrad) to tens of micrometres
+    R_J, X_J = vc.mating.pose(0)
+    assert np.linalg.norm(meas.joined.fit.X - X_J) < 0.1e-3
