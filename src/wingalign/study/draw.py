@@ -6,7 +6,7 @@ the draws do not depend on how runs are batched or where they execute. From it, 
 order: the virtual cell's seed (its calibration errors, tracker noise and e-stop order),
 the friction factors (N, 3), the gain factors (3, N, 3) of kp, kv, ki, and the start
 posture offset (6,) (about the cell's move target, or its start: the study file's
-``start.about``).
+``start.about``); with a join, last, the mating part's error (6,) (``join.error`` sigmas).
 """
 from __future__ import annotations
 
@@ -33,7 +33,8 @@ class RunDraw:
     friction: (N, 3) factors on the friction coefficients. gains: (3, N, 3) factors on
     kp, kv, ki. start: (6,) the true start posture (m, rad), drawn about ``move.target`` (or
     ``move.start``, the study's ``start_about``). physics: the cell as built
-    (friction and gains drawn; the virtual cell adds the geometry errors).
+    (friction and gains drawn; the virtual cell adds the geometry errors). mating_error:
+    (6,) the mating part's error (a study with a join), else None.
     """
 
     index: int
@@ -43,6 +44,7 @@ class RunDraw:
     gains: np.ndarray
     start: np.ndarray
     physics: object
+    mating_error: np.ndarray | None = None
 
 
 def draw(cell, spec, seed: int, index: int) -> RunDraw:
@@ -59,7 +61,9 @@ def draw(cell, spec, seed: int, index: int) -> RunDraw:
     gains = resolve_gains(cell)
     servo = dataclasses.replace(cell.servo, kp=_ro(gains.kp * g[0]), kv=_ro(gains.kv * g[1]), ki=_ro(gains.ki * g[2]))
     physics = cell.replace(friction=cell.friction * f, servo=servo)
-    return RunDraw(index=int(index), seed=int(seed), cell_seed=cell_seed, friction=f, gains=g, start=start, physics=physics)
+    mating = None if spec.join_file is None else rng.standard_normal(6) * np.asarray(spec.mating_error, float)
+    return RunDraw(index=int(index), seed=int(seed), cell_seed=cell_seed, friction=f, gains=g, start=start, physics=physics,
+                   mating_error=mating)
 
 
 def _ro(a):

@@ -26,7 +26,17 @@ process achieves, not what an operator decides), and keep one row:
 ``start_*``                the drawn start posture (m, rad)
 ``final_*``                the wing's true posture at the end (m, rad; NaN if the
                            run raised before the virtual cell stood)
+``final_zone_fraction``    with a join: the largest |deviation| / half-width of the
+                           key characteristics from the *true* postures of the wing
+                           and the mating part at the end (<= 1: every one in its
+                           zone); NaN without
+``mating_*``               with a join: the mating part's drawn error (m, rad)
 =========================  =====================================================
+
+With a join (the study file's ``[join]``) the target is the mating part's: the
+session measures it each iteration (:mod:`wingalign.session.join`); the
+``final_deviation_m`` is then from the wing's nominal carried with the mating part's
+true posture at its last measurement.
 
 Batches (:func:`batches`): ``batch`` runs per Dask task; the default keeps at least
 ``TASKS_PER_WORKER`` tasks per worker (load balance, a progress bar that moves) and at
@@ -52,6 +62,7 @@ TASKS_PER_WORKER = 4
 MAX_BATCH = 25
 START_COLUMNS = ("start_x", "start_y", "start_z", "start_phi", "start_theta", "start_psi")
 FINAL_COLUMNS = tuple(c.replace("start_", "final_") for c in START_COLUMNS)
+MATING_COLUMNS = ("mating_x", "mating_y", "mating_z", "mating_rx", "mating_ry", "mating_rz")
 
 
 def columns(cell) -> list[str]:
@@ -59,7 +70,8 @@ def columns(cell) -> list[str]:
     axes = [f"{n}.{a}" for n in cell.names for a in "xyz"]
     return (["index", "seed", "cell_seed", "outcome", "in_tolerance", "iterations", "final_deviation_m", "measured_deviation_m",
              "peak_internal_force_N", "min_cup_margin", "max_following_error_m"] + [f"peak_torque_{a}_Nm" for a in axes]
-            + ["stopped", "stop_reason", "error", "calibration_rank"] + list(START_COLUMNS) + list(FINAL_COLUMNS))
+            + ["stopped", "stop_reason", "error", "calibration_rank"] + list(START_COLUMNS) + list(FINAL_COLUMNS)
+            + ["final_zone_fraction"] + list(MATING_COLUMNS))
 
 
 def _nominal_points(cell, spec):
@@ -89,7 +101,9 @@ def run_one(cell, spec, seed: int, index: int, *, true=None, model=None) -> dict
     d = draw(cell, spec, seed, index)
     row = dict.fromkeys(columns(cell))
     row.update(index=int(index), seed=int(seed), cell_seed=d.cell_seed, stopped=False, stop_reason="", error="",
-               **{c: float(v) for c, v in zip(START_COLUMNS, d.start)}, **dict.fromkeys(FINAL_COLUMNS, math.nan))
+               **{c: float(v) for c, v in zip(START_COLUMNS, d.start)}, **dict.fromkeys(FINAL_COLUMNS, math.nan),
+               final_zone_fraction=math.nan,
+               **dict(zip(MATING_COLUMNS, [math.nan] * 6 if d.mating_error is None else map(float, d.mating_error))))
     records = []
     try:
         _session(cell, spec, d, row, records, true=true, model=model)
@@ -130,8 +144,14 @@ def _session(cell, spec, d, row, records, *, true=None, model=None) -> None:
         pl = _calibration_design(cell, spec, nominal)
         model, cres = calibrated_cell(cell, true, pl, nominal.xyz, nominal.names, VirtualTracker(tracker, np.random.default_rng([d.cell_seed, 2])))
         row["calibration_rank"] = cres.rank
+    join = None
+    if spec.join_file is not None:  # a fresh Join per run: it keeps the mating part's fits of this session
+        from wingalign.session.join import attach_mating, load_join
+
+        join = load_join(spec.join_file, nominal)
+        attach_mating(vc, join, d.mating_error, spec.mating_drift)
     setup = Setup(cell=model, nominal=nominal, target=target, tolerance=Tolerance(position=spec.tolerance),
-                  plan=PlanOptions(duration=spec.duration), max_iterations=spec.max_iterations)
+                  plan=PlanOptions(duration=spec.duration), max_iterations=spec.max_iterations, join=join)
 
     def on_event(kind, info):
         if kind == "executed":
@@ -144,11 +164,29 @@ def _session(cell, spec, d, row, records, *, true=None, model=None) -> None:
         out = align(setup, VirtualSource(vc), link, recorder, approve=lambda planned, measured: "study", on_event=on_event)
     finally:
         link.close()
+        if join is not None:
+            target, row["final_zone_fraction"] = _true_join(vc, join, target)
         row["final_deviation_m"] = _true_deviation(vc, nominal, target)
         row.update({c: float(v) for c, v in zip(FINAL_COLUMNS, vc.posture)})
     row.update(outcome=out.outcome, in_tolerance=out.outcome == "in_tolerance", iterations=int(out.moves),
                stopped=out.outcome == "stopped", stop_reason=(out.reason or "") if out.outcome == "stopped" else "",
                measured_deviation_m=float(out.last.deviation.max) if out.last is not None else math.nan)
+
+
+def _true_join(vc, join, nominal_target):
+    """(the wing's true target (6,): its nominal carried with the mating part's true posture
+    at its last measurement, the largest true |d| / t of the characteristics)."""
+    from wingalign.core.rotations import euler313_to_matrix
+    from wingalign.metrology.fit import closest_euler313
+    from wingalign.metrology.joinfit import mapped_nominal
+    from wingalign.metrology.zones import characteristic_deviation, normalised
+
+    R_J, X_J = vc.mating.pose(max(vc.mating.measurements - 1, 0))
+    Jn = join.spec.mating_posture
+    R, X = mapped_nominal(R_J, X_J, euler313_to_matrix(Jn[3:]), Jn[:3], euler313_to_matrix(nominal_target[3:]), nominal_target[:3])
+    U = vc.posture
+    d = characteristic_deviation(euler313_to_matrix(U[3:]), U[:3], R_J, X_J, join.P, join.Mp, join.offset)
+    return np.concatenate([X, closest_euler313(R, nominal_target[3:])]), float(normalised(d, join.zone).max())
 
 
 _DESIGNS: dict = {}

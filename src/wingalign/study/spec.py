@@ -40,6 +40,14 @@ A plain number is SI; a string carries its unit (as in the cell file)::
                                 # default: a point 150 mm above each ball centre and one
                                 # above their centroid
 
+    [join]                      # align each run to the part the wing joins (docs/join.md)
+    file = "join.toml"          # the join file (relative to the study file); its wing
+                                # points must be among [points]' (required with [join])
+    error = ["1 mm", "1 mm", "1 mm", "0.5 mrad", "0.5 mrad", "0.5 mrad"]  # 1-sigma of
+                                # each component of the mating part's error (translation,
+                                # rotation vector), drawn per run (default 0)
+    drift = ["0 mm", "0 mm", "0 mm", "0 mrad", "0 mrad", "0 mrad"]  # per measurement
+
 Sweep keys (``--sweep KEY=V1,V2,...``): every number above (``calibration.position``,
 ``friction.spread``, ``tracker.mpe_constant``, ``study.tolerance``, ...) and three cell
 parameters: ``tracker.distance`` (m, the station moved along its line of sight to this
@@ -95,6 +103,9 @@ class StudySpec:
     distance: float | None = None
     spacing: float | None = None
     source: str = "<defaults>"
+    join_file: Path | None = None
+    mating_error: tuple = (0.0,) * 6
+    mating_drift: tuple = (0.0,) * 6
 
 
 # key -> (field, kind); kind None: plain number
@@ -114,7 +125,7 @@ _SWEEP_FIELDS = {"tracker.distance": ("distance", "length"), "layout.spacing": (
                  "move.duration": ("duration", "time")}
 _TABLES = {"study": {"max_iterations", "tolerance"}, "tracker": {"station", "mpe_constant", "mpe_per_metre", "dropout"},
            "calibration": {"position", "angle", "calibrate"}, "friction": {"spread"}, "gains": {"spread"}, "start": {"about", "half_range"},
-           "points": {"file"}, "move": {"duration"}}
+           "points": {"file"}, "move": {"duration"}, "join": {"file", "error", "drift"}}
 
 
 def _si(source, key, v, kind):
@@ -142,6 +153,8 @@ def _check(spec: StudySpec) -> StudySpec:
             raise StudyFileError(f"{s}: {key} = {v!r}: must be {'positive' if positive else '>= 0'}")
     if not spec.dropout < 1:
         raise StudyFileError(f"{s}: tracker.dropout = {spec.dropout!r}: must be below 1")
+    if any(not e >= 0 for e in spec.mating_error):
+        raise StudyFileError(f"{s}: join.error = {list(spec.mating_error)!r}: every sigma must be >= 0")
     if any(not h >= 0 for h in spec.start_half_range):
         raise StudyFileError(f"{s}: start.half_range = {list(spec.start_half_range)!r}: every half range must be >= 0")
     return spec
@@ -176,6 +189,15 @@ def parse_spec(data: dict, *, source: str = "<study>", base: Path | None = None)
                 kw["duration"] = _si(source, key, v, "time")
             elif key == "points.file":
                 kw.update(_points(source, v, base))
+            elif key == "join.file":
+                p = Path(str(v))
+                kw["join_file"] = p if base is None or p.is_absolute() else base / p
+            elif key in ("join.error", "join.drift"):
+                kw[f"mating_{k}"] = _vector(source, key, v, ["length"] * 3 + ["angle"] * 3)
+    if ("mating_error" in kw or "mating_drift" in kw) and "join_file" not in kw:
+        raise StudyFileError(f"{source}: [join]: error and drift need join.file (the join file the runs align to)")
+    if "join_file" in kw and "points" not in kw:
+        raise StudyFileError(f"{source}: join.file: a join needs [points] file = the wing's points its characteristics name")
     return _check(StudySpec(source=source, **kw))
 
 
