@@ -347,3 +347,26 @@ def test_a_tracker_folder_file_holding_both_parts(limits_cell, tmp_path):
     # the mating part's fit finds its true error (2 mm, 1 mrad) to tens of micrometres
     R_J, X_J = vc.mating.pose(0)
     assert np.linalg.norm(meas.joined.fit.X - X_J) < 0.1e-3
+
+
+def test_resume_rebuilds_the_join_and_the_virtual_mating_part(tmp_path):
+    """A join session resumed from its records (the CLI): the join and the virtual mating
+    part (its recorded error) come back; the resumed measurement sees the part where the
+    first one did."""
+    db = tmp_path / "w.db"
+    common = ["--sim-start-posture", "3,-2,2.5,0.2 deg,-0.15 deg,0.1 deg", "--duration", "3"]
+    r = _cli("align", CELL, "--nominal", NOMINAL_FILE, "--join", JOIN, "--db", db, "--max-iterations", "0",
+             "--sim-mating-error", "2 mm,1 mm,-1.5 mm,0.5 mrad,0.3 mrad,-0.8 mrad", *common)
+    assert r.returncode == 1, r.stderr  # not reached: no move allowed
+    r2 = _cli("align", "--db", db, "--resume", "1")
+    assert r2.returncode == 1, r2.stderr
+    rec = open_records(db)
+    try:
+        with rec.session() as s:
+            mfs = s.scalars(select(m.MatingFit).order_by(m.MatingFit.id)).all()
+            assert len(mfs) == 2
+            assert np.linalg.norm(np.subtract(mfs[1].posture[:3], mfs[0].posture[:3])) < 0.1e-3
+            assert np.subtract(mfs[0].posture[:3], [0.0, -2.2, 1.15]) == pytest.approx([2e-3, 1e-3, -1.5e-3], abs=0.1e-3)
+            assert [c.name for c in mfs[1].characteristics] == ["KC1", "KC2", "KC3"]
+    finally:
+        rec.close()
