@@ -157,7 +157,9 @@ def combined_nominal(setup: Setup) -> PointSet:
 
 
 def _subset(ps: PointSet, names) -> PointSet:
-    keep = [i for i, n in enumerate(ps.names) if n in set(names)]
+    """The points of ``ps`` named in ``names`` (in ps's order)."""
+    wanted = set(names)
+    keep = [i for i, n in enumerate(ps.names) if n in wanted]
     return PointSet(names=tuple(ps.names[i] for i in keep), xyz=ps.xyz[keep],
                     sigma=None if ps.sigma is None else ps.sigma[keep], lines=tuple(ps.lines[i] for i in keep),
                     source=ps.source, unit=ps.unit)
