@@ -184,3 +184,34 @@ def test_in_tolerance_needs_every_zone():
     z = judge_zones([f"KC{i}" for i in range(len(P))], R_W, X_W, np.eye(6) * 1e-14, R_J, X_J, np.eye(6) * 1e-14, P, Mp, off, t, 0.95)
     assert not z.in_tolerance and list(z.in_zone) == [i != 1 for i in range(len(P))]
     assert z.confidence[1] < 1e-6 and np.delete(z.confidence, 1).min() > 0.99
+
+
+def _clarabel_step(d0, G):
+    """The linear program of one round, min s s.t. |d0 + G delta| <= s, as Clarabel's cone
+    program (a different solver and formulation: interior point, A x + slack = b, slack >= 0)."""
+    import clarabel
+    from scipy import sparse
+
+    n = len(d0)
+    ones = np.ones((n, 1))
+    A = sparse.csc_matrix(np.block([[G, -ones], [-G, -ones]]))
+    b = np.concatenate([-d0, d0])
+    q = np.zeros(7)
+    q[6] = 1.0
+    settings = clarabel.DefaultSettings()
+    settings.verbose = False
+    settings.tol_gap_abs = settings.tol_gap_rel = settings.tol_feas = 1e-12
+    sol = clarabel.DefaultSolver(sparse.csc_matrix((7, 7)), q, A, b, [clarabel.NonnegativeConeT(2 * n)], settings).solve()
+    assert "Solved" in str(sol.status), sol.status
+    return np.array(sol.x)[:6], str(sol.status)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_fit_to_tolerance_highs_against_clarabel(seed):
+    """The same rounds solved by Clarabel instead of HiGHS reach the same optimum."""
+    from wingalign.metrology import joinfit
+
+    P, Mp, offset, t, R_J, X_J, _, _ = _case(seed)
+    a = fit_to_tolerance(R_J, X_J, P, Mp, offset, t, np.eye(3), np.zeros(3))
+    b = joinfit._iterate(_clarabel_step, R_J, X_J, P, Mp, offset, t, np.eye(3), np.zeros(3), "tolerance")
+    assert a.objective == pytest.approx(b.objective, rel=1e-7)
