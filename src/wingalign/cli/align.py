@@ -116,7 +116,10 @@ class _Display:
             self.live.update(self._table())
         elif kind == "measured":
             r = self.rows[-1]
-            console.print(f"iteration {r[0]}: largest deviation {r[1]} mm, confidence {r[3]}, in tolerance {r[4]}", highlight=False)
+            j = info["measured"].joined
+            seen = "" if j is None else (f"; {escape(j.name)} measured too" + ("" if j.moved is None else
+                                         f", moved {j.moved['translation'] * 1e3:.4f} mm since the last measurement"))
+            console.print(f"iteration {r[0]}: largest deviation {r[1]} mm, confidence {r[3]}, in tolerance {r[4]}{seen}", highlight=False)
         elif kind == "executed":
             console.print(f"iteration {self.rows[-1][0]}: move {escape(str(self.rows[-1][6]))}", highlight=False)
 
