@@ -59,3 +59,20 @@ def controller(tmp_path):
     yield start
     for p in procs:
         p.close()
+
+
+@pytest.fixture(scope="session")
+def pg():
+    """A throwaway PostgreSQL cluster for the session (tests/pgserver.py): skipped when the
+    server is not installed, failed under CI (needs.missing)."""
+    import pgserver
+    from needs import missing
+
+    try:
+        cluster = pgserver.start()
+    except FileNotFoundError as exc:
+        missing(f"a PostgreSQL server ({exc}; Debian's postgresql package)")
+    try:
+        yield cluster
+    finally:
+        cluster.stop()

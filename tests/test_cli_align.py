@@ -135,8 +135,10 @@ def test_tracker_folder_refuses_bad_old_and_foreign_files_and_nothing_moves(tmp_
 
 def test_two_sessions_write_one_database_at_once(tmp_path):
     db = tmp_path / "w.db"
-    procs = [subprocess.Popen([*EXE, "align", CELL, "--nominal", NOM, "--target-posture", "0,0,0,0,0,0", "--db", db, *SIM,
-                               "--sim-seed", str(s)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) for s in (1, 2)]
+    cells = [CELL, tmp_path / "right.toml"]  # two cells: one cell runs one session at a time (session.hold)
+    cells[1].write_text(CELL.read_text().replace('name = "paper-2009-limits"', 'name = "right-wing"', 1))
+    procs = [subprocess.Popen([*EXE, "align", c, "--nominal", NOM, "--target-posture", "0,0,0,0,0,0", "--db", db, *SIM,
+                               "--sim-seed", str(s)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) for s, c in ((1, cells[0]), (2, cells[1]))]
     outs = [p.communicate(timeout=300) for p in procs]
     assert [p.returncode for p in procs] == [0, 0], [o[1] for o in outs]
     with sqlite3.connect(db) as conn:
@@ -145,6 +147,26 @@ def test_two_sessions_write_one_database_at_once(tmp_path):
     assert [(sid, o) for sid, o, _ in rows] == [(1, "in_tolerance"), (2, "in_tolerance")] and all(n >= 2 for *_, n in rows)
     r, v = sessions(db, "verify", "--json")
     assert r.returncode == 0 and v["ok"]
+
+
+def test_one_cell_runs_one_session_at_a_time(tmp_path):
+    db = tmp_path / "w.db"
+    p = subprocess.Popen([*EXE, "align", CELL, "--nominal", NOM, "--target-posture", "0,0,0,0,0,0", "--db", db, *SIM,
+                          "--sim-speed", "1"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        _wait_for_iteration(db)
+        r = align(db, "--sim-seed", "4")
+        assert r.returncode == 2 and "session 1 is running" in r.stderr and "Traceback" not in r.stderr, r.stderr
+        p.send_signal(signal.SIGKILL)  # its process gone, the cell is free again: the killed session is closed as interrupted
+        p.wait(timeout=30)
+    finally:
+        p.kill()
+    r = align(db, "--sim-seed", "4")
+    assert r.returncode == 0, r.stderr
+    _, lst = sessions(db, "list", "--json")
+    assert [(s["id"], s["outcome"]) for s in lst["sessions"]] == [(1, "interrupted"), (2, "in_tolerance")]
+    with sqlite3.connect(db) as conn:
+        assert conn.execute("SELECT outcome FROM sessions WHERE id = 1").fetchone()[0] == "interrupted"
 
 
 KILL_TRIALS = int(os.environ.get("WINGALIGN_KILL_TRIALS", "3"))

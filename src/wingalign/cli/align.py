@@ -161,7 +161,7 @@ def align_cmd(
     cell: Optional[Path] = CellArg,
     nominal: Optional[Path] = typer.Option(None, "--nominal", help="Nominal points of the wing in {M} (point file); the target points."),
     target_posture: Optional[str] = typer.Option(None, "--target-posture", help="Target posture 'x,y,z,phi,theta,psi' (lengths in --unit, angles rad unless a unit is given). Default: the cell's move target."),
-    db: Optional[Path] = typer.Option(None, "--db", help="Records database (SQLite file, or an SQLAlchemy URL). Default: wingalign.db beside the cell."),
+    db: Optional[str] = typer.Option(None, "--db", help="Records database: a SQLite file (or sqlite:///PATH) or postgresql://USER@HOST:PORT/DB. Default: wingalign.db beside the cell."),
     tracker: str = typer.Option("sim", "--tracker", help="'sim' (the virtual tracker) or the folder a real tracker drops its point files into."),
     tracker_timeout: float = typer.Option(600.0, "--tracker-timeout", help="Seconds to wait for a new point file in the tracker folder."),
     controller: str = typer.Option("sim", "--controller", help="'sim' (the virtual cell, in process) or an OPC UA endpoint opc.tcp://host:port."),
@@ -199,11 +199,13 @@ def align_cmd(
     Exit 0 in tolerance; 1 not reached within --max-iterations, or stopped; 2 bad input; 3 link lost.
     --json: the session as recorded ('sessions show' without the measurements) with the verdict.
     """
+    from wingalign.session.connect import parse_db
     from wingalign.session.records import open_records
 
     json_mode(as_json)
     if db is None:
         db = (Path(cell).parent if cell is not None else Path.cwd()) / "wingalign.db"
+    shown = parse_db(db).shown  # a bad --db is refused before anything else
     password = os.environ.get(password_env)
     if resume is not None:
         with open_records(db) as rec:
@@ -216,7 +218,7 @@ def align_cmd(
     setup, sim = _new_setup(cell, nominal, target_posture, tolerance, confidence, max_iterations, duration, rate, path,
                             distribution, unit, lock, reject, max_reject, k, allow_missing, controller, sim_start_posture, sim_seed,
                             sim_errors, sim_noise, sim_fault, sim_speed, margin, max_rms)
-    link, vc = _connect(setup, controller, tracker, sim, user, password, security, as_json=as_json, db=db)
+    link, vc = _connect(setup, controller, tracker, sim, user, password, security, as_json=as_json, db=shown)
     tracker = tracker if tracker == "sim" else str(Path(tracker).resolve())  # recorded so: --resume from anywhere
     source = _source(tracker, vc, unit, tracker_timeout)
     with open_records(db) as rec:
@@ -322,7 +324,7 @@ def _resume(rec, sid, *, approve, operator, sim_fault, user, password, tracker_t
 
     with rec.session() as s:
         row = get_session(s, sid)
-        state = effective_outcome(row)
+        state = effective_outcome(row, rec)
         if state == "running":
             raise InputError(f"--resume {sid}: the session is running (process {row.owner_pid} on {row.owner_host})")
         if state == "in_tolerance":

@@ -34,7 +34,7 @@ def parse_cells(items: list[str]) -> dict[str, Path]:
 
 @app.command("serve")
 @handles_input_errors
-def serve_cmd(db: Path = typer.Option(..., "--db", help="The records database (SQLite file; made if missing)."),
+def serve_cmd(db: str = typer.Option(..., "--db", help="The records database: a SQLite file (made if missing; or sqlite:///PATH) or postgresql://USER@HOST:PORT/DB."),
               host: str = typer.Option("127.0.0.1", help="Address to listen on (default loopback only)."),
               port: int = typer.Option(8000, help="TCP port (0: a free port, printed once listening)."),
               cell: List[str] = typer.Option([], "--cell", help="A cell offered for new sessions: NAME=FILE or FILE (named by its [cell] name; repeat). "
@@ -67,10 +67,10 @@ def serve_cmd(db: Path = typer.Option(..., "--db", help="The records database (S
     def ready(bound: int) -> None:
         url = f"{scheme}://{host}:{bound}/"
         if as_json:
-            emit_json({"event": "listening", "url": url, "host": host, "port": bound, "db": str(db), "tls": ssl_certfile is not None,
+            emit_json({"event": "listening", "url": url, "host": host, "port": bound, "db": records.url, "tls": ssl_certfile is not None,
                        "cells": sorted(settings.cells), "controller": controller}, line=True)
             return
-        console.print(f"wingalign station on {url} (records {db})", highlight=False)
+        console.print(f"wingalign station on {url} (records {records.url})", highlight=False)
         if remote:
             console.print(f"[yellow]note:[/] listening on {host}: reachable from other machines", highlight=False)
 

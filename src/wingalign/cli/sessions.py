@@ -15,30 +15,33 @@ __all__ = ["sessions_app"]
 sessions_app = typer.Typer(help="The records of alignment sessions (list, show, export, verify).", no_args_is_help=True)
 app.add_typer(sessions_app, name="sessions")
 
-_DB = typer.Option(Path("wingalign.db"), "--db", help="Records database (SQLite file or SQLAlchemy URL).")
+_DB = typer.Option("wingalign.db", "--db", help="Records database: a SQLite file (or sqlite:///PATH) or postgresql://USER@HOST:PORT/DB.")
 
 
 def _open(db):
     from wingalign.model.errors import InputError
     from wingalign.session.records import open_records
 
-    if "://" not in str(db) and not Path(db).is_file():
-        raise InputError(f"--db {db}: no such database file")
+    from wingalign.session.connect import parse_db
+
+    target = parse_db(db)
+    if target.path is not None and not target.path.is_file():
+        raise InputError(f"--db {target.shown}: no such database file")
     return open_records(db)
 
 
 @sessions_app.command("list")
 @handles_input_errors
-def list_cmd(db: Path = _DB, as_json: bool = JsonDataOpt):
+def list_cmd(db: str = _DB, as_json: bool = JsonDataOpt):
     """Every session: id, cell, operator, started, outcome (in_tolerance, not_reached, stopped, interrupted, running)."""
     from wingalign.session.query import list_sessions
 
     with _open(db) as rec:
         rows = list_sessions(rec)
     if json_mode(as_json):
-        emit_json({"sessions": rows, "db": str(db)})
+        emit_json({"sessions": rows, "db": rec.url})
         return
-    t = Table(title=f"sessions in {escape(str(db))}")
+    t = Table(title=f"sessions in {escape(rec.url)}")
     for c in ("id", "cell", "operator", "started", "outcome", "iterations", "last step"):
         t.add_column(c)
     for r in rows:
@@ -48,7 +51,7 @@ def list_cmd(db: Path = _DB, as_json: bool = JsonDataOpt):
 
 @sessions_app.command("show")
 @handles_input_errors
-def show_cmd(session: int = typer.Argument(..., help="Session id."), db: Path = _DB, as_json: bool = JsonDataOpt):
+def show_cmd(session: int = typer.Argument(..., help="Session id."), db: str = _DB, as_json: bool = JsonDataOpt):
     """One session: its iterations (deviation before the move, plan verdict, execution), problems, events, files."""
     from wingalign.session.query import show_session
 
@@ -77,7 +80,7 @@ def show_cmd(session: int = typer.Argument(..., help="Session id."), db: Path = 
 @sessions_app.command("export")
 @handles_input_errors
 def export_cmd(session: int = typer.Argument(..., help="Session id."), out: Path = typer.Option(..., "--out", "-o", parser=out_path, help="Folder to write (atomically)."),
-               db: Path = _DB, as_json: bool = JsonDataOpt):
+               db: str = _DB, as_json: bool = JsonDataOpt):
     """session.json, the referenced files (checked against their SHA-256) and report.html."""
     from wingalign.session.query import export_session
 
@@ -85,14 +88,14 @@ def export_cmd(session: int = typer.Argument(..., help="Session id."), out: Path
         folder = export_session(rec, session, out)
     if json_mode(as_json):
         emit_json({"session": session, "out": str(folder), "files": folder_files(folder),
-                   "db": str(db)})
+                   "db": rec.url})
         return
     console.print(f"wrote {escape(str(folder))}: session.json, files/, report.html", highlight=False)
 
 
 @sessions_app.command("verify")
 @handles_input_errors
-def verify_cmd(db: Path = _DB, session: Optional[int] = typer.Option(None, "--session", help="Only this session's files."),
+def verify_cmd(db: str = _DB, session: Optional[int] = typer.Option(None, "--session", help="Only this session's files."),
                as_json: bool = JsonOpt):
     """Every referenced file exists and matches its SHA-256 (exit 1 if not)."""
     from wingalign.session.records import verify_verdict
@@ -102,7 +105,7 @@ def verify_cmd(db: Path = _DB, session: Optional[int] = typer.Option(None, "--se
     bad = [r for r in rows if not r["ok"]]
     verdict = verify_verdict(rows)
     if json_mode(as_json):
-        finish(verdict, {"ok": not bad, "files": len(rows), "problems": bad, "checked": rows, "session": session, "db": str(db)})
+        finish(verdict, {"ok": not bad, "files": len(rows), "problems": bad, "checked": rows, "session": session, "db": rec.url})
     for r in bad:
         err_console.print(f"[bold red]{escape(r['problem'])}:[/] {escape(r['path'])} (session {r['session_id']}, {escape(r['kind'])})",
                           highlight=False, soft_wrap=True)

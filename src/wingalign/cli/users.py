@@ -21,7 +21,7 @@ __all__ = ["users_app"]
 users_app = typer.Typer(help="Station users (log-ins and roles) in the records database.", no_args_is_help=True)
 app.add_typer(users_app, name="users")
 
-DbOpt = typer.Option(..., "--db", help="The records database (SQLite file; made if missing).")
+DbOpt = typer.Option(..., "--db", help="The records database: a SQLite file (made if missing; or sqlite:///PATH) or postgresql://USER@HOST:PORT/DB.")
 
 
 def _actor() -> str:
@@ -31,7 +31,7 @@ def _actor() -> str:
         return "cli"
 
 
-def _open(db: Path):
+def _open(db: str):
     from wingalign.session.records import open_records
 
     return open_records(db)
@@ -53,7 +53,7 @@ def _password(from_stdin: bool) -> str:
 @handles_input_errors
 def add_cmd(name: str = typer.Argument(..., help="The log-in name (letters, digits, . _ - @)."),
             role: str = typer.Option(..., "--role", help="viewer, operator, engineer or admin."),
-            db: Path = DbOpt,
+            db: str = DbOpt,
             password_stdin: bool = typer.Option(False, "--password-stdin", help="Read the password from standard input."),
             as_json: bool = JsonDataOpt):
     """Add a user (the password is stored as an argon2 hash)."""
@@ -64,21 +64,21 @@ def add_cmd(name: str = typer.Argument(..., help="The log-in name (letters, digi
     with _open(db) as records:
         info = us.add_user(records, name, role, password, actor=_actor())
     if json_mode(as_json):
-        emit_json({"action": "added", "user": info.to_dict(), "db": str(db)})
+        emit_json({"action": "added", "user": info.to_dict(), "db": records.url})
         return
     console.print(f"added {escape(info.name)} ({info.role})", highlight=False)
 
 
 @users_app.command("list")
 @handles_input_errors
-def list_cmd(db: Path = DbOpt, as_json: bool = JsonDataOpt):
+def list_cmd(db: str = DbOpt, as_json: bool = JsonDataOpt):
     """List the users (name, role, since when)."""
     from wingalign.station import users as us
 
     with _open(db) as records:
         rows = us.list_users(records)
     if json_mode(as_json):
-        emit_json({"users": [u.to_dict() for u in rows], "db": str(db)})
+        emit_json({"users": [u.to_dict() for u in rows], "db": records.url})
         return
     t = Table("name", "role", "created (UTC)")
     for u in rows:
@@ -88,13 +88,13 @@ def list_cmd(db: Path = DbOpt, as_json: bool = JsonDataOpt):
 
 @users_app.command("remove")
 @handles_input_errors
-def remove_cmd(name: str = typer.Argument(..., help="The log-in name."), db: Path = DbOpt, as_json: bool = JsonDataOpt):
+def remove_cmd(name: str = typer.Argument(..., help="The log-in name."), db: str = DbOpt, as_json: bool = JsonDataOpt):
     """Remove a user."""
     from wingalign.station import users as us
 
     with _open(db) as records:
         info = us.remove_user(records, name, actor=_actor())
     if json_mode(as_json):
-        emit_json({"action": "removed", "user": info.to_dict(), "db": str(db)})
+        emit_json({"action": "removed", "user": info.to_dict(), "db": records.url})
         return
     console.print(f"removed {escape(info.name)} ({info.role})", highlight=False)

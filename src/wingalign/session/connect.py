@@ -1,5 +1,9 @@
 """The session's tracker and controller, from their descriptions.
 
+``--db`` is :func:`parse_db`: a SQLite file (a plain path, or ``sqlite:///relative`` /
+``sqlite:////absolute``) or a PostgreSQL server (``postgresql://USER[:PASSWORD]@HOST:PORT/DB``,
+driven by psycopg 3), as a :class:`DbTarget`.
+
 ``--controller sim`` is a :class:`wingalign.virtual.VirtualCell` driven through a
 :class:`wingalign.execute.SimLink` in this process, measured by its virtual tracker
 (``--tracker sim``); ``opc.tcp://...`` is a controller reached by
@@ -16,12 +20,72 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
 from wingalign.model.errors import InputError
 
-__all__ = ["SimSettings", "make_virtual_cell", "make_link", "make_source"]
+__all__ = ["DbTarget", "parse_db", "SimSettings", "make_virtual_cell", "make_link", "make_source"]
+
+
+_DB_HELP = ("give a SQLite file (a path, or sqlite:///PATH) or a PostgreSQL server "
+            "(postgresql://USER[:PASSWORD]@HOST:PORT/DATABASE)")
+_PG_SCHEMES = ("postgresql", "postgres", "postgresql+psycopg")
+
+
+@dataclass(frozen=True)
+class DbTarget:
+    """Where the records are. url: the SQLAlchemy URL the engine opens (PostgreSQL always
+    through psycopg 3); backend: "sqlite" or "postgresql"; path: the SQLite file (None for
+    PostgreSQL); shown: the URL as printed and recorded (the password masked)."""
+
+    url: str
+    backend: str
+    path: Path | None
+    shown: str
+
+    def __str__(self) -> str:
+        return self.shown
+
+
+def parse_db(text) -> DbTarget:
+    """The :class:`DbTarget` of a ``--db`` value (a path, a ``Path``, or a URL).
+
+    A plain path and ``sqlite:///PATH`` (relative; ``sqlite:////PATH`` absolute) are a SQLite
+    file; ``postgresql://``, ``postgres://`` and ``postgresql+psycopg://`` a PostgreSQL
+    database (which must be named). Raises InputError (naming the value) for anything else:
+    an in-memory SQLite database (nothing recorded would survive), another driver or scheme,
+    a URL that does not parse.
+    """
+    from sqlalchemy.engine import make_url
+    from sqlalchemy.exc import ArgumentError
+
+    raw = str(text).strip()
+    if not raw:
+        raise InputError(f"--db {text!r}: empty; {_DB_HELP}")
+    if "://" not in raw:
+        p = Path(raw)
+        return DbTarget(url=str(make_url("sqlite://").set(database=str(p))), backend="sqlite", path=p, shown=str(p))
+    try:
+        url = make_url(raw)
+    except (ArgumentError, ValueError) as exc:
+        raise InputError(f"--db {raw!r}: not a database URL ({exc}); {_DB_HELP}") from None
+    scheme = url.drivername
+    if scheme == "sqlite":
+        if url.database in (None, "", ":memory:") or url.host or url.username:
+            raise InputError(f"--db {raw!r}: a SQLite records database is a file: sqlite:///relative/path.db or "
+                             "sqlite:////absolute/path.db (not in memory, no host)")
+        p = Path(url.database)
+        return DbTarget(url=str(make_url("sqlite://").set(database=str(p))), backend="sqlite", path=p, shown=str(p))
+    if scheme in _PG_SCHEMES:
+        if not url.database:
+            raise InputError(f"--db {url.render_as_string(hide_password=True)!r}: name the database "
+                             "(postgresql://USER@HOST:PORT/DATABASE)")
+        url = url.set(drivername="postgresql+psycopg")
+        return DbTarget(url=url.render_as_string(hide_password=False), backend="postgresql", path=None,
+                        shown=url.set(drivername="postgresql").render_as_string(hide_password=True))
+    raise InputError(f"--db {url.render_as_string(hide_password=True)!r}: the scheme {scheme!r} is not supported; {_DB_HELP}")
 
 
 @dataclass(frozen=True)

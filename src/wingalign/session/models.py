@@ -21,12 +21,12 @@ from __future__ import annotations
 import datetime as dt
 from typing import Any, Optional
 
-from sqlalchemy import JSON, CheckConstraint, DateTime, Float, ForeignKey, Index, MetaData, String, Text, func
+from sqlalchemy import JSON, CheckConstraint, DateTime, Float, ForeignKey, Index, LargeBinary, MetaData, String, Text, func, text
 from sqlalchemy.orm import DeclarativeBase, Mapped, mapped_column, relationship
 from sqlalchemy.types import TypeDecorator
 
 __all__ = ["Base", "Session", "Iteration", "Measurement", "Point", "FitRecord", "Plan", "Execution", "Command",
-           "StateChange", "File", "User", "Event", "Problem", "ROLES", "OUTCOMES", "utcnow"]
+           "StateChange", "File", "FileBlob", "User", "Event", "Problem", "ROLES", "OUTCOMES", "utcnow"]
 
 #: roles of station users, least to most privileged
 ROLES = ("viewer", "operator", "engineer", "admin")
@@ -82,7 +82,10 @@ class Session(Base):
 
     __tablename__ = "sessions"
     __table_args__ = (CheckConstraint("outcome IN ('running', 'in_tolerance', 'not_reached', 'stopped', 'interrupted')",
-                                      name="outcome"),)
+                                      name="outcome"),
+                      # one cell, at most one running session (wingalign.session.hold)
+                      Index("ux_sessions_running_cell", "cell_name", unique=True, sqlite_where=text("outcome = 'running'"),
+                            postgresql_where=text("outcome = 'running'")))
 
     id: Mapped[int] = mapped_column(primary_key=True)
     cell_name: Mapped[str] = mapped_column(String(200))
@@ -131,7 +134,7 @@ class Iteration(Base):
     number: Mapped[int]
     started_at: Mapped[dt.datetime]
     ended_at: Mapped[Optional[dt.datetime]]
-    step: Mapped[str] = mapped_column(String(20))
+    step: Mapped[str] = mapped_column(Text)  # Text since 0008: "interrupted (executing)" is longer than 20
     joint_before: Mapped[Optional[dict[str, Any]]]
     deviation_max: Mapped[Optional[float]] = mapped_column(Float)
     angle_deviation: Mapped[Optional[float]] = mapped_column(Float)
@@ -157,6 +160,17 @@ class File(Base):
     sha256: Mapped[str] = mapped_column(String(64))
     size: Mapped[int]
     created_at: Mapped[dt.datetime]
+
+
+class FileBlob(Base):
+    """The bytes of a :class:`File` kept inside the database (every backend but SQLite,
+    whose files are next to the database file): the store every station of one database
+    reaches. file_id: the file's row; data: its bytes (their SHA-256 is the file's)."""
+
+    __tablename__ = "file_blobs"
+
+    file_id: Mapped[int] = mapped_column(ForeignKey("files.id", ondelete="CASCADE"), primary_key=True)
+    data: Mapped[bytes] = mapped_column(LargeBinary)
 
 
 class Measurement(Base):

@@ -138,11 +138,14 @@ def export_session(rec, session_id: int, out) -> Path:
     out = Path(out)
     with atomic_folder(out) as tmp:
         (tmp / "files").mkdir()
-        for f in data["files"]:
-            src = rec.resolve(f["path"])
-            dst = tmp / "files" / f"{f['id']}-{src.name}"
-            shutil.copy2(src, dst)
-            f["export_path"] = f"files/{dst.name}"
+        with rec.session() as s:
+            for f in data["files"]:
+                dst = tmp / "files" / f"{f['id']}-{Path(f['path']).name}"
+                if rec.in_database:
+                    dst.write_bytes(rec.read_bytes(s, s.get(m.File, f["id"])))
+                else:
+                    shutil.copy2(rec.resolve(f["path"]), dst)
+                f["export_path"] = f"files/{dst.name}"
         write_json(tmp / "session.json", data)
         (tmp / "report.html").write_text(session_page(data), encoding="utf-8")
     return out

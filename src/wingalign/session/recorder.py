@@ -91,14 +91,42 @@ class DatabaseRecorder:
     def __init__(self, records):
         self.records = records
         self.session_id: int | None = None
+        self.hold = None  # wingalign.session.hold.Hold while the session runs
 
     @contextlib.contextmanager
     def _tx(self):
+        if self.hold is not None:
+            self.hold.check()  # a process that lost its cell records nothing more
         with self.records.session() as s, s.begin():
             yield s
 
+    @contextlib.contextmanager
+    def _taking(self, cell_name: str):
+        """Take the cell's hold (:mod:`wingalign.session.hold`) around the block that makes
+        this process the owner of its running session; a running row of a live process
+        refuses (CellBusy), and so does the unique index when two start at once."""
+        from sqlalchemy.exc import IntegrityError
+
+        from wingalign.session.hold import CellBusy, take
+
+        hold = take(self.records, cell_name)
+        try:
+            yield
+        except IntegrityError as exc:
+            hold.release()
+            if "running_cell" in str(exc.orig) or "sessions.cell_name" in str(exc.orig):
+                raise CellBusy(f"cell {cell_name!r}: another session of the cell is running (one cell runs one session at a time)") from None
+            raise
+        except BaseException:
+            hold.release()
+            raise
+        self.hold = hold
+
     def begin_session(self, info: dict) -> int:
-        with self._tx() as s:
+        from wingalign.session.hold import close_stale
+
+        with self._taking(str(info.get("cell_name"))), self._tx() as s:
+            close_stale(s, str(info.get("cell_name")))
             row = m.Session(started_at=utcnow(), outcome="running", owner_pid=os.getpid(), owner_host=socket.gethostname(),
                             last_step="started", **_plain(info))
             s.add(row)
@@ -110,8 +138,13 @@ class DatabaseRecorder:
 
     def resume_session(self, session_id: int, actor: str) -> m.Session:
         """Take over session ``session_id`` (this process becomes its owner); returns its row."""
-        with self._tx() as s:
+        from wingalign.session.hold import close_stale
+
+        with self.records.session() as s:
+            cell_name = s.get(m.Session, session_id).cell_name
+        with self._taking(cell_name), self._tx() as s:
             row = s.get(m.Session, session_id)
+            close_stale(s, cell_name, keep=session_id)
             row.outcome, row.ended_at, row.exit_code, row.stop_reason = "running", None, None, None
             row.owner_pid, row.owner_host = os.getpid(), socket.gethostname()
             row.resumed_count = (row.resumed_count or 0) + 1
@@ -304,6 +337,9 @@ class DatabaseRecorder:
             row.last_step = f"ended: {outcome}"
             s.add(m.Event(at=utcnow(), actor=row.operator, kind="session_end", session_id=row.id,
                           detail={"outcome": outcome, "reason": reason}))
+        if self.hold is not None:
+            self.hold.release()
+            self.hold = None
 
 
 _TIME_KEYS = {"wall_time", "wall", "controller_time", "t", "time"}

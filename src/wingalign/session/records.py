@@ -1,20 +1,27 @@
 """The session records database: open (and migrate), store files, verify.
 
-``open_records(url_or_path)`` opens a SQLite file (a plain path, made if missing) or any
-SQLAlchemy URL (``postgresql+psycopg://user@host/db`` works through the same models; only
-SQLite is tested), applies the packaged Alembic migrations up to the newest (no
-alembic.ini needed), and returns :class:`Records`.
+``open_records(url_or_path)`` opens a SQLite file (a plain path or ``sqlite:///PATH``, made
+if missing) or a PostgreSQL database (``postgresql://USER@HOST:PORT/DB``, psycopg 3; see
+:func:`wingalign.session.connect.parse_db`), applies the packaged Alembic migrations up to
+the newest (no alembic.ini needed; on PostgreSQL under an advisory lock, so stations
+starting at once migrate one after the other), and returns :class:`Records`. Both run the
+same models and migrations (tests/test_records_postgres.py runs a real PostgreSQL 15).
 
 SQLite is opened in WAL mode with ``synchronous=FULL`` and foreign keys on: a committed
 step survives ``kill -9`` (and a power cut), readers never block the writer, and several
 processes can write one file (SQLite serialises the writes; each waits up to
 ``busy_timeout`` seconds for its turn).
 
-Files (the raw tracker files, the Parquet feedback of executions) live in the folder
+Files (the raw tracker files, the Parquet feedback of executions) of a SQLite database live in the folder
 ``<database stem>-files/`` next to the database and are referenced by their path relative
 to the database's folder and their SHA-256. A file is written to a temporary name,
 flushed to disk and renamed before its row is committed: a referenced file is always
 complete (a crash can leave an unreferenced file behind, never a referenced half file).
+On PostgreSQL the bytes of every file are in the database itself (table ``file_blobs``,
+committed in the same transaction as the file's row): every station of the plant reaches
+them, and ``verify`` hashes them there. Only an execution's journal is written on the
+station's disk while the move runs (``files_dir``, default ``./wingalign-files``), and
+stored in the database with the execution.
 """
 from __future__ import annotations
 
@@ -27,13 +34,13 @@ import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
-from sqlalchemy import create_engine, event, select
+from sqlalchemy import create_engine, event, select, text
 from sqlalchemy.engine import make_url
 from sqlalchemy.orm import sessionmaker
 
 from wingalign.model.errors import InputError
 from wingalign.session.models import *  # noqa: F401,F403 - the models are part of this module's API
-from wingalign.session.models import Base, File, Session, utcnow
+from wingalign.session.models import Base, File, FileBlob, Session, utcnow
 
 __all__ = ["Records", "RecordsError", "open_records", "sha256_file", "is_alive", "MIGRATIONS", "head_revision",
            "upgrade", "effective_outcome", "verify_verdict"]
@@ -70,11 +77,16 @@ def is_alive(pid: int | None, host: str | None) -> bool:
     return True
 
 
-def effective_outcome(s: Session) -> str:
-    """A session's outcome as shown: "running" whose owner process is gone is "interrupted"."""
-    if s.outcome == "running" and not is_alive(s.owner_pid, s.owner_host):
-        return "interrupted"
-    return s.outcome
+def effective_outcome(s: Session, records=None) -> str:
+    """A session's outcome as shown: "running" whose owner process is gone is "interrupted"
+    (with ``records``, asked of the database where it knows: :func:`wingalign.session.hold.owner_alive`)."""
+    if s.outcome != "running":
+        return s.outcome
+    if records is not None:
+        from wingalign.session.hold import owner_alive
+
+        return "running" if owner_alive(records, s) else "interrupted"
+    return "running" if is_alive(s.owner_pid, s.owner_host) else "interrupted"
 
 
 def _alembic_config(connection):
@@ -97,11 +109,18 @@ def head_revision() -> str:
     return ScriptDirectory.from_config(cfg).get_current_head()
 
 
+#: the advisory-lock key migrations run under on PostgreSQL ("wingalig" as a big-endian int)
+MIGRATION_LOCK_KEY = int.from_bytes(b"wingalig", "big")
+
+
 def upgrade(engine, revision: str = "head") -> None:
-    """Apply the packaged migrations to ``engine`` up to ``revision``."""
+    """Apply the packaged migrations to ``engine`` up to ``revision`` (PostgreSQL: under a
+    transaction-level advisory lock, released at commit or with the connection)."""
     from alembic import command
 
     with engine.begin() as conn:
+        if conn.dialect.name == "postgresql":
+            conn.execute(text("SELECT pg_advisory_xact_lock(:k)"), {"k": MIGRATION_LOCK_KEY})
         command.upgrade(_alembic_config(conn), revision)
 
 
@@ -131,25 +150,25 @@ def _sqlite_pragmas(dbapi_conn, _record):
 
 
 def _engine_for(url_or_path, busy_timeout: float):
-    """(engine, database path or None) for a path or a URL."""
-    text = str(url_or_path)
-    if "://" in text:
-        url = make_url(text)
-        db = Path(url.database) if url.get_backend_name() == "sqlite" and url.database not in (None, "", ":memory:") else None
-    else:
-        db = Path(text)
-        url = make_url("sqlite://").set(database=str(db))
-    if url.get_backend_name() == "sqlite":
-        if db is not None:
-            if db.exists() and db.is_dir():
-                raise RecordsError(f"--db {text}: is a folder, not a database file")
-            if not db.parent.exists():
-                raise RecordsError(f"--db {text}: the folder {db.parent} does not exist")
-        engine = create_engine(url, connect_args={"timeout": busy_timeout})
+    """(engine, database path or None, the URL as shown) for a path or a URL."""
+    from wingalign.session.connect import parse_db
+
+    target = parse_db(url_or_path)
+    db = target.path
+    if target.backend == "sqlite":
+        if db.exists() and db.is_dir():
+            raise RecordsError(f"--db {target.shown}: is a folder, not a database file")
+        if not db.parent.exists():
+            raise RecordsError(f"--db {target.shown}: the folder {db.parent} does not exist")
+        engine = create_engine(make_url(target.url), connect_args={"timeout": busy_timeout})
         event.listen(engine, "connect", _sqlite_pragmas)
     else:
-        engine = create_engine(url, pool_pre_ping=True)
-    return engine, db
+        # connect_timeout: a station waits this long for the server, then says so; keepalives:
+        # the server notices a station whose host died and frees its cell (wingalign.session.hold)
+        engine = create_engine(make_url(target.url), pool_pre_ping=True,
+                               connect_args={"connect_timeout": max(1, int(busy_timeout)), "keepalives": 1,
+                                             "keepalives_idle": 30, "keepalives_interval": 10, "keepalives_count": 3})
+    return engine, db, target.shown
 
 
 @dataclass
@@ -158,7 +177,9 @@ class Records:
 
     engine: the SQLAlchemy engine; session(): a new ORM session (``with rec.session() as
     s, s.begin(): ...`` commits at the end of the block); path: the SQLite file (None for
-    another database); files_dir: the folder of the referenced files.
+    PostgreSQL); files_dir: the folder of the referenced files (SQLite) or of the journals
+    being written (PostgreSQL, whose files are in the database); url: the database as shown
+    (a password masked).
     """
 
     engine: object
@@ -182,6 +203,11 @@ class Records:
 
     # -- files ---------------------------------------------------------------------
 
+    @property
+    def in_database(self) -> bool:
+        """The files' bytes are kept in the database (every backend but SQLite)."""
+        return self.path is None
+
     def _base(self) -> Path:
         return self.path.parent if self.path is not None else self.files_dir.parent
 
@@ -191,7 +217,11 @@ class Records:
 
     def store_bytes(self, s, data: bytes, name: str, *, kind: str, session_id: int | None) -> File:
         """Write ``data`` as a new file under files_dir (temporary name, fsync, rename) and
-        add its :class:`File` row to ORM session ``s`` (committed by the caller)."""
+        add its :class:`File` row to ORM session ``s`` (committed by the caller). In the
+        database (:attr:`in_database`): the row and its bytes, in that same transaction."""
+        if self.in_database:
+            return self._store_blob(s, data, f"{_folder_name(session_id)}/{safe_file_name(name)}",
+                                    kind=kind, session_id=session_id)
         folder = self.session_folder(session_id)
         fd, tmp = tempfile.mkstemp(prefix=".tmp-", dir=folder)
         try:
@@ -216,6 +246,9 @@ class Records:
         """Add the :class:`File` row of an existing file (written completely and closed) to
         ORM session ``s``; it is flushed to disk first."""
         p = Path(path)
+        if self.in_database:
+            return self._store_blob(s, p.read_bytes(), f"{_folder_name(session_id)}/{p.name}",
+                                    kind=kind, session_id=session_id)
         with open(p, "rb") as fh:
             os.fsync(fh.fileno())
         row = File(session_id=session_id, kind=kind, path=os.path.relpath(p, self._base()), sha256=sha256_file(p),
@@ -224,9 +257,26 @@ class Records:
         s.flush()
         return row
 
+    def _store_blob(self, s, data: bytes, path: str, *, kind: str, session_id: int | None) -> File:
+        row = File(session_id=session_id, kind=kind, path=path, sha256=hashlib.sha256(data).hexdigest(), size=len(data),
+                   created_at=utcnow())
+        s.add(row)
+        s.flush()
+        s.add(FileBlob(file_id=row.id, data=data))
+        s.flush()
+        return row
+
+    def read_bytes(self, s, f: File) -> bytes | None:
+        """The bytes of file row ``f`` (None when they are missing), read in ORM session ``s``."""
+        if self.in_database:
+            blob = s.get(FileBlob, f.id)
+            return None if blob is None else bytes(blob.data)
+        p = self.resolve(f.path)
+        return p.read_bytes() if p.is_file() else None
+
     def session_folder(self, session_id: int | None) -> Path:
         """The folder of a session's files (made if missing)."""
-        folder = self.files_dir / (f"session-{session_id}" if session_id is not None else "shared")
+        folder = self.files_dir / _folder_name(session_id)
         folder.mkdir(parents=True, exist_ok=True)
         return folder
 
@@ -239,15 +289,27 @@ class Records:
             if session_id is not None:
                 q = q.where(File.session_id == session_id)
             for f in s.scalars(q):
-                p = self.resolve(f.path)
                 problem = None
-                if not p.is_file():
-                    problem = "missing"
-                elif p.stat().st_size != f.size or sha256_file(p) != f.sha256:
-                    problem = "SHA-256 differs (the file was changed)"
+                if self.in_database:
+                    p = f"{self.url}#{f.path}"
+                    data = self.read_bytes(s, f)
+                    if data is None:
+                        problem = "missing"
+                    elif len(data) != f.size or hashlib.sha256(data).hexdigest() != f.sha256:
+                        problem = "SHA-256 differs (the file was changed)"
+                else:
+                    p = self.resolve(f.path)
+                    if not p.is_file():
+                        problem = "missing"
+                    elif p.stat().st_size != f.size or sha256_file(p) != f.sha256:
+                        problem = "SHA-256 differs (the file was changed)"
                 out.append({"id": f.id, "path": str(p), "kind": f.kind, "session_id": f.session_id, "ok": problem is None,
                             "problem": problem})
         return out
+
+
+def _folder_name(session_id: int | None) -> str:
+    return f"session-{session_id}" if session_id is not None else "shared"
 
 
 def verify_verdict(rows: list[dict]):
@@ -303,18 +365,22 @@ def open_records(url_or_path, *, migrate: bool = True, busy_timeout: float = 60.
     """
     from sqlalchemy.exc import DatabaseError
 
-    engine, db = _engine_for(url_or_path, busy_timeout)
+    engine, db, shown = _engine_for(url_or_path, busy_timeout)
     try:
         if migrate:
             with _migration_lock(db):
-                _check_not_newer(engine, url_or_path)
+                _check_not_newer(engine, shown)
                 upgrade(engine)
     except DatabaseError as exc:
         engine.dispose()
-        raise RecordsError(f"--db {url_or_path}: not a wingalign records database ({exc.orig})") from None
+        raise RecordsError(f"--db {shown}: not a wingalign records database, or not reachable ({_first_line(exc.orig)})") from None
     files_dir = (db.with_name(db.stem + "-files") if db is not None else Path.cwd() / "wingalign-files")
     return Records(engine=engine, factory=sessionmaker(engine, expire_on_commit=False), path=db, files_dir=files_dir,
-                   url=str(url_or_path))
+                   url=shown)
+
+
+def _first_line(exc) -> str:
+    return (str(exc).strip().splitlines() or [exc.__class__.__name__])[0]
 
 
 def _check_not_newer(engine, where) -> None:

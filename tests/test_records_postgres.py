@@ -1,0 +1,191 @@
+"""The records on a real PostgreSQL 15 server (the ``pg`` fixture, tests/pgserver.py): the
+same models and migrations as SQLite, the files' bytes in the database, several stations
+on one database at once, one running session per cell, kill -9 and --resume, verify."""
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+from paths import REPO
+from sqlalchemy import text
+
+from wingalign.model.errors import InputError
+from wingalign.session.connect import parse_db
+from wingalign.session.records import RecordsError, open_records
+
+CELL = REPO / "cells" / "paper-2009-limits.toml"
+NOM = REPO / "examples" / "wing-nominal.csv"
+EXE = [sys.executable, "-c", "from wingalign.cli import main; main()"]
+SIM = ["--sim-start-posture", "3,-2,2.5,0.2 deg,-0.15 deg,0.1 deg", "--duration", "2"]
+
+
+def run(*args, timeout=300):
+    return subprocess.run([*EXE, *map(str, args)], capture_output=True, text=True, timeout=timeout)
+
+
+def align_args(cell, db, *extra):
+    return [*EXE, "align", str(cell), "--nominal", str(NOM), "--target-posture", "0,0,0,0,0,0", "--db", db, *SIM, *extra]
+
+
+def sessions(db, *args):
+    r = run("sessions", *args, "--db", db)
+    return r, (json.loads(r.stdout) if "--json" in args and r.stdout.strip() else None)
+
+
+def other_cell(tmp_path, name):
+    """The paper's cell under another name (another cell of the plant)."""
+    p = tmp_path / f"{name}.toml"
+    p.write_text(CELL.read_text().replace('name = "paper-2009-limits"', f'name = "{name}"', 1))
+    return p
+
+
+@pytest.mark.parametrize("given, backend, shown", [
+    ("w.db", "sqlite", "w.db"), ("sqlite:///rel/w.db", "sqlite", "rel/w.db"), ("sqlite:////abs/w.db", "sqlite", "/abs/w.db"),
+    ("postgresql://ann@db.plant:5432/records", "postgresql", "postgresql://ann@db.plant:5432/records"),
+    ("postgres://ann:secret@db/records", "postgresql", "postgresql://ann:***@db/records"),
+    ("postgresql+psycopg://ann@db/records", "postgresql", "postgresql://ann@db/records")])
+def test_db_urls_and_paths(given, backend, shown):
+    t = parse_db(given)
+    assert (t.backend, t.shown) == (backend, shown)
+    assert (t.path is None) == (backend == "postgresql")
+    if backend == "postgresql":
+        assert t.url.startswith("postgresql+psycopg://")
+
+
+@pytest.mark.parametrize("given, words", [("sqlite://", "not in memory"), ("sqlite:///:memory:", "not in memory"),
+                                          ("mysql://x@h/db", "'mysql' is not supported"), ("postgresql://ann@h", "name the database"),
+                                          ("postgresql://u@h:port/db", "not a database URL")])
+def test_bad_db_values_are_refused_by_name(given, words):
+    with pytest.raises(InputError, match=words):
+        parse_db(given)
+
+
+def test_a_sqlite_url_opens_the_file_it_names(tmp_path):
+    r = run("users", "list", "--db", f"sqlite:///{tmp_path}/u.db", "--json")
+    assert r.returncode == 0, r.stderr
+    assert (tmp_path / "u.db").is_file() and json.loads(r.stdout)["users"] == []
+
+
+def test_migrations_make_the_models_schema_and_files_live_in_the_database(pg):
+    from alembic.autogenerate import compare_metadata
+    from alembic.runtime.migration import MigrationContext
+
+    from wingalign.session import models as m
+
+    url = pg.new_database()
+    with open_records(url) as rec:
+        with rec.engine.connect() as conn:
+            assert compare_metadata(MigrationContext.configure(conn), m.Base.metadata) == []
+        assert rec.in_database and rec.url == url
+        with rec.session() as s, s.begin():
+            f = rec.store_bytes(s, b"name,x,y,z\nA,1,2,3\n", "../../etc/raw.csv", kind="raw_measurement", session_id=None)
+        assert f.path == "shared/raw.csv"
+        rows = rec.verify()
+        assert [r["ok"] for r in rows] == [True]
+        with rec.engine.begin() as conn:  # a changed byte in the store is found
+            conn.execute(text("UPDATE file_blobs SET data = :d"), {"d": b"name,x,y,z\nA,1,2,4\n"})
+        assert [r["problem"] for r in rec.verify()] == ["SHA-256 differs (the file was changed)"]
+        with rec.engine.begin() as conn:
+            conn.execute(text("DELETE FROM file_blobs"))
+        assert [r["problem"] for r in rec.verify()] == ["missing"]
+    # opened again (a second station): migrated already, opens as it is
+    with open_records(url) as rec:
+        assert len(rec.verify()) == 1
+
+
+def test_an_unreachable_server_is_a_clear_error(pg):
+    with pytest.raises(RecordsError, match="not reachable"):
+        open_records(f"postgresql://postgres@127.0.0.1:{pg.port}/no_such_db", busy_timeout=3)
+
+
+def test_one_cell_one_running_session_held_by_the_live_connection(pg):
+    from wingalign.session.hold import CellBusy
+    from wingalign.session.recorder import DatabaseRecorder
+
+    url = pg.new_database()
+    info = dict(cell_name="left-wing", cell_source=None, cell_text="", cell_sha256="0" * 64, software_version="t", operator="ann",
+                target=[0] * 6, tolerance={}, max_iterations=3, nominal={}, tracker="sim", controller="sim", settings={})
+    with open_records(url) as a, open_records(url) as b:
+        ra, rb = DatabaseRecorder(a), DatabaseRecorder(b)
+        sid = ra.begin_session(info)
+        with pytest.raises(CellBusy, match=f"session {sid} is running"):
+            rb.begin_session(info)
+        other = rb.begin_session({**info, "cell_name": "right-wing"})  # another cell runs beside it
+        rb.end_session("stopped", "test", 1)
+        # the owner's connection ends as a killed process's would: the server frees the cell
+        ra.hold.conn.invalidate()
+        with pytest.raises(RecordsError, match="hold on the cell was lost"):
+            ra.event("x", "ann")  # the owner that lost its hold records nothing more
+        ra.hold = None
+        sid2 = rb.begin_session(info)  # the stale running row is closed as interrupted
+        with a.session() as s:
+            from wingalign.session.models import Session
+
+            states = {r.id: r.outcome for r in s.query(Session)}
+        assert states == {sid: "interrupted", other: "stopped", sid2: "running"}
+        with pytest.raises(CellBusy):  # nor can the interrupted one be resumed while the cell runs
+            DatabaseRecorder(a).resume_session(sid, "ann")
+        rb.end_session("stopped", "test", 1)
+        DatabaseRecorder(a).resume_session(sid, "ann")
+
+
+def _wait_for(db, sql, timeout=120.0):
+    import psycopg
+
+    dsn = db
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        try:
+            with psycopg.connect(dsn) as c:
+                if c.execute(sql).fetchone()[0]:
+                    return
+        except psycopg.Error:  # the tables are being made
+            pass
+        time.sleep(0.1)
+    raise AssertionError(f"{db}: {sql} never true within {timeout} s")
+
+
+def test_two_stations_at_once_a_killed_one_resumes_and_verify_passes(pg, tmp_path):
+    db = pg.new_database()
+    left, right = other_cell(tmp_path, "left-wing"), other_cell(tmp_path, "right-wing")
+    # station 1 (left wing) runs at the pace of the real move; station 2 (right wing) beside it
+    p1 = subprocess.Popen(align_args(left, db, "--sim-speed", "1", "--sim-seed", "1"), stdout=subprocess.PIPE,
+                          stderr=subprocess.PIPE, text=True, cwd=tmp_path)
+    try:
+        _wait_for(db, "SELECT count(*) FROM sessions")
+        p2 = subprocess.Popen(align_args(right, db, "--sim-seed", "2"), stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                              text=True, cwd=tmp_path)
+        # the left wing's cell is taken: a second session of it is refused, by the database
+        r = subprocess.run(align_args(left, db, "--sim-seed", "3"), capture_output=True, text=True, timeout=300, cwd=tmp_path)
+        assert r.returncode == 2 and "is running" in r.stderr and "Traceback" not in r.stderr, r.stderr
+        # kill -9 station 1 in the middle of its move
+        _wait_for(db, "SELECT count(*) FROM executions WHERE ended_at IS NULL")
+        time.sleep(0.5)
+        p1.send_signal(signal.SIGKILL)
+        p1.wait(timeout=30)
+        out2, err2 = p2.communicate(timeout=300)
+        assert p2.returncode == 0, err2
+    finally:
+        p1.kill()
+    _, lst = sessions(db, "list", "--json")
+    assert {(s["cell"], s["outcome"]) for s in lst["sessions"]} == {("left-wing", "interrupted"), ("right-wing", "in_tolerance")}
+    r, v = sessions(db, "verify", "--json")
+    assert r.returncode == 0 and v["ok"], v
+    sid = next(s["id"] for s in lst["sessions"] if s["cell"] == "left-wing")
+    r = subprocess.run([*EXE, "align", "--db", db, "--resume", str(sid)], capture_output=True, text=True, timeout=300, cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    _, d = sessions(db, "show", str(sid), "--json")
+    assert d["outcome"] == "in_tolerance" and d["resumed"] == 1
+    kinds = sorted(f["kind"] for f in d["files"])
+    assert "feedback" in kinds and "raw_measurement" in kinds and "journal" in kinds, kinds
+    r, v = sessions(db, "verify", "--json")
+    assert r.returncode == 0 and v["ok"] and v["files"] >= 6, v
+    out = tmp_path / "export"
+    r = run("sessions", "export", sid, "--out", out, "--db", db)
+    assert r.returncode == 0, r.stderr
+    assert len(list((out / "files").iterdir())) == len(d["files"])
