@@ -141,9 +141,12 @@ class OpcUaLink:
         self.iface = await root.get_child(q(names.INTERFACE))
         self.v = {nm: await self.iface.get_child(q(nm)) for nm in names.INTERFACE_VARIABLES}
         self.m = {nm: await self.iface.get_child(q(nm)) for nm in names.METHODS}
-        axl = await self.iface.get_child(q(names.AXIS_LIST))
-        self.axes = tuple([(await c.read_browse_name()).Name for c in await axl.get_children()])
-        self.act_pos = [await axl.get_child(q(a, "ActPos")) for a in self.axes]
+        self.cnc = await cl.get_namespace_index(names.CNC_NAMESPACE)
+        axl = await self.iface.get_child([ua.QualifiedName(names.AXIS_LIST, self.cnc)])
+        self.axes = tuple([bn.Name for c in await axl.get_children(refs=ua.ObjectIds.HasComponent, nodeclassmask=ua.NodeClass.Object)
+                           if (bn := await c.read_browse_name()).NamespaceIndex == self.ns])
+        path = [ua.QualifiedName(nm, self.cnc if where == "cnc" else self.ns) for where, nm in names.AXIS_PATHS["ActPos"]]
+        self.act_pos = [await axl.get_child([ua.QualifiedName(a, self.ns), *path]) for a in self.axes]
         self.watchdog_time = float(await self.v["WatchdogTime"].read_value())
         self._hb_task = asyncio.get_running_loop().create_task(self._heartbeats())
 

@@ -1,15 +1,18 @@
 """The OPC UA address space of the virtual controller: names shared by server and client.
 
-Names from the companion specification OPC 40502 (OPC UA for CNC Systems) where it has
-one: the object ``CncInterface`` holding ``CncAxisList`` with one object per axis
-(``P1.x``, ``P1.y``, ... here), the axis variables ``ActPos``, ``CmdPos``, ``RemDist``
-(the fields of its CncPositionDataType; the spec puts them under ``PosDirect``, we put
-them on the axis), ``ActTorque`` (CncDriveType) and ``ActStatus`` (CncAxisStatus:
-0 InPosition, 1 Moving, 2 Parked). We use the names only: the objects are plain
-BaseObjectType instances in our namespace, the spec's NodeSet is not loaded.
+The companion specification OPC 40502 (OPC UA for CNC Systems) is loaded into the server
+(:mod:`wingalign.execute.cnc_model`), and the controller is an instance of its types: the
+object ``CncInterface`` (ours by name, a ``CncInterfaceType``) holds the spec's
+``CncAxisList`` (a ``CncAxisListType``, browse name in the CNC namespace) with one
+``CncAxisType`` object per axis (``P1.x``, ``P1.y``, ... in our namespace). Of an axis,
+the spec's variables (browse names in the CNC namespace, :data:`AXIS_PATHS`):
+``PosDirect/ActPos``, ``PosDirect/CmdPos``, ``PosDirect/RemDist`` (machine coordinates;
+``PosIndirect``'s are NaN: no work offsets, ``ZeroOffset`` 0), ``ActTorque`` (CncDriveType)
+and ``ActStatus`` (CncAxisStatus: 0 InPosition, 1 Moving, 2 Parked). Every value carries
+``EngineeringUnits`` (UNECE codes) and ``EURange`` (a position's is the axis's stroke).
 
-Ours (no name in OPC 40502): the axis variables ``ActSpeed`` (m/s; the spec has it on
-spindles) and ``FollowingError`` (m); on ``CncInterface`` the variables ``State``,
+Ours (no name in OPC 40502, our namespace): the axis variables ``ActSpeed`` (m/s; the spec
+has it on spindles) and ``FollowingError`` (m); on ``CncInterface`` the variables ``State``,
 ``StopReason``, ``Heartbeat`` (written by the client), ``ControllerTime``, ``Completed``,
 ``StoppedAt``, ``MinCupMargin``, ``ProgramHash``, ``ProgramSamples``, ``MaxSamples``,
 ``WatchdogTime``, ``Speed``, ``ServoPeriod``, ``FeedbackCount``, ``LastError``, and the
@@ -21,12 +24,16 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["NAMESPACE", "INTERFACE", "AXIS_LIST", "AXIS_VARIABLES", "INTERFACE_VARIABLES", "METHODS", "SETPOINT_FIELDS",
+__all__ = ["NAMESPACE", "CNC_NAMESPACE", "INTERFACE", "AXIS_LIST", "AXIS_VARIABLES", "AXIS_PATHS", "AXIS_UNITS", "INTERFACE_VARIABLES", "METHODS", "SETPOINT_FIELDS",
            "FEEDBACK_PER_AXIS", "STATE_CODES", "AXIS_STATUS", "pack_setpoints", "unpack_setpoints", "pack_feedback", "unpack_feedback",
            "MAX_FEEDBACK_PER_READ"]
 
 NAMESPACE = "urn:wingalign:virtual-controller"
+#: the namespace of OPC 40502
+CNC_NAMESPACE = "http://opcfoundation.org/UA/CNC"
+#: ours (the instance's name)
 INTERFACE = "CncInterface"
+#: the spec's (CNC namespace), a mandatory member of CncInterfaceType
 AXIS_LIST = "CncAxisList"
 #: per axis: name -> (OPC UA type name, from OPC 40502?)
 AXIS_VARIABLES = {
@@ -38,6 +45,20 @@ AXIS_VARIABLES = {
     "ActSpeed": ("Double", False),
     "FollowingError": ("Double", False),
 }
+#: per axis: name -> its browse path from the axis object, ((namespace, browse name), ...),
+#: namespace "cnc" (OPC 40502) or "ours" (:data:`NAMESPACE`)
+AXIS_PATHS = {
+    "ActPos": (("cnc", "PosDirect"), ("cnc", "ActPos")),
+    "CmdPos": (("cnc", "PosDirect"), ("cnc", "CmdPos")),
+    "RemDist": (("cnc", "PosDirect"), ("cnc", "RemDist")),
+    "ActTorque": (("cnc", "ActTorque"),),
+    "ActStatus": (("cnc", "ActStatus"),),
+    "ActSpeed": (("ours", "ActSpeed"),),
+    "FollowingError": (("ours", "FollowingError"),),
+}
+#: per axis variable: its unit (a key of wingalign.execute.cnc_model.UNECE), None for a status
+AXIS_UNITS = {"ActPos": "m", "CmdPos": "m", "RemDist": "m", "ActTorque": "N m", "ActStatus": None, "ActSpeed": "m/s",
+              "FollowingError": "m"}
 #: on CncInterface (all ours): name -> OPC UA type name
 INTERFACE_VARIABLES = {
     "State": "String",

@@ -207,31 +207,76 @@ class ControllerServer:
             return int(srv.endpoint.port)
 
     async def _build(self, srv, ua) -> None:
+        from wingalign.execute import cnc_model
+
         ns = self.ns
-        iface = await srv.nodes.objects.add_object(ns, names.INTERFACE)
+        self.cnc = cnc = await cnc_model.load(srv)
+        iface = await srv.nodes.objects.add_object(ns, names.INTERFACE, objecttype=ua.NodeId(cnc_model.TYPES["CncInterfaceType"], cnc))
         self.iface = iface
         self.vars = {}
         c = self.ctl
+        await self._cnc_identity(iface, cnc, ua)
         init = {"State": c.state, "StopReason": "", "Heartbeat": 0, "ControllerTime": 0.0, "Completed": False, "StoppedAt": math.nan,
                 "MinCupMargin": math.nan, "ProgramHash": "", "ProgramSamples": 0, "MaxSamples": c.max_samples, "WatchdogTime": c.watchdog,
                 "Speed": c.speed, "ServoPeriod": c.period, "FeedbackCount": 0, "LastError": ""}
         for nm, typ in names.INTERFACE_VARIABLES.items():
             self.vars[nm] = await iface.add_variable(ns, nm, ua.Variant(init[nm], getattr(ua.VariantType, typ)))
         await self.vars["Heartbeat"].set_writable()
-        axl = await iface.add_object(ns, names.AXIS_LIST)
+        axl = await iface.get_child([ua.QualifiedName(names.AXIS_LIST, cnc)])
         self.axis_vars = []
-        for a in c.axes:
-            obj = await axl.add_object(ns, a)
-            d = {}
-            for nm, (typ, _) in names.AXIS_VARIABLES.items():
-                d[nm] = await obj.add_variable(ns, nm, ua.Variant(0 if typ == "Int32" else 0.0, getattr(ua.VariantType, typ)))
-            self.axis_vars.append(d)
+        for j, a in enumerate(c.axes):
+            obj = await axl.add_object(ns, a, objecttype=ua.NodeId(cnc_model.TYPES["CncAxisType"], cnc))
+            self.axis_vars.append(await self._cnc_axis(obj, j, cnc_model, ua))
         S, D, U, B = ua.VariantType.String, ua.VariantType.Double, ua.VariantType.UInt32, ua.VariantType.ByteString
         await iface.add_method(ns, "LoadProgram", self._m_load, [S, D, B, S], [S])
         await iface.add_method(ns, "Start", self._m_start, [], [S])
         await iface.add_method(ns, "Stop", self._m_stop, [], [S])
         await iface.add_method(ns, "Reset", self._m_reset, [], [S])
         await iface.add_method(ns, "ReadFeedback", self._m_feedback, [U], [U, D])
+
+    async def _cnc_identity(self, iface, cnc, ua) -> None:
+        """The mandatory identity of a CncInterfaceType."""
+        from wingalign._version import __version__
+
+        for nm, v in (("VendorName", "wingalign (virtual controller)"), ("VendorRevision", __version__), ("Version", __version__)):
+            await (await iface.get_child([ua.QualifiedName(nm, cnc)])).write_value(ua.Variant(v, ua.VariantType.String))
+
+    async def _cnc_axis(self, obj, j: int, cnc_model, ua) -> dict:
+        """An axis's value nodes {name: node} (names.AXIS_PATHS), each given its units and
+        range; the spec's members we have no value for set to what is known (NaN: unknown)."""
+        ns, cnc = self.ns, self.cnc
+        lim = self.ctl.vcell.cell.limits
+        i, k = divmod(j, 3)
+        lo, hi = (float(x) for x in lim.stroke[i, k])
+        trq, spd = float(lim.max_torque[i, k]), float(lim.max_speed[i, k])
+        ranges = {"ActPos": (lo, hi), "CmdPos": (lo, hi), "RemDist": (lo - hi, hi - lo), "ActTorque": (-trq, trq),
+                  "ActStatus": None, "ActSpeed": (-spd, spd), "FollowingError": (math.nan, math.nan)}
+        d = {}
+        for nm, (typ, _) in names.AXIS_VARIABLES.items():
+            *parents, (where, leaf) = names.AXIS_PATHS[nm]
+            node = obj
+            for pns, pname in parents:
+                node = await node.get_child([ua.QualifiedName(pname, cnc if pns == "cnc" else ns)])
+            value = ua.Variant(0 if typ == "Int32" else 0.0, getattr(ua.VariantType, typ))
+            if where == "cnc":
+                d[nm] = await node.get_child([ua.QualifiedName(leaf, cnc)])
+                await d[nm].write_value(value)
+            else:
+                d[nm] = await node.add_variable(ns, leaf, value)
+            if ranges[nm] is not None:
+                await cnc_model.describe(d[nm], names.AXIS_UNITS[nm], *ranges[nm])
+        for pos in ("PosDirect", "PosIndirect"):  # the position variables' own units and range (the spec's members)
+            await cnc_model.describe(await obj.get_child([ua.QualifiedName(pos, cnc)]), "m", lo, hi, ns=cnc)
+        pind = await obj.get_child([ua.QualifiedName("PosIndirect", cnc)])
+        for nm in ("ActPos", "CmdPos", "RemDist"):  # no work offsets here: read PosDirect
+            await (await pind.get_child([ua.QualifiedName(nm, cnc)])).write_value(ua.Variant(math.nan, ua.VariantType.Double))
+        for nm, v, unit in (("ZeroOffset", 0.0, "m"), ("ActLoad", math.nan, None), ("ActPower", math.nan, None), ("CmdTorque", math.nan, "N m")):
+            node = await obj.get_child([ua.QualifiedName(nm, cnc)])
+            await node.write_value(ua.Variant(v, ua.VariantType.Double))
+            await cnc_model.describe(node, unit, math.nan, math.nan)
+        for nm, v in (("IsReferenced", True), ("IsRotational", False), ("IsInactive", False), ("IsVirtual", True)):
+            await (await obj.get_child([ua.QualifiedName(nm, cnc)])).write_value(ua.Variant(v, ua.VariantType.Boolean))
+        return d
 
     # ------------------------------------------------------------------ methods
     def _answer(self, fn):
