@@ -23,15 +23,13 @@ there rather than go on unguarded; ``--resume`` continues it once the database i
 """
 from __future__ import annotations
 
-import hashlib
-
 from sqlalchemy import select, text
 
 from wingalign.session import models as m
 from wingalign.session.models import utcnow
-from wingalign.session.records import RecordsError, is_alive
+from wingalign.session.records import RecordsError, cell_key, is_alive, lock_ids, owner_alive
 
-__all__ = ["CellBusy", "HoldLost", "Hold", "cell_key", "take", "owner_alive", "close_stale"]
+__all__ = ["CellBusy", "HoldLost", "Hold", "take", "close_stale", "cell_key", "owner_alive"]
 
 
 class CellBusy(RecordsError):
@@ -40,12 +38,6 @@ class CellBusy(RecordsError):
 
 class HoldLost(RecordsError):
     """This process no longer holds its cell (its database connection ended)."""
-
-
-def cell_key(name: str) -> int:
-    """The advisory-lock key of a cell: a signed 64-bit integer from the SHA-256 of its
-    name (two cells sharing a key would only refuse each other: fail-safe)."""
-    return int.from_bytes(hashlib.sha256(b"wingalign cell\0" + name.encode("utf-8")).digest()[:8], "big", signed=True)
 
 
 def _advisory(records) -> bool:
@@ -66,7 +58,7 @@ class Hold:
         try:
             ok = self.conn.execute(text("SELECT COUNT(*) FROM pg_locks WHERE locktype = 'advisory' AND granted "
                                         "AND pid = pg_backend_pid() AND objid = :lo AND classid = :hi"),
-                                   _split(cell_key(self.cell_name))).scalar()
+                                   lock_ids(cell_key(self.cell_name))).scalar()
         except Exception as exc:  # the connection is gone: so is the lock
             raise HoldLost(f"cell {self.cell_name!r}: the hold on the cell was lost with its database connection ({exc.__class__.__name__}); "
                            "the session stops here (wingalign align --resume continues it)") from None
@@ -85,12 +77,6 @@ class Hold:
             pass
         finally:
             conn.close()
-
-
-def _split(key: int) -> dict:
-    """pg_locks shows a bigint advisory key as classid (high 32 bits), objid (low 32 bits)."""
-    u = key & 0xFFFFFFFFFFFFFFFF
-    return {"hi": u >> 32, "lo": u & 0xFFFFFFFF}
 
 
 def _running(s, cell_name: str):
@@ -126,19 +112,6 @@ def take(records, cell_name: str) -> Hold:
             raise _busy(rows[0])
         raise CellBusy(f"cell {cell_name!r}: another process holds the cell (starting or resuming a session)")
     return Hold(records, cell_name, conn)
-
-
-def owner_alive(records, row) -> bool:
-    """Whether the process of a running session ``row`` is alive (PostgreSQL: its cell's
-    advisory lock is held by some connection; SQLite: its pid on its host)."""
-    if row.outcome != "running":
-        return False
-    if not _advisory(records):
-        return is_alive(row.owner_pid, row.owner_host)
-    with records.engine.connect() as conn:
-        n = conn.execute(text("SELECT COUNT(*) FROM pg_locks WHERE locktype = 'advisory' AND granted "
-                              "AND objid = :lo AND classid = :hi"), _split(cell_key(row.cell_name))).scalar()
-    return bool(n)
 
 
 def close_stale(s, cell_name: str, *, keep: int | None = None) -> list[int]:

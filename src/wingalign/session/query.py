@@ -42,7 +42,7 @@ def list_sessions(rec) -> list[dict]:
     with rec.session() as s:
         counts = dict(s.execute(select(m.Iteration.session_id, func.count()).group_by(m.Iteration.session_id)).all())
         return [{"id": r.id, "cell": r.cell_name, "operator": r.operator, "started": _iso(r.started_at), "ended": _iso(r.ended_at),
-                 "outcome": effective_outcome(r), "iterations": counts.get(r.id, 0), "last_step": r.last_step}
+                 "outcome": effective_outcome(r, rec), "iterations": counts.get(r.id, 0), "last_step": r.last_step}
                 for r in s.scalars(select(m.Session).order_by(m.Session.id))]
 
 
@@ -116,7 +116,7 @@ def show_session(rec, session_id: int, *, full: bool = True) -> dict:
         return to_plain({
             "id": r.id, "cell": r.cell_name, "cell_source": r.cell_source, "cell_sha256": r.cell_sha256,
             "software_version": r.software_version, "operator": r.operator, "started": _iso(r.started_at),
-            "ended": _iso(r.ended_at), "outcome": effective_outcome(r), "stop_reason": r.stop_reason, "exit_code": r.exit_code,
+            "ended": _iso(r.ended_at), "outcome": effective_outcome(r, rec), "stop_reason": r.stop_reason, "exit_code": r.exit_code,
             "last_step": r.last_step, "target": r.target, "tolerance": r.tolerance, "max_iterations": r.max_iterations,
             "tracker": r.tracker, "controller": r.controller, "settings": r.settings, "resumed": r.resumed_count,
             "nominal": r.nominal, "iterations": its, "problems": problems, "events": events, "files": files,

@@ -43,7 +43,7 @@ from wingalign.session.models import *  # noqa: F401,F403 - the models are part 
 from wingalign.session.models import Base, File, FileBlob, Session, utcnow
 
 __all__ = ["Records", "RecordsError", "open_records", "sha256_file", "is_alive", "MIGRATIONS", "head_revision",
-           "upgrade", "effective_outcome", "verify_verdict"]
+           "upgrade", "effective_outcome", "verify_verdict", "owner_alive", "cell_key"]
 
 #: the packaged Alembic script location
 MIGRATIONS = "wingalign.session:migrations"
@@ -77,14 +77,37 @@ def is_alive(pid: int | None, host: str | None) -> bool:
     return True
 
 
+def cell_key(name: str) -> int:
+    """The advisory-lock key of a cell: a signed 64-bit integer from the SHA-256 of its
+    name (two cells sharing a key would only refuse each other: fail-safe)."""
+    return int.from_bytes(hashlib.sha256(b"wingalign cell\0" + name.encode("utf-8")).digest()[:8], "big", signed=True)
+
+
+def lock_ids(key: int) -> dict:
+    """pg_locks shows a bigint advisory key as classid (high 32 bits), objid (low 32 bits)."""
+    u = key & 0xFFFFFFFFFFFFFFFF
+    return {"hi": u >> 32, "lo": u & 0xFFFFFFFF}
+
+
+def owner_alive(records, row) -> bool:
+    """Whether the process of a running session ``row`` is alive (PostgreSQL: its cell's
+    advisory lock is held by some connection; SQLite: its pid on its host)."""
+    if row.outcome != "running":
+        return False
+    if records.engine.dialect.name != "postgresql":
+        return is_alive(row.owner_pid, row.owner_host)
+    with records.engine.connect() as conn:
+        n = conn.execute(text("SELECT COUNT(*) FROM pg_locks WHERE locktype = 'advisory' AND granted "
+                              "AND objid = :lo AND classid = :hi"), lock_ids(cell_key(row.cell_name))).scalar()
+    return bool(n)
+
+
 def effective_outcome(s: Session, records=None) -> str:
     """A session's outcome as shown: "running" whose owner process is gone is "interrupted"
-    (with ``records``, asked of the database where it knows: :func:`wingalign.session.hold.owner_alive`)."""
+    (with ``records``, asked of the database where it knows: :func:`owner_alive`)."""
     if s.outcome != "running":
         return s.outcome
     if records is not None:
-        from wingalign.session.hold import owner_alive
-
         return "running" if owner_alive(records, s) else "interrupted"
     return "running" if is_alive(s.owner_pid, s.owner_host) else "interrupted"
 
