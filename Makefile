@@ -12,7 +12,7 @@ FLOOR_STAMP := $(FLOOR_VENV)/.installed
 FLOOR_IGNORE := --ignore=tests/test_engine_pinocchio.py --ignore=tests/test_servo_mujoco.py
 PYTEST_WORKERS ?= 2
 
-.PHONY: venv run warm test test-floor lock bench clean browser
+.PHONY: venv run warm test test-floor lock bench clean browser js postgres
 
 # Debian's chromium for the report's browser tests (tests/test_report.py); skipped when present
 CHROMIUM := /usr/bin/chromium
@@ -63,7 +63,26 @@ browser:
 	  done; \
 	fi
 
-test: $(STAMP) browser
+# node-opcua-client for the OPC UA interoperability test (tests/test_opcua_nodeopcua.py), as locked in tests/js
+JS_STAMP := tests/js/node_modules/.installed
+$(JS_STAMP): tests/js/package.json tests/js/package-lock.json
+	@if command -v npm >/dev/null 2>&1; then \
+	  cd tests/js && npm ci --no-audit --no-fund --loglevel=error && touch node_modules/.installed; \
+	else echo "note: npm is missing: the node-opcua test skips (it fails when CI is set)"; fi
+
+js: $(JS_STAMP)
+
+# Debian's PostgreSQL server for the records tests on PostgreSQL (tests/test_records_postgres.py starts its own cluster)
+postgres:
+	@if ls /usr/lib/postgresql/*/bin/initdb >/dev/null 2>&1; then :; \
+	elif [ "$$(id -u)" != 0 ] || ! command -v apt-get >/dev/null 2>&1; then \
+	  echo "note: PostgreSQL's server is missing and cannot be installed here (needs root and apt-get): its tests skip (they fail when CI is set)"; \
+	else \
+	  echo "installing Debian's postgresql for the records tests"; \
+	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq postgresql >/dev/null; \
+	fi
+
+test: $(STAMP) browser js postgres
 	$(BIN)/python -m pytest -n $(PYTEST_WORKERS)
 
 $(FLOOR_STAMP): pyproject.toml constraints-floor.txt
@@ -72,7 +91,7 @@ $(FLOOR_STAMP): pyproject.toml constraints-floor.txt
 	$(FLOOR_VENV)/bin/python -m pip install --quiet -e '.[test]' -c constraints-floor.txt
 	touch $(FLOOR_STAMP)
 
-test-floor: $(FLOOR_STAMP) browser
+test-floor: $(FLOOR_STAMP) browser js postgres
 	$(FLOOR_VENV)/bin/python -m pytest -n $(PYTEST_WORKERS) $(FLOOR_IGNORE)
 
 bench: $(STAMP)

@@ -65,10 +65,23 @@ class Cluster:
             c.execute(f'CREATE DATABASE "{name}"')
         return self.url(name)
 
+    def restart(self, down: float) -> None:
+        """Stop the server (fast: every connection cut), wait ``down`` s, start it again."""
+        subprocess.run(_as_server_user([str(self.bin / "pg_ctl"), "-D", str(self.folder / "data"), "-m", "fast", "-w", "stop"]),
+                       capture_output=True, timeout=60, check=True)
+        time.sleep(down)
+        subprocess.run(_as_server_user([str(self.bin / "pg_ctl"), "-D", str(self.folder / "data"), "-l", str(self.folder / "server.log"),
+                                        "-o", _options(self.port, self.folder), "-w", "-t", "60", "start"]),
+                       capture_output=True, timeout=70, check=True)
+
     def stop(self) -> None:
         subprocess.run(_as_server_user([str(self.bin / "pg_ctl"), "-D", str(self.folder / "data"), "-m", "immediate", "-w", "stop"]),
                        capture_output=True, timeout=60)
         shutil.rmtree(self.folder, ignore_errors=True)
+
+
+def _options(port: int, folder: Path) -> str:
+    return f"-p {port} -k {folder} -c listen_addresses=127.0.0.1 -c fsync=off -c max_connections=60"
 
 
 def start(timeout: float = 60.0) -> Cluster:
@@ -88,7 +101,7 @@ def start(timeout: float = 60.0) -> Cluster:
             raise RuntimeError(f"initdb failed: {out.stderr.strip() or out.stdout.strip()}")
         for _ in range(3):  # a free port can be taken between the probe and the bind: try again
             port = _free_port()
-            opts = f"-p {port} -k {folder} -c listen_addresses=127.0.0.1 -c fsync=off -c max_connections=60"
+            opts = _options(port, folder)
             out = subprocess.run(_as_server_user([str(bin_ / "pg_ctl"), "-D", str(data), "-l", str(log), "-o", opts, "-w",
                                                   "-t", str(int(timeout)), "start"]), capture_output=True, text=True,
                                  timeout=timeout + 10)

@@ -108,8 +108,7 @@ def test_one_cell_one_running_session_held_by_the_live_connection(pg):
     from wingalign.session.recorder import DatabaseRecorder
 
     url = pg.new_database()
-    info = dict(cell_name="left-wing", cell_source=None, cell_text="", cell_sha256="0" * 64, software_version="t", operator="ann",
-                target=[0] * 6, tolerance={}, max_iterations=3, nominal={}, tracker="sim", controller="sim", settings={})
+    info = _info("left-wing")
     with open_records(url) as a, open_records(url) as b:
         ra, rb = DatabaseRecorder(a), DatabaseRecorder(b)
         sid = ra.begin_session(info)
@@ -117,12 +116,18 @@ def test_one_cell_one_running_session_held_by_the_live_connection(pg):
             rb.begin_session(info)
         other = rb.begin_session({**info, "cell_name": "right-wing"})  # another cell runs beside it
         rb.end_session("stopped", "test", 1)
-        # the owner's connection ends as a killed process's would: the server frees the cell
-        ra.hold.conn.invalidate()
-        with pytest.raises(RecordsError, match="hold on the cell was lost"):
-            ra.event("x", "ann")  # the owner that lost its hold records nothing more
-        ra.hold = None
-        sid2 = rb.begin_session(info)  # the stale running row is closed as interrupted
+        # the owner's connection is cut (as a killed process's, or a network's): the server frees the cell
+        def cut(hold):
+            pid = hold.conn.execute(text("SELECT pg_backend_pid()")).scalar()
+            with b.engine.connect() as c:
+                assert c.execute(text("SELECT pg_terminate_backend(:p)"), {"p": pid}).scalar()
+
+        cut(ra.hold)
+        ra.event("reconnected", "ann")  # no one took the cell: the owner takes it again and goes on
+        cut(ra.hold)
+        sid2 = rb.begin_session(info)  # the cell taken by another station: the stale running row closed as interrupted
+        with pytest.raises(RecordsError, match="another process holds the cell now"):
+            ra.event("x", "ann")  # the owner that lost its cell records nothing more
         with a.session() as s:
             from wingalign.session.models import Session
 
@@ -132,6 +137,44 @@ def test_one_cell_one_running_session_held_by_the_live_connection(pg):
             DatabaseRecorder(a).resume_session(sid, "ann")
         rb.end_session("stopped", "test", 1)
         DatabaseRecorder(a).resume_session(sid, "ann")
+
+
+def _info(cell):
+    return dict(cell_name=cell, cell_source=None, cell_text="", cell_sha256="0" * 64, software_version="t", operator="ann",
+                target=[0] * 6, tolerance={}, max_iterations=3, nominal={}, tracker="sim", controller="sim", settings={})
+
+
+def test_a_database_briefly_away_is_waited_for_and_the_cell_held_again(pg):
+    import threading
+
+    from wingalign.session.models import Event
+    from wingalign.session.records import owner_alive
+    from wingalign.session.recorder import DatabaseRecorder
+
+    url = pg.new_database()
+    with open_records(url, busy_timeout=5) as rec:
+        r = DatabaseRecorder(rec)
+        sid = r.begin_session(_info("tail-plane"))
+        t = threading.Thread(target=pg.restart, args=(2.0,))
+        t.start()
+        time.sleep(0.5)  # the server is going down, or down
+        r.event("during_outage", "ann")  # waits for the server, takes the cell again, records
+        t.join(timeout=120)
+        with rec.session() as s:
+            assert [e.kind for e in s.query(Event).filter(Event.session_id == sid)] == ["session_start", "during_outage"]
+            from wingalign.session.models import Session
+
+            assert owner_alive(rec, s.get(Session, sid))  # held again, by the new connection
+        # away longer than the recorder waits: the session stops there, recording nothing more
+        r.outage_wait = 1.0
+        t = threading.Thread(target=pg.restart, args=(4.0,))
+        t.start()
+        time.sleep(0.5)
+        with pytest.raises(RecordsError, match="unreachable for 1 s"):
+            r.event("lost", "ann")
+        t.join(timeout=120)
+        with rec.session() as s:
+            assert "lost" not in [e.kind for e in s.query(Event)]
 
 
 def _wait_for(db, sql, timeout=120.0):

@@ -17,11 +17,20 @@ Two things hold it, both in the records database (no lock file on a station's di
   * SQLite (one host's file): the owner's process id and host name recorded on the row
     (:func:`wingalign.session.records.is_alive`); the operating system answers.
 
-A process that loses its hold (the database restarted, the network went away) finds out
-at its next recorded step (:meth:`Hold.check` raises :class:`HoldLost`): the session stops
-there rather than go on unguarded; ``--resume`` continues it once the database is back.
+A database briefly away (restarted, the network down): the lock went with the connection.
+The process finds out at its next recorded step (:meth:`Hold.check`, before each
+transaction of the recorder), waits for the database (up to
+``DatabaseRecorder.outage_wait``, 60 s), takes the lock again on a new connection and
+goes on, if no one took the cell and its session is still its own; otherwise, or when the
+database stays away longer, it raises :class:`HoldLost` and the session stops there
+rather than go on unguarded (``--resume`` continues it once the database is back).
 """
 from __future__ import annotations
+
+import contextlib
+import os
+import socket
+import time
 
 from sqlalchemy import select, text
 
@@ -47,33 +56,89 @@ def _advisory(records) -> bool:
 class Hold:
     """This process's hold on a cell (PostgreSQL: an advisory lock on its own connection;
     SQLite: nothing beyond the recorded pid). ``check()`` before each recorded step;
-    ``release()`` when the session ends (or the process does)."""
+    ``release()`` when the session ends (or the process does). session_id: the session
+    it runs (set by the recorder once known)."""
 
     def __init__(self, records, cell_name: str, conn=None):
         self.records, self.cell_name, self.conn = records, cell_name, conn
+        self.session_id: int | None = None
+        self.advisory = conn is not None
 
-    def check(self) -> None:
-        if self.conn is None:
-            return
+    def _verify(self) -> bool:
+        return bool(self.conn.execute(text("SELECT COUNT(*) FROM pg_locks WHERE locktype = 'advisory' AND granted "
+                                           "AND pid = pg_backend_pid() AND objid = :lo AND classid = :hi"),
+                                      lock_ids(cell_key(self.cell_name))).scalar())
+
+    def _retake(self) -> None:
+        """A new connection and the lock again, if no one took the cell meanwhile and the
+        session is still this process's running session."""
+        conn = self.records.engine.connect()
         try:
-            ok = self.conn.execute(text("SELECT COUNT(*) FROM pg_locks WHERE locktype = 'advisory' AND granted "
-                                        "AND pid = pg_backend_pid() AND objid = :lo AND classid = :hi"),
-                                   lock_ids(cell_key(self.cell_name))).scalar()
-        except Exception as exc:  # the connection is gone: so is the lock
-            raise HoldLost(f"cell {self.cell_name!r}: the hold on the cell was lost with its database connection ({exc.__class__.__name__}); "
-                           "the session stops here (wingalign align --resume continues it)") from None
-        if not ok:
-            raise HoldLost(f"cell {self.cell_name!r}: the hold on the cell was lost; the session stops here "
-                           "(wingalign align --resume continues it)")
+            got = conn.execute(text("SELECT pg_try_advisory_lock(:k)"), {"k": cell_key(self.cell_name)}).scalar()
+            conn.commit()
+            row = None
+            if got and self.session_id is not None:
+                row = conn.execute(text("SELECT outcome, owner_pid, owner_host FROM sessions WHERE id = :i"),
+                                   {"i": self.session_id}).one_or_none()
+                conn.commit()
+        except BaseException:
+            conn.close()
+            raise
+        if not got:
+            conn.close()
+            raise HoldLost(f"cell {self.cell_name!r}: the hold on the cell was lost while the database was away and another "
+                           "process holds the cell now; this session stops here")
+        if self.session_id is not None and (row is None or row[0] != "running" or row[1] != os.getpid() or row[2] != socket.gethostname()):
+            conn.close()
+            raise HoldLost(f"cell {self.cell_name!r}: session {self.session_id} was closed or taken over while the database was "
+                           "away; this process stops here")
+        self.conn = conn
+
+    def check(self, wait: float = 0.0) -> None:
+        """Raise :class:`HoldLost` unless this process still holds its cell. A database
+        away (the connection gone) is waited for up to ``wait`` seconds, polling with
+        back-off; back, the lock is taken again (HoldLost if another process took the cell,
+        or closed or took over the session, meanwhile)."""
+        if not self.advisory:
+            return
+        deadline = time.monotonic() + wait
+        pause = 0.2
+        while True:
+            try:
+                if self.conn is None:
+                    self._retake()
+                if self._verify():
+                    return
+                raise HoldLost(f"cell {self.cell_name!r}: the hold on the cell was lost; the session stops here "
+                               "(wingalign align --resume continues it)")
+            except HoldLost:
+                raise
+            except Exception as exc:  # noqa: BLE001 - the connection is gone: so is the lock
+                self._drop()
+                if time.monotonic() + pause > deadline:
+                    raise HoldLost(f"cell {self.cell_name!r}: the database was unreachable for {wait:g} s "
+                                   f"({exc.__class__.__name__}); the hold on the cell is lost and the session stops here "
+                                   "(wingalign align --resume continues it)") from None
+                time.sleep(pause)
+                pause = min(2 * pause, 5.0)
+
+    def _drop(self) -> None:
+        if self.conn is not None:
+            with contextlib.suppress(Exception):
+                self.conn.invalidate()
+            with contextlib.suppress(Exception):
+                self.conn.close()
+            self.conn = None
 
     def release(self) -> None:
         if self.conn is None:
+            self.advisory = False
             return
-        conn, self.conn = self.conn, None
+        conn, self.conn, self.advisory = self.conn, None, False
         try:
             conn.execute(text("SELECT pg_advisory_unlock(:k)"), {"k": cell_key(self.cell_name)})
             conn.commit()
-        except Exception:  # the connection died: the server released the lock with it
+        except Exception:  # noqa: BLE001 - the connection died: the server released the lock with it
             pass
         finally:
             conn.close()

@@ -92,11 +92,13 @@ class DatabaseRecorder:
         self.records = records
         self.session_id: int | None = None
         self.hold = None  # wingalign.session.hold.Hold while the session runs
+        #: s a step waits for a database that went away (PostgreSQL) before the session stops
+        self.outage_wait = 60.0
 
     @contextlib.contextmanager
     def _tx(self):
         if self.hold is not None:
-            self.hold.check()  # a process that lost its cell records nothing more
+            self.hold.check(self.outage_wait)  # a process that lost its cell records nothing more
         with self.records.session() as s, s.begin():
             yield s
 
@@ -120,6 +122,7 @@ class DatabaseRecorder:
         except BaseException:
             hold.release()
             raise
+        hold.session_id = self.session_id
         self.hold = hold
 
     def begin_session(self, info: dict) -> int:
