@@ -232,3 +232,31 @@ def test_two_stations_at_once_a_killed_one_resumes_and_verify_passes(pg, tmp_pat
     r = run("sessions", "export", sid, "--out", out, "--db", db)
     assert r.returncode == 0, r.stderr
     assert len(list((out / "files").iterdir())) == len(d["files"])
+
+
+def test_users_and_the_station_on_postgresql(pg):
+    import http.cookiejar
+    import urllib.request
+
+    db = pg.new_database()
+    r = subprocess.run([*EXE, "users", "add", "anna", "--role", "operator", "--db", db, "--password-stdin"], input="s3cret-pass\n",
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    r = run("users", "list", "--db", db, "--json")
+    assert [u["name"] for u in json.loads(r.stdout)["users"]] == ["anna"] and json.loads(r.stdout)["db"] == db
+    p = subprocess.Popen([*EXE, "serve", "--db", db, "--port", "0", "--json"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        listening = json.loads(p.stdout.readline())
+        assert listening["event"] == "listening" and listening["db"] == db
+        base = listening["url"]
+        opener = urllib.request.build_opener(urllib.request.HTTPCookieProcessor(http.cookiejar.CookieJar()))
+        req = urllib.request.Request(base + "api/login", data=json.dumps({"user": "anna", "password": "s3cret-pass"}).encode(),
+                                     headers={"content-type": "application/json"})
+        with opener.open(req, timeout=30) as resp:
+            assert resp.status == 200
+        with opener.open(base + "api/sessions", timeout=30) as resp:
+            assert resp.status == 200 and json.loads(resp.read()) is not None
+    finally:
+        p.send_signal(signal.SIGINT)
+        p.communicate(timeout=30)
+    assert p.returncode == 0
