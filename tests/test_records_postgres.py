@@ -28,8 +28,9 @@ def run(*args, timeout=300):
     return subprocess.run([*EXE, *map(str, args)], capture_output=True, text=True, timeout=timeout)
 
 
-def align_args(cell, db, *extra):
-    return [*EXE, "align", str(cell), "--nominal", str(NOM), "--target-posture", "0,0,0,0,0,0", "--db", db, *SIM, *extra]
+def align_args(cell, db, *extra, duration="2"):
+    sim = [*SIM[:-1], duration]  # SIM ends with the move's duration
+    return [*EXE, "align", str(cell), "--nominal", str(NOM), "--target-posture", "0,0,0,0,0,0", "--db", db, *sim, *extra]
 
 
 def sessions(db, *args):
@@ -197,7 +198,8 @@ def test_two_stations_at_once_a_killed_one_resumes_and_verify_passes(pg, tmp_pat
     db = pg.new_database()
     left, right = other_cell(tmp_path, "left-wing"), other_cell(tmp_path, "right-wing")
     # station 1 (left wing) runs at the pace of the real move; station 2 (right wing) beside it
-    p1 = subprocess.Popen(align_args(left, db, "--sim-speed", "1", "--sim-seed", "1"), stdout=subprocess.PIPE,
+    # (its moves take 8 s of wall time: the kill below lands inside one, however loaded the machine)
+    p1 = subprocess.Popen(align_args(left, db, "--sim-speed", "1", "--sim-seed", "1", duration="8"), stdout=subprocess.PIPE,
                           stderr=subprocess.PIPE, text=True, cwd=tmp_path)
     try:
         _wait_for(db, "SELECT count(*) FROM sessions")
@@ -208,7 +210,6 @@ def test_two_stations_at_once_a_killed_one_resumes_and_verify_passes(pg, tmp_pat
         assert r.returncode == 2 and "is running" in r.stderr and "Traceback" not in r.stderr, r.stderr
         # kill -9 station 1 in the middle of its move
         _wait_for(db, "SELECT count(*) FROM executions WHERE ended_at IS NULL")
-        time.sleep(0.5)
         p1.send_signal(signal.SIGKILL)
         p1.wait(timeout=30)
         out2, err2 = p2.communicate(timeout=300)

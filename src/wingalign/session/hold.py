@@ -2,10 +2,13 @@
 
 Two things hold it, both in the records database (no lock file on a station's disk):
 
-- **The constraint.** A partial unique index on ``sessions.cell_name`` where
-  ``outcome = 'running'`` (migration 0008): a second running row of a cell cannot be
+- **The constraint.** ``sessions.cell_hold`` is the cell's name while the session's
+  process holds the cell (``wingalign align`` from its start to its end), null otherwise,
+  under a unique index (migration 0008): a second session holding a cell cannot be
   committed, by any process on any station. It survives every crash, so a killed
-  process's row stays "running" until someone closes it.
+  process's row keeps the cell until someone takes it again (and closes that row as
+  interrupted). The station's step-by-step sessions (waiting for a person between steps)
+  do not hold their cell: its own move lock serialises their moves.
 - **The hold: who is alive.** Deciding that a running row's process is gone (to close it
   as interrupted and start or resume the cell) is what the hold answers:
 
@@ -144,8 +147,9 @@ class Hold:
             conn.close()
 
 
-def _running(s, cell_name: str):
-    return list(s.scalars(select(m.Session).where(m.Session.cell_name == cell_name, m.Session.outcome == "running")))
+def _holding(s, cell_name: str):
+    """The sessions recorded as holding the cell (at most one, by the unique index)."""
+    return list(s.scalars(select(m.Session).where(m.Session.cell_hold == cell_name)))
 
 
 def _busy(row) -> CellBusy:
@@ -158,7 +162,7 @@ def take(records, cell_name: str) -> Hold:
     session whose process is alive."""
     if not _advisory(records):
         with records.session() as s:
-            for row in _running(s, cell_name):
+            for row in _holding(s, cell_name):
                 if is_alive(row.owner_pid, row.owner_host):
                     raise _busy(row)
         return Hold(records, cell_name)
@@ -172,7 +176,7 @@ def take(records, cell_name: str) -> Hold:
     if not got:
         conn.close()
         with records.session() as s:
-            rows = _running(s, cell_name)
+            rows = _holding(s, cell_name)
         if rows:
             raise _busy(rows[0])
         raise CellBusy(f"cell {cell_name!r}: another process holds the cell (starting or resuming a session)")
@@ -180,12 +184,16 @@ def take(records, cell_name: str) -> Hold:
 
 
 def close_stale(s, cell_name: str, *, keep: int | None = None) -> list[int]:
-    """In ORM session ``s`` (the caller holds the cell): mark the cell's running rows
-    (but ``keep``) interrupted, their process being gone; returns their ids. On SQLite a
-    row whose process is alive stays (the unique index then refuses the caller)."""
+    """In ORM session ``s`` (the caller holds the cell): release the cell from the rows
+    recorded as holding it (but ``keep``), their process being gone, a running one marked
+    interrupted; returns their ids. On SQLite a row whose process is alive stays (the
+    unique index then refuses the caller)."""
     closed = []
-    for row in _running(s, cell_name):
+    for row in _holding(s, cell_name):
         if row.id == keep or (s.get_bind().dialect.name != "postgresql" and is_alive(row.owner_pid, row.owner_host)):
+            continue
+        row.cell_hold = None
+        if row.outcome != "running":
             continue
         row.outcome, row.owner_pid = "interrupted", None
         row.stop_reason = row.stop_reason or "interrupted: the process ended without closing the session"

@@ -21,7 +21,7 @@ from __future__ import annotations
 import datetime as dt
 from typing import Any, Optional
 
-from sqlalchemy import JSON, CheckConstraint, DateTime, Float, ForeignKey, Index, LargeBinary, MetaData, String, Text, func, text
+from sqlalchemy import JSON, CheckConstraint, DateTime, Float, ForeignKey, Index, LargeBinary, MetaData, String, Text, func
 from sqlalchemy.orm import DeclarativeBase, Mapped, mapped_column, relationship
 from sqlalchemy.types import TypeDecorator
 
@@ -77,15 +77,16 @@ class Session(Base):
     settings: the options of the run (tracker, controller, simulation settings...).
     nominal: {"names": [...], "xyz": (K, 3) m, "sigma": (K, 3) m or null}: the points.
     owner_pid, owner_host: the process running it (while outcome is "running").
+    cell_hold: the cell's name while the session's process holds the cell (null otherwise;
+    unique: one cell, one holding session; wingalign.session.hold).
     last_step: the last step committed (e.g. "iteration 2: executed").
     """
 
     __tablename__ = "sessions"
     __table_args__ = (CheckConstraint("outcome IN ('running', 'in_tolerance', 'not_reached', 'stopped', 'interrupted')",
                                       name="outcome"),
-                      # one cell, at most one running session (wingalign.session.hold)
-                      Index("ux_sessions_running_cell", "cell_name", unique=True, sqlite_where=text("outcome = 'running'"),
-                            postgresql_where=text("outcome = 'running'")))
+                      # one cell, at most one session holding it (wingalign.session.hold); NULLs do not collide
+                      Index("ux_sessions_cell_hold", "cell_hold", unique=True))
 
     id: Mapped[int] = mapped_column(primary_key=True)
     cell_name: Mapped[str] = mapped_column(String(200))
@@ -110,6 +111,8 @@ class Session(Base):
     owner_pid: Mapped[Optional[int]]
     owner_host: Mapped[Optional[str]] = mapped_column(String(255))
     resumed_count: Mapped[int] = mapped_column(default=0)
+    #: the cell's name while this session's process holds the cell (align, from start to end), else null
+    cell_hold: Mapped[Optional[str]] = mapped_column(String(200))
 
     iterations: Mapped[list["Iteration"]] = relationship(back_populates="session", order_by="Iteration.number",
                                                          cascade="all, delete-orphan")

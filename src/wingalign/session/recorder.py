@@ -88,8 +88,10 @@ class DatabaseRecorder:
     """A :class:`Recorder` writing to an open :class:`~wingalign.session.records.Records`;
     each call commits. ``session_id`` is set by ``begin_session``/``resume_session``."""
 
-    def __init__(self, records):
+    def __init__(self, records, *, hold_cell: bool = True):
         self.records = records
+        #: take the cell for the whole session (align); the station's step-by-step sessions do not
+        self.hold_cell = hold_cell
         self.session_id: int | None = None
         self.hold = None  # wingalign.session.hold.Hold while the session runs
         #: s a step waits for a database that went away (PostgreSQL) before the session stops
@@ -111,12 +113,15 @@ class DatabaseRecorder:
 
         from wingalign.session.hold import CellBusy, take
 
+        if not self.hold_cell:
+            yield
+            return
         hold = take(self.records, cell_name)
         try:
             yield
         except IntegrityError as exc:
             hold.release()
-            if "running_cell" in str(exc.orig) or "sessions.cell_name" in str(exc.orig):
+            if "cell_hold" in str(exc.orig):
                 raise CellBusy(f"cell {cell_name!r}: another session of the cell is running (one cell runs one session at a time)") from None
             raise
         except BaseException:
@@ -129,9 +134,10 @@ class DatabaseRecorder:
         from wingalign.session.hold import close_stale
 
         with self._taking(str(info.get("cell_name"))), self._tx() as s:
-            close_stale(s, str(info.get("cell_name")))
+            if self.hold_cell:
+                close_stale(s, str(info.get("cell_name")))
             row = m.Session(started_at=utcnow(), outcome="running", owner_pid=os.getpid(), owner_host=socket.gethostname(),
-                            last_step="started", **_plain(info))
+                            last_step="started", cell_hold=str(info.get("cell_name")) if self.hold_cell else None, **_plain(info))
             s.add(row)
             s.flush()
             self.session_id = row.id
@@ -147,7 +153,9 @@ class DatabaseRecorder:
             cell_name = s.get(m.Session, session_id).cell_name
         with self._taking(cell_name), self._tx() as s:
             row = s.get(m.Session, session_id)
-            close_stale(s, cell_name, keep=session_id)
+            if self.hold_cell:
+                close_stale(s, cell_name, keep=session_id)
+                row.cell_hold = cell_name
             row.outcome, row.ended_at, row.exit_code, row.stop_reason = "running", None, None, None
             row.owner_pid, row.owner_host = os.getpid(), socket.gethostname()
             row.resumed_count = (row.resumed_count or 0) + 1
@@ -336,7 +344,7 @@ class DatabaseRecorder:
         with self._tx() as s:
             row = s.get(m.Session, self.session_id)
             row.outcome, row.stop_reason, row.exit_code, row.ended_at = outcome, reason, exit_code, utcnow()
-            row.owner_pid = None
+            row.owner_pid, row.cell_hold = None, None
             row.last_step = f"ended: {outcome}"
             s.add(m.Event(at=utcnow(), actor=row.operator, kind="session_end", session_id=row.id,
                           detail={"outcome": outcome, "reason": reason}))

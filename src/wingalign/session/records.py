@@ -90,11 +90,12 @@ def lock_ids(key: int) -> dict:
 
 
 def owner_alive(records, row) -> bool:
-    """Whether the process of a running session ``row`` is alive (PostgreSQL: its cell's
-    advisory lock is held by some connection; SQLite: its pid on its host)."""
+    """Whether the process of a running session ``row`` is alive (PostgreSQL, a session
+    holding its cell: the cell's advisory lock is held by some connection; else its pid on
+    its host)."""
     if row.outcome != "running":
         return False
-    if records.engine.dialect.name != "postgresql":
+    if records.engine.dialect.name != "postgresql" or row.cell_hold is None:  # a session not holding its cell: its pid
         return is_alive(row.owner_pid, row.owner_host)
     with records.engine.connect() as conn:
         n = conn.execute(text("SELECT COUNT(*) FROM pg_locks WHERE locktype = 'advisory' AND granted "

@@ -138,14 +138,9 @@ class Alignments:
             raise FieldError("measured", str(exc)) from None
         controller = "sim" if self.settings.controller == "virtual" else self.settings.controller
         sim = self._sim(np.concatenate([fit.X, fit.euler313]))
-        from wingalign.session.hold import CellBusy
-
-        rec = DatabaseRecorder(self.records)
-        try:
-            sid = rec.begin_session(session_info(setup, operator=actor, tracker="sim" if controller == "sim" else "upload",
-                                                 controller=controller, settings={"station": True, "sim": sim.to_dict()}))
-        except CellBusy as exc:  # one cell, one running session (wingalign.session.hold)
-            raise Conflict(str(exc)) from None
+        rec = DatabaseRecorder(self.records, hold_cell=False)  # step by step: its moves are serialised by the station's lock
+        sid = rec.begin_session(session_info(setup, operator=actor, tracker="sim" if controller == "sim" else "upload",
+                                             controller=controller, settings={"station": True, "sim": sim.to_dict()}))
         it = rec.begin_iteration(0, None)
         meas = measure_and_fit(setup, UploadSource(measured, files["measured"][0], files["measured"][1]), rec, it)
         link, vc = make_link(controller, cell, sim, user=self.settings.controller_user,

@@ -1,10 +1,10 @@
-"""The factory (issue 24): one cell has at most one running session, and the bytes of the
+"""The factory (issue 24): one cell is held by at most one session, and the bytes of the
 referenced files may live inside the database (PostgreSQL: every station reaches them).
 
-- ``ux_sessions_running_cell``: a partial unique index on ``sessions.cell_name`` where
-  ``outcome = 'running'``. Before it is made, running rows that a newer running row of the
-  same cell overtook (left by killed processes: nothing enforced one before) are marked
-  ``interrupted``, so the index can be built on any existing database.
+- ``sessions.cell_hold``: the cell's name while the session's process holds the cell
+  (``wingalign align``, from its start to its end), null otherwise; a unique index on it
+  (nulls never collide, on SQLite and PostgreSQL alike): a second session holding a cell
+  cannot be committed. Existing rows hold nothing (null).
 - ``file_blobs``: ``(file_id, data)``, the bytes of a file row.
 - ``iterations.step`` becomes Text: a step such as "interrupted (executing)" is longer than
   its 20 characters, which SQLite never enforced and PostgreSQL refuses.
@@ -24,12 +24,9 @@ depends_on = None
 
 
 def upgrade() -> None:
-    op.execute("UPDATE sessions SET outcome = 'interrupted', "
-               "stop_reason = COALESCE(stop_reason, 'interrupted: overtaken by a newer running session of the cell') "
-               "WHERE outcome = 'running' AND id < (SELECT MAX(s2.id) FROM sessions s2 "
-               "WHERE s2.cell_name = sessions.cell_name AND s2.outcome = 'running')")
-    op.create_index('ux_sessions_running_cell', 'sessions', ['cell_name'], unique=True,
-                    sqlite_where=sa.text("outcome = 'running'"), postgresql_where=sa.text("outcome = 'running'"))
+    with op.batch_alter_table('sessions', schema=None) as batch_op:
+        batch_op.add_column(sa.Column('cell_hold', sa.String(length=200), nullable=True))
+        batch_op.create_index('ux_sessions_cell_hold', ['cell_hold'], unique=True)
     op.create_table('file_blobs',
                     sa.Column('file_id', sa.Integer(), nullable=False),
                     sa.Column('data', sa.LargeBinary(), nullable=False),
@@ -43,4 +40,6 @@ def downgrade() -> None:
     with op.batch_alter_table('iterations', schema=None) as batch_op:
         batch_op.alter_column('step', existing_type=sa.Text(), type_=sa.String(length=20), existing_nullable=False)
     op.drop_table('file_blobs')
-    op.drop_index('ux_sessions_running_cell', table_name='sessions')
+    with op.batch_alter_table('sessions', schema=None) as batch_op:
+        batch_op.drop_index('ux_sessions_cell_hold')
+        batch_op.drop_column('cell_hold')
