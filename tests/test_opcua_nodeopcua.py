@@ -68,19 +68,22 @@ def test_node_opcua_sees_the_cnc_types_units_ranges_and_stops_a_move(controller,
     assert d["vendor"].startswith("wingalign")
     names = [f"{p}.{a}" for p in limits_cell.names for a in "xyz"]
     assert sorted(d["axes"]) == sorted(names)
-    metre = (ord("M") << 16) | (ord("T") << 8) | ord("R")  # UNECE "MTR" as OPC 10000-8 packs it
+    millimetre = (ord("M") << 16) | (ord("M") << 8) | ord("T")  # UNECE "MMT" as OPC 10000-8 packs it
     newton_metre = (ord("N") << 8) | ord("U")
     for j, name in enumerate(names):
         ax = d["axes"][name]
         i, k = divmod(j, 3)
         assert ax["type"] == {"ns": cnc, "name": "CncAxisType"}
-        assert ax["unit"] == {"namespace": "http://www.opcfoundation.org/UA/units/un/cefact", "id": metre, "symbol": "m"}
+        assert ax["unit"] == {"namespace": "http://www.opcfoundation.org/UA/units/un/cefact", "id": millimetre, "symbol": "mm"}
         assert ax["torque_unit"] == newton_metre
-        assert ax["range"] == pytest.approx(list(limits_cell.limits.stroke[i, k]), abs=1e-12)
+        assert ax["range"] == pytest.approx([1000 * x for x in limits_cell.limits.stroke[i, k]], abs=1e-9)  # the stroke, in mm
         assert ax["status"] == 1  # CncAxisStatus Moving (read during the move)
     assert d["state_before_stop"] == "running"
     seen = np.array(d["subscribed"], dtype=float)
     assert len(np.unique(seen)) >= 3, seen  # ActPos changed as the axis moved
+    j = names.index("P2.z")
+    lo, hi = 1000 * limits_cell.limits.stroke[divmod(j, 3)]
+    assert np.all((seen >= lo) & (seen <= hi)), seen  # in mm, within the stroke (in metres all would sit near 0)
     assert ours != cnc
     assert d["stop"] == {"status": "Good", "answer": [""]}  # Stop accepted
     assert d["state_after_stop"] == "stopped" and d["stop_reason"] == "stop_command" and d["settled"]

@@ -11,9 +11,12 @@ example instances that have no parent in the file (``Axes``, ``X``, ``Channel_1`
 the 2017 NodeSet, with their children), which a server cannot place and which describe
 no machine of ours; every type, data type and type member is kept.
 
-Units: every value stays SI on the wire (m, m/s, N m), declared by ``EngineeringUnits``
+Units: on the wire an axis value is in the unit a CNC client expects (mm, mm/s, N m:
+:data:`wingalign.execute.opcua_names.AXIS_UNITS`), declared by ``EngineeringUnits``
 (EUInformation with the UNECE common code of the unit, :data:`UNECE`) and bounded by
-``EURange`` (an axis position's range is its stroke from the cell file).
+``EURange`` (an axis position's range is its stroke from the cell file); SI inside, the
+factor from :func:`wingalign.model.units.to_si` (:func:`per_si`), applied by the server
+when it writes and the client when it reads.
 """
 from __future__ import annotations
 
@@ -22,7 +25,7 @@ import xml.etree.ElementTree as ET
 from importlib import resources
 
 __all__ = ["CNC_URI", "NODESET", "TYPES", "UNECE", "UNITS_URI", "nodeset_xml", "unit_id", "eu_information", "eu_range",
-           "load", "describe"]
+           "load", "describe", "per_si"]
 
 #: the namespace of OPC 40502
 CNC_URI = "http://opcfoundation.org/UA/CNC"
@@ -32,8 +35,9 @@ NODESET = "Opc.Ua.CNC.NodeSet.xml"
 TYPES = {"CncInterfaceType": 1007, "CncAxisListType": 1008, "CncAxisType": 1004}
 #: the namespace of UNECE units in EUInformation (OPC 10000-8)
 UNITS_URI = "http://www.opcfoundation.org/UA/units/un/cefact"
-#: our units: symbol -> (UNECE common code, description)
-UNECE = {"m": ("MTR", "metre"), "m/s": ("MTS", "metre per second"), "N m": ("NU", "newton metre")}
+#: the units on the wire: symbol -> (UNECE common code, description, kind of wingalign.model.units)
+UNECE = {"mm": ("MMT", "millimetre", "length"), "mm/s": ("C16", "millimetre per second", "speed"),
+         "N m": ("NU", "newton metre", "torque")}
 
 _UA = "{http://opcfoundation.org/UA/2011/03/UANodeSet.xsd}"
 #: hierarchical references (a parent holds its child by one of these)
@@ -53,11 +57,20 @@ def unit_id(code: str) -> int:
     return out
 
 
+def per_si(symbol: str | None) -> float:
+    """Units ``symbol`` (a key of :data:`UNECE`; None: a plain number) per SI unit (mm: 1000)."""
+    if symbol is None:
+        return 1.0
+    from wingalign.model.units import to_si
+
+    return 1.0 / to_si(f"1 {symbol}", UNECE[symbol][2])
+
+
 def eu_information(symbol: str):
     """The asyncua EUInformation of our unit ``symbol`` (a key of :data:`UNECE`)."""
     from asyncua import ua
 
-    code, description = UNECE[symbol]
+    code, description, _ = UNECE[symbol]
     return ua.EUInformation(NamespaceUri=UNITS_URI, UnitId=unit_id(code), DisplayName=ua.LocalizedText(symbol),
                             Description=ua.LocalizedText(description))
 
@@ -73,7 +86,7 @@ def eu_range(low: float, high: float):
 def nodeset_xml() -> str:
     """The bundled NodeSet as loaded (see the module's docstring): its nodes placed in the
     address space, the parentless example instances left out."""
-    text = resources.files("wingalign.data").joinpath("nodesets").joinpath(NODESET).read_text(encoding="utf-8")
+    text = (resources.files("wingalign") / "data" / "nodesets" / NODESET).read_text(encoding="utf-8")
     ET.register_namespace("", _UA[1:-1])
     for p, uri in (("xsi", "http://www.w3.org/2001/XMLSchema-instance"), ("xsd", "http://www.w3.org/2001/XMLSchema")):
         ET.register_namespace(p, uri)
@@ -128,7 +141,7 @@ async def describe(node, unit: str | None, low: float, high: float, *, ns: int =
     """Give variable ``node`` its ``EngineeringUnits`` (``unit``, a key of :data:`UNECE`)
     and ``EURange`` (low, high; NaN where unknown): the properties of that name under it
     (browse names in namespace ``ns``; 0, OPC UA's own, for a variable that does not have
-    them from its type) are written, or added when missing."""
+    them from its type) are written, or added when missing. low, high: in ``unit``."""
     from asyncua import ua
 
     async def put(name: str, value, datatype: int):

@@ -147,6 +147,9 @@ class OpcUaLink:
                            if (bn := await c.read_browse_name()).NamespaceIndex == self.ns])
         path = [ua.QualifiedName(nm, self.cnc if where == "cnc" else self.ns) for where, nm in names.AXIS_PATHS["ActPos"]]
         self.act_pos = [await axl.get_child([ua.QualifiedName(a, self.ns), *path]) for a in self.axes]
+        from wingalign.execute.cnc_model import per_si
+
+        self._act_pos_per_si = per_si(names.AXIS_UNITS["ActPos"])  # ActPos is in mm on the wire
         self.watchdog_time = float(await self.v["WatchdogTime"].read_value())
         self._hb_task = asyncio.get_running_loop().create_task(self._heartbeats())
 
@@ -181,7 +184,7 @@ class OpcUaLink:
     def status(self) -> LinkStatus:
         async def read():
             vals = await self.client.read_values([self.v["State"], self.v["StopReason"], *self.act_pos])
-            return LinkStatus(vals[0], self.axes, np.array(vals[2:], dtype=float), vals[1] or None)
+            return LinkStatus(vals[0], self.axes, np.array(vals[2:], dtype=float) / self._act_pos_per_si, vals[1] or None)
 
         return self._call(read(), "reading the status")
 

@@ -18,7 +18,9 @@ has it on spindles) and ``FollowingError`` (m); on ``CncInterface`` the variable
 ``WatchdogTime``, ``Speed``, ``ServoPeriod``, ``FeedbackCount``, ``LastError``, and the
 methods ``LoadProgram``, ``Start``, ``Stop``, ``Reset``, ``ReadFeedback``.
 
-Units are SI (m, m/s, N m, s, N) throughout.
+Units are SI (m, m/s, N m, s, N) throughout, but for the axis values of the address space:
+mm, mm/s and N m there (:data:`AXIS_UNITS`, as each value's ``EngineeringUnits`` says),
+the units of a CNC's clients; ``ReadFeedback`` and the method arguments stay SI.
 """
 from __future__ import annotations
 
@@ -56,9 +58,10 @@ AXIS_PATHS = {
     "ActSpeed": (("ours", "ActSpeed"),),
     "FollowingError": (("ours", "FollowingError"),),
 }
-#: per axis variable: its unit (a key of wingalign.execute.cnc_model.UNECE), None for a status
-AXIS_UNITS = {"ActPos": "m", "CmdPos": "m", "RemDist": "m", "ActTorque": "N m", "ActStatus": None, "ActSpeed": "m/s",
-              "FollowingError": "m"}
+#: per axis variable: its unit on the wire (a key of wingalign.execute.cnc_model.UNECE), None for
+#: a status; inside, SI (the server multiplies by cnc_model.per_si, the client divides)
+AXIS_UNITS = {"ActPos": "mm", "CmdPos": "mm", "RemDist": "mm", "ActTorque": "N m", "ActStatus": None, "ActSpeed": "mm/s",
+              "FollowingError": "mm"}
 #: on CncInterface (all ours): name -> OPC UA type name
 INTERFACE_VARIABLES = {
     "State": "String",

@@ -250,7 +250,8 @@ class ControllerServer:
         lo, hi = (float(x) for x in lim.stroke[i, k])
         trq, spd = float(lim.max_torque[i, k]), float(lim.max_speed[i, k])
         ranges = {"ActPos": (lo, hi), "CmdPos": (lo, hi), "RemDist": (lo - hi, hi - lo), "ActTorque": (-trq, trq),
-                  "ActStatus": None, "ActSpeed": (-spd, spd), "FollowingError": (math.nan, math.nan)}
+                  "ActStatus": None, "ActSpeed": (-spd, spd), "FollowingError": (math.nan, math.nan)}  # SI
+        self.scale = {nm: cnc_model.per_si(u) for nm, u in names.AXIS_UNITS.items()}  # wire units per SI unit
         d = {}
         for nm, (typ, _) in names.AXIS_VARIABLES.items():
             *parents, (where, leaf) = names.AXIS_PATHS[nm]
@@ -264,13 +265,14 @@ class ControllerServer:
             else:
                 d[nm] = await node.add_variable(ns, leaf, value)
             if ranges[nm] is not None:
-                await cnc_model.describe(d[nm], names.AXIS_UNITS[nm], *ranges[nm])
+                await cnc_model.describe(d[nm], names.AXIS_UNITS[nm], *(x * self.scale[nm] for x in ranges[nm]))
         for pos in ("PosDirect", "PosIndirect"):  # the position variables' own units and range (the spec's members)
-            await cnc_model.describe(await obj.get_child([ua.QualifiedName(pos, cnc)]), "m", lo, hi, ns=cnc)
+            await cnc_model.describe(await obj.get_child([ua.QualifiedName(pos, cnc)]), names.AXIS_UNITS["ActPos"],
+                                     lo * self.scale["ActPos"], hi * self.scale["ActPos"], ns=cnc)
         pind = await obj.get_child([ua.QualifiedName("PosIndirect", cnc)])
         for nm in ("ActPos", "CmdPos", "RemDist"):  # no work offsets here: read PosDirect
             await (await pind.get_child([ua.QualifiedName(nm, cnc)])).write_value(ua.Variant(math.nan, ua.VariantType.Double))
-        for nm, v, unit in (("ZeroOffset", 0.0, "m"), ("ActLoad", math.nan, None), ("ActPower", math.nan, None), ("CmdTorque", math.nan, "N m")):
+        for nm, v, unit in (("ZeroOffset", 0.0, "mm"), ("ActLoad", math.nan, None), ("ActPower", math.nan, None), ("CmdTorque", math.nan, "N m")):
             node = await obj.get_child([ua.QualifiedName(nm, cnc)])
             await node.write_value(ua.Variant(v, ua.VariantType.Double))
             await cnc_model.describe(node, unit, math.nan, math.nan)
@@ -381,7 +383,7 @@ class ControllerServer:
                     "FollowingError": (row["following_error"][i, k] if row is not None and moving else 0.0)}
             status = names.AXIS_STATUS["Parked" if parked else ("Moving" if moving else "InPosition")]
             for nm, v in vals.items():
-                await d[nm].write_value(ua.Variant(float(v), ua.VariantType.Double))
+                await d[nm].write_value(ua.Variant(float(v) * self.scale[nm], ua.VariantType.Double))  # SI -> the wire's unit
             await d["ActStatus"].write_value(ua.Variant(status, ua.VariantType.Int32))
         V = self.vars
         put = {"State": c.state, "StopReason": c.stop_reason or "", "ControllerTime": c.t, "Completed": c.completed,
