@@ -107,7 +107,7 @@ class Service:
             for row in s.scalars(q.limit(1000)):
                 last = row.iterations[-1] if row.iterations else None
                 out.append({"id": row.id, "cell": row.cell_name, "started_at": row.started_at, "operator": row.operator,
-                            "outcome": rec.effective_outcome(row), "step": row.last_step,
+                            "outcome": rec.effective_outcome(row, self.records), "step": row.last_step,
                             "deviation_max": last.deviation_max if last else None,
                             "in_tolerance": last.in_tolerance if last else None})
             return out
@@ -126,7 +126,7 @@ class Service:
             with_exec = [it for it in its if it["execution"] is not None]
             fits = [it["fit"] for it in its if it["fit"] is not None]
             d = {"id": row.id, "cell": row.cell_name, "started_at": row.started_at, "ended_at": row.ended_at,
-                 "operator": row.operator, "outcome": rec.effective_outcome(row), "stop_reason": row.stop_reason,
+                 "operator": row.operator, "outcome": rec.effective_outcome(row, self.records), "stop_reason": row.stop_reason,
                  "last_step": row.last_step, "target": list(row.target), "tolerance": dict(row.tolerance),
                  "controller": row.controller, "points": names, "iterations": its,
                  "deviations": _deviation_rows(its, names), "fit": fits[-1] if fits else None,
