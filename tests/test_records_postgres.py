@@ -261,3 +261,12 @@ def test_users_and_the_station_on_postgresql(pg):
         p.send_signal(signal.SIGINT)
         p.communicate(timeout=30)
     assert p.returncode == 0
+
+
+def test_bad_or_unreachable_db_on_the_command_line_exits_2_naming_it(pg, tmp_path):
+    r = run("sessions", "list", "--db", f"postgresql://postgres:hunter2@127.0.0.1:{pg.port}/no_such_db")
+    assert r.returncode == 2 and "not reachable" in r.stderr and "no_such_db" in r.stderr, r.stderr
+    assert "hunter2" not in r.stderr and "Traceback" not in r.stderr  # the password masked
+    r = subprocess.run(align_args(CELL, "mysql://u@h/db"), capture_output=True, text=True, timeout=300, cwd=tmp_path)
+    assert r.returncode == 2 and "'mysql' is not supported" in r.stderr and "Traceback" not in r.stderr, r.stderr
+    assert list(tmp_path.iterdir()) == []  # nothing written
