@@ -21,12 +21,12 @@ from __future__ import annotations
 import datetime as dt
 from typing import Any, Optional
 
-from sqlalchemy import JSON, CheckConstraint, DateTime, Float, ForeignKey, Index, MetaData, String, Text, func
+from sqlalchemy import JSON, CheckConstraint, DateTime, Float, ForeignKey, Index, LargeBinary, MetaData, String, Text, func
 from sqlalchemy.orm import DeclarativeBase, Mapped, mapped_column, relationship
 from sqlalchemy.types import TypeDecorator
 
 __all__ = ["Base", "Session", "Iteration", "Measurement", "Point", "FitRecord", "Plan", "Execution", "Command",
-           "StateChange", "File", "User", "Event", "Problem", "MatingFit", "KeyCharacteristic", "ROLES", "OUTCOMES", "utcnow"]
+           "StateChange", "File", "FileBlob", "User", "Event", "Problem", "MatingFit", "KeyCharacteristic", "ROLES", "OUTCOMES", "utcnow"]
 
 #: roles of station users, least to most privileged
 ROLES = ("viewer", "operator", "engineer", "admin")
@@ -77,12 +77,16 @@ class Session(Base):
     settings: the options of the run (tracker, controller, simulation settings...).
     nominal: {"names": [...], "xyz": (K, 3) m, "sigma": (K, 3) m or null}: the points.
     owner_pid, owner_host: the process running it (while outcome is "running").
+    cell_hold: the cell's name while the session's process holds the cell (null otherwise;
+    unique: one cell, one holding session; wingalign.session.hold).
     last_step: the last step committed (e.g. "iteration 2: executed").
     """
 
     __tablename__ = "sessions"
     __table_args__ = (CheckConstraint("outcome IN ('running', 'in_tolerance', 'not_reached', 'stopped', 'interrupted')",
-                                      name="outcome"),)
+                                      name="outcome"),
+                      # one cell, at most one session holding it (wingalign.session.hold); NULLs do not collide
+                      Index("ux_sessions_cell_hold", "cell_hold", unique=True))
 
     id: Mapped[int] = mapped_column(primary_key=True)
     cell_name: Mapped[str] = mapped_column(String(200))
@@ -107,6 +111,8 @@ class Session(Base):
     owner_pid: Mapped[Optional[int]]
     owner_host: Mapped[Optional[str]] = mapped_column(String(255))
     resumed_count: Mapped[int] = mapped_column(default=0)
+    #: the cell's name while this session's process holds the cell (align, from start to end), else null
+    cell_hold: Mapped[Optional[str]] = mapped_column(String(200))
 
     iterations: Mapped[list["Iteration"]] = relationship(back_populates="session", order_by="Iteration.number",
                                                          cascade="all, delete-orphan")
@@ -131,7 +137,7 @@ class Iteration(Base):
     number: Mapped[int]
     started_at: Mapped[dt.datetime]
     ended_at: Mapped[Optional[dt.datetime]]
-    step: Mapped[str] = mapped_column(String(20))
+    step: Mapped[str] = mapped_column(Text)  # Text since 0008: "interrupted (executing)" is longer than 20
     joint_before: Mapped[Optional[dict[str, Any]]]
     deviation_max: Mapped[Optional[float]] = mapped_column(Float)
     angle_deviation: Mapped[Optional[float]] = mapped_column(Float)
@@ -158,6 +164,17 @@ class File(Base):
     sha256: Mapped[str] = mapped_column(String(64))
     size: Mapped[int]
     created_at: Mapped[dt.datetime]
+
+
+class FileBlob(Base):
+    """The bytes of a :class:`File` kept inside the database (every backend but SQLite,
+    whose files are next to the database file): the store every station of one database
+    reaches. file_id: the file's row; data: its bytes (their SHA-256 is the file's)."""
+
+    __tablename__ = "file_blobs"
+
+    file_id: Mapped[int] = mapped_column(ForeignKey("files.id", ondelete="CASCADE"), primary_key=True)
+    data: Mapped[bytes] = mapped_column(LargeBinary)
 
 
 class Measurement(Base):

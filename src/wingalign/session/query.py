@@ -43,7 +43,7 @@ def list_sessions(rec) -> list[dict]:
     with rec.session() as s:
         counts = dict(s.execute(select(m.Iteration.session_id, func.count()).group_by(m.Iteration.session_id)).all())
         return [{"id": r.id, "cell": r.cell_name, "operator": r.operator, "started": _iso(r.started_at), "ended": _iso(r.ended_at),
-                 "outcome": effective_outcome(r), "iterations": counts.get(r.id, 0), "last_step": r.last_step}
+                 "outcome": effective_outcome(r, rec), "iterations": counts.get(r.id, 0), "last_step": r.last_step}
                 for r in s.scalars(select(m.Session).order_by(m.Session.id))]
 
 
@@ -144,7 +144,7 @@ def show_session(rec, session_id: int, *, full: bool = True) -> dict:
         return to_plain({
             "id": r.id, "cell": r.cell_name, "cell_source": r.cell_source, "cell_sha256": r.cell_sha256,
             "software_version": r.software_version, "operator": r.operator, "started": _iso(r.started_at),
-            "ended": _iso(r.ended_at), "outcome": effective_outcome(r), "stop_reason": r.stop_reason, "exit_code": r.exit_code,
+            "ended": _iso(r.ended_at), "outcome": effective_outcome(r, rec), "stop_reason": r.stop_reason, "exit_code": r.exit_code,
             "last_step": r.last_step, "target": r.target, "tolerance": r.tolerance, "max_iterations": r.max_iterations,
             "tracker": r.tracker, "controller": r.controller, "settings": r.settings, "resumed": r.resumed_count,
             "nominal": r.nominal, "iterations": its, "problems": problems, "events": events, "files": files,
@@ -167,11 +167,14 @@ def export_session(rec, session_id: int, out) -> Path:
     out = Path(out)
     with atomic_folder(out) as tmp:
         (tmp / "files").mkdir()
-        for f in data["files"]:
-            src = rec.resolve(f["path"])
-            dst = tmp / "files" / f"{f['id']}-{src.name}"
-            shutil.copy2(src, dst)
-            f["export_path"] = f"files/{dst.name}"
+        with rec.session() as s:
+            for f in data["files"]:
+                dst = tmp / "files" / f"{f['id']}-{Path(f['path']).name}"
+                if rec.in_database:
+                    dst.write_bytes(rec.read_bytes(s, s.get(m.File, f["id"])))
+                else:
+                    shutil.copy2(rec.resolve(f["path"]), dst)
+                f["export_path"] = f"files/{dst.name}"
         write_json(tmp / "session.json", data)
         (tmp / "report.html").write_text(session_page(data), encoding="utf-8")
     return out

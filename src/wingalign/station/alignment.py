@@ -138,7 +138,7 @@ class Alignments:
             raise FieldError("measured", str(exc)) from None
         controller = "sim" if self.settings.controller == "virtual" else self.settings.controller
         sim = self._sim(np.concatenate([fit.X, fit.euler313]))
-        rec = DatabaseRecorder(self.records)
+        rec = DatabaseRecorder(self.records, hold_cell=False)  # step by step: its moves are serialised by the station's lock
         sid = rec.begin_session(session_info(setup, operator=actor, tracker="sim" if controller == "sim" else "upload",
                                              controller=controller, settings={"station": True, "sim": sim.to_dict()}))
         it = rec.begin_iteration(0, None)

@@ -2,7 +2,7 @@
 (issue 25: align to the mating part).
 
 Revision ID: 0009
-Revises: 0003
+Revises: 0008
 """
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ from alembic import op
 import sqlalchemy as sa
 
 revision = '0009'
-down_revision = '0003'
+down_revision = '0008'
 branch_labels = None
 depends_on = None
 
