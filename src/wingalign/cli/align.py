@@ -30,12 +30,13 @@ def parse_tolerance(text: str, unit: str, confidence: float):
     parts = [p.strip() for p in text.split(",") if p.strip()]
     if not 1 <= len(parts) <= 2:
         raise InputError(f"--tolerance {text!r}: expected a length, optionally then an angle ('0.05 mm' or '0.05 mm, 0.01 deg')")
+    from wingalign.model.bounds import bounded, bounded_or_none
+
     pos = _value(parts[0], "length", unit, "--tolerance position")
     ang = _value(parts[1], "angle", unit, "--tolerance angle") if len(parts) == 2 else None
-    if not pos > 0 or (ang is not None and not ang > 0):
-        raise InputError(f"--tolerance {text!r}: must be positive")
-    if not 0 < confidence < 1:
-        raise InputError(f"--confidence {confidence!r}: a probability strictly between 0 and 1")
+    pos = bounded("tolerance.position", pos, "--tolerance", shown=parts[0])
+    ang = bounded_or_none("tolerance.angle", ang, "--tolerance angle", shown=parts[-1])
+    confidence = bounded("confidence", confidence, "--confidence")
     return Tolerance(position=pos, angle=ang, confidence=confidence)
 
 
@@ -204,7 +205,7 @@ def align_cmd(
     json_mode(as_json)
     if db is None:
         db = (Path(cell).parent if cell is not None else Path.cwd()) / "wingalign.db"
-    password = os.environ.get(password_env)
+    password = _password(password_env, user)
     if resume is not None:
         with open_records(db) as rec:
             code = _resume(rec, resume, approve=approve, operator=operator, sim_fault=sim_fault, user=user, password=password,
@@ -224,15 +225,27 @@ def align_cmd(
         _end(rec, sid, code, as_json)
 
 
+def _password(password_env: str, user: Optional[str]) -> Optional[str]:
+    """The OPC UA password from the environment variable ``password_env``; an unset one is
+    bad input (exit 2) when ``--user`` needs it, not a lost link."""
+    password = os.environ.get(password_env)
+    if user is not None and password is None:
+        raise InputError(f"--password-env {password_env}: the environment variable is not set (the OPC UA password of --user {user!r})")
+    return password
+
+
 def _end(rec, sid, code: int, as_json: bool):
-    """Exit with ``code``; with --json, first the session as recorded, with its verdict."""
-    if not as_json:
-        raise typer.Exit(code)
-    from wingalign.check.verdict import combine, from_session
+    """End with the one verdict line of the session as recorded (also with -q), its exit
+    code ``code``; with --json, the session as recorded with its verdict instead."""
+    from wingalign.check.verdict import Exit, combine, from_session, refused
     from wingalign.session.query import show_session
 
     d = show_session(rec, sid, full=False)
-    finish(combine(from_session(d["outcome"], d["stop_reason"], code)), {**d, "records": str(rec.url)})
+    if int(code) == Exit.BAD_INPUT:
+        verdict = refused(f"{d['outcome']}: {d['stop_reason'] or 'a correction was refused'}")
+    else:
+        verdict = combine(from_session(d["outcome"], d["stop_reason"], code))
+    finish(verdict, {**d, "records": str(rec.url)} if as_json else None)
 
 
 def _new_setup(cell_arg, nominal, target_posture, tolerance, confidence, max_iterations, duration, rate, path, distribution, unit,
@@ -245,7 +258,17 @@ def _new_setup(cell_arg, nominal, target_posture, tolerance, confidence, max_ite
     from wingalign.metrology.pointfile import read_points
     from wingalign.session.steps import FitOptions, PlanOptions, Setup
 
+    from wingalign.model.bounds import bounded, bounded_or_none
+
     c = load_cell_arg(cell_arg)
+    max_iterations = bounded("max_iterations", max_iterations, "--max-iterations")
+    max_reject = bounded("max_reject", max_reject, "--max-reject")
+    rate = bounded_or_none("rate", rate, "--rate")
+    bounded("sim_speed", speed, "--sim-speed")
+    if controller != "sim":
+        from wingalign.execute.serve import check_endpoint
+
+        check_endpoint(controller)
     path, distribution, duration = choice(path), choice(distribution), duration_value(duration)
     if path not in ("geodesic", "euler313"):
         raise InputError(f"--path {path!r}: geodesic or euler313")
@@ -293,8 +316,9 @@ def _connect(setup, controller, tracker, sim, user, password, security=None, *, 
 def _source(tracker, vc, unit, timeout):
     from wingalign.session.connect import make_source
 
-    if not timeout > 0:
-        raise InputError(f"--tracker-timeout {timeout!r}: must be a positive number of seconds")
+    from wingalign.model.bounds import bounded
+
+    timeout = bounded("timeout", timeout, "--tracker-timeout")
     return make_source(tracker, vc, unit=unit, timeout=timeout)
 
 

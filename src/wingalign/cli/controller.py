@@ -53,11 +53,14 @@ def controller_cmd(
         for what, p in files.items():
             console.print(f"{what}: {p}", highlight=False)
         return
-    host, _ = check_endpoint(endpoint)
+    from wingalign.model.bounds import bounded
+
+    host, _ = check_endpoint(endpoint, listen=True)
+    watchdog = bounded("watchdog", watchdog, "--watchdog")
+    max_samples = bounded("max_samples", max_samples, "--max-samples")
+    speed = bounded("speed", speed, "--speed")
     if secure is None and not is_loopback(host) and not allow_remote_insecure:
         fail(f"--endpoint {endpoint}: an unsecured controller listens on loopback only; give --secure DIR (or --allow-remote-insecure)")
-    if not speed > 0:
-        fail(f"--speed {speed!r}: must be > 0")
     c = load_cell_arg(cell)
     ctl = _controller(c, speed=speed, fault=fault, seed=seed, errors=parse_calibration_errors(errors), start_posture=start_posture, watchdog=watchdog, max_samples=max_samples)
     security = ServerSecurity(secure) if secure is not None else None

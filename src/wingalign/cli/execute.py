@@ -18,7 +18,7 @@ import typer
 from rich.markup import escape
 from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
-from wingalign.cli.common import (out_path, PathChoice, CellArg, DurationOpt, JsonOpt, PathOpt, app, console, err_console, fail, finish,
+from wingalign.cli.common import (out_path, PathChoice, AllowUncheckedOpt, CellArg, DurationOpt, JsonOpt, PathOpt, app, console, err_console, fail, finish,
                                   handles_input_errors, json_mode, load_cell_arg)
 
 __all__ = ["execute_cmd"]
@@ -39,6 +39,7 @@ def execute_cmd(
     max_start_offset: float = typer.Option(1.0, help="Largest shift (mm) of the program to the actual joint positions."),
     link_timeout: Optional[float] = typer.Option(None, help="Seconds without new feedback while moving that count as a lost link (default: the controller's watchdog time)."),
     progress: bool = typer.Option(True, help="Show a progress bar."),
+    allow_unchecked: bool = AllowUncheckedOpt,
     as_json: bool = JsonOpt,
 ):
     """Check the move, load it, start it, heartbeat, record the feedback; stop on a trip."""
@@ -48,16 +49,25 @@ def execute_cmd(
     from wingalign.execute.runner import execute_to_folder, execution_verdict, prepare
     from wingalign.execute.serve import check_endpoint
 
+    from wingalign.model.bounds import bounded, bounded_or_none
+
     json_mode(as_json)
     logging.getLogger("asyncua").setLevel(logging.ERROR)  # its warnings are not the operator's business
     check_endpoint(endpoint)
+    link_timeout = bounded_or_none("link_timeout", link_timeout, "--link-timeout")
+    max_start_offset = bounded("start_offset", max_start_offset * 1e-3, "--max-start-offset", shown=max_start_offset) * 1e3
     c = apply_move_options(load_cell_arg(cell), duration=duration, path=path)
     prep = prepare(c, plan)
+    unchecked = execution_verdict(prep.check, None, allow_unchecked=allow_unchecked)
+    if prep.check.feasible and not unchecked.go:  # nothing checked: never sent as a go (--force does not cover it)
+        if as_json:
+            finish(unchecked, _doc(prep, None, None))
+        fail(f"{unchecked.headline()}: nothing was sent", code=1)
     if not prep.check.feasible:
         _print_violations(prep.check)
         if not force:
             if as_json:
-                finish(execution_verdict(prep.check, None), _doc(prep, None, None))
+                finish(execution_verdict(prep.check, None, allow_unchecked=allow_unchecked), _doc(prep, None, None))
             fail("the move breaks a limit (above): nothing was sent; --force executes it anyway", code=1)
         err_console.print("[bold yellow]--force[/]: executing a move that breaks a limit", highlight=False)
     password = read_password(user) if user else None
@@ -89,7 +99,7 @@ def execute_cmd(
             import json
 
             record = json.loads((out / "execution.json").read_text(encoding="utf-8"))
-            finish(execution_verdict(prep.check, record), _doc(prep, out, record))
+            finish(execution_verdict(prep.check, record, allow_unchecked=allow_unchecked), _doc(prep, out, record))
         raise typer.Exit(1)
     finally:
         signal.signal(signal.SIGINT, old)
@@ -97,7 +107,7 @@ def execute_cmd(
     if stop_flag["asked"] and not rec.stop_reason:
         rec.stop_reason = "operator"
     record = rec.to_dict()
-    verdict = execution_verdict(prep.check, record)
+    verdict = execution_verdict(prep.check, record, allow_unchecked=allow_unchecked)
     if as_json:
         if rec.link_lost_at is not None:
             err_console.print(f"the last feedback before the link was lost: t = {rec.link_lost_at:.3f} s", highlight=False)

@@ -37,9 +37,12 @@ def duration_value(text, option: str = "--duration") -> float:
                 v = to_si(text, "time")
             except UnitError as exc:
                 fail(f"{option} = {text!r}: {exc}")
-    if not math.isfinite(v) or v <= 0:
-        fail(f"{option} = {text!r}: must be a positive number of seconds")
-    return v
+    from wingalign.model.bounds import BoundError, bounded
+
+    try:
+        return bounded("duration", v, option, shown=text)
+    except BoundError as exc:
+        fail(str(exc))
 
 
 def apply_move_options(c, *, rate=None, duration=None, path=None, distribution="min-norm"):
@@ -59,9 +62,12 @@ def move_option_changes(*, rate=None, duration=None, path=None) -> dict:
     Needs no cell: commands call it before loading one, so a bad option is refused fast."""
     changes = {}
     if rate is not None:
-        if not math.isfinite(rate) or rate <= 0:
-            fail(f"--rate = {rate!r}: must be a positive number of Hz")
-        changes["rate"] = float(rate)
+        from wingalign.model.bounds import BoundError, bounded
+
+        try:
+            changes["rate"] = bounded("rate", rate, "--rate")
+        except BoundError as exc:
+            fail(str(exc))
     if duration is not None:
         changes["duration"] = duration_value(duration)
     path = choice(path)
@@ -251,9 +257,12 @@ def move_changes(*, rate=None, duration=None, path=None) -> dict:
     ``Cell.with_move``. Plain Python: commands call it before the cell (and numpy) loads."""
     changes = {}
     if rate is not None:
-        if not math.isfinite(rate) or rate <= 0:
-            fail(f"--rate = {rate!r}: must be a positive number of Hz")
-        changes["rate"] = float(rate)
+        from wingalign.model.bounds import BoundError, bounded
+
+        try:
+            changes["rate"] = bounded("rate", rate, "--rate")
+        except BoundError as exc:
+            fail(str(exc))
     if duration is not None:
         if not math.isfinite(duration) or duration <= 0:
             fail(f"--duration = {duration!r}: must be a positive number of seconds")

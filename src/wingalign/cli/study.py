@@ -22,6 +22,23 @@ def _progress_bar():
                     console=err_console, transient=False, disable=not err_console.is_terminal)
 
 
+def _partial(exc, results, out, meta, done, total, sweeps, figures, as_json):
+    """A study that could not finish: the runs done written, marked partial; exit 1."""
+    from wingalign.study.output import write_study, write_sweep
+
+    msg = f"the study could not finish ({exc.reason}): {done} of {total} runs done"
+    if not done:
+        err_console.print(f"[bold red]error:[/] {escape(msg)}; nothing was written", highlight=False, soft_wrap=True)
+        raise typer.Exit(1)
+    meta.update(partial=True, partial_reason=exc.reason, runs_done=done, runs_asked=total)
+    d = (write_sweep(out, results, meta, figures=figures) if sweeps
+         else write_study(out, results[0][1], results[0][2], meta, figures=figures))
+    err_console.print(f"[bold red]partial:[/] {escape(msg)}; wrote them to {escape(str(out))} (marked partial)", highlight=False, soft_wrap=True)
+    if as_json:
+        emit_json({"out": str(out), "files": folder_files(out), **d})
+    raise typer.Exit(1)
+
+
 def _scheduler(text: str) -> str:
     if text in ("local", "serial") or text.startswith("tcp://"):
         return text
@@ -37,6 +54,7 @@ def study_cmd(
     seed: int = typer.Option(0, "--seed", help="Study seed: run i draws from SeedSequence(seed).spawn(...)[i]."),
     study: Optional[Path] = typer.Option(None, "--study", help="Study file (TOML) of the distributions; default: the built-in defaults (docs/study.md)."),
     scheduler: str = typer.Option("local", "--scheduler", help="local (a Dask LocalCluster of this machine's cores), serial (this process) or tcp://HOST:8786."),
+    connect_timeout: float = typer.Option(10.0, "--connect-timeout", help="Seconds to reach a tcp:// scheduler; then exit 2 naming it."),
     workers: Optional[int] = typer.Option(None, "--workers", help="--scheduler local: worker processes (default: the cores)."),
     batch: Optional[int] = typer.Option(None, "--batch", help="Runs per Dask task (default: >= 4 tasks per worker, at most 25 runs)."),
     sweep: Optional[List[str]] = typer.Option(None, "--sweep", help="KEY=V1,V2,...: a cell or study parameter over a grid (at most two --sweep)."),
@@ -49,16 +67,16 @@ def study_cmd(
     from wingalign.study.output import grid, write_study, write_sweep
     from wingalign.study.spec import load_spec, parse_sweep, with_value
 
+    from wingalign.model.bounds import bounded, bounded_or_none
+
     json_mode(as_json)
+    runs = bounded("runs", runs, "--runs")
+    batch = bounded_or_none("batch", batch, "--batch")
+    workers = bounded_or_none("workers", workers, "--workers")
+    connect_timeout = bounded("timeout", connect_timeout, "--connect-timeout")
     c = load_cell_arg(cell)
     spec = load_spec(study)
     sched = _scheduler(scheduler)
-    if runs < 1:
-        raise InputError(f"--runs {runs}: must be at least 1")
-    if batch is not None and batch < 1:
-        raise InputError(f"--batch {batch}: must be at least 1")
-    if workers is not None and workers < 1:
-        raise InputError(f"--workers {workers}: must be at least 1")
     if only is not None:
         if only < 0:
             raise InputError(f"--only {only}: a run index is >= 0")
@@ -79,16 +97,26 @@ def study_cmd(
         specs.append(s)
     meta = {"cell": c.name, "cell_file": c.source, "cell_sha256": c.sha256, "seed": seed, "scheduler": sched, "runs_per_point": runs}
     results = []
+    partial = None
     t0 = time.perf_counter()
     with _progress_bar() as bar:
         for values, s in zip(points, specs):
             label = ", ".join(f"{k}={v:g}" for k, v in values.items()) or "runs"
             task = bar.add_task(escape(label), total=runs)
-            table = runner.run_study(c, s, seed, range(runs), scheduler=sched, workers=workers, batch=batch,
-                                     progress=lambda done, total, task=task: bar.update(task, completed=done))
+            try:
+                table = runner.run_study(c, s, seed, range(runs), scheduler=sched, workers=workers, batch=batch, connect_timeout=connect_timeout,
+                                         progress=lambda done, total, task=task: bar.update(task, completed=done))
+            except runner.StudyIncomplete as exc:  # keep the runs done, marked partial (exit 1)
+                partial = exc
+                if exc.table.get("index"):
+                    results.append((values, exc.table, s))
+                break
             results.append((values, table, s))
     wall = time.perf_counter() - t0
-    meta.update(wall_s=wall, seconds_per_run=wall / (runs * len(points)))
+    done = sum(len(t["index"]) for _, t, _ in results)
+    meta.update(wall_s=wall, seconds_per_run=wall / max(1, done))
+    if partial is not None:
+        _partial(partial, results, out, meta, done, runs * len(points), sweeps, figures, as_json)
     d = write_sweep(out, results, meta, figures=figures) if sweeps else write_study(out, results[0][1], results[0][2], meta, figures=figures)
     if as_json:
         emit_json({"out": str(out), "files": folder_files(out), **d})

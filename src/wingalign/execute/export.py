@@ -10,6 +10,13 @@
   feed (mm/min) so that each block lasts one period; a block in which the positioner
   does not move is a dwell ``G04 P<seconds>``.
 
+Every file starts with the move's verdict (``verdict``: its headline, "GO: ..." or, for
+a move exported with ``--force``, "NO-GO: ..."): a ``#`` comment line before the CSV
+header, a ``( ... )`` comment in the G-code, the ``verdict`` key of the Parquet schema's
+metadata. Names in a G-code comment (the cell's is free text) are made comment-safe by
+:func:`gcode_comment`: a parenthesis, a semicolon or a control character there would
+end the comment and put the rest of the name on the line as code.
+
 :func:`read_pvt`, :func:`read_gcode` read the files back and :func:`reinterpolate` gives
 their positions at any time (the test: within 1 um of the plan at every servo tick).
 """
@@ -22,7 +29,7 @@ import numpy as np
 from wingalign.execute.program import ProgramError, SetpointProgram
 from wingalign.io.results import write_csv
 
-__all__ = ["FORMATS", "export_program", "decimate", "read_pvt", "read_gcode", "reinterpolate_pvt", "reinterpolate_gcode"]
+__all__ = ["FORMATS", "export_program", "gcode_comment", "decimate", "read_pvt", "read_gcode", "reinterpolate_pvt", "reinterpolate_gcode"]
 
 FORMATS = ("csv", "parquet", "gcode")
 #: decimals of mm in the G-code coordinates (1 nm) and significant digits of the feeds
@@ -43,19 +50,37 @@ def decimate(program: SetpointProgram, period: float | None):
     return program.t[idx], program.position[idx], program.velocity[idx]
 
 
-def export_program(program: SetpointProgram, folder, fmt: str, *, period: float | None = None) -> list[Path]:
+def gcode_comment(text) -> str:
+    """``text`` safe inside a G-code comment ``( ... )``: printable ASCII only, parentheses
+    as brackets, a semicolon as a comma, any other character that could end the comment
+    (or the line: a control character, non-ASCII) as '?'."""
+    text = str(text).translate(_GCODE_SAFE)
+    return "".join(ch if " " <= ch <= "~" else "?" for ch in text)
+
+
+_GCODE_SAFE = str.maketrans({"(": "[", ")": "]", ";": ","})
+
+
+def _one_line(text) -> str:
+    """``text`` on one line (a CSV comment line)."""
+    return " ".join(str(text).split())
+
+
+def export_program(program: SetpointProgram, folder, fmt: str, *, period: float | None = None, verdict: str = "") -> list[Path]:
     """Write the program's files of format ``fmt`` (see the module docstring) into
-    ``folder`` (existing). Returns the paths written."""
+    ``folder`` (existing), each headed by ``verdict`` (the move's verdict headline).
+    Returns the paths written."""
     if fmt not in FORMATS:
         raise ProgramError(f"--format {fmt!r}: choose one of {', '.join(FORMATS)}")
     folder = Path(folder)
     t, pos, vel = decimate(program, period)
     if fmt == "gcode":
-        return [_write_gcode(folder, program, name, t, pos[:, 3 * i : 3 * i + 3]) for i, name in enumerate(_positioners(program))]
+        return [_write_gcode(folder, program, name, t, pos[:, 3 * i : 3 * i + 3], verdict) for i, name in enumerate(_positioners(program))]
     out = []
     for j, axis in enumerate(program.axes):
         cols = {"t_s": t, "position_m": pos[:, j], "velocity_m_s": vel[:, j]}
-        out.append(_write_csv(folder / f"{axis}.csv", cols) if fmt == "csv" else _write_parquet(folder / f"{axis}.parquet", cols, program, axis))
+        out.append(_write_csv(folder / f"{axis}.csv", cols, program, axis, verdict) if fmt == "csv"
+                   else _write_parquet(folder / f"{axis}.parquet", cols, program, axis, verdict))
     return out
 
 
@@ -63,25 +88,30 @@ def _positioners(program) -> list[str]:
     return [program.axes[3 * i].rpartition(".")[0] for i in range(len(program.axes) // 3)]
 
 
-def _write_csv(path: Path, cols: dict) -> Path:
+def _write_csv(path: Path, cols: dict, program, axis: str, verdict: str) -> Path:
     write_csv(path, list(cols), np.column_stack(list(cols.values())))
+    head = (f"# wingalign: axis {axis} of {_one_line(program.cell_name)}, plan {program.plan_hash[:16]}\n"
+            f"# verdict: {_one_line(verdict)}\n")
+    path.write_text(head + path.read_text())
     return path
 
 
-def _write_parquet(path: Path, cols: dict, program, axis: str) -> Path:
+def _write_parquet(path: Path, cols: dict, program, axis: str, verdict: str) -> Path:
     import pyarrow as pa
     import pyarrow.parquet as pq
 
-    table = pa.table(cols).replace_schema_metadata({"axis": axis, "plan_hash": program.plan_hash, "units": "SI: s, m, m/s"})
+    table = pa.table(cols).replace_schema_metadata({"axis": axis, "plan_hash": program.plan_hash, "units": "SI: s, m, m/s",
+                                                    "verdict": verdict})
     pq.write_table(table, path)
     return path
 
 
-def _write_gcode(folder: Path, program, name: str, t, xyz) -> Path:
+def _write_gcode(folder: Path, program, name: str, t, xyz, verdict: str) -> Path:
     """One positioner's part program (see the module docstring)."""
     d = GCODE_DECIMALS
     mm = np.round(xyz * 1e3, d)  # the coordinates as written: the feeds are computed from them
-    lines = [f"( wingalign: positioner {name} of {program.cell_name}, plan {program.plan_hash[:16]} )",
+    lines = [f"( wingalign: positioner {gcode_comment(name)} of {gcode_comment(program.cell_name)}, plan {gcode_comment(program.plan_hash[:16])} )",
+             f"( verdict: {gcode_comment(verdict)} )",
              f"( {len(t) - 1} blocks; X Y Z: the positioner's joint axes in mm; F: mm/min; G04 P: dwell, s )",
              "G21 G90 G94",
              f"G00 X{mm[0, 0]:.{d}f} Y{mm[0, 1]:.{d}f} Z{mm[0, 2]:.{d}f}"]
@@ -112,7 +142,8 @@ def read_pvt(path) -> dict:
 
         tab = pq.read_table(path)
         return {c: tab.column(c).to_numpy() for c in ("t_s", "position_m", "velocity_m_s")}
-    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    rows = [ln for ln in path.read_text().splitlines() if not ln.startswith("#")][1:]  # the comment lines, then the header
+    data = np.loadtxt(rows, delimiter=",", ndmin=2)
     return {"t_s": data[:, 0], "position_m": data[:, 1], "velocity_m_s": data[:, 2]}
 
 

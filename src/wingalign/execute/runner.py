@@ -97,10 +97,13 @@ def execute_to_folder(link, prepared: Prepared, out, *, endpoint: str, on_feedba
     return rec
 
 
-def execution_verdict(check, record: dict | None):
+def execution_verdict(check, record: dict | None, *, allow_unchecked: bool = False):
     """The verdict of ``wingalign execute``: the check's findings (``check`` a CheckResult)
     and, when the move was sent, the execution's (``record``: execution.json's content;
-    None: nothing was sent). A lost link outranks the rest (exit 3)."""
+    None: nothing was sent). The move's limits are required: a move whose limits nobody
+    checked is a no-go (even when it completed) unless ``allow_unchecked``. A lost link
+    outranks the rest (exit 3)."""
     from wingalign.check.verdict import combine, from_execution
 
-    return combine(check.verdict_findings(), [] if record is None else from_execution(record))
+    return combine(check.verdict_findings(), [] if record is None else from_execution(record), require=("limits",),
+                   allow_unchecked=allow_unchecked)

@@ -26,16 +26,26 @@ def is_loopback(host: str) -> bool:
         return False
 
 
-def check_endpoint(endpoint: str) -> tuple[str, int]:
-    """(host, port) of an opc.tcp:// endpoint; InputError naming it otherwise."""
-    u = urlparse(endpoint)
-    if u.scheme != "opc.tcp" or not u.hostname:
+def check_endpoint(endpoint: str, *, listen: bool = False) -> tuple[str, int]:
+    """(host, port) of an opc.tcp:// endpoint; InputError naming it otherwise (a malformed
+    IPv6 address, an empty or out-of-range port). listen: port 0 (a free port) is allowed,
+    as where a controller listens; a client's endpoint needs a real port."""
+    try:
+        u = urlparse(endpoint)
+        host = u.hostname
+    except ValueError as exc:  # "opc.tcp://[::1:4840": an unclosed IPv6 bracket
+        raise InputError(f"--endpoint {endpoint!r}: not a valid address ({exc}); expected opc.tcp://HOST:PORT, IPv6 as [::1]:PORT") from None
+    if u.scheme != "opc.tcp" or not host:
         raise InputError(f"--endpoint {endpoint!r}: expected opc.tcp://HOST:PORT")
+    if u.netloc.endswith(":"):
+        raise InputError(f"--endpoint {endpoint!r}: the port is empty; expected opc.tcp://HOST:PORT")
     try:
         port = u.port if u.port is not None else 4840
     except ValueError:
         raise InputError(f"--endpoint {endpoint!r}: the port is not a number in 0..65535") from None
-    return u.hostname, port
+    if port == 0 and not listen:
+        raise InputError(f"--endpoint {endpoint!r}: port 0 names no controller; give its port")
+    return host, port
 
 
 def serve(controller, endpoint: str, *, security=None, on_ready=None, stop_event: asyncio.Event | None = None) -> dict:
@@ -47,7 +57,11 @@ def serve(controller, endpoint: str, *, security=None, on_ready=None, stop_event
 
     async def main():
         srv = ControllerServer(controller, endpoint, security=security)
-        await srv.start()
+        try:
+            await srv.start()
+        except OSError as exc:  # the port in use, an address not of this machine: bad input, not a lost link
+            raise InputError(f"--endpoint {endpoint}: cannot listen there ({exc.strerror or exc}); "
+                             "choose another port (0: a free one)") from None
         done = stop_event or asyncio.Event()
         loop = asyncio.get_running_loop()
         for sig in (signal.SIGTERM, signal.SIGINT):

@@ -43,6 +43,8 @@ from pathlib import Path
 
 import numpy as np
 
+from wingalign.model.errors import InputError
+
 from wingalign.study.draw import default_points, draw, study_cell, tracker_station
 
 __all__ = ["run_one", "run_batch", "batches", "run_study", "columns", "TASKS_PER_WORKER", "MAX_BATCH", "START_COLUMNS",
@@ -199,8 +201,37 @@ def _table(rows, cell) -> dict:
     return {c: [r[c] for r in rows] for c in columns(cell)}
 
 
+class StudyIncomplete(Exception):
+    """The study could not finish (its scheduler lost, a task failing after its retries):
+    ``table`` holds the runs done (columns, sorted by index), ``reason`` why it stopped,
+    ``total`` the runs asked for."""
+
+    def __init__(self, table: dict, reason: str, total: int):
+        super().__init__(reason)
+        self.table, self.reason, self.total = table, reason, total
+
+
+#: times Dask re-runs a task that raised (a worker lost mid-task is re-run on the others by
+#: the scheduler itself, up to distributed.scheduler.allowed-failures times)
+TASK_RETRIES = 2
+#: default seconds to reach a remote scheduler (--connect-timeout)
+CONNECT_TIMEOUT = 10.0
+
+
+def _connect(scheduler: str, timeout: float):
+    """A distributed.Client of the scheduler at ``scheduler``; InputError naming the address
+    when it does not answer within ``timeout`` s."""
+    from distributed import Client
+
+    try:
+        return Client(scheduler, timeout=timeout)
+    except (OSError, TimeoutError) as exc:
+        raise InputError(f"--scheduler {scheduler}: no Dask scheduler answered within {timeout:g} s "
+                         f"({type(exc).__name__}); check the address and that the scheduler runs") from None
+
+
 def run_study(cell, spec, seed: int, indices, *, scheduler: str = "local", workers: int | None = None, batch: int | None = None,
-              progress=None, task=None) -> dict:
+              progress=None, task=None, connect_timeout: float = CONNECT_TIMEOUT) -> dict:
     """Run the study's runs ``indices``; returns the table (dict of columns, sorted by index).
 
     cell: the cell file's cell (the study's cell parameters are applied here). scheduler:
@@ -208,6 +239,10 @@ def run_study(cell, spec, seed: int, indices, *, scheduler: str = "local", worke
     processes, default this machine's cores) or a scheduler address "tcp://HOST:8786".
     progress(done, total): called as runs finish. task: the batch function (default
     :func:`run_batch`; benchmarks pass a cheaper one to measure the overhead).
+    connect_timeout: s to reach a remote scheduler (then InputError naming it). A task
+    that raises is re-run (:data:`TASK_RETRIES`); a study that still cannot finish (the
+    scheduler lost, a task failing every time) raises :class:`StudyIncomplete` with the
+    runs done.
     """
     cell = study_cell(cell, spec)
     task = run_batch if task is None else task
@@ -227,17 +262,27 @@ def run_study(cell, spec, seed: int, indices, *, scheduler: str = "local", worke
         cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0", silence_logs=50)
         client = Client(cluster)
     else:
-        client = Client(scheduler, timeout=30)
+        client = _connect(scheduler, connect_timeout)
         n = len(client.scheduler_info().get("workers", {})) or 1
+    rows = []
     try:
         cell_f = client.scatter(cell, broadcast=True)
-        futs = [client.submit(task, cell_f, spec, seed, b, pure=False) for b in batches(indices, n, batch)]
-        rows = []
+        futs = [client.submit(task, cell_f, spec, seed, b, pure=False, retries=TASK_RETRIES) for b in batches(indices, n, batch)]
         for fut in as_completed(futs):
-            rows += fut.result()
+            try:
+                rows += fut.result()
+            except Exception as exc:  # noqa: BLE001 - the scheduler lost, a task failing after its retries: keep what is done
+                raise StudyIncomplete(_table(rows, cell), f"{type(exc).__name__}: {exc}"[:300], len(indices)) from None
             tell(len(rows), len(indices))
         return _table(rows, cell)
+    except StudyIncomplete:
+        raise
+    except (OSError, TimeoutError) as exc:  # the scheduler went away between the results
+        raise StudyIncomplete(_table(rows, cell), f"{type(exc).__name__}: {exc}"[:300], len(indices)) from None
     finally:
-        client.close()
+        try:
+            client.close(timeout=5)
+        except Exception:  # noqa: BLE001 - closing a client whose scheduler is gone
+            pass
         if cluster is not None:
             cluster.close()

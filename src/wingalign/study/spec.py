@@ -131,8 +131,20 @@ def _si(source, key, v, kind):
     return x
 
 
+#: the shared bounds (wingalign.model.bounds) of the study's keys that have one
+_BOUNDED = {"max_iterations": "max_iterations", "tolerance": "tolerance.position", "duration": "duration"}
+
+
 def _check(spec: StudySpec) -> StudySpec:
+    from wingalign.model.bounds import BoundError, bounded
+
     s = spec.source
+    for key, (f, _) in list(_SCALARS.items()) + list(_SWEEP_FIELDS.items()):
+        if f in _BOUNDED and getattr(spec, f) is not None:
+            try:
+                bounded(_BOUNDED[f], getattr(spec, f), f"{s}: {key}")
+            except BoundError as exc:
+                raise StudyFileError(str(exc)) from None
     for key, (f, kind) in list(_SCALARS.items()) + list(_SWEEP_FIELDS.items()):
         v = getattr(spec, f)
         if v is None:
