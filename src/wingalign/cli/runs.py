@@ -39,6 +39,8 @@ def duration_value(text, option: str = "--duration") -> float:
                 fail(f"{option} = {text!r}: {exc}")
     from wingalign.model.bounds import BoundError, bounded
 
+    if not math.isfinite(v) or v <= 0:
+        fail(f"{option} = {text!r}: must be a positive number of seconds")
     try:
         return bounded("duration", v, option, shown=text)
     except BoundError as exc:

@@ -76,13 +76,13 @@ RULES: dict[str, Rule] = {
     "posture.position": Rule(-100.0, 100.0, "m", show=_MM),
     "posture.angle": Rule(-2 * math.pi, 2 * math.pi, "rad", show=_DEG),
     # times
-    "duration": Rule(0.0, 7 * 86400.0, "s", lo_open=True),
+    "duration": Rule(0.0, 1e9, "s", lo_open=True),  # the work budget refuses what is too long to sample
     "period": Rule(0.0, 3600.0, "s", lo_open=True),
     "watchdog": Rule(0.0, 60.0, "s", lo_open=True),
     "link_timeout": Rule(0.0, 60.0, "s", lo_open=True),
     "timeout": Rule(0.0, 86400.0, "s", lo_open=True),
     # rates
-    "rate": Rule(0.0, 1e6, "Hz", lo_open=True),
+    "rate": Rule(0.0, 1e10, "Hz", lo_open=True),  # the work budget (model.budget) refuses what is too much for the machine
     "speed": Rule(0.0, 1e6, "", lo_open=True),
     "sim_speed": Rule(0.0, 1e6, ""),
     # lengths

@@ -17,7 +17,7 @@ from wingalign.station.moves import MoveBusy
 from wingalign.station.security import LoginSession
 
 __all__ = ["NewSession", "FieldError", "Conflict", "log_in", "set_cookie", "log_out", "detail_or_404", "create", "approve", "measure",
-           "execute", "stop", "safe_filename", "field_error"]
+           "execute", "stop", "safe_filename", "field_error", "check_form"]
 
 
 @dataclass(frozen=True)
@@ -102,8 +102,32 @@ async def _read_upload(st: Station, field: str, upload) -> tuple[str, bytes]:
     return safe_filename(upload.filename, f"{field}.csv"), data
 
 
+def check_form(form: NewSession) -> NewSession:
+    """The typed values of a new session against the shared bounds
+    (:mod:`wingalign.model.bounds`, as the command line's): 422 naming the field for a
+    value not finite or out of range (the form's units: mm, deg)."""
+    import math
+
+    from wingalign.model.bounds import BoundError, bounded
+
+    checks = [("tolerance.position", "tolerance", form.tolerance_mm, 1e-3)]
+    if form.angle_tolerance_deg is not None:
+        checks.append(("tolerance.angle", "angle_tolerance", form.angle_tolerance_deg, math.pi / 180))
+    for name, v in zip(("x", "y", "z"), form.target_mm_deg[:3]):
+        checks.append(("posture.position", name, v, 1e-3))
+    for name, v in zip(("phi", "theta", "psi"), form.target_mm_deg[3:]):
+        checks.append(("posture.angle", name, v, math.pi / 180))
+    for rule, field, v, scale in checks:
+        try:
+            bounded(rule, float(v) * scale, field, shown=v)
+        except (BoundError, TypeError, ValueError) as exc:
+            raise field_error(field, str(exc)) from None
+    return form
+
+
 async def create(st: Station, who: LoginSession, form: NewSession, nominal, measured, *, api: bool) -> int:
     """Fit, plan and check a new session from the uploaded files; its id (422 naming the field on bad input)."""
+    check_form(form)
     files = {"nominal": await _read_upload(st, "nominal", nominal), "measured": await _read_upload(st, "measured", measured)}
     try:
         # fit, plan and check take a second or more: off the event loop, so live views and

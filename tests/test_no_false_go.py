@@ -1,0 +1,219 @@
+"""Issue 21 ("never a false go, second pass"), as an adversary: every case the issue lists,
+through the real command line, the station's API and forms, and the controller.
+
+Every refusal: the documented exit code (2 bad input; 1 no-go), a message naming the
+option, key or field and the value, no traceback, nothing on stdout, nothing written,
+nothing sent. The bounds are one set of rules (wingalign.model.bounds) for all of them."""
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from wingalign.cli import app
+
+runner = CliRunner()
+REPO = Path(__file__).resolve().parents[1]
+LIMITS = REPO / "cells" / "paper-2009-limits.toml"
+PAPER = REPO / "src" / "wingalign" / "data" / "paper-2009.toml"
+EX = REPO / "examples"
+
+
+def invoke(*args, env=None):
+    r = runner.invoke(app, [str(a) for a in args], env=env)
+    assert "Traceback" not in r.output and "internal error" not in r.output, r.output
+    return r
+
+
+def refused(*args, needles=(), code=2, env=None):
+    r = invoke(*args, env=env)
+    assert r.exit_code == code, (args, r.exit_code, r.output)
+    assert r.stdout == "" and r.stderr.startswith("error:"), r.output
+    for n in needles:
+        assert n in r.stderr, (n, r.stderr)
+    return r
+
+
+# ---------------------------------------------------------------------------
+# the shared bounds
+# ---------------------------------------------------------------------------
+
+
+def test_the_bounds_refuse_non_finite_and_out_of_range_by_name():
+    from wingalign.model.bounds import BoundError, RULES, bounded
+
+    for rule in RULES:
+        for bad in (math.inf, -math.inf, math.nan, "nan", None, True):
+            with pytest.raises(BoundError) as e:
+                bounded(rule, bad, f"--{rule}")
+            assert f"--{rule} = " in str(e.value)
+    assert bounded("watchdog", 0.5) == 0.5
+    for bad in (0, -1, 60.5):
+        with pytest.raises(BoundError, match=r"--watchdog = .*: out of range; it must be \(0, 60\] s"):
+            bounded("watchdog", bad, "--watchdog")
+    assert bounded("runs", 10.0) == 10 and isinstance(bounded("runs", 10.0), int)
+    with pytest.raises(BoundError, match="a whole number"):
+        bounded("runs", 2.5)
+    with pytest.raises(BoundError, match=r"'1e308 mm': out of range; it must be \(0, 100\] mm"):
+        bounded("tolerance.position", 1e305, "--tolerance", shown="1e308 mm")
+    with pytest.raises(BoundError, match=r"\.\.\. \(203 characters\): not a number$"):  # a long value is shown cut
+        bounded("runs", "9" * 200 + "x", "--runs")
+
+
+# ---------------------------------------------------------------------------
+# options of every command: exit 2, named, nothing written or sent
+# ---------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("args, needles", [
+    (["controller", PAPER, "--watchdog", "inf"], ["--watchdog = inf: not finite"]),
+    (["controller", PAPER, "--watchdog", "0"], ["--watchdog = 0.0: out of range"]),
+    (["controller", PAPER, "--watchdog", "-1"], ["--watchdog = -1.0: out of range"]),
+    (["controller", PAPER, "--watchdog", "nan"], ["--watchdog = nan: not finite"]),
+    (["controller", PAPER, "--max-samples", "0"], ["--max-samples = 0: out of range"]),
+    (["controller", PAPER, "--speed", "inf"], ["--speed = inf"]),
+    (["controller", PAPER, "--endpoint", "opc.tcp://[::1:4840"], ["--endpoint 'opc.tcp://[::1:4840'", "not a valid address"]),
+    (["study", PAPER, "--runs", "1000000000000", "--scheduler", "serial"], ["--runs = 1000000000000: out of range"]),
+    (["study", PAPER, "--runs", "0", "--scheduler", "serial"], ["--runs = 0"]),
+    (["study", PAPER, "--connect-timeout", "nan", "--scheduler", "tcp://127.0.0.1:1"], ["--connect-timeout = nan"]),
+    (["export", PAPER, "--period", "nan", "--allow-unchecked"], ["--period = nan: not finite"]),
+    (["export", PAPER, "--period", "-1", "--allow-unchecked"], ["--period = -1.0"]),
+    (["execute", LIMITS, "--link-timeout", "nan", "--endpoint", "opc.tcp://127.0.0.1:4840"], ["--link-timeout = nan: not finite"]),
+    (["execute", LIMITS, "--link-timeout", "inf", "--endpoint", "opc.tcp://127.0.0.1:4840"], ["--link-timeout = inf"]),
+    (["execute", LIMITS, "--max-start-offset", "nan", "--endpoint", "opc.tcp://127.0.0.1:4840"], ["--max-start-offset = nan"]),
+    (["execute", LIMITS, "--endpoint", "opc.tcp://[::1:4840"], ["not a valid address"]),
+    (["execute", LIMITS, "--endpoint", "opc.tcp://127.0.0.1:"], ["the port is empty"]),  # was exit 3
+    (["execute", LIMITS, "--endpoint", "opc.tcp://127.0.0.1:0"], ["port 0 names no controller"]),
+    (["align", LIMITS, "--nominal", EX / "wing-nominal.csv", "--tolerance", "1e308 mm"], ["--tolerance = '1e308 mm': out of range"]),
+    (["align", LIMITS, "--nominal", EX / "wing-nominal.csv", "--tolerance", "inf mm"], ["--tolerance"]),
+    (["align", LIMITS, "--nominal", EX / "wing-nominal.csv", "--tolerance", "0.1 mm, 1e9 deg"], ["--tolerance angle"]),
+    (["align", LIMITS, "--nominal", EX / "wing-nominal.csv", "--confidence", "nan"], ["--confidence = nan"]),
+    (["align", LIMITS, "--nominal", EX / "wing-nominal.csv", "--max-iterations", "100000000"], ["--max-iterations = 100000000"]),
+    (["align", LIMITS, "--nominal", EX / "wing-nominal.csv", "--tracker-timeout", "nan"], ["--tracker-timeout = nan"]),
+    (["align", LIMITS, "--nominal", EX / "wing-nominal.csv", "--sim-speed", "nan"], ["--sim-speed = nan"]),
+    (["align", LIMITS, "--nominal", EX / "wing-nominal.csv", "--rate", "inf"], ["--rate = inf"]),
+    (["align", LIMITS, "--nominal", EX / "wing-nominal.csv", "--controller", "opc.tcp://[::1:4840", "--tracker", "."],
+     ["not a valid address"]),
+])
+def test_option_values_refused_with_their_name(args, needles, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    extra = {"export": ["--out", tmp_path / "o"], "execute": ["--out", tmp_path / "o"], "study": ["--out", tmp_path / "o"],
+             "align": ["--db", tmp_path / "r.db"]}.get(args[0], [])
+    refused(*args, *extra, needles=needles)
+    assert sorted(p.name for p in tmp_path.iterdir()) == []  # no folder, no records file
+
+
+def test_unset_password_env_is_bad_input_not_a_lost_link(tmp_path):
+    refused("align", LIMITS, "--nominal", EX / "wing-nominal.csv", "--db", tmp_path / "r.db", "--controller", "opc.tcp://127.0.0.1:4840",
+            "--tracker", tmp_path, "--user", "op", "--password-env", "WINGALIGN_TEST_UNSET_21",
+            needles=["--password-env WINGALIGN_TEST_UNSET_21: the environment variable is not set"])
+    assert not (tmp_path / "r.db").exists()
+
+
+def test_study_file_bounds(tmp_path):
+    f = tmp_path / "s.toml"
+    f.write_text("[study]\nmax_iterations = 100000000\n")
+    refused("study", PAPER, "--study", f, "--scheduler", "serial", "--out", tmp_path / "o",
+            needles=[f"{f}: study.max_iterations = 100000000: out of range; it must be a whole number in [0, 100]"])
+    f.write_text('[study]\ntolerance = "1e308 mm"\n')
+    refused("study", PAPER, "--study", f, "--scheduler", "serial", "--out", tmp_path / "o", needles=["study.tolerance", "out of range"])
+    assert not (tmp_path / "o").exists()
+
+
+# ---------------------------------------------------------------------------
+# the one verdict on every path that sends or writes a move
+# ---------------------------------------------------------------------------
+
+
+def test_export_of_an_unchecked_move_is_no_go_and_writes_nothing(tmp_path):
+    r = refused("export", PAPER, "--out", tmp_path / "o", "--format", "gcode", code=1, needles=["NO-GO: nothing was checked", "nothing was exported"])
+    assert not (tmp_path / "o").exists()
+    r = invoke("export", PAPER, "--out", tmp_path / "o", "--json")
+    assert r.exit_code == 1 and json.loads(r.stdout)["verdict"]["label"] == "NO-GO" and json.loads(r.stdout)["out"] is None
+    assert not (tmp_path / "o").exists()
+    r = invoke("export", PAPER, "--out", tmp_path / "o", "--format", "gcode", "--allow-unchecked")
+    assert r.exit_code == 0 and "GO: nothing was checked (allowed by --allow-unchecked)" in r.stdout
+    man = json.loads((tmp_path / "o" / "manifest.json").read_text())
+    assert man["verdict"]["go"] and man["verdict"]["allow_unchecked"]
+
+
+@pytest.mark.parametrize("fmt, ext", [("csv", "csv"), ("gcode", "nc"), ("parquet", "parquet")])
+def test_forced_export_exits_1_and_says_no_go_in_every_file(fmt, ext, tmp_path):
+    out = tmp_path / "o"
+    r = invoke("export", LIMITS, "--duration", "2", "--out", out, "--format", fmt, "--force")
+    assert r.exit_code == 1 and "\nNO-GO: " in r.stdout, r.output
+    man = json.loads((out / "manifest.json").read_text())
+    assert man["verdict"]["label"] == "NO-GO" and not man["verdict"]["go"]
+    assert json.loads((out / "check.json").read_text())["verdict"]["label"] == "NO-GO"
+    files = sorted(out.glob(f"*.{ext}"))
+    assert len(files) == (9 if fmt != "gcode" else 3)
+    for f in files:
+        if fmt == "parquet":
+            import pyarrow.parquet as pq
+
+            assert pq.read_schema(f).metadata[b"verdict"].startswith(b"NO-GO: ")
+        else:
+            head = f.read_text().splitlines()[:2]
+            assert any(("verdict: NO-GO: " in h) for h in head), (f, head)
+    if fmt == "csv":  # still read back as a PVT table
+        from wingalign.execute.export import read_pvt
+
+        assert len(read_pvt(files[0])["t_s"]) > 10
+
+
+def test_a_cell_name_cannot_leave_its_gcode_comment(tmp_path):
+    cell = tmp_path / "evil.toml"
+    text = LIMITS.read_text()
+    cell.write_text(text.replace('name = "paper-2009-limits"', 'name = "w ) M98 P9999 ("', 1))
+    assert cell.read_text() != text
+    r = invoke("export", cell, "--out", tmp_path / "o", "--format", "gcode")
+    assert r.exit_code == 0, r.output
+    for f in (tmp_path / "o").glob("*.nc"):
+        for line in f.read_text().splitlines():
+            if line.startswith("("):  # a comment line holds one comment and nothing after it
+                assert line.endswith(")") and line.count("(") == 1 and line.count(")") == 1, line
+            else:
+                assert "M98" not in line and "P9999" not in line, line
+    from wingalign.execute.export import gcode_comment
+
+    assert gcode_comment("a(b)c;d\ne\x00é") == "a[b]c,d?e??"
+
+
+def test_execute_of_an_unchecked_move_sends_nothing(tmp_path):
+    """The built-in paper case sets no limit: before, execute sent it and printed GO. Now
+    a no-go before any connection (the endpoint is never dialled: nothing listens there)."""
+    r = refused("execute", PAPER, "--endpoint", "opc.tcp://127.0.0.1:9", "--out", tmp_path / "o", code=1,
+                needles=["NO-GO: nothing was checked", "nothing was sent"])
+    assert not (tmp_path / "o").exists()
+    r = invoke("execute", PAPER, "--endpoint", "opc.tcp://127.0.0.1:9", "--out", tmp_path / "o", "--json")
+    doc = json.loads(r.stdout)
+    assert r.exit_code == 1 and doc["sent"] is False and doc["verdict"]["label"] == "NO-GO" and not (tmp_path / "o").exists()
+    # --allow-unchecked lets it through to the link (here: nothing listens, exit 3)
+    r = invoke("execute", PAPER, "--endpoint", "opc.tcp://127.0.0.1:9", "--out", tmp_path / "o", "--allow-unchecked")
+    assert r.exit_code == 3, r.output
+
+
+def test_execution_verdict_requires_the_limits():
+    from types import SimpleNamespace
+
+    from wingalign.execute.runner import execution_verdict
+
+    nothing = SimpleNamespace(verdict_findings=lambda: [])
+    done = {"completed": True, "samples": 10, "max_following_error": 1e-6}
+    v = execution_verdict(nothing, done)
+    assert v.exit_code == 1 and "nothing was checked of the move's limits" in v.headline()
+    assert execution_verdict(nothing, done, allow_unchecked=True).exit_code == 0
+
+
+@pytest.mark.parametrize("quiet", [False, True])
+def test_align_ends_with_the_one_verdict_line(quiet, tmp_path):
+    """align had no verdict line; -q keeps it (the paper case: no limits, the correction is not sent)."""
+    r = invoke(*(["-q"] if quiet else []), "align", PAPER, "--nominal", EX / "wing-nominal.csv", "--db", tmp_path / "r.db")
+    assert r.exit_code == 1, r.output
+    last = r.stdout.strip().splitlines()[-1]
+    assert last.startswith("NO-GO: ") and "nothing was checked of the move's limits" in last, r.stdout
+    if quiet:
+        assert r.stdout.strip().splitlines() == [last]
