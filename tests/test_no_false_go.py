@@ -217,3 +217,41 @@ def test_align_ends_with_the_one_verdict_line(quiet, tmp_path):
     assert last.startswith("NO-GO: ") and "nothing was checked of the move's limits" in last, r.stdout
     if quiet:
         assert r.stdout.strip().splitlines() == [last]
+
+
+# ---------------------------------------------------------------------------
+# the station: the same bounds, 422 naming the field, never a 500, nothing recorded
+# ---------------------------------------------------------------------------
+
+
+@pytest.fixture
+def station(tmp_path):
+    from station_kit import CELLS, make_records
+    from wingalign.station.app import create_app
+    from wingalign.station.settings import StationSettings
+
+    records = make_records(tmp_path)
+    app = create_app(records, StationSettings(cells=CELLS, speed=50.0, deadman=30.0, start_grace=30.0))
+    yield app
+    app.state.station.moves.shutdown()
+    records.close()
+
+
+FORM = {"cell": "paper-2009-limits", "x": "0", "y": "0", "z": "0", "phi": "0", "theta": "0", "psi": "0", "tolerance": "0.2"}
+
+
+@pytest.mark.parametrize("field, value", [("tolerance", "inf"), ("tolerance", "1e308"), ("tolerance", "nan"), ("phi", "nan"),
+                                          ("x", "inf"), ("psi", "1e9"), ("angle_tolerance", "inf"), ("angle_tolerance", "nan")])
+def test_station_values_bounded_by_the_same_rules(station, field, value):
+    from station_kit import client, example_files, log_in
+
+    c = client(station)
+    csrf = log_in(c, "engineer")
+    for path, headers, extra in (("/api/sessions", {"X-CSRF-Token": csrf}, {}), ("/sessions/new", {}, {"csrf": csrf})):
+        r = c.post(path, headers=headers, data={**FORM, **extra, field: value}, files=example_files(), follow_redirects=False)
+        assert r.status_code == 422, (path, r.status_code, r.text[:300])
+        if path.startswith("/api"):
+            detail = r.json()["detail"]
+            assert [e["loc"][-1] for e in detail] == [field], detail
+            assert f"{field} = " in detail[0]["msg"] and ("not finite" in detail[0]["msg"] or "out of range" in detail[0]["msg"])
+    assert c.get("/api/sessions").json() == []  # nothing recorded

@@ -80,13 +80,14 @@ def api_session(session_id: int, who: LoginSession = Depends(login), st: Station
 @router.post("/sessions", response_model=ActionOut, status_code=201)
 async def api_create(cell: str = Form(...), nominal: UploadFile = File(...), measured: UploadFile = File(...),
                      x: float = Form(0.0), y: float = Form(0.0), z: float = Form(0.0), phi: float = Form(0.0),
-                     theta: float = Form(0.0), psi: float = Form(0.0), tolerance: float = Form(..., gt=0),
-                     angle_tolerance: Optional[float] = Form(None, gt=0), unit: str = Form("mm"),
+                     theta: float = Form(0.0), psi: float = Form(0.0), tolerance: float = Form(...),
+                     angle_tolerance: Optional[float] = Form(None), unit: str = Form("mm"),
                      who: LoginSession = Depends(may("create")), st: Station = Depends(station)):
     """Create a session from point files (nominal in {M}, measured in {F}; ``unit`` their
     length unit), the target posture (x, y, z mm; phi, theta, psi deg, Euler 313) and the
     tolerance (mm on every point; angle_tolerance deg): fits, plans, checks; then the
-    plan waits for an engineer's approval."""
+    plan waits for an engineer's approval. Every value is bounded by the command line's
+    rules (:mod:`wingalign.model.bounds`): 422 naming the field otherwise."""
     form = actions.NewSession(cell=cell, target_mm_deg=(x, y, z, phi, theta, psi), tolerance_mm=tolerance,
                               angle_tolerance_deg=angle_tolerance, unit=unit)
     sid = await actions.create(st, who, form, nominal, measured, api=True)
