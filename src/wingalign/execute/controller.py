@@ -17,8 +17,15 @@ CNC over a :class:`~wingalign.virtual.cell.VirtualCell`. States (the ``State`` v
 A completed move goes back to ``idle`` with :attr:`Controller.completed` set.
 
 The watchdog: while running, if no heartbeat came for longer than ``watchdog`` seconds
-of wall time, the controller stops the axes itself (reason "watchdog"). The clock is
-injected (``clock``, default :func:`time.monotonic`) so tests can drive it.
+of wall time, the controller stops the axes itself (reason "watchdog"). The heartbeat
+belongs to whoever started the move: :meth:`Controller.start` takes an ``owner`` (the
+OPC UA server passes the token the starting session chose), and only that owner's
+heartbeats count; :meth:`Controller.stop` is anyone's. The clock is injected (``clock``,
+default :func:`time.monotonic`) so tests can drive it.
+
+Software limits, as a real CNC has: :meth:`Controller.load` refuses a program that
+leaves an axis's stroke or exceeds its speed limit (the cell's ``stroke`` and
+``max_speed``, where it sets them), naming the axis, the sample and the value.
 """
 from __future__ import annotations
 
@@ -29,7 +36,7 @@ import numpy as np
 
 from wingalign.execute.program import MAX_START_OFFSET, ProgramError, SetpointProgram, axis_names
 
-__all__ = ["Controller", "STATES", "MAX_SAMPLES", "FEEDBACK_PERIOD", "WATCHDOG"]
+__all__ = ["Controller", "STATES", "MAX_SAMPLES", "FEEDBACK_PERIOD", "WATCHDOG", "software_limits"]
 
 STATES = ("idle", "running", "stopping", "stopped", "fault")
 #: longest program the controller accepts, samples per axis (200 s at 1 kHz)
@@ -38,6 +45,28 @@ MAX_SAMPLES = 200_001
 FEEDBACK_PERIOD = 0.01
 #: default heartbeat watchdog, s of wall time
 WATCHDOG = 0.5
+
+
+def software_limits(program: SetpointProgram, limits) -> None:
+    """Refuse (ProgramError) a program whose position set-points leave an axis's stroke or
+    whose speed set-points exceed its max_speed (``limits``: the cell's
+    :class:`~wingalign.model.hardware.Limits`; NaN ends are not set, not checked). The
+    message names the axis, the first sample and time beyond, the value and the limit."""
+    lo = limits.stroke[..., 0].ravel()
+    hi = limits.stroke[..., 1].ravel()
+    vmax = limits.max_speed.ravel()
+    pos, vel = program.position, np.abs(program.velocity)
+    with np.errstate(invalid="ignore"):
+        checks = (("below the stroke's lower end", pos < lo[None, :] - 1e-9, pos, lo, "mm", 1e3),
+                  ("above the stroke's upper end", pos > hi[None, :] + 1e-9, pos, hi, "mm", 1e3),
+                  ("faster than the axis's max_speed", vel > vmax[None, :] * (1 + 1e-9), vel, vmax, "mm/s", 1e3))
+    for what, bad, val, lim, unit, scale in checks:
+        if bad.any():
+            k, j = divmod(int(np.flatnonzero(bad)[0]), bad.shape[1])
+            n = int(bad[:, j].sum())
+            raise ProgramError(f"software limit: {program.axes[j]} at sample {k} (t = {program.t[k]:.4g} s) is {what}: "
+                               f"{val[k, j] * scale:.6g} {unit} against {lim[j] * scale:.6g} {unit} ({n} samples beyond); "
+                               "the controller refuses the program")
 
 
 class Controller:
@@ -77,6 +106,7 @@ class Controller:
         self.events: list[dict] = []
         self.last_heartbeat = -math.inf
         self.heartbeat_count = 0
+        self.owner: str | None = None
         self._wall0 = 0.0
         self._set_state("idle")
 
@@ -118,6 +148,7 @@ class Controller:
         if program.n_samples > self.max_samples:
             raise ProgramError(f"the program has {program.n_samples} samples per axis; this controller accepts at most {self.max_samples} "
                                f"({(self.max_samples - 1) * self.period:g} s at {1 / self.period:g} Hz)")
+        software_limits(program, self.vcell.cell.limits)
         d = program.start_offset(self.vcell.encoders().ravel())
         j = int(np.argmax(np.abs(d)))
         if abs(d[j]) > self.max_start_offset:
@@ -128,8 +159,9 @@ class Controller:
         self.completed = False
         return program.n_samples
 
-    def start(self) -> None:
-        """Start the loaded program (state idle)."""
+    def start(self, owner: str | None = None) -> None:
+        """Start the loaded program (state idle). owner: whose heartbeats keep the move
+        alive (None: any caller's, the in-process link)."""
         if self.state != "idle" or self.program is None:
             raise ProgramError("no program loaded" if self.program is None else f"cannot start in state {self.state}")
         self.stepper = self.vcell.start_move(self.program, prepared=self._prepared)
@@ -141,6 +173,7 @@ class Controller:
         now = self.clock()
         self._wall0 = now
         self.last_heartbeat = now
+        self.owner = owner
         self._set_state("running")
 
     def stop(self, reason: str = "stop_command") -> bool:
@@ -162,9 +195,14 @@ class Controller:
         self.stop_reason = None
         self._set_state("idle")
 
-    def heartbeat(self) -> None:
+    def heartbeat(self, owner: str | None = None) -> bool:
+        """A heartbeat of ``owner``: it renews the watchdog only if ``owner`` started the
+        move (or the move has no owner). Returns whether it counted."""
+        if self.owner is not None and owner != self.owner:
+            return False
         self.last_heartbeat = self.clock()
         self.heartbeat_count += 1
+        return True
 
     # ------------------------------------------------------------------ time
     def step(self, max_ticks: int | None = None) -> int:

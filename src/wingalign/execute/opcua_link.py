@@ -91,6 +91,7 @@ class OpcUaLink:
         self._alive_until = 0.0
         self._lost = False
         self._hb_count = 0
+        self._token = ""  # the heartbeat token of the move this session started (start)
         self._sent = 0
         self._io = _Loop()
         try:
@@ -152,10 +153,10 @@ class OpcUaLink:
 
         while True:
             await asyncio.sleep(self.heartbeat_period)
-            if time.monotonic() < self._alive_until:
+            if time.monotonic() < self._alive_until and self._token:
                 self._hb_count = (self._hb_count + 1) % 2**32
-                try:
-                    await self.v["Heartbeat"].write_value(ua.Variant(self._hb_count, ua.VariantType.UInt32))
+                try:  # the token Start was given: only this session's heartbeats keep the move alive
+                    await self.iface.call_method(self.m["Heartbeat"], ua.Variant(self._token, ua.VariantType.String))
                 except Exception:  # noqa: BLE001 - a lost link shows in the next poll
                     pass
 
@@ -191,9 +192,14 @@ class OpcUaLink:
         self._call(self._method("LoadProgram", *args), "loading the program", timeout=self.timeout + 25.0 + len(data) / 1e6)
 
     def start(self) -> None:
+        import secrets
+
+        from asyncua import ua
+
         self._sent = 0
+        self._token = secrets.token_hex(16)  # this session's heartbeat token (opcua_server: the heartbeat's owner)
         self._alive_until = time.monotonic() + 5 * self.heartbeat_period + 1.0
-        self._call(self._method("Start"), "starting", timeout=self.timeout + COMMAND_GRACE)
+        self._call(self._method("Start", ua.Variant(self._token, ua.VariantType.String)), "starting", timeout=self.timeout + COMMAND_GRACE)
 
     def stop(self) -> None:
         self._call(self._method("Stop"), "stopping", timeout=self.timeout + COMMAND_GRACE)

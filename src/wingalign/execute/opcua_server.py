@@ -2,16 +2,25 @@
 
 :class:`ControllerServer` serves a :class:`~wingalign.execute.controller.Controller`
 under the address space of :mod:`wingalign.execute.opcua_names`. One asyncio task runs
-the controller: every ``tick`` seconds of wall time it reads the ``Heartbeat`` variable
-(a change is a heartbeat), steps the servo up to the present, and every ``publish``
-seconds (and on every state change) writes the variables. The watchdog is the
-controller's own: it does not depend on the client being alive.
+the controller: every ``tick`` seconds of wall time it steps the servo up to the
+present, and every ``publish`` seconds (and on every state change) writes the
+variables. The watchdog is the controller's own: it does not depend on the client
+being alive.
 
 Methods (each returns a String, "" when it worked, else the reason it was refused):
-``LoadProgram(AxisNames String[], Period Double, Setpoints ByteString, PlanHash String)``,
-``Start()``, ``Stop()`` (controlled stop along the path, IEC 60204-1 category 1),
-``Reset()``; and ``ReadFeedback(From UInt32) -> (Next UInt32, Data Double[])``, the
-feedback samples from index ``From`` (see :func:`~wingalign.execute.opcua_names.pack_feedback`).
+``LoadProgram(AxisNames String[], Period Double, Setpoints ByteString, PlanHash String)``
+(refused beyond the cell's strokes or speeds: the controller's software limits),
+``Start(Token String)``, ``Heartbeat(Token String)``, ``Stop()`` (controlled stop along
+the path, IEC 60204-1 category 1), ``Reset()``; and ``ReadFeedback(From UInt32) ->
+(Next UInt32, Data Double[])``, the feedback samples from index ``From`` (see
+:func:`~wingalign.execute.opcua_names.pack_feedback`).
+
+The heartbeat belongs to the session that started the move: ``Start`` takes a token the
+client chose (a secret of at least 16 characters, sent only in method arguments, which
+no other session can read), and only ``Heartbeat`` calls with that token renew the
+watchdog; another client's heartbeats do not keep a move alive after its client died.
+The ``Heartbeat`` variable is read-only: the count of heartbeats accepted. ``Stop`` is
+never refused, from any session (authenticated, when the server is secured).
 
 Security (:class:`ServerSecurity`): with it, the only endpoint is Basic256Sha256 Sign &
 Encrypt (client certificates must be in the trusted folder), and a session needs a user
@@ -41,6 +50,8 @@ SERVER_URI = "urn:wingalign:controller"
 #: s of servo computing one loop turn may take at most (the rest of the turn serves requests)
 TURN_BUDGET = 0.04
 CLIENT_URI = "urn:wingalign:execute"
+#: the shortest heartbeat token Start accepts (the client sends 32 hex digits)
+MIN_TOKEN = 16
 _log = logging.getLogger(__name__)
 
 
@@ -217,7 +228,6 @@ class ControllerServer:
                 "Speed": c.speed, "ServoPeriod": c.period, "FeedbackCount": 0, "LastError": ""}
         for nm, typ in names.INTERFACE_VARIABLES.items():
             self.vars[nm] = await iface.add_variable(ns, nm, ua.Variant(init[nm], getattr(ua.VariantType, typ)))
-        await self.vars["Heartbeat"].set_writable()
         axl = await iface.add_object(ns, names.AXIS_LIST)
         self.axis_vars = []
         for a in c.axes:
@@ -228,7 +238,8 @@ class ControllerServer:
             self.axis_vars.append(d)
         S, D, U, B = ua.VariantType.String, ua.VariantType.Double, ua.VariantType.UInt32, ua.VariantType.ByteString
         await iface.add_method(ns, "LoadProgram", self._m_load, [S, D, B, S], [S])
-        await iface.add_method(ns, "Start", self._m_start, [], [S])
+        await iface.add_method(ns, "Start", self._m_start, [S], [S])
+        await iface.add_method(ns, "Heartbeat", self._m_heartbeat, [S], [S])
         await iface.add_method(ns, "Stop", self._m_stop, [], [S])
         await iface.add_method(ns, "Reset", self._m_reset, [], [S])
         await iface.add_method(ns, "ReadFeedback", self._m_feedback, [U], [U, D])
@@ -258,10 +269,22 @@ class ControllerServer:
         await self._publish(force=True)
         return out
 
-    async def _m_start(self, parent):
-        out = self._answer(self.ctl.start)
+    async def _m_start(self, parent, token):
+        def start():
+            t = str(token.Value or "")
+            if len(t) < MIN_TOKEN:
+                raise ValueError(f"Start needs the session's heartbeat token (at least {MIN_TOKEN} characters)")
+            self.ctl.start(owner=t)
+
+        out = self._answer(start)
         await self._publish(force=True)
         return out
+
+    async def _m_heartbeat(self, parent, token):
+        from asyncua import ua
+
+        ok = self.ctl.state != "running" or self.ctl.heartbeat(owner=str(token.Value or ""))
+        return [ua.Variant("" if ok else "not the session that started the move: its heartbeat does not count", ua.VariantType.String)]
 
     async def _m_stop(self, parent):
         # a safety command: never refused (nothing to do when not running)
@@ -283,17 +306,11 @@ class ControllerServer:
 
     # ------------------------------------------------------------------ the loop
     async def _run(self) -> None:
-        hb_last = None
         last_pub = 0.0
         state = None
         while not self._stopping:
             t0 = time.monotonic()
             try:
-                hb = await self.vars["Heartbeat"].read_value()
-                if hb != hb_last:
-                    if hb_last is not None:
-                        self.ctl.heartbeat()
-                    hb_last = hb
                 ts = time.perf_counter()
                 ran = self.ctl.step(self._max_ticks())
                 if ran > 0:  # the cost of a servo tick here, smoothed (sets the next turn's share)
@@ -342,7 +359,7 @@ class ControllerServer:
         put = {"State": c.state, "StopReason": c.stop_reason or "", "ControllerTime": c.t, "Completed": c.completed,
                "StoppedAt": (math.nan if c.stopped_at is None else c.stopped_at), "MinCupMargin": (math.nan if c.min_cup_margin() is None else c.min_cup_margin()),
                "ProgramHash": (c.program.plan_hash if c.program is not None else ""), "ProgramSamples": (c.program.n_samples if c.program is not None else 0),
-               "FeedbackCount": len(c.samples), "LastError": self.last_error}
+               "FeedbackCount": len(c.samples), "LastError": self.last_error, "Heartbeat": c.heartbeat_count % 2**32}
         for nm, v in put.items():
             await V[nm].write_value(ua.Variant(v, getattr(ua.VariantType, names.INTERFACE_VARIABLES[nm])))
 
