@@ -255,3 +255,158 @@ def test_station_values_bounded_by_the_same_rules(station, field, value):
             assert [e["loc"][-1] for e in detail] == [field], detail
             assert f"{field} = " in detail[0]["msg"] and ("not finite" in detail[0]["msg"] or "out of range" in detail[0]["msg"])
     assert c.get("/api/sessions").json() == []  # nothing recorded
+
+
+# ---------------------------------------------------------------------------
+# the virtual controller as a real CNC
+# ---------------------------------------------------------------------------
+
+
+def _beyond_z(program, metres):
+    """The program with P1.z ramped smoothly to ``metres`` beyond its plan at the end (the
+    first set-point unchanged: the start-offset check passes, the software limit must not)."""
+    import numpy as np
+    from dataclasses import replace
+
+    j = program.axes.index("P1.z")
+    s = np.linspace(0.0, 1.0, program.n_samples)
+    pos = program.position.copy()
+    pos[:, j] += metres * (3 * s**2 - 2 * s**3)
+    return replace(program, position=pos), j
+
+
+def test_software_limits_refuse_a_program_beyond_the_stroke(limits_cell, limits_program):
+    from dataclasses import replace
+
+    from wingalign.execute.controller import Controller
+    from wingalign.execute.program import ProgramError
+    from wingalign.virtual.cell import VirtualCell
+
+    ctl = Controller(VirtualCell(limits_cell), speed=float("inf"))
+    far, j = _beyond_z(limits_program, 0.6)
+    with pytest.raises(ProgramError, match=r"software limit: P1\.z at sample \d+ \(t = .* s\) is above the stroke's upper end"):
+        ctl.load(far)
+    with pytest.raises(ProgramError, match=r"software limit: P\d\.[xyz] at sample \d+ .* faster than the axis's max_speed"):
+        ctl.load(replace(limits_program, velocity=limits_program.velocity * 10))
+    assert ctl.program is None and ctl.state == "idle"
+    assert ctl.load(limits_program) == limits_program.n_samples  # the planned move is inside every limit
+
+
+def _connect(endpoint, timeout=60):
+    import time
+
+    from wingalign.execute.link import LinkLost
+    from wingalign.execute.opcua_link import OpcUaLink
+
+    deadline = time.monotonic() + timeout
+    while True:
+        try:
+            return OpcUaLink(endpoint)
+        except LinkLost:
+            if time.monotonic() > deadline:
+                raise
+
+
+def _wait(link, states, timeout):
+    import time
+
+    deadline = time.monotonic() + timeout
+    while link.status().state not in states:
+        assert time.monotonic() < deadline, f"the controller did not reach {states}"
+        time.sleep(0.02)
+
+
+def test_loadprogram_over_opc_ua_refuses_beyond_the_stroke(controller, limits_program):
+    from wingalign.execute.program import ProgramError
+
+    ctl = controller("--speed", 20)
+    link = _connect(ctl.endpoint)
+    try:
+        far, _ = _beyond_z(limits_program.start_at(link.status().joint), 0.6)
+        with pytest.raises(ProgramError, match=r"refused LoadProgram: software limit: P1\.z at sample"):
+            link.load(far)
+        assert link.status().state == "idle"
+        with pytest.raises(ProgramError, match="no program loaded"):  # nothing was loaded: nothing can start
+            link.start()
+    finally:
+        link.close()
+
+
+def test_another_clients_heartbeats_do_not_keep_a_dead_clients_move_alive(controller, tmp_path):
+    """The executing client is killed mid-move; a second client keeps calling Heartbeat
+    (KeepAlive with its own token) and writing the Heartbeat variable: the watchdog stops the move all
+    the same (before, those writes kept it alive)."""
+    import signal
+    import subprocess
+    import time
+
+    from asyncua import ua
+    from controller_proc import env, execute_cmd
+
+    ctl = controller("--speed", 1, "--watchdog", 0.5)
+    proc = subprocess.Popen(execute_cmd(ctl.endpoint, tmp_path / "o"), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env())
+    other = None
+    try:
+        other = _connect(ctl.endpoint)
+        _wait(other, ("running",), 120)
+        time.sleep(0.5)
+        assert other.status().state == "running"  # the move runs at the kill
+        proc.send_signal(signal.SIGKILL)
+        proc.wait(timeout=10)
+        answers, t_end = set(), time.monotonic() + 8.0
+        while other.status().state == "running" and time.monotonic() < t_end:
+            try:
+                r = other._io.run(other.iface.call_method(other.m["KeepAlive"], ua.Variant("f" * 32, ua.VariantType.String)), 5)
+                answers.add(r)
+            except Exception:  # noqa: BLE001
+                pass
+            try:
+                other._io.run(other.v["Heartbeat"].write_value(ua.Variant(int(time.monotonic() * 1000) % 2**32, ua.VariantType.UInt32)), 5)
+                answers.add("written")
+            except Exception:  # noqa: BLE001 - read-only: refused
+                answers.add("write refused")
+            time.sleep(0.05)
+        _wait(other, ("stopped", "fault", "idle"), 30)
+        st = other.status()
+    finally:
+        if other is not None:
+            other.close()
+        if proc.poll() is None:
+            proc.kill()
+    assert st.state == "stopped" and st.stop_reason == "watchdog", st
+    assert "write refused" in answers and "written" not in answers
+    assert any(isinstance(a, str) and a.startswith("not the session that started the move") for a in answers), answers
+
+
+def test_stop_from_any_client(controller, tmp_path):
+    import subprocess
+
+    from controller_proc import env, execute_cmd
+
+    ctl = controller("--speed", 1, "--watchdog", 2.0)
+    proc = subprocess.Popen(execute_cmd(ctl.endpoint, tmp_path / "o"), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, env=env())
+    other = None
+    try:
+        other = _connect(ctl.endpoint)
+        _wait(other, ("running",), 120)
+        other.stop()  # not the client that started it
+        _wait(other, ("stopped",), 30)
+        assert other.status().stop_reason == "stop_command"
+        assert proc.wait(timeout=60) == 1
+    finally:
+        if other is not None:
+            other.close()
+        if proc.poll() is None:
+            proc.kill()
+    assert json.loads((tmp_path / "o" / "execution.json").read_text())["stop_reason"] == "stop_command"
+
+
+def test_the_starting_clients_heartbeat_keeps_its_move_alive(controller, tmp_path):
+    """The counterpart: a move 8 times longer than the watchdog (4 s of wall time, watchdog
+    0.5 s) completes on its own client's KeepAlive calls."""
+    from controller_proc import execute_cmd, run
+
+    ctl = controller("--speed", 5, "--watchdog", 0.5)
+    r = run(execute_cmd(ctl.endpoint, tmp_path / "o"))
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert json.loads((tmp_path / "o" / "execution.json").read_text())["completed"]

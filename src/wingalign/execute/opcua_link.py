@@ -156,7 +156,7 @@ class OpcUaLink:
             if time.monotonic() < self._alive_until and self._token:
                 self._hb_count = (self._hb_count + 1) % 2**32
                 try:  # the token Start was given: only this session's heartbeats keep the move alive
-                    await self.iface.call_method(self.m["Heartbeat"], ua.Variant(self._token, ua.VariantType.String))
+                    await self.iface.call_method(self.m["KeepAlive"], ua.Variant(self._token, ua.VariantType.String))
                 except Exception:  # noqa: BLE001 - a lost link shows in the next poll
                     pass
 

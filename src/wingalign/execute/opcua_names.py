@@ -56,7 +56,7 @@ INTERFACE_VARIABLES = {
     "FeedbackCount": "UInt32",
     "LastError": "String",
 }
-METHODS = ("LoadProgram", "Start", "Heartbeat", "Stop", "Reset", "ReadFeedback")
+METHODS = ("LoadProgram", "Start", "KeepAlive", "Stop", "Reset", "ReadFeedback")
 #: CncAxisStatus of OPC 40502
 AXIS_STATUS = {"InPosition": 0, "Moving": 1, "Parked": 2}
 #: the controller's states as numbers in the feedback table

@@ -10,14 +10,14 @@ being alive.
 Methods (each returns a String, "" when it worked, else the reason it was refused):
 ``LoadProgram(AxisNames String[], Period Double, Setpoints ByteString, PlanHash String)``
 (refused beyond the cell's strokes or speeds: the controller's software limits),
-``Start(Token String)``, ``Heartbeat(Token String)``, ``Stop()`` (controlled stop along
+``Start(Token String)``, ``KeepAlive(Token String)`` (the heartbeat), ``Stop()`` (controlled stop along
 the path, IEC 60204-1 category 1), ``Reset()``; and ``ReadFeedback(From UInt32) ->
 (Next UInt32, Data Double[])``, the feedback samples from index ``From`` (see
 :func:`~wingalign.execute.opcua_names.pack_feedback`).
 
 The heartbeat belongs to the session that started the move: ``Start`` takes a token the
 client chose (a secret of at least 16 characters, sent only in method arguments, which
-no other session can read), and only ``Heartbeat`` calls with that token renew the
+no other session can read), and only ``KeepAlive`` calls with that token renew the
 watchdog; another client's heartbeats do not keep a move alive after its client died.
 The ``Heartbeat`` variable is read-only: the count of heartbeats accepted. ``Stop`` is
 never refused, from any session (authenticated, when the server is secured).
@@ -239,7 +239,7 @@ class ControllerServer:
         S, D, U, B = ua.VariantType.String, ua.VariantType.Double, ua.VariantType.UInt32, ua.VariantType.ByteString
         await iface.add_method(ns, "LoadProgram", self._m_load, [S, D, B, S], [S])
         await iface.add_method(ns, "Start", self._m_start, [S], [S])
-        await iface.add_method(ns, "Heartbeat", self._m_heartbeat, [S], [S])
+        await iface.add_method(ns, "KeepAlive", self._m_heartbeat, [S], [S])
         await iface.add_method(ns, "Stop", self._m_stop, [], [S])
         await iface.add_method(ns, "Reset", self._m_reset, [], [S])
         await iface.add_method(ns, "ReadFeedback", self._m_feedback, [U], [U, D])
