@@ -410,3 +410,96 @@ def test_the_starting_clients_heartbeat_keeps_its_move_alive(controller, tmp_pat
     r = run(execute_cmd(ctl.endpoint, tmp_path / "o"))
     assert r.returncode == 0, r.stdout + r.stderr
     assert json.loads((tmp_path / "o" / "execution.json").read_text())["completed"]
+
+
+# ---------------------------------------------------------------------------
+# security: passwords (NIST SP 800-63B), forwarded headers, certificates
+# ---------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("password, needle", [
+    (" " * 8, "white space only"), (" " * 40, "white space only"), ("\t \u3000  \n  ", "white space only"),
+    ("short", "at least 8 characters"), ("password123", "most common"), ("PassWord123", "most common"),
+    ("qwertyuiop", "most common"), ("12345678", "most common"), ("aaaaaaaaaaa", "repeated or consecutive"),
+    ("mnopqrstu", "repeated or consecutive"), ("x" * 1025, "at most 1024"),
+])
+def test_passwords_refused_as_nist_says(password, needle):
+    from wingalign.model.passwords import PasswordError, check_password
+
+    with pytest.raises(PasswordError, match=needle):
+        check_password(password)
+
+
+def test_passwords_accepted_without_composition_rules():
+    from wingalign.model.passwords import check_password, common_passwords
+
+    for ok in ("correct horse battery staple", "alllowercaseletters", "ünïcödé-wörter", ("a long pass phrase " * 60)[:1024], "  padded but real  "):
+        assert check_password(ok) == ok
+    assert len(common_passwords()) > 100 and all(len(p) >= 8 for p in common_passwords())
+    from wingalign.model.passwords import PasswordError
+
+    with pytest.raises(PasswordError, match="own name"):
+        check_password("operator-jane", user="Operator-Jane")
+
+
+def test_station_user_of_eight_spaces_refused(tmp_path):
+    r = runner.invoke(app, ["users", "add", "--db", str(tmp_path / "r.db"), "op", "--role", "operator", "--password-stdin"], input=" " * 8 + "\n")
+    assert r.exit_code == 2 and "white space only" in r.stderr, r.output
+    r = runner.invoke(app, ["users", "add", "--db", str(tmp_path / "r.db"), "op", "--role", "operator", "--password-stdin"], input="password1\n")
+    assert r.exit_code == 2 and "most common" in r.stderr, r.output
+
+
+@pytest.mark.parametrize("password, needle", [(" " * 8, "white space only"), ("password1", "most common"), ("", "needs a password")])
+def test_opc_ua_user_password_refused_before_any_certificate(password, needle, tmp_path):
+    d = tmp_path / "certs"
+    r = invoke("controller", "--make-certificates", d, "--user", "op", env={"WINGALIGN_PASSWORD": password})
+    assert r.exit_code == 2 and needle in r.stderr, r.output
+    assert not d.exists() or not any(d.rglob("*")), sorted(d.rglob("*"))  # no certificate, no key, no users file
+
+
+def test_forwarded_for_from_loopback_does_not_bypass_the_login_limit(tmp_path):
+    """Five failed log-ins from one address, each claiming another X-Forwarded-For: the
+    sixth is refused (429) by the per-address limit. With the proxy configured
+    (--forwarded-allow-ips 127.0.0.1) the header is believed, as it should be then."""
+    import threading
+    import time
+
+    import httpx
+    import uvicorn
+
+    from station_kit import CELLS, free_port, make_records
+    from wingalign.station.app import create_app
+    from wingalign.station.server import parse_forwarded_allow_ips, server_config
+    from wingalign.station.settings import StationSettings
+
+    records = make_records(tmp_path)
+    try:
+        for proxies, expect in ((None, 429), ("127.0.0.1", 401)):
+            app_ = create_app(records, StationSettings(cells=CELLS, login_attempts=5, login_window=300.0))
+            port = free_port()
+            server = uvicorn.Server(server_config(app_, host="127.0.0.1", port=port, forwarded_allow_ips=parse_forwarded_allow_ips(proxies),
+                                                  log_level="warning"))
+            th = threading.Thread(target=server.run, daemon=True)
+            th.start()
+            t_end = time.monotonic() + 30
+            while not server.started:
+                assert time.monotonic() < t_end and th.is_alive()
+                time.sleep(0.05)
+            try:
+                codes = []
+                for i in range(6):  # a different user name each time: only the address limit can apply
+                    r = httpx.post(f"http://127.0.0.1:{port}/api/login", json={"user": f"nobody{i}", "password": "wrong-password"},
+                                   headers={"X-Forwarded-For": f"203.0.113.{i + 1}"})
+                    codes.append(r.status_code)
+                assert codes[:5] == [401] * 5 and codes[5] == expect, (proxies, codes)
+            finally:
+                server.should_exit = True
+                th.join(10)
+                app_.state.station.moves.shutdown()
+    finally:
+        records.close()
+
+
+def test_forwarded_allow_ips_is_checked(tmp_path):
+    refused("serve", "--db", tmp_path / "r.db", "--forwarded-allow-ips", "10.0.0.1, proxy.example", needles=["'proxy.example' is not an IP address"])
+    assert not (tmp_path / "r.db").exists()

@@ -43,11 +43,12 @@ def serve_cmd(db: Path = typer.Option(..., "--db", help="The records database (S
               seed: int = typer.Option(0, help="Seed of the virtual cell (its calibration errors and tracker noise)."),
               ssl_certfile: Optional[Path] = typer.Option(None, "--ssl-certfile", help="TLS certificate (PEM), passed to uvicorn."),
               ssl_keyfile: Optional[Path] = typer.Option(None, "--ssl-keyfile", help="TLS private key (PEM), passed to uvicorn."),
+              forwarded_allow_ips: Optional[str] = typer.Option(None, "--forwarded-allow-ips", help="Proxies (IP addresses or networks, comma-separated) whose X-Forwarded-For / -Proto headers are trusted. Default: none, not even loopback."),
               as_json: bool = typer.Option(False, "--json", help="JSON Lines on stdout: one object when listening (url, port), one when stopped.")):
     """Serve the operator station: log-ins, sessions, approvals, moves with a live view."""
     from wingalign.session.records import open_records
     from wingalign.station.app import create_app
-    from wingalign.station.server import run_server
+    from wingalign.station.server import parse_forwarded_allow_ips, run_server
     from wingalign.station.settings import StationSettings
 
     json_mode(as_json)
@@ -58,6 +59,7 @@ def serve_cmd(db: Path = typer.Option(..., "--db", help="The records database (S
             fail(f"{opt} {p}: no such file")
     if not (0 <= port < 65536):
         fail(f"--port {port}: must be 0 (a free port) to 65535")
+    proxies = parse_forwarded_allow_ips(forwarded_allow_ips)
     settings = StationSettings(cells=parse_cells(cell), controller=controller, virtual_seed=seed,
                                secure_cookies=ssl_certfile is not None)
     records = open_records(db)
@@ -76,7 +78,7 @@ def serve_cmd(db: Path = typer.Option(..., "--db", help="The records database (S
 
     try:
         res = run_server(create_app(records, settings), host=host, port=port, ssl_certfile=ssl_certfile, ssl_keyfile=ssl_keyfile,
-                         on_ready=ready)
+                         on_ready=ready, forwarded_allow_ips=proxies)
     finally:
         records.close()
     if as_json:

@@ -85,14 +85,33 @@ class ServerSecurity:
 def make_certificates(folder, *, user: str | None = None, password: str | None = None, host: str = "localhost") -> dict:
     """Create the server's and a client's key and self-signed certificate (RSA 2048,
     SHA-256, one year; asyncua's cert_gen), trust the client's, and add ``user`` with
-    ``password`` to users.json. Returns {what: path}."""
+    ``password`` to users.json. Returns {what: path}.
+
+    Every check comes first (the password as NIST SP 800-63B says,
+    :func:`wingalign.model.passwords.check_password`; an existing users.json readable):
+    nothing is written when one fails."""
     from cryptography.hazmat.primitives.serialization import Encoding
     from cryptography.x509 import DNSName, UniformResourceIdentifier
     from cryptography.x509.oid import ExtendedKeyUsageOID
 
     from asyncua.crypto import cert_gen
 
+    from wingalign.model.passwords import check_password
+
     folder = Path(folder)
+    if user is not None:
+        if not password:
+            raise InputError("--user needs a password (the WINGALIGN_PASSWORD environment variable or the prompt)")
+        check_password(password, user=user, what=f"the password of OPC UA user {user!r}")
+    users_file = folder / "users.json"
+    try:
+        users = json.loads(users_file.read_text()) if users_file.exists() else {}
+    except (OSError, ValueError) as exc:
+        raise InputError(f"{users_file}: not a users file ({exc}); nothing was written") from None
+    if not isinstance(users, dict):
+        raise InputError(f"{users_file}: not a users file (expected an object {{name: argon2 hash}}); nothing was written")
+    if user is not None:
+        users[user] = hash_password(password)
     (folder / "trusted").mkdir(parents=True, exist_ok=True)
     out = {}
     for who, uri, use in (("server", SERVER_URI, ExtendedKeyUsageOID.SERVER_AUTH), ("client", CLIENT_URI, ExtendedKeyUsageOID.CLIENT_AUTH)):
@@ -105,12 +124,6 @@ def make_certificates(folder, *, user: str | None = None, password: str | None =
         out[f"{who}_key"] = folder / f"{who}-key.pem"
         out[f"{who}_cert"] = folder / f"{who}-cert.der"
     (folder / "trusted" / "client-cert.der").write_bytes((folder / "client-cert.der").read_bytes())
-    users_file = folder / "users.json"
-    users = json.loads(users_file.read_text()) if users_file.exists() else {}
-    if user is not None:
-        if not password:
-            raise InputError("--user needs a password (the WINGALIGN_PASSWORD environment variable or the prompt)")
-        users[user] = hash_password(password)
     users_file.write_text(json.dumps(users, indent=1) + "\n")
     users_file.chmod(0o600)
     out["users"] = users_file

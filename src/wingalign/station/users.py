@@ -19,7 +19,7 @@ from wingalign.station.security import ROLES, hash_password, verify_password
 __all__ = ["UserError", "UserInfo", "check_name", "check_role", "check_password", "add_user", "remove_user", "list_users",
            "find_user", "authenticate", "record_event", "list_events", "MIN_PASSWORD"]
 
-MIN_PASSWORD = 8
+from wingalign.model.passwords import MIN_LENGTH as MIN_PASSWORD  # noqa: E402  (one home: model.passwords)
 _NAME = re.compile(r"[A-Za-z0-9._@-]{1,64}")
 
 
@@ -58,12 +58,15 @@ def check_role(role: str) -> str:
     return role
 
 
-def check_password(password: str) -> str:
-    if not isinstance(password, str) or len(password) < MIN_PASSWORD:
-        raise UserError(f"password: at least {MIN_PASSWORD} characters")
-    if len(password) > 1024:
-        raise UserError("password: at most 1024 characters")
-    return password
+def check_password(password: str, name: str | None = None) -> str:
+    """NIST SP 800-63B (:func:`wingalign.model.passwords.check_password`, shared with the
+    OPC UA controller's users): UserError saying which rule it breaks."""
+    from wingalign.model.passwords import PasswordError, check_password as nist
+
+    try:
+        return nist(password, user=name)
+    except PasswordError as exc:
+        raise UserError(str(exc)) from None
 
 
 def _by_name(s, name: str) -> User | None:
@@ -79,7 +82,7 @@ def record_event(s, actor: str, kind: str, session_id: int | None = None, **deta
 
 def add_user(records, name: str, role: str, password: str, *, actor: str) -> UserInfo:
     """Add a user (argon2 hash of ``password``); UserError if the name is taken or bad."""
-    check_name(name), check_role(role), check_password(password)
+    check_name(name), check_role(role), check_password(password, name)
     with records.session() as s, s.begin():
         if _by_name(s, name) is not None:
             raise UserError(f"user {name!r} exists already (names are unique ignoring case)")
