@@ -503,3 +503,50 @@ def test_forwarded_for_from_loopback_does_not_bypass_the_login_limit(tmp_path):
 def test_forwarded_allow_ips_is_checked(tmp_path):
     refused("serve", "--db", tmp_path / "r.db", "--forwarded-allow-ips", "10.0.0.1, proxy.example", needles=["'proxy.example' is not an IP address"])
     assert not (tmp_path / "r.db").exists()
+
+
+# ---------------------------------------------------------------------------
+# from before: a huge value is not echoed, a duplicated joint column is refused by name
+# ---------------------------------------------------------------------------
+
+
+def test_unknown_key_error_does_not_echo_a_huge_array(tmp_path):
+    cell = tmp_path / "big.toml"
+    big = ", ".join(["0.123456789"] * 200_000)  # 2.6 MB
+    cell.write_text(LIMITS.read_text().replace('name = "paper-2009-limits"', f'name = "paper-2009-limits"\nbogus = [{big}]', 1))
+    assert cell.stat().st_size > 2_500_000
+    r = refused("check", cell, needles=["cell.bogus: unknown key (value [0.123456789", "characters)"])
+    assert len(r.stderr) < 1000, len(r.stderr)
+
+
+def test_a_duplicated_joint_column_is_refused_by_name(tmp_path):
+    from wingalign.core.kinematics import joint_positions
+    from wingalign.model.cell import load_cell
+
+    c = load_cell(PAPER)
+    q = joint_positions(c, c.move.start).ravel() * 1e3
+    head = [f"{n}_{a}" for n in c.names for a in "xyz"]
+    f = tmp_path / "j.csv"
+    f.write_text(",".join(head + ["P2_y_q"]) + "\n" + ",".join(f"{v:.6f}" for v in list(q) + [0.0]) + "\n")
+    refused("fk", PAPER, f, needles=[f"{f}: line 1: the joint column P2_y appears 2 times ('P2_y', 'P2_y_q'); keep one"])
+    f.write_text(",".join(head + ["P3_z"]) + "\n" + ",".join(f"{v:.6f}" for v in list(q) + [q[-1]]) + "\n")
+    refused("fk", PAPER, f, needles=["the joint column P3_z appears 2 times"])
+
+
+def test_calibrate_on_under_determined_data_is_bad_input(tmp_path):
+    import numpy as np
+
+    from test_calibration import ERS, SIGMA, planted
+    from wingalign.model.cell import load_cell
+    from wingalign.study import calfile, calplan
+    from wingalign.study import calibration as cal
+
+    paper = load_cell(PAPER)
+    p = calplan.plan(paper, configs=12, wing_points=ERS, span=0.2, sigma=SIGMA)
+    true = planted(paper, np.random.default_rng(1))
+    m = cal.synthetic(true, p.joint[:1], sigma=SIGMA, rng=np.random.default_rng(2))  # one configuration of the balls: 9 coordinates
+    meas = tmp_path / "m.csv"
+    calfile.write_measurements(m, meas)
+    refused("calibrate", PAPER, "-m", meas, "-o", tmp_path / "o.toml",
+            needles=[f"{meas}: 3 points (9 coordinates) in 1 configuration(s) are too few for the 21 parameters", "--plan"])
+    assert not (tmp_path / "o.toml").exists()

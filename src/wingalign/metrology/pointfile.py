@@ -350,6 +350,9 @@ def read_joint_rows(path, names, unit: str = "mm") -> JointRows:
         for n in names:
             for a in "xyz":
                 keys = [f"{n}_{a}".lower(), f"{n}_{a}_q".lower()]
+                dup = [first[i] for i, h in enumerate(head) if h in keys]
+                if len(dup) > 1:  # which one is the reading? never resolved silently
+                    raise _err(p, f"line {rows[0][0]}: the joint column {n}_{a} appears {len(dup)} times ({', '.join(map(repr, dup))}); keep one")
                 hit = next((head.index(k) for k in keys if k in head), None)
                 if hit is None:
                     missing.append(f"{n}_{a}")
@@ -359,6 +362,8 @@ def read_joint_rows(path, names, unit: str = "mm") -> JointRows:
                     scales.append(1.0 if head[hit].endswith("_q") else scale)  # simulate's columns are SI
         if missing:
             raise _err(p, f"line {rows[0][0]}: header lacks the joint columns {', '.join(missing)} (cell positioners: {', '.join(names)})")
+        if head.count("t") > 1:
+            raise _err(p, f"line {rows[0][0]}: the column 't' appears {head.count('t')} times; keep one")
         t_col = head.index("t") if "t" in head else None
         width = len(head)
         body = rows[1:]

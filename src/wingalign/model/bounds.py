@@ -20,7 +20,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from wingalign.model.errors import InputError
+from wingalign.model.errors import InputError, shown
 
 __all__ = ["Rule", "RULES", "BoundError", "bounded", "bounded_or_none", "describe"]
 
@@ -110,8 +110,7 @@ def _number(field: str, value) -> float:
 
 
 def _shown(value) -> str:
-    text = repr(value)
-    return text if len(text) <= 80 else text[:60] + f"... ({len(text)} characters)"
+    return shown(value)
 
 
 def describe(rule: str) -> str:

@@ -11,6 +11,7 @@ from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, ValidationError
 
+from wingalign.model.errors import shown
 from wingalign.model.units import UnitError, to_si
 
 __all__ = ["CellFile", "format_validation"]
@@ -167,7 +168,7 @@ def format_validation(exc: ValidationError, data: dict, source: str) -> str:
         if err["type"] == "missing":
             lines.append(f"{source}: {key}: missing key")
         elif err["type"] == "extra_forbidden":
-            lines.append(f"{source}: {key}: unknown key (value {err['input']!r})")
+            lines.append(f"{source}: {key}: unknown key (value {shown(err['input'])})")
         else:
-            lines.append(f"{source}: {key} = {err['input']!r}: {msg}")
+            lines.append(f"{source}: {key} = {shown(err['input'])}: {msg}")
     return "\n".join(lines)

@@ -255,6 +255,14 @@ def calibrate(cell, meas: Measurements, *, rcond: float = RCOND, null_share: flo
     def jac(th):
         return np.concatenate([_jacobian(th, meas), GAUGE_WEIGHT * Vn.T * D0])
 
+    rows = fun(theta0).size
+    if rows < theta0.size:  # Levenberg-Marquardt needs at least as many equations as unknowns
+        from wingalign.model.errors import InputError
+
+        n_pts = len(meas.ball_xyz) + len(meas.ers_xyz)
+        raise InputError(f"{meas.source or 'the measurements'}: {n_pts} points ({3 * n_pts} coordinates) in {len(meas.configs)} "
+                         f"configuration(s) are too few for the {theta0.size} parameters (rank {design.rank}): under-determined; "
+                         "measure more configurations (wingalign calibrate --plan proposes them)")
     sol = least_squares(fun, theta0, jac=jac, method="lm", xtol=1e-14, ftol=1e-14, gtol=1e-14, max_nfev=400)
     theta = sol.x
     ident = identifiability(_jacobian(theta, meas), null_share=null_share, rank=design.rank)
