@@ -550,3 +550,130 @@ def test_calibrate_on_under_determined_data_is_bad_input(tmp_path):
     refused("calibrate", PAPER, "-m", meas, "-o", tmp_path / "o.toml",
             needles=[f"{meas}: 3 points (9 coordinates) in 1 configuration(s) are too few for the 21 parameters", "--plan"])
     assert not (tmp_path / "o.toml").exists()
+
+
+# ---------------------------------------------------------------------------
+# Dask: an unreachable scheduler, a worker lost, a scheduler lost
+# ---------------------------------------------------------------------------
+
+STUDY_FAST = '[move]\nduration = "4 s"\n[start]\nabout = "start"\nhalf_range = ["2 mm", "2 mm", "1 mm", "1 mrad", "1 mrad", "1 mrad"]\n'
+
+
+def test_unreachable_scheduler_exit_2_naming_it_within_the_connect_timeout(tmp_path):
+    import socket
+    import time
+
+    with socket.socket() as s:  # a port nothing listens on
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    t0 = time.monotonic()
+    refused("study", PAPER, "--scheduler", f"tcp://127.0.0.1:{port}", "--connect-timeout", "2", "--runs", "2", "--out", tmp_path / "o",
+            needles=[f"--scheduler tcp://127.0.0.1:{port}: no Dask scheduler answered within 2 s"])
+    assert time.monotonic() - t0 < 20 and not (tmp_path / "o").exists()
+
+
+class _Cluster:
+    """`dask scheduler` and `dask worker` processes of their own on loopback (as test_study)."""
+
+    def __init__(self, tmp_path, workers=2):
+        from test_study import _scheduler_address, _start
+
+        self.logs = [open(tmp_path / f"dask-{i}.log", "w") for i in range(workers + 1)]
+        self.sched = _start(["scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard", "--scheduler-file",
+                             str(tmp_path / "s.json"), "--idle-timeout", "600"], self.logs[0])
+        self.workers = []
+        self.address = _scheduler_address(tmp_path / "s.json", self.sched, tmp_path / "dask-0.log")
+        for i in range(workers):
+            self.workers.append(_start(["worker", self.address, "--nthreads", "1", "--nworkers", "1", "--host", "127.0.0.1",
+                                        "--no-dashboard", "--death-timeout", "60"], self.logs[i + 1]))
+        from distributed import Client
+
+        with Client(self.address, timeout=60) as c:
+            c.wait_for_workers(workers, timeout=240)
+
+    def kill(self, proc):
+        import os
+        import signal
+
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait(timeout=30)
+
+    def close(self):
+        from test_study import _stop
+
+        for p in self.workers + [self.sched]:
+            _stop(p)
+        for f in self.logs:
+            f.close()
+
+
+def test_a_lost_workers_tasks_rerun_on_the_other(tmp_path):
+    """A worker killed (SIGKILL, its nanny too) after the first runs finished: the scheduler
+    re-runs its tasks on the other worker, and the study equals the serial one row for row."""
+    from test_study import FAST, _same
+
+    from wingalign.model.cell import load_cell
+    from wingalign.study import runner
+    from wingalign.study.spec import StudySpec
+
+    paper, spec = load_cell(PAPER), StudySpec(**FAST)
+    serial = runner.run_study(paper, spec, 3, range(6), scheduler="serial")
+    cl = _Cluster(tmp_path)
+    killed = []
+    try:
+        def progress(done, total):
+            if done >= 1 and not killed:
+                cl.kill(cl.workers[0])
+                killed.append(done)
+
+        remote = runner.run_study(paper, spec, 3, range(6), scheduler=cl.address, batch=1, progress=progress)
+    finally:
+        cl.close()
+    assert killed and killed[0] < 6  # killed while runs were left
+    _same(serial, remote)
+
+
+def test_a_study_whose_scheduler_dies_writes_the_runs_done_marked_partial(tmp_path):
+    """The scheduler killed mid-study: exit 1, the runs done written (study.parquet,
+    study.json with partial = true), a message saying how many."""
+    import subprocess
+    import sys
+    import threading
+    import time
+
+    import pyarrow.parquet as pq
+    from controller_proc import env
+
+    study = tmp_path / "fast.toml"
+    study.write_text(STUDY_FAST)
+    cl = _Cluster(tmp_path, workers=1)
+    out = tmp_path / "o"
+    try:
+        proc = subprocess.Popen([sys.executable, "-m", "wingalign", "study", str(PAPER), "--study", str(study), "--runs", "40", "--batch", "1",
+                                 "--scheduler", cl.address, "--out", str(out), "--no-figures"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                text=True, env=env())
+
+        def done_tasks():
+            from distributed import Client
+
+            with Client(cl.address, timeout=30) as c:
+                return c.run_on_scheduler(lambda dask_scheduler: sum(ts.state == "memory" and ts.key[0].startswith("run_batch")
+                                                                     if isinstance(ts.key, tuple) else str(ts.key).startswith("run_batch")
+                                                                     and ts.state == "memory" for ts in dask_scheduler.tasks.values()))
+
+        t_end = time.monotonic() + 300
+        while done_tasks() < 3:
+            assert time.monotonic() < t_end and proc.poll() is None, proc.stderr.read() if proc.poll() is not None else "slow"
+            time.sleep(0.3)
+        cl.kill(cl.sched)
+        stdout, stderr = proc.communicate(timeout=300)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+        cl.close()
+    assert proc.returncode == 1, stderr
+    assert "Traceback" not in stderr and "partial:" in stderr and "of 40 runs done" in stderr, stderr
+    d = json.loads((out / "study.json").read_text())
+    rows = pq.read_table(out / "study.parquet").num_rows
+    assert d["partial"] is True and d["runs_done"] == rows and 3 <= rows < 40 and d["runs_asked"] == 40
+    assert json.loads((out / "manifest.json").read_text())["files"]

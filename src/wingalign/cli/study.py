@@ -69,7 +69,14 @@ def study_cmd(
 
     from wingalign.model.bounds import bounded, bounded_or_none
 
+    import logging
+
     json_mode(as_json)
+    if scheduler != "serial" and logging.getLogger("wingalign").getEffectiveLevel() > logging.DEBUG:  # -vv shows them
+        import distributed  # noqa: F401  (it sets its loggers' levels when imported: set ours after)
+
+        for name in [n for n in logging.root.manager.loggerDict if n.split(".")[0] == "distributed"] + ["distributed"]:
+            logging.getLogger(name).setLevel(logging.CRITICAL)  # a lost scheduler is said in one line, not its tracebacks
     runs = bounded("runs", runs, "--runs")
     batch = bounded_or_none("batch", batch, "--batch")
     workers = bounded_or_none("workers", workers, "--workers")
