@@ -677,3 +677,30 @@ def test_a_study_whose_scheduler_dies_writes_the_runs_done_marked_partial(tmp_pa
     rows = pq.read_table(out / "study.parquet").num_rows
     assert d["partial"] is True and d["runs_done"] == rows and 3 <= rows < 40 and d["runs_asked"] == 40
     assert json.loads((out / "manifest.json").read_text())["files"]
+
+
+# ---------------------------------------------------------------------------
+# exit 3 only for a lost controller link
+# ---------------------------------------------------------------------------
+
+
+@pytest.fixture
+def taken_port():
+    import socket
+
+    s = socket.socket()
+    s.bind(("127.0.0.1", 0))
+    s.listen()
+    yield s.getsockname()[1]
+    s.close()
+
+
+def test_controller_on_a_port_in_use_is_bad_input(taken_port):
+    refused("controller", LIMITS, "--endpoint", f"opc.tcp://127.0.0.1:{taken_port}",
+            needles=[f"--endpoint opc.tcp://127.0.0.1:{taken_port}: cannot listen there", "choose another port"])
+
+
+def test_station_on_a_port_in_use_is_bad_input_and_opens_no_records(taken_port, tmp_path):
+    refused("serve", "--db", tmp_path / "r.db", "--port", taken_port, needles=[f"--port {taken_port}: cannot listen there"])
+    refused("serve", "--db", tmp_path / "r.db", "--controller", "opc.tcp://127.0.0.1:", needles=["the port is empty"])
+    assert not (tmp_path / "r.db").exists()

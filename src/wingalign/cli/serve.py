@@ -48,7 +48,7 @@ def serve_cmd(db: Path = typer.Option(..., "--db", help="The records database (S
     """Serve the operator station: log-ins, sessions, approvals, moves with a live view."""
     from wingalign.session.records import open_records
     from wingalign.station.app import create_app
-    from wingalign.station.server import parse_forwarded_allow_ips, run_server
+    from wingalign.station.server import check_can_listen, parse_forwarded_allow_ips, run_server
     from wingalign.station.settings import StationSettings
 
     json_mode(as_json)
@@ -60,8 +60,13 @@ def serve_cmd(db: Path = typer.Option(..., "--db", help="The records database (S
     if not (0 <= port < 65536):
         fail(f"--port {port}: must be 0 (a free port) to 65535")
     proxies = parse_forwarded_allow_ips(forwarded_allow_ips)
+    if controller != "virtual":  # a malformed endpoint is bad input now, not a lost link at the first move
+        from wingalign.execute.serve import check_endpoint
+
+        check_endpoint(controller)
     settings = StationSettings(cells=parse_cells(cell), controller=controller, virtual_seed=seed,
                                secure_cookies=ssl_certfile is not None)
+    check_can_listen(host, port)  # a port in use is bad input (exit 2), said before the records open
     records = open_records(db)
     scheme = "https" if ssl_certfile else "http"
     remote = host not in ("127.0.0.1", "localhost", "::1")

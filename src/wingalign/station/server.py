@@ -9,7 +9,30 @@ from __future__ import annotations
 
 import copy
 
-__all__ = ["run_server", "server_config", "parse_forwarded_allow_ips"]
+__all__ = ["run_server", "server_config", "parse_forwarded_allow_ips", "check_can_listen"]
+
+
+def check_can_listen(host: str, port: int) -> None:
+    """InputError naming ``host``:``port`` if it cannot be bound now (another program holds
+    it): said before anything is opened or written. Port 0 always can."""
+    import socket
+
+    from wingalign.model.errors import InputError
+
+    if port == 0:
+        return
+    try:
+        infos = socket.getaddrinfo(host, port, type=socket.SOCK_STREAM)
+    except socket.gaierror as exc:
+        raise InputError(f"--host {host!r}: not an address of this machine ({exc.strerror or exc})") from None
+    fam, typ, proto, _, addr = infos[0]
+    with socket.socket(fam, typ, proto) as s:
+        s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)  # as uvicorn binds
+        try:
+            s.bind(addr)
+        except OSError as exc:
+            raise InputError(f"--host {host} --port {port}: cannot listen there ({exc.strerror or exc}); "
+                             "choose another port (--port 0: a free one)") from None
 
 
 def parse_forwarded_allow_ips(text: str | None) -> list[str] | None:
@@ -67,6 +90,13 @@ def run_server(app, *, host: str, port: int, ssl_certfile=None, ssl_keyfile=None
 
     try:
         _Server(config).run()
+    except SystemExit as exc:  # uvicorn's exit 3 (startup failure): the address taken or not ours
+        if bound["port"] is None:
+            from wingalign.model.errors import InputError
+
+            raise InputError(f"--host {host} --port {port}: cannot listen there (in use by another program, or not an address "
+                             "of this machine); choose another (--port 0: a free one)") from None
+        raise exc
     except KeyboardInterrupt:  # uvicorn re-raises the SIGINT it captured once it has shut down (as uvicorn.run does: a clean stop)
         pass
     return bound
