@@ -704,3 +704,46 @@ def test_station_on_a_port_in_use_is_bad_input_and_opens_no_records(taken_port, 
     refused("serve", "--db", tmp_path / "r.db", "--port", taken_port, needles=[f"--port {taken_port}: cannot listen there"])
     refused("serve", "--db", tmp_path / "r.db", "--controller", "opc.tcp://127.0.0.1:", needles=["the port is empty"])
     assert not (tmp_path / "r.db").exists()
+
+
+# ---------------------------------------------------------------------------
+# fuzzing: the bounds never let a value through outside its range, never raise otherwise
+# ---------------------------------------------------------------------------
+
+from hypothesis import HealthCheck, given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+ANY = st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.integers(-10**400, 10**400), st.text(max_size=30), st.none(),
+                st.booleans(), st.sampled_from(["inf", "-inf", "nan", "1e308", "1e-320", " 5 ", "0x10", "1_000"]))
+
+
+@settings(max_examples=300, deadline=None)
+@given(rule=st.sampled_from(sorted(__import__("wingalign.model.bounds", fromlist=["RULES"]).RULES)), value=ANY)
+def test_bounds_property(rule, value):
+    from wingalign.model.bounds import RULES, BoundError, bounded
+
+    r = RULES[rule]
+    try:
+        v = bounded(rule, value, "--x")
+    except BoundError as exc:
+        assert str(exc).startswith("--x = ") and len(str(exc)) < 300
+        return
+    assert math.isfinite(v) and r.lo <= v <= r.hi and not (r.lo_open and v == r.lo) and not (r.hi_open and v == r.hi)
+    assert not r.integer or isinstance(v, int)
+
+
+@settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow])
+@given(period=st.one_of(st.floats(allow_nan=True, allow_infinity=True).map(repr), st.sampled_from(["0.001", "0.01", "0.0015", "abc", "1e400"])),
+       fmt=st.sampled_from(["csv", "gcode"]))
+def test_export_period_gets_a_verdict_or_a_refusal(period, fmt):
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp) / "o"
+        r = runner.invoke(app, ["export", str(LIMITS), "--duration", "12", "--out", str(out), "--format", fmt, "--period", period, "--json"])
+        text = (r.stdout or "") + (r.stderr or "")
+        assert r.exit_code in (0, 1, 2) and "Traceback" not in text and "internal error" not in text, (period, text[-1500:])
+        if r.exit_code == 2:
+            assert r.stdout == "" and not out.exists(), (period, text[-500:])
+        else:
+            assert json.loads(r.stdout)["verdict"]["exit_code"] == r.exit_code
