@@ -277,7 +277,8 @@ def test_export_json_files_and_refusal(tmp_path):
     assert r.exit_code == 0, r.output
     d = doc_of(r)
     assert d["out"] == str(out) and set(d["files"]) | {"check.json", "manifest.json"} == {p.name for p in out.iterdir()}
-    assert d["check"] == json.loads((out / "check.json").read_text())
+    written = json.loads((out / "check.json").read_text())
+    assert d["check"] == {k: v for k, v in written.items() if k != "verdict"} and written["verdict"] == d["verdict"]  # check.json says the verdict too
     fast = tmp_path / "fast"
     r = invoke("export", CELL, "--out", fast, "--duration", 4, "--json")  # breaks a limit: refused, as a document
     d = doc_of(r)

@@ -268,7 +268,7 @@ def _new_setup(cell_arg, nominal, target_posture, tolerance, confidence, max_ite
     if controller != "sim":
         from wingalign.execute.serve import check_endpoint
 
-        check_endpoint(controller)
+        check_endpoint(controller, option="--controller")
     path, distribution, duration = choice(path), choice(distribution), duration_value(duration)
     if path not in ("geodesic", "euler313"):
         raise InputError(f"--path {path!r}: geodesic or euler313")

@@ -63,7 +63,7 @@ def serve_cmd(db: Path = typer.Option(..., "--db", help="The records database (S
     if controller != "virtual":  # a malformed endpoint is bad input now, not a lost link at the first move
         from wingalign.execute.serve import check_endpoint
 
-        check_endpoint(controller)
+        check_endpoint(controller, option="--controller")
     settings = StationSettings(cells=parse_cells(cell), controller=controller, virtual_seed=seed,
                                secure_cookies=ssl_certfile is not None)
     check_can_listen(host, port)  # a port in use is bad input (exit 2), said before the records open

@@ -26,25 +26,26 @@ def is_loopback(host: str) -> bool:
         return False
 
 
-def check_endpoint(endpoint: str, *, listen: bool = False) -> tuple[str, int]:
+def check_endpoint(endpoint: str, *, listen: bool = False, option: str = "--endpoint") -> tuple[str, int]:
     """(host, port) of an opc.tcp:// endpoint; InputError naming it otherwise (a malformed
     IPv6 address, an empty or out-of-range port). listen: port 0 (a free port) is allowed,
-    as where a controller listens; a client's endpoint needs a real port."""
+    as where a controller listens; a client's endpoint needs a real port. option: the
+    option named in the message."""
     try:
         u = urlparse(endpoint)
         host = u.hostname
     except ValueError as exc:  # "opc.tcp://[::1:4840": an unclosed IPv6 bracket
-        raise InputError(f"--endpoint {endpoint!r}: not a valid address ({exc}); expected opc.tcp://HOST:PORT, IPv6 as [::1]:PORT") from None
+        raise InputError(f"{option} {endpoint!r}: not a valid address ({exc}); expected opc.tcp://HOST:PORT, IPv6 as [::1]:PORT") from None
     if u.scheme != "opc.tcp" or not host:
-        raise InputError(f"--endpoint {endpoint!r}: expected opc.tcp://HOST:PORT")
+        raise InputError(f"{option} {endpoint!r}: expected opc.tcp://HOST:PORT")
     if u.netloc.endswith(":"):
-        raise InputError(f"--endpoint {endpoint!r}: the port is empty; expected opc.tcp://HOST:PORT")
+        raise InputError(f"{option} {endpoint!r}: the port is empty; expected opc.tcp://HOST:PORT")
     try:
         port = u.port if u.port is not None else 4840
     except ValueError:
-        raise InputError(f"--endpoint {endpoint!r}: the port is not a number in 0..65535") from None
+        raise InputError(f"{option} {endpoint!r}: the port is not a number in 0..65535") from None
     if port == 0 and not listen:
-        raise InputError(f"--endpoint {endpoint!r}: port 0 names no controller; give its port")
+        raise InputError(f"{option} {endpoint!r}: port 0 names no controller; give its port")
     return host, port
 
 
