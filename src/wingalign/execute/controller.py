@@ -73,7 +73,7 @@ class Controller:
     """A virtual CNC over ``vcell`` (:class:`~wingalign.virtual.cell.VirtualCell`).
 
     speed: simulated seconds per wall second (inf: unthrottled). watchdog: s of wall time
-    without heartbeat that stops a running move (inf: off). feedback_period: s of
+    without heartbeat that stops a running move (finite: there is always one). feedback_period: s of
     controller time between feedback samples (a whole number of servo periods).
     max_samples: longest program accepted. max_start_offset: m, largest distance of a
     program's first set-point from the encoders (the controller refuses a program that
@@ -84,8 +84,8 @@ class Controller:
                  max_samples: int = MAX_SAMPLES, max_start_offset: float = MAX_START_OFFSET, clock=time.monotonic):
         if not speed > 0:
             raise ValueError(f"speed = {speed!r} must be > 0 (inf: as fast as possible)")
-        if not watchdog > 0:
-            raise ValueError(f"watchdog = {watchdog!r} s must be > 0")
+        if not 0 < watchdog < math.inf:  # an infinite watchdog would be none: never (the CLI bounds it, model.bounds)
+            raise ValueError(f"watchdog = {watchdog!r} s must be finite and > 0")
         self.vcell = vcell
         self.speed = float(speed)
         self.watchdog = float(watchdog)
