@@ -747,3 +747,23 @@ def test_export_period_gets_a_verdict_or_a_refusal(period, fmt):
             assert r.stdout == "" and not out.exists(), (period, text[-500:])
         else:
             assert json.loads(r.stdout)["verdict"]["exit_code"] == r.exit_code
+
+
+def test_station_never_sends_an_unchecked_move(station):
+    """The paper case without limits through the API: its plan is NO-GO (nothing checked of
+    the move's limits), the session ends without waiting for approval, and neither approve
+    nor execute can send it (409)."""
+    from station_kit import client, example_files, log_in
+
+    c = client(station)
+    csrf = log_in(c, "engineer")
+    r = c.post("/api/sessions", headers={"X-CSRF-Token": csrf}, data={**FORM, "cell": "paper-2009"}, files=example_files())
+    assert r.status_code == 201, r.text
+    sid = r.json()["id"]
+    assert r.json()["state"] != "awaiting_approval", r.json()
+    d = c.get(f"/api/sessions/{sid}").json()
+    assert "nothing was checked" in json.dumps(d), d.get("stop_reason")
+    assert c.post(f"/api/sessions/{sid}/approve", headers={"X-CSRF-Token": csrf}).status_code == 409
+    op = client(station)
+    assert op.post(f"/api/sessions/{sid}/execute", headers={"X-CSRF-Token": log_in(op, "operator")}).status_code == 409
+    assert station.state.station.moves.running() is None
