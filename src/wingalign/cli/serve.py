@@ -43,11 +43,12 @@ def serve_cmd(db: str = typer.Option(..., "--db", help="The records database: a 
               seed: int = typer.Option(0, help="Seed of the virtual cell (its calibration errors and tracker noise)."),
               ssl_certfile: Optional[Path] = typer.Option(None, "--ssl-certfile", help="TLS certificate (PEM), passed to uvicorn."),
               ssl_keyfile: Optional[Path] = typer.Option(None, "--ssl-keyfile", help="TLS private key (PEM), passed to uvicorn."),
+              forwarded_allow_ips: Optional[str] = typer.Option(None, "--forwarded-allow-ips", help="Proxies (IP addresses or networks, comma-separated) whose X-Forwarded-For / -Proto headers are trusted. Default: none, not even loopback."),
               as_json: bool = typer.Option(False, "--json", help="JSON Lines on stdout: one object when listening (url, port), one when stopped.")):
     """Serve the operator station: log-ins, sessions, approvals, moves with a live view."""
     from wingalign.session.records import open_records
     from wingalign.station.app import create_app
-    from wingalign.station.server import run_server
+    from wingalign.station.server import check_can_listen, parse_forwarded_allow_ips, run_server
     from wingalign.station.settings import StationSettings
 
     json_mode(as_json)
@@ -58,8 +59,14 @@ def serve_cmd(db: str = typer.Option(..., "--db", help="The records database: a 
             fail(f"{opt} {p}: no such file")
     if not (0 <= port < 65536):
         fail(f"--port {port}: must be 0 (a free port) to 65535")
+    proxies = parse_forwarded_allow_ips(forwarded_allow_ips)
+    if controller != "virtual":  # a malformed endpoint is bad input now, not a lost link at the first move
+        from wingalign.execute.serve import check_endpoint
+
+        check_endpoint(controller, option="--controller")
     settings = StationSettings(cells=parse_cells(cell), controller=controller, virtual_seed=seed,
                                secure_cookies=ssl_certfile is not None)
+    check_can_listen(host, port)  # a port in use is bad input (exit 2), said before the records open
     records = open_records(db)
     scheme = "https" if ssl_certfile else "http"
     remote = host not in ("127.0.0.1", "localhost", "::1")
@@ -76,7 +83,7 @@ def serve_cmd(db: str = typer.Option(..., "--db", help="The records database: a 
 
     try:
         res = run_server(create_app(records, settings), host=host, port=port, ssl_certfile=ssl_certfile, ssl_keyfile=ssl_keyfile,
-                         on_ready=ready)
+                         on_ready=ready, forwarded_allow_ips=proxies)
     finally:
         records.close()
     if as_json:
