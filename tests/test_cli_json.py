@@ -159,9 +159,11 @@ def test_align_json_is_the_session_as_recorded(aligned):
 
 def test_sessions_json_list_show_verify_export(aligned, tmp_path):
     db, d = aligned
-    r = run([*WINGALIGN, "sessions", "list", "--db", str(db), "--json"])
+    assert doc_of(run([*WINGALIGN, "sessions", "list", "--db", str(db), "--json"]))["sessions"] == []  # virtual: kept out
+    r = run([*WINGALIGN, "sessions", "list", "--db", str(db), "--json", "--virtual"])
     lst = doc_of(r)
     assert [(s["id"], s["outcome"], s["cell"]) for s in lst["sessions"]] == rows(db, "SELECT id, outcome, cell_name FROM sessions ORDER BY id")
+    assert all(s["virtual"] for s in lst["sessions"])
     r = run([*WINGALIGN, "sessions", "show", str(d["id"]), "--db", str(db), "--json"])
     show = doc_of(r)
     assert [(i["number"], i["deviation_max"], i["deviation_after"]) for i in show["iterations"]] == [

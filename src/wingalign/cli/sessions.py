@@ -1,6 +1,7 @@
-"""``wingalign sessions list|show|export|verify``: the records of alignment sessions."""
+"""``wingalign sessions list|show|trend|export|verify``: the records of alignment sessions."""
 from __future__ import annotations
 
+import datetime as dt
 from pathlib import Path
 from typing import Optional
 
@@ -12,7 +13,7 @@ from wingalign.cli.common import JsonDataOpt, JsonOpt, out_path, app, console, e
 
 __all__ = ["sessions_app"]
 
-sessions_app = typer.Typer(help="The records of alignment sessions (list, show, export, verify).", no_args_is_help=True)
+sessions_app = typer.Typer(help="The records of alignment sessions (list, show, trend, export, verify).", no_args_is_help=True)
 app.add_typer(sessions_app, name="sessions")
 
 _DB = typer.Option(Path("wingalign.db"), "--db", help="Records database (SQLite file or SQLAlchemy URL).")
@@ -27,23 +28,71 @@ def _open(db):
     return open_records(db)
 
 
+_CELL = typer.Option(None, "--cell", help="Only the sessions of this cell (its [cell] name).")
+_SINCE = typer.Option(None, "--since", formats=["%Y-%m-%d"], help="Only sessions started on or after this day (YYYY-MM-DD, UTC).")
+_UNTIL = typer.Option(None, "--until", formats=["%Y-%m-%d"], help="Only sessions started on or before this day (YYYY-MM-DD, UTC).")
+
+
+def _day(v: dt.datetime | None) -> dt.date | None:
+    return None if v is None else v.date()
+
+
+def _mm(v) -> str:
+    return "-" if v is None else f"{v * 1e3:.3f}"
+
+
 @sessions_app.command("list")
 @handles_input_errors
-def list_cmd(db: Path = _DB, as_json: bool = JsonDataOpt):
-    """Every session: id, cell, operator, started, outcome (in_tolerance, not_reached, stopped, interrupted, running)."""
+def list_cmd(db: Path = _DB, cell: Optional[str] = _CELL, since: Optional[dt.datetime] = _SINCE,
+             until: Optional[dt.datetime] = _UNTIL,
+             outcome: Optional[str] = typer.Option(None, "--outcome", help="Only this outcome: in_tolerance, not_reached, stopped, interrupted, running."),
+             virtual: bool = typer.Option(False, "--virtual", help="Include the sessions on the virtual tracker or controller (marked 'virtual')."),
+             as_json: bool = JsonDataOpt):
+    """The real sessions (with --virtual the virtual ones too): id, cell, operator, started, outcome
+    (in_tolerance, not_reached, stopped, interrupted, running), real or virtual."""
     from wingalign.session.query import list_sessions
 
     with _open(db) as rec:
-        rows = list_sessions(rec)
+        rows = list_sessions(rec, cell=cell, since=_day(since), until=_day(until), outcome=outcome, virtual=virtual)
     if json_mode(as_json):
         emit_json({"sessions": rows, "db": str(db)})
         return
     t = Table(title=f"sessions in {escape(str(db))}")
-    for c in ("id", "cell", "operator", "started", "outcome", "iterations", "last step"):
+    for c in ("id", "cell", "operator", "started", "outcome", "iterations", "last step", "kind"):
         t.add_column(c)
     for r in rows:
-        t.add_row(*(escape(str(r[k])) for k in ("id", "cell", "operator", "started", "outcome", "iterations", "last_step")))
+        t.add_row(*(escape(str(r[k])) for k in ("id", "cell", "operator", "started", "outcome", "iterations", "last_step")),
+                  "virtual" if r["virtual"] else "real")
     console.print(t)
+
+
+@sessions_app.command("trend")
+@handles_input_errors
+def trend_cmd(cell: str = typer.Argument(..., help="The cell (its [cell] name in the records)."), db: Path = _DB,
+              since: Optional[dt.datetime] = _SINCE, until: Optional[dt.datetime] = _UNTIL,
+              virtual: bool = typer.Option(False, "--virtual", help="Include the sessions on the virtual tracker or controller."),
+              as_json: bool = JsonDataOpt):
+    """A cell's history: the deviation each ended session left, its moves and tracker uses, on an
+    individuals chart (centre line, limits mean +- 2.66 MR-bar, Western Electric rules flagged)."""
+    from wingalign.metrology.spc import RULE_TEXT
+    from wingalign.session.query import trend
+
+    with _open(db) as rec:
+        d = trend(rec, cell, since=_day(since), until=_day(until), virtual=virtual)
+    if json_mode(as_json):
+        emit_json({**d, "db": str(db)})
+        return
+    lim = d["limits"]
+    t = Table(title=f"cell {escape(cell)}: {len(d['sessions'])} sessions" + (" (virtual included)" if virtual else ""))
+    for c in ("id", "ended", "deviation after (mm)", "moves", "measurements", "outcome", "rules broken"):
+        t.add_column(c)
+    for r in d["sessions"]:
+        t.add_row(str(r["id"]) + (" (virtual)" if r["virtual"] else ""), escape(str(r["ended"])), _mm(r["deviation_after"]),
+                  str(r["moves"]), str(r["measurements"]), escape(r["outcome"]), "; ".join(RULE_TEXT[k] for k in r["rules"]) or "-")
+    console.print(t)
+    console.print(f"centre line {_mm(lim['center'])} mm, control limits {_mm(lim['lcl'])} .. {_mm(lim['ucl'])} mm "
+                  "(mean +- 2.66 x average moving range)" if lim["ucl"] is not None else
+                  "fewer than two sessions: no control limits yet", highlight=False)
 
 
 @sessions_app.command("show")

@@ -5,6 +5,7 @@ Plain-JSON dicts (SI units: m, rad; times ISO 8601 UTC) for ``wingalign sessions
 """
 from __future__ import annotations
 
+import datetime as dt
 import shutil
 from pathlib import Path
 
@@ -16,7 +17,10 @@ from wingalign.model.errors import InputError
 from wingalign.session import models as m
 from wingalign.session.records import effective_outcome
 
-__all__ = ["list_sessions", "show_session", "export_session", "get_session"]
+__all__ = ["list_sessions", "show_session", "export_session", "get_session", "is_virtual", "filtered", "trend",
+           "OUTCOMES"]
+
+OUTCOMES = ("running", "in_tolerance", "not_reached", "stopped", "interrupted")
 
 
 def _iso(t):
@@ -37,13 +41,82 @@ def get_session(s, session_id: int) -> m.Session:
     return row
 
 
-def list_sessions(rec) -> list[dict]:
-    """[{"id", "cell", "operator", "started", "ended", "outcome", "iterations", "last_step"}], oldest first."""
+def is_virtual(row: m.Session) -> bool:
+    """The session ran on the virtual tracker or the virtual controller (the one
+    definition: the pages, ``sessions list`` and ``trend`` all mark it so)."""
+    return row.tracker == "sim" or row.controller == "sim"
+
+
+def _day_start(d: dt.date) -> dt.datetime:
+    return dt.datetime.combine(d, dt.time(), dt.timezone.utc)
+
+
+def filtered(q, *, cell: str | None = None, since: dt.date | None = None, until: dt.date | None = None):
+    """``q`` (a select of sessions) narrowed to a cell and to sessions started on or after
+    ``since`` and on or before ``until`` (UTC dates, inclusive)."""
+    if cell:
+        q = q.where(m.Session.cell_name == cell)
+    if since:
+        q = q.where(m.Session.started_at >= _day_start(since))
+    if until:
+        q = q.where(m.Session.started_at < _day_start(until + dt.timedelta(days=1)))
+    return q
+
+
+def _keep(row, outcome, virtual) -> bool:
+    if outcome and effective_outcome(row) != outcome:
+        return False
+    return virtual or not is_virtual(row)
+
+
+def list_sessions(rec, *, cell=None, since=None, until=None, outcome: str | None = None, virtual: bool = False) -> list[dict]:
+    """[{"id", "cell", "operator", "started", "ended", "outcome", "iterations", "last_step",
+    "virtual"}], oldest first; narrowed by :func:`filtered`, by ``outcome`` (one of
+    :data:`OUTCOMES`; InputError else), and without the virtual sessions unless ``virtual``."""
+    if outcome is not None and outcome not in OUTCOMES:
+        raise InputError(f"--outcome {outcome!r}: not one of {', '.join(OUTCOMES)}")
     with rec.session() as s:
         counts = dict(s.execute(select(m.Iteration.session_id, func.count()).group_by(m.Iteration.session_id)).all())
+        rows = s.scalars(filtered(select(m.Session), cell=cell, since=since, until=until).order_by(m.Session.id))
         return [{"id": r.id, "cell": r.cell_name, "operator": r.operator, "started": _iso(r.started_at), "ended": _iso(r.ended_at),
-                 "outcome": effective_outcome(r), "iterations": counts.get(r.id, 0), "last_step": r.last_step}
-                for r in s.scalars(select(m.Session).order_by(m.Session.id))]
+                 "outcome": effective_outcome(r), "iterations": counts.get(r.id, 0), "last_step": r.last_step,
+                 "virtual": is_virtual(r)}
+                for r in rows if _keep(r, outcome, virtual)]
+
+
+def _history_row(r: m.Session) -> dict:
+    """One ended session for the trend: the deviation its last measurement left (m), its
+    moves (executions sent) and tracker uses (measurements), its duration (s)."""
+    measured = [it for it in r.iterations if it.deviation_max is not None]
+    return {"id": r.id, "started": _iso(r.started_at), "ended": _iso(r.ended_at), "outcome": effective_outcome(r),
+            "deviation_after": measured[-1].deviation_max if measured else None,
+            "moves": sum(len(it.executions) for it in r.iterations),
+            "measurements": sum(len(it.measurements) for it in r.iterations),
+            "duration": (r.ended_at - r.started_at).total_seconds() if r.ended_at else None,
+            "virtual": is_virtual(r)}
+
+
+def trend(rec, cell: str, *, since=None, until=None, virtual: bool = False) -> dict:
+    """A cell's history: {"cell", "sessions": [{"id", "started", "ended", "outcome",
+    "deviation_after" m, "moves", "measurements", "duration" s, "virtual", "rules"}] in
+    the order they ended, "limits": {"center", "ucl", "lcl"} (m) of the individuals
+    chart of deviation_after (:mod:`wingalign.metrology.spc`), "mr_bar", "sigma"}.
+
+    Only ended sessions with a measurement count; the virtual ones only with ``virtual``.
+    ``rules``: the Western Electric rules the session's point breaks."""
+    from wingalign.metrology.spc import individuals
+
+    with rec.session() as s:
+        q = filtered(select(m.Session), cell=cell, since=since, until=until).where(m.Session.ended_at.is_not(None))
+        q = q.options(selectinload(m.Session.iterations).selectinload(m.Iteration.executions),
+                      selectinload(m.Session.iterations).selectinload(m.Iteration.measurements))
+        rows = [_history_row(r) for r in s.scalars(q) if virtual or not is_virtual(r)]
+    rows = sorted((r for r in rows if r["deviation_after"] is not None), key=lambda r: (r["ended"], r["id"]))
+    ch = individuals([r["deviation_after"] for r in rows])
+    for r, f in zip(rows, ch.flags):
+        r["rules"] = list(f)
+    return {"cell": cell, "virtual": virtual, "sessions": rows, "limits": ch.limits(), "mr_bar": ch.mr_bar,
+            "sigma": ch.sigma}
 
 
 def _measurement(mm: m.Measurement) -> dict:
