@@ -44,6 +44,7 @@ class SessionRow(BaseModel):
     step: Optional[str] = None
     deviation_max: Optional[float] = Field(None, description="m, the last measurement's largest target-point deviation")
     in_tolerance: Optional[bool] = None
+    virtual: bool = Field(False, description="run on the virtual tracker or controller")
 
 
 class ActionOut(BaseModel):

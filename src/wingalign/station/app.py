@@ -38,7 +38,9 @@ def plotly_js_path() -> Path:
 def _templates() -> Jinja2Templates:
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(HERE / "templates"), autoescape=True)
     env.globals["allowed"] = allowed
-    from wingalign.station import views
+    from wingalign.station import answer, views
+
+    env.globals["words"] = answer  # the one mapping of states to words (station.answer)
 
     env.filters.update(views.FILTERS)
     return Jinja2Templates(env=env)
@@ -48,11 +50,20 @@ def _is_api(request: Request) -> bool:
     return request.url.path.startswith("/api/")
 
 
-def _error_page(request: Request, status: int, message: str):
+_TITLES = {401: "Please log in", 403: "Not allowed", 404: "Not found", 409: "Not possible now", 413: "The file is too large",
+           422: "Please check the input", 429: "Too many attempts"}
+
+
+def _error_page(request: Request, status: int, message):
+    """An error for a person: a title in words, the message without server paths or
+    command-line advice (station.forms.web_message), a field list said as "field: message"."""
+    from wingalign.station.forms import errors_of
+
     st: Station = request.app.state.station
     who = getattr(request.state, "login", None)
-    return st.templates.TemplateResponse(request, "error.html", {"who": who, "status": status, "message": message},
-                                         status_code=status)
+    text = "; ".join(f"{k}: {v}" if k != "input" else v for k, v in errors_of(message).items())
+    return st.templates.TemplateResponse(request, "error.html", {"who": who, "status": status, "message": text,
+                                                                 "title": _TITLES.get(status)}, status_code=status)
 
 
 def _install_handlers(app: FastAPI) -> None:
@@ -68,15 +79,14 @@ def _install_handlers(app: FastAPI) -> None:
     async def http_error(request: Request, exc: HTTPException):
         if _is_api(request):
             return JSONResponse({"detail": exc.detail}, status_code=exc.status_code, headers=exc.headers)
-        return _error_page(request, exc.status_code, str(exc.detail))
+        return _error_page(request, exc.status_code, exc.detail)
 
     @app.exception_handler(RequestValidationError)
     async def invalid(request: Request, exc: RequestValidationError):
         errors = [{"loc": list(e.get("loc", ())), "msg": e.get("msg", ""), "type": e.get("type", "")} for e in exc.errors()]
         if _is_api(request):
             return JSONResponse({"detail": errors}, status_code=422)
-        text = "; ".join(f"{e['loc'][-1] if e['loc'] else 'input'}: {e['msg']}" for e in errors)
-        return _error_page(request, 422, text)
+        return _error_page(request, 422, errors)
 
 
 def create_app(records, settings: StationSettings | None = None, *, service=None) -> FastAPI:

@@ -13,7 +13,7 @@ from urllib.parse import quote
 from fastapi import APIRouter, Depends, File, Form, HTTPException, Request, UploadFile
 from fastapi.responses import HTMLResponse, RedirectResponse, Response
 
-from wingalign.station import actions
+from wingalign.station import actions, forms
 from wingalign.station import users as us
 from wingalign.station.deps import COOKIE, Station, login, may, station
 from wingalign.station.security import LoginSession, ROLES, same_token
@@ -87,41 +87,58 @@ def sessions_page(request: Request, cell: Optional[str] = None, since: Optional[
                  filters={"cell": cell or "", "since": since or "", "until": until or ""})
 
 
+def _new_form(st: Station, request: Request, who, values: dict | None = None, errors: dict | None = None, status: int = 200):
+    defaults = st.service.defaults()
+    typed = {k: v for k, v in zip(("x", "y", "z", "phi", "theta", "psi"), defaults["target"])}
+    typed.update(tolerance=defaults["tolerance"], unit="mm", angle_tolerance="", cell=st.service.cell_names()[0])
+    typed.update({k: v for k, v in (values or {}).items() if v is not None})
+    return _page(st, request, "new.html", who, status, cells=st.service.cell_names(), values=typed, errors=errors or {})
+
+
 @router.get("/sessions/new")
 def new_page(request: Request, who: LoginSession = Depends(may("create", change=False)), st: Station = Depends(station)):
-    return _page(st, request, "new.html", who, cells=st.service.cell_names(), defaults=st.service.defaults())
+    return _new_form(st, request, who)
 
 
 @router.post("/sessions/new")
-async def new_post(request: Request, cell: str = Form(...), nominal: UploadFile = File(...), measured: UploadFile = File(...),
-                   x: float = Form(0.0), y: float = Form(0.0), z: float = Form(0.0), phi: float = Form(0.0),
-                   theta: float = Form(0.0), psi: float = Form(0.0), tolerance: float = Form(..., gt=0),
-                   angle_tolerance: Optional[str] = Form(None), unit: str = Form("mm"),
+async def new_post(request: Request, nominal: Optional[UploadFile] = File(None), measured: Optional[UploadFile] = File(None),
+                   cell: Optional[str] = Form(None), unit: Optional[str] = Form(None), x: Optional[str] = Form(None),
+                   y: Optional[str] = Form(None), z: Optional[str] = Form(None), phi: Optional[str] = Form(None),
+                   theta: Optional[str] = Form(None), psi: Optional[str] = Form(None), tolerance: Optional[str] = Form(None),
+                   angle_tolerance: Optional[str] = Form(None),
                    who: LoginSession = Depends(may("create")), st: Station = Depends(station)):
-    angle = _optional_positive("angle_tolerance", angle_tolerance)
-    form = actions.NewSession(cell=cell, target_mm_deg=(x, y, z, phi, theta, psi), tolerance_mm=tolerance,
-                              angle_tolerance_deg=angle, unit=unit)
-    sid = await actions.create(st, who, form, nominal, measured, api=False)
-    return _back(f"/sessions/{sid}")
+    """The form comes back (422) with each message beside its field and the typed values
+    kept (the files must be chosen again: a browser never refills a file input)."""
+    values = {"cell": cell, "unit": unit, "x": x, "y": y, "z": z, "phi": phi, "theta": theta, "psi": psi,
+              "tolerance": tolerance, "angle_tolerance": angle_tolerance}
+    form, errors = forms.read_new_session(values)
+    if form is not None:
+        try:
+            sid = await actions.create(st, who, form, nominal, measured, api=False)
+        except HTTPException as exc:
+            if exc.status_code not in (413, 422):
+                raise
+            errors = forms.errors_of(exc.detail) if exc.status_code == 422 else {
+                "measured" if "measured" in str(exc.detail) else "nominal": forms.web_message(str(exc.detail))}
+        else:
+            return _back(f"/sessions/{sid}")
+    return _new_form(st, request, who, values, errors, 422)
 
 
-def _optional_positive(field: str, text: str | None) -> float | None:
-    if text is None or not text.strip():
-        return None
-    try:
-        v = float(text)
-    except ValueError:
-        raise actions.field_error(field, f"{text!r} is not a number") from None
-    if not v > 0:
-        raise actions.field_error(field, f"{text!r} must be positive")
-    return v
+def _session_view(st: Station, request: Request, who, session_id: int, status: int = 200, **extra):
+    from wingalign.station import answer, panels
+
+    d = actions.detail_or_404(st, session_id)
+    job = st.moves.get(session_id)
+    live = panels.live_of(st.records, session_id, job)
+    return _page(st, request, "session.html", who, status, s=d, job=job, figures=st.service.figures(session_id),
+                 answer=answer.answer(d), words=answer, deviation=panels.deviation_of(st.records, session_id), live=live,
+                 controller_words=answer.CONTROLLER_WORDS, **extra)
 
 
 @router.get("/sessions/{session_id}")
 def session_page(session_id: int, request: Request, who: LoginSession = Depends(login), st: Station = Depends(station)):
-    d = actions.detail_or_404(st, session_id)
-    job = st.moves.get(session_id)
-    return _page(st, request, "session.html", who, s=d, job=job, figures=st.service.figures(session_id))
+    return _session_view(st, request, who, session_id)
 
 
 @router.get("/sessions/{session_id}/report")
@@ -147,9 +164,16 @@ def execute_post(session_id: int, who: LoginSession = Depends(may("execute")), s
 
 
 @router.post("/sessions/{session_id}/measure")
-async def measure_post(session_id: int, measured: UploadFile = File(...), unit: str = Form("mm"),
+async def measure_post(request: Request, session_id: int, measured: Optional[UploadFile] = File(None), unit: str = Form("mm"),
                        who: LoginSession = Depends(may("measure")), st: Station = Depends(station)):
-    await actions.measure(st, who, session_id, measured, unit)
+    """A bad file: the session page comes back (422) with the message beside the field."""
+    try:
+        await actions.measure(st, who, session_id, measured, unit)
+    except HTTPException as exc:
+        if exc.status_code not in (413, 422):
+            raise
+        errors = forms.errors_of(exc.detail) if exc.status_code == 422 else {"measured": forms.web_message(str(exc.detail))}
+        return _session_view(st, request, who, session_id, 422, measure_errors=errors, measure_unit=unit)
     return _back(f"/sessions/{session_id}")
 
 
@@ -164,6 +188,37 @@ def stop_all_post(request: Request, who: LoginSession = Depends(may("stop")), st
     job = st.moves.running()
     actions.stop(st, who, None)
     return _back(f"/sessions/{job.session_id}#live" if job else "/sessions")
+
+
+@router.get("/cells")
+def cells_page(request: Request, who: LoginSession = Depends(login), st: Station = Depends(station)):
+    """The floor: every cell and what it is doing (its latest session's state, in words)."""
+    from wingalign.station import answer
+
+    rows = st.service.list_sessions()
+    cells = []
+    for name in st.service.recorded_cells():
+        latest = next((r for r in rows if r["cell"] == name), None)
+        d = st.service.detail(latest["id"]) if latest else None
+        cells.append({"name": name, "session": latest, "state": d["state"] if d else None,
+                      "words": answer.state_words(d["state"], answer.stop_reason(d)) if d else "No session yet",
+                      "kind": answer.kind_of(d["state"]) if d else "ok"})
+    return _page(st, request, "cells.html", who, cells=cells)
+
+
+@router.get("/cells/{cell_name}")
+def cell_page(cell_name: str, request: Request, virtual: bool = False, who: LoginSession = Depends(login),
+              st: Station = Depends(station)):
+    """One cell's history: the individuals chart of the deviation each session left."""
+    from wingalign.metrology.spc import RULE_TEXT
+    from wingalign.session.query import trend
+    from wingalign.station.trendfig import trend_figures
+
+    if cell_name not in st.service.recorded_cells():
+        raise HTTPException(404, f"no cell {cell_name!r} on this station or in its records")
+    t = trend(st.records, cell_name, virtual=virtual)
+    return _page(st, request, "cell.html", who, cell=cell_name, trend=t, figures=trend_figures(t), virtual=virtual,
+                 rule_text=RULE_TEXT)
 
 
 @router.get("/users")

@@ -94,14 +94,11 @@ class Service:
     # -- reading ----------------------------------------------------------------------
 
     def list_sessions(self, *, cell=None, since: dt.date | None = None, until: dt.date | None = None) -> list[dict]:
-        """Sessions, newest first; ``cell`` by name, ``since``/``until`` dates (UTC, inclusive)."""
-        q = select(rec.Session).order_by(rec.Session.id.desc())
-        if cell:
-            q = q.where(rec.Session.cell_name == cell)
-        if since:
-            q = q.where(rec.Session.started_at >= dt.datetime.combine(since, dt.time(), dt.timezone.utc))
-        if until:
-            q = q.where(rec.Session.started_at < dt.datetime.combine(until + dt.timedelta(days=1), dt.time(), dt.timezone.utc))
+        """Sessions, newest first; ``cell`` by name, ``since``/``until`` dates (UTC, inclusive);
+        each marked ``virtual`` (the virtual tracker or controller) or not."""
+        from wingalign.session.query import filtered, is_virtual
+
+        q = filtered(select(rec.Session), cell=cell, since=since, until=until).order_by(rec.Session.id.desc())
         with self.records.session() as s:
             out = []
             for row in s.scalars(q.limit(1000)):
@@ -109,11 +106,12 @@ class Service:
                 out.append({"id": row.id, "cell": row.cell_name, "started_at": row.started_at, "operator": row.operator,
                             "outcome": rec.effective_outcome(row), "step": row.last_step,
                             "deviation_max": last.deviation_max if last else None,
-                            "in_tolerance": last.in_tolerance if last else None})
+                            "in_tolerance": last.in_tolerance if last else None, "virtual": is_virtual(row)})
             return out
 
     def detail(self, session_id: int) -> dict | None:
         """Everything about one session, or None."""
+        from wingalign.session.query import is_virtual
         from wingalign.station.users import list_events
 
         with self.records.session() as s:
@@ -128,7 +126,7 @@ class Service:
             d = {"id": row.id, "cell": row.cell_name, "started_at": row.started_at, "ended_at": row.ended_at,
                  "operator": row.operator, "outcome": rec.effective_outcome(row), "stop_reason": row.stop_reason,
                  "last_step": row.last_step, "target": list(row.target), "tolerance": dict(row.tolerance),
-                 "controller": row.controller, "points": names, "iterations": its,
+                 "controller": row.controller, "virtual": is_virtual(row), "points": names, "iterations": its,
                  "deviations": _deviation_rows(its, names), "fit": fits[-1] if fits else None,
                  "plan": with_plan[-1]["plan"] if with_plan else None,
                  "execution": with_exec[-1]["execution"] if with_exec else None}

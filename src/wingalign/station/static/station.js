@@ -1,78 +1,126 @@
-// wingalign station: draws the figures the page carries, and the live view of a move.
+// wingalign station: draws the figures the page carries, and the live move panel.
 // Loaded from this server only (the page's Content-Security-Policy allows nothing else).
 "use strict";
 (function () {
   const MAX_POINTS = 4000;
   const FLUSH_MS = 250;  // the live plots' redraw period
+  const DARK = "#2b2f36";
+  const CONFIG = {displaylogo: false, responsive: true};
 
   function drawFigures() {
     if (!window.Plotly) return;
     document.querySelectorAll("[data-figure]").forEach(function (div) {
-      const fig = JSON.parse(document.getElementById(div.dataset.figure).textContent);
-      Plotly.newPlot(div, {data: fig.data, layout: fig.layout || {}, frames: fig.frames || [],
-                           config: {displaylogo: false, responsive: true}});
+      if (div.closest("details") && !div.closest("details").open) return;  // drawn when opened
+      draw(div);
+    });
+    document.querySelectorAll("details").forEach(function (d) {
+      d.addEventListener("toggle", function () {
+        if (d.open) d.querySelectorAll("[data-figure]").forEach(function (div) { if (!div.data) draw(div); });
+      });
     });
   }
 
-  function axisTraces(names, unit) {
-    return names.map(function (n) { return {x: [], y: [], name: n, mode: "lines", type: "scatter"}; });
+  function draw(div) {
+    const fig = JSON.parse(document.getElementById(div.dataset.figure).textContent);
+    Plotly.newPlot(div, {data: fig.data, layout: fig.layout || {}, frames: fig.frames || [], config: CONFIG});
   }
 
-  function layout(title, unit) {
-    return {title: {text: title, font: {size: 13}}, margin: {l: 60, r: 10, t: 30, b: 30}, xaxis: {title: "t (s)"},
-            yaxis: {title: unit}, showlegend: false};
+  // the live panel: the axes' displacement from the start (each its own scale), the safety
+  // signals against their limits; history from the page (the records, or the running move's feed)
+  function Panel(data) {
+    const p = data.panel, h = data.history;
+    this.axes = p.axes; this.start = p.start_m.slice(); this.words = data.words || {};
+    this.limits = p.limits; this.maxF = 0; this.maxE = 0;
+    this.divAxes = document.getElementById("live-axes"); this.divSafety = document.getElementById("live-safety");
+    const self = this;
+    const axisTraces = p.axes.map(function (a, i) {
+      const k = i === 0 ? "" : String(i + 1);
+      return {x: h.t.slice(), y: (h.disp_mm[i] || []).slice(), name: a + " (mm from start)", mode: "lines", type: "scatter",
+              xaxis: "x" + k, yaxis: "y" + k, line: {color: DARK, width: 1.5}};
+    });
+    const ts = p.traces_safety;
+    const safety = [
+      {x: h.t.slice(), y: h.ferr_um.slice(), name: ts[0].name, mode: "lines", type: "scatter", xaxis: "x", yaxis: "y", line: ts[0].line},
+      {x: h.t.slice(), y: h.force_n.slice(), name: ts[1].name, mode: "lines", type: "scatter", xaxis: "x2", yaxis: "y2", line: ts[1].line},
+      {x: [null], y: [null], name: ts[2].name, mode: "lines", type: "scatter", xaxis: "x", yaxis: "y", line: ts[2].line, hoverinfo: "skip"}];
+    h.ferr_um.forEach(function (v) { if (v > self.maxE) self.maxE = v; });
+    h.force_n.forEach(function (v) { if (v > self.maxF) self.maxF = v; });
+    this.layoutSafety = p.layout_safety;
+    if (window.Plotly) {
+      Plotly.newPlot(this.divAxes, axisTraces, p.layout_axes, CONFIG);
+      Plotly.newPlot(this.divSafety, safety, this.rescaled(), CONFIG);
+    }
+    if (h.t.length) this.text(h.t[h.t.length - 1], h.ferr_um[h.ferr_um.length - 1], h.force_n[h.force_n.length - 1]);
   }
-
-  function startLive(section) {
-    const id = section.dataset.session;
+  Panel.prototype.rescaled = function () {
+    // the limit stays in view; a value beyond it widens the range (never clipped off the plot)
+    const l = this.layoutSafety;
+    l.yaxis.range = [0, 1.1 * Math.max(this.limits.following_error_um, this.maxE)];
+    l.yaxis2.range = [0, 1.1 * Math.max(this.limits.internal_force_n, this.maxF)];
+    return l;
+  };
+  Panel.prototype.text = function (t, ferr, force) {
     const el = function (s) { return document.getElementById(s); };
-    let plotted = false, count = 0, names = [];
+    if (t !== null && t !== undefined) el("live-t").textContent = t.toFixed(2);
+    if (ferr !== null && ferr !== undefined) el("live-ferr").textContent = ferr.toFixed(1) + " µm";
+    if (force !== null && force !== undefined) el("live-force").textContent = force.toFixed(1) + " N";
+  };
+  Panel.prototype.extend = function (batch) {
+    if (!window.Plotly || !batch.length) return;
+    const self = this, ts = batch.map(function (s) { return s.t; });
+    batch.forEach(function (s) {
+      self.axes.forEach(function (a, i) { if (self.start[i] === null && s.joint[a] !== null) self.start[i] = s.joint[a]; });
+    });
+    const idx = this.axes.map(function (_, i) { return i; });
+    Plotly.extendTraces(this.divAxes, {x: this.axes.map(function () { return ts; }),
+      y: this.axes.map(function (a, i) {
+        return batch.map(function (s) { return s.joint[a] === null ? null : 1e3 * (s.joint[a] - self.start[i]); }); })}, idx, MAX_POINTS);
+    const ferr = batch.map(function (s) { return self.largest(s.following_error); });
+    const force = batch.map(function (s) { return s.internal_force; });
+    ferr.forEach(function (v) { if (v > self.maxE) self.maxE = v; });
+    force.forEach(function (v) { if (v > self.maxF) self.maxF = v; });
+    Plotly.extendTraces(this.divSafety, {x: [ts, ts], y: [ferr, force]}, [0, 1], MAX_POINTS);
+    Plotly.relayout(this.divSafety, {"yaxis.range": this.rescaled().yaxis.range, "yaxis2.range": this.layoutSafety.yaxis2.range});
+  };
+  Panel.prototype.largest = function (fe) {
+    let m = 0;
+    this.axes.forEach(function (a) { if (fe[a] !== null && Math.abs(fe[a]) > m) m = Math.abs(fe[a]); });
+    return 1e6 * m;
+  };
+
+  function startLive(hook, panel) {
+    const id = hook.dataset.session;
+    const el = function (s) { return document.getElementById(s); };
+    let count = 0;
     const src = new EventSource("/api/sessions/" + encodeURIComponent(id) + "/live");
     window.waLive = {samples: 0, done: null, last: null, source: src, events: []};
     ["open", "error", "idle", "done"].forEach(function (k) {
       src.addEventListener(k, function () { window.waLive.events.push(k + "@" + Math.round(performance.now())); });
     });
-    function init(sample) {
-      names = Object.keys(sample.joint);
-      if (window.Plotly) {
-        Plotly.newPlot(el("live-joint"), axisTraces(names), layout("joint positions", "mm"), {displaylogo: false});
-        Plotly.newPlot(el("live-error"), axisTraces(names), layout("following errors", "µm"), {displaylogo: false});
-        Plotly.newPlot(el("live-internal"), [{x: [], y: [], name: "internal force", mode: "lines", type: "scatter"}],
-                       layout("internal force", "N"), {displaylogo: false});
-      }
-      plotted = true;
-    }
     // samples are shown as they come (cheap text); the plots are redrawn from a buffer at
     // most every FLUSH_MS (each redraw re-renders the whole plot: at the stream's rate a
     // slow floor PC falls behind, and the page, its stop button included, stops answering)
     let pending = [];
     function flush() {
-      if (!pending.length || !window.Plotly || !plotted) { pending = []; return; }
+      if (!pending.length) return;
       const batch = pending; pending = [];
-      const idx = names.map(function (_, i) { return i; });
-      const ts = batch.map(function (s) { return s.t; });
-      Plotly.extendTraces(el("live-joint"), {x: names.map(function () { return ts; }),
-        y: names.map(function (n) { return batch.map(function (s) { return 1e3 * s.joint[n]; }); })}, idx, MAX_POINTS);
-      Plotly.extendTraces(el("live-error"), {x: names.map(function () { return ts; }),
-        y: names.map(function (n) { return batch.map(function (s) { return 1e6 * s.following_error[n]; }); })}, idx, MAX_POINTS);
-      Plotly.extendTraces(el("live-internal"), {x: [ts], y: [batch.map(function (s) { return s.internal_force; })]}, [0], MAX_POINTS);
+      if (panel) panel.extend(batch);
     }
     const timer = setInterval(flush, FLUSH_MS);
     src.addEventListener("sample", function (ev) {
       const s = JSON.parse(ev.data);
-      if (!plotted) init(s);
+      if (!panel || hook.dataset.watch !== "1") {  // a move started elsewhere: the page with its live panel
+        src.close(); window.location.reload(); return;
+      }
       count += 1;
       window.waLive.samples = count; window.waLive.last = s;
-      el("live-state").textContent = s.state || "moving";
+      el("live-state").textContent = panel.words[s.state] || s.state || "Moving";
       el("live-samples").textContent = String(count);
-      el("live-t").textContent = s.t.toFixed(2);
-      const ferr = names.map(function (n) { return Math.abs(s.following_error[n]); });
-      el("live-ferr").textContent = (1e6 * Math.max.apply(null, ferr)).toFixed(1) + " µm";
-      el("live-force").textContent = s.internal_force.toFixed(1) + " N";
+      panel.text(s.t, panel.largest(s.following_error), s.internal_force);
       pending.push(s);
     });
     src.addEventListener("idle", function () {
-      if (section.dataset.watch === "1" && !window.waLive.done) { section.dataset.watch = "0"; window.location.reload(); }
+      if (hook.dataset.watch === "1" && !window.waLive.done) { hook.dataset.watch = "0"; window.location.reload(); }
     });
     src.addEventListener("done", function (ev) {
       const d = JSON.parse(ev.data);
@@ -80,22 +128,22 @@
       src.close();
       flush();
       clearInterval(timer);
-      el("live-state").textContent = d.completed ? "move completed" : "move stopped";
+      if (el("live-state")) el("live-state").textContent = d.completed ? "Completed" : "Stopped";
       const v = el("verdict");
-      v.textContent = d.verdict;
-      v.className = "verdict " + (d.in_tolerance ? "ok" : "bad");
+      if (v) { v.textContent = d.verdict; v.className = "verdict " + (d.in_tolerance ? "" : "bad"); }
       setTimeout(function () { window.location.replace(window.location.pathname + "#live"); window.location.reload(); }, 1500);
     });
   }
 
   document.addEventListener("DOMContentLoaded", function () {
     // the live stream first: a move must be watched (and shown) without waiting for the plots
-    const live = document.getElementById("live");
-    if (live) startLive(live);
-    // while a move runs the page shows the live plots only (the plan's plots come back with
-    // the page reloaded at the end): the browser's time goes to the stream
+    const hook = document.getElementById("live-hook");
+    const data = document.getElementById("live-data");
+    const panel = data ? new Panel(JSON.parse(data.textContent)) : null;
+    if (hook) startLive(hook, panel);
+    // while a move runs the page draws the live panel first; the other figures after it
     setTimeout(function () {
-      if (!live || live.dataset.watch !== "1") drawFigures();
+      drawFigures();
       document.body.setAttribute("data-ready", "1");
     }, 0);
   });
