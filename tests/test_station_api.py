@@ -85,6 +85,9 @@ TABLE = [
     row("GET", "/sessions/{s}/report", "page", 303, 200, 200, 200, 200),
     row("GET", "/sessions/new", "page", 303, 403, 403, 200, 403),
     row("GET", "/users", "page", 303, 403, 403, 403, 200),
+    row("GET", "/cells", "page", 303, 200, 200, 200, 200),
+    row("GET", "/cells/paper-2009-limits", "page", 303, 200, 200, 200, 200),
+    row("GET", "/cells/no-such-cell", "page", 303, 404, 404, 404, 404),
     row("GET", "/docs", "page", 303, 200, 200, 200, 200),
     row("GET", "/static/station.js", "page", 200, 200, 200, 200, 200),
     row("GET", "/vendor/plotly.min.js", "page", 200, 200, 200, 200, 200),
@@ -159,6 +162,7 @@ def test_route_role_table_in_full(station):
     assert wrong == {}, "\n".join(f"{m} {p} as {w}: got {g}, want {e}" for (m, p, w), (g, e) in wrong.items())
     # every route of the app is in the table (nothing unlisted slips through)
     listed = {(m, re.sub(r"\{[sawn]\}", "{session_id}", p.split("?")[0])) for m, p, _, _ in TABLE}
+    listed.add(("GET", "/cells/{cell_name}"))  # the rows /cells/paper-2009-limits and /cells/no-such-cell
     # the included routers' own routes: FastAPI 0.110 lists them in app.routes, newer releases
     # keep them inside an included-router object there
     from wingalign.station import api, pages

@@ -19,7 +19,8 @@ from wingalign.station.settings import StationSettings
 
 TIMEOUT = 60_000  # ms, every wait
 # the page shown after the move (reloaded at its end): the execution record, no longer moving
-ENDED = "document.getElementById('execution') !== null && document.getElementById('state').textContent !== 'moving'"
+ENDED = "document.getElementById('execution') !== null && document.getElementById('state').dataset.state !== 'moving'"
+STATE = "document.getElementById('state').dataset.state"
 SPEED = 1.0  # simulated seconds per wall second: the paper cell's 20 s correction takes 20 s
 
 
@@ -149,7 +150,7 @@ def _plotted(t: Tab, div: str) -> int:
 def _approve(t: Tab, sid: int):
     t.go(f"/sessions/{sid}")
     t.page.click("#approve")
-    t.wait("document.getElementById('state').textContent === 'approved'")
+    t.wait(STATE + " === 'approved'")
 
 
 def _start(t: Tab, sid: int):
@@ -164,14 +165,18 @@ def test_engineer_prepares_operator_executes_and_sees_the_verdict(tabs, station)
     eng = tabs()
     eng.log_in("engineer")
     sid = _create_session(eng)
-    assert eng.page.text_content("#state") == "awaiting_approval"
-    assert eng.page.text_content("#plan-verdict") == "go"
+    assert eng.page.get_attribute("#state", "data-state") == "awaiting_approval"
+    assert eng.page.text_content("#state") == "Waiting for approval"
+    assert eng.page.get_attribute("#plan-verdict", "data-verdict") == "go"
+    assert eng.page.text_content("#plan-verdict") == "Go: every limit holds"
+    eng.page.click("#plan-figures summary")  # the plan's plots are one click away (the answer comes first)
+    eng.wait("document.getElementById('fig-displacement').data")
     assert _plotted(eng, "fig-scene") > 3 and _plotted(eng, "fig-displacement") >= 9  # 3D view, 9 axes
     assert eng.page.locator("#execute").count() == 0  # an engineer approves, never starts
     rows = eng.page.locator("#deviations tbody tr")
     assert rows.count() >= 3
     eng.page.click("#approve")
-    eng.wait("document.getElementById('state').textContent === 'approved'")
+    eng.wait(STATE + " === 'approved'")
     assert "Approved by engineer" in eng.page.text_content("#approved-note")
 
     op = tabs()
@@ -183,8 +188,8 @@ def test_engineer_prepares_operator_executes_and_sees_the_verdict(tabs, station)
     op.wait("window.waLive && window.waLive.samples >= 5")
     assert "µm" in op.page.text_content("#live-ferr") and " N" in op.page.text_content("#live-force")
     # the view moved on as samples came: the plotted times grow, over more than a second of the move
-    op.wait("(x => x.length >= 10 && x[x.length - 1] - x[0] > 1.0)(document.getElementById('live-joint').data[0].x)")
-    xs = op.page.evaluate("() => Array.from(document.getElementById('live-joint').data[0].x)")
+    op.wait("(x => x.length >= 10 && x[x.length - 1] - x[0] > 1.0)(document.getElementById('live-axes').data[0].x)")
+    xs = op.page.evaluate("() => Array.from(document.getElementById('live-axes').data[0].x)")
     assert all(b > a for a, b in zip(xs, xs[1:])), xs
     # the move ends, the wing is measured again, the page shows the verdict
     op.wait(ENDED, timeout=120_000)
@@ -226,7 +231,7 @@ def test_viewer_sees_no_controls_and_a_forged_request_is_403(tabs, station):
         return [a.status, b.status, c.status, d.status]; }""", approved)
     assert forged == [403, 403, 403, 403]
     v.go(f"/sessions/{approved}")
-    assert v.page.text_content("#state") == "approved"  # nothing moved
+    assert v.page.get_attribute("#state", "data-state") == "approved"  # nothing moved
     assert v.offsite() == []
 
 

@@ -119,7 +119,7 @@ def _views(names, P, idx, sets, scale, tol) -> dict:
               "annotations": annotations + [
                   {"text": "top view (x-y)", "xref": "x domain", "yref": "y domain", "x": 0, "y": 1.08, "showarrow": False},
                   {"text": "side view (x-z)", "xref": "x2 domain", "yref": "y2 domain", "x": 0, "y": 1.08, "showarrow": False}],
-              "legend": {"orientation": "h", "y": -0.2}, "margin": {"l": 60, "r": 10, "t": 60, "b": 40},
+              "legend": {"orientation": "h", "y": -0.32}, "margin": {"l": 60, "r": 10, "t": 60, "b": 40},
               "paper_bgcolor": "#ffffff", "plot_bgcolor": "#ffffff", "meta": {"scale": scale}}
     return {"data": data, "layout": layout}
 

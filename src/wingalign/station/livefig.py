@@ -19,7 +19,7 @@ import math
 
 import numpy as np
 
-__all__ = ["panel", "recorded", "backlog", "MAX_POINTS"]
+__all__ = ["panel", "recorded", "backlog", "axis_names", "start_vector", "first_joints", "MAX_POINTS"]
 
 MAX_POINTS = 600  # samples of a history sent with the page
 RED, DARK = "#c00000", "#2b2f36"
@@ -30,14 +30,31 @@ def _limit_line(yref: str, xref: str, y: float) -> dict:
             "line": {"color": RED, "dash": "dash", "width": 1.2}}
 
 
+def axis_names(cell) -> list:
+    """The cell's axes as the controller names them: P1.x, P1.y, ... (3N,)."""
+    return [f"{n}.{a}" for n in cell.names for a in "xyz"]
+
+
+def start_vector(axes, start_joint: dict | None) -> np.ndarray:
+    """{axis: m} -> (3N,) m in the order of ``axes`` (NaN where unknown)."""
+    return np.array([math.nan if (start_joint or {}).get(a) is None else float(start_joint[a]) for a in axes], dtype=float)
+
+
+def first_joints(table, axes) -> dict | None:
+    """The joints of a recorded feedback table's first sample, {axis: m} (None if empty)."""
+    if table.num_rows == 0:
+        return None
+    return {a: float(table.column(f"act_pos_{j}")[0].as_py()) for j, a in enumerate(axes)}
+
+
 def panel(cell, start_joint: dict | None) -> dict:
     """{"axes": names (3N,), "limits": {"stroke_mm": {axis: [lo, hi] mm from the start},
     "following_error_um", "internal_force_n"}, "layout_axes", "layout_safety"}."""
     from wingalign.servo.supervisor import internal_force_limit
 
-    axes = [f"{n}.{a}" for n in cell.names for a in "xyz"]
+    axes = axis_names(cell)
     stroke = np.asarray(cell.limits.stroke, dtype=float).reshape(-1, 2)
-    start = np.array([(start_joint or {}).get(a, math.nan) for a in axes], dtype=float)
+    start = start_vector(axes, start_joint)
     rel = {a: [None if not np.isfinite(v) else float(v) for v in (stroke[i] - start[i]) * 1e3] for i, a in enumerate(axes)}
     ferr = float(cell.servo.max_following_error) * 1e6
     force = float(internal_force_limit(cell))
@@ -58,7 +75,7 @@ def panel(cell, start_joint: dict | None) -> dict:
                                       "xref": f"x{k} domain", "yref": f"y{k} domain", "x": 0, "y": 1.02, "xanchor": "left",
                                       "yanchor": "bottom", "showarrow": False, "font": {"size": 11}})
     safety = {"grid": {"rows": 1, "columns": 2, "pattern": "independent", "xgap": 0.12},
-              "margin": {"l": 60, "r": 10, "t": 40, "b": 40}, "height": 260, "legend": {"orientation": "h", "y": -0.25},
+              "margin": {"l": 60, "r": 10, "t": 40, "b": 40}, "height": 280, "legend": {"orientation": "h", "y": 1.12, "x": 0},
               "paper_bgcolor": "#ffffff", "plot_bgcolor": "#ffffff",
               "xaxis": {"title": {"text": "t (s)"}, "anchor": "y"}, "yaxis": {"title": {"text": "largest following error (µm)"},
                                                                              "anchor": "x", "range": [0, 1.1 * ferr]},

@@ -72,16 +72,20 @@ def live_of(records, session_id: int, job) -> dict | None:
         cell = cell_of(text, source)
     except Exception:  # noqa: BLE001 - a recorded cell this version cannot read: no panel layout, said so
         return {"error": "the recorded cell file cannot be read by this version: no live panel"}
-    p = livefig.panel(cell, start)
-    start_m = p["start_m"]
+    axes = livefig.axis_names(cell)
     if running:
-        history = livefig.backlog([e[1] for e in job.since(0)], p["axes"], start_m)
+        samples = [e[1] for e in job.since(0)]
+        start = start or (samples[0]["joint"] if samples else None)
+        history = livefig.backlog(samples, axes, livefig.start_vector(axes, start))
         source_text = "this move, as it runs"
     elif fb_path is not None and fb_path.is_file():
         import pyarrow.parquet as pq
 
-        history = livefig.recorded(pq.read_table(fb_path), len(p["axes"]), start_m)
+        table = pq.read_table(fb_path)
+        start = start or livefig.first_joints(table, axes)
+        history = livefig.recorded(table, len(axes), livefig.start_vector(axes, start))
         source_text = "the recorded feedback of the last move"
     else:
-        history, source_text = livefig.backlog([], p["axes"]), "no feedback was recorded"
-    return {"panel": p, "history": history, "running": running, "source": source_text, "cup_margin": cup}
+        history, source_text = livefig.backlog([], axes), "no feedback was recorded"
+    return {"panel": livefig.panel(cell, start), "history": history, "running": running, "source": source_text,
+            "cup_margin": cup}

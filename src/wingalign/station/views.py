@@ -34,7 +34,12 @@ def pct(v, digits: int = 1) -> str:
 
 
 def when(v) -> str:
-    """A UTC timestamp as "2026-12-16 03:10:05 UTC"."""
+    """A UTC timestamp (datetime or ISO 8601 text) as "2026-12-16 03:10:05 UTC"."""
+    if isinstance(v, str):
+        try:
+            v = dt.datetime.fromisoformat(v)
+        except ValueError:
+            return v
     if isinstance(v, dt.datetime):
         return v.astimezone(dt.timezone.utc).strftime("%Y-%m-%d %H:%M:%S UTC")
     return "-" if v is None else str(v)
