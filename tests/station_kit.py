@@ -81,6 +81,30 @@ def serving(app, timeout: float = 30.0):
         th.join(timeout)
 
 
+AXE = REPO / "tests" / "js" / "node_modules" / "axe-core" / "axe.min.js"
+
+
+def axe_source() -> str:
+    """axe-core's script (npm, tests/js/package.json; `make js` installs it): skip, or under
+    CI fail, when it is missing."""
+    if not AXE.is_file():
+        msg = f"the accessibility checks need {AXE} (cd tests/js && npm ci; `make test` does it)"
+        if os.environ.get("CI"):
+            pytest.fail(msg)
+        pytest.skip(msg)
+    return AXE.read_text(encoding="utf-8")
+
+
+def axe_violations(page, source: str, impacts=("serious", "critical")) -> list:
+    """axe-core run on ``page`` (injected by evaluate: the page's CSP allows no inline script):
+    its violations of the given impacts, as [(id, impact, help, [target...])]."""
+    if not page.evaluate("() => Boolean(window.axe)"):
+        page.evaluate(source + "\n;true")  # a devtools evaluation, which the page's CSP does not govern
+    res = page.evaluate("async () => { const r = await axe.run(document, {resultTypes: ['violations']});"
+                        " return r.violations.map(v => [v.id, v.impact, v.help, v.nodes.map(n => n.target.join(' '))]); }")
+    return [v for v in res if v[1] in impacts]
+
+
 def browser_or_fail():
     """Skip (or, under CI, fail) when chromium or playwright is missing."""
     missing = []

@@ -13,7 +13,8 @@ from urllib.parse import urlparse
 
 import pytest
 
-from station_kit import CELLS, EXAMPLES, PASSWORD, browser, make_records, serving
+from history_kit import add_session
+from station_kit import CELLS, EXAMPLES, PASSWORD, axe_source, axe_violations, browser, make_records, serving
 from wingalign.station.app import create_app
 from wingalign.station.settings import StationSettings
 
@@ -44,7 +45,7 @@ class Tab:
 
     def __init__(self, chromium, base):
         self.base = base
-        self.ctx = chromium.new_context(viewport={"width": 1300, "height": 900})
+        self.ctx = chromium.new_context(viewport={"width": 1024, "height": 900})  # a tablet on a trolley
         self.ctx.set_default_timeout(TIMEOUT)
         self.page = self.ctx.new_page()
         self.requests: list[str] = []
@@ -175,6 +176,9 @@ def test_engineer_prepares_operator_executes_and_sees_the_verdict(tabs, station)
     assert eng.page.locator("#execute").count() == 0  # an engineer approves, never starts
     rows = eng.page.locator("#deviations tbody tr")
     assert rows.count() >= 3
+    _sees_the_answer_first(eng, "Not in tolerance", "beyond the 1.000 mm tolerance", "approves it")
+    _sees_the_picture(eng, rows.count(), sets=1)
+    assert eng.page.locator("#live").count() == 0  # no live panel before a move
     eng.page.click("#approve")
     eng.wait(STATE + " === 'approved'")
     assert "Approved by engineer" in eng.page.text_content("#approved-note")
@@ -187,6 +191,8 @@ def test_engineer_prepares_operator_executes_and_sees_the_verdict(tabs, station)
     op.ready()
     op.wait("window.waLive && window.waLive.samples >= 5")
     assert "µm" in op.page.text_content("#live-ferr") and " N" in op.page.text_content("#live-force")
+    _sees_the_live_panel(op)
+    assert op.page.text_content("#live-title") == "Moving now" and op.page.is_visible("#stop-session")
     # the view moved on as samples came: the plotted times grow, over more than a second of the move
     op.wait("(x => x.length >= 10 && x[x.length - 1] - x[0] > 1.0)(document.getElementById('live-axes').data[0].x)")
     xs = op.page.evaluate("() => Array.from(document.getElementById('live-axes').data[0].x)")
@@ -196,6 +202,17 @@ def test_engineer_prepares_operator_executes_and_sees_the_verdict(tabs, station)
     op.wait("document.body.getAttribute('data-ready') === '1'")
     verdict = op.page.text_content("#verdict")
     assert "tolerance" in verdict, verdict
+    # after the move (the page reloaded): the answer, both pictures, the move's record drawn from the records
+    ok = "not in" not in verdict
+    _sees_the_answer_first(op, "In tolerance" if ok else "Not in tolerance", "inside the" if ok else "beyond the",
+                           "Nothing more to do" if ok else "Next")
+    _sees_the_picture(op, rows.count(), sets=2)
+    assert op.page.text_content("#live-title") == "The last move" and op.page.locator("#stop-session").count() == 0
+    assert "recorded feedback" in op.page.text_content("#live")
+    _sees_the_live_panel(op)
+    assert op.page.evaluate("() => document.getElementById('live-axes').data[0].x.length") > 50
+    assert op.page.text_content("#move-words") == "Completed"
+    assert axe_violations(op.page, axe_source()) == []
     d = app.state.station.service.detail(sid)
     assert d["execution"]["completed"] is True and d["execution"]["commands"] >= 2
     assert [it["number"] for it in d["iterations"]][:2] == [0, 1]
@@ -206,6 +223,148 @@ def test_engineer_prepares_operator_executes_and_sees_the_verdict(tabs, station)
     for t in (eng, op):
         assert t.offsite() == [], t.offsite()
         assert t.errors == [], t.errors
+
+
+def _sees_the_answer_first(t: Tab, headline: str, by: str, next_words: str):
+    """The answer at the top: in tolerance or not, by how much, with what confidence, the next step."""
+    first = t.page.evaluate("() => document.querySelector('main').firstElementChild.nextElementSibling.id")
+    assert first == "answer", first  # after the title, before everything else
+    assert headline in t.page.text_content("#answer-headline")
+    assert by in t.page.text_content("#answer-by") and " mm" in t.page.text_content("#answer-by")
+    assert "% confidence that every point is within (95 % required)" in t.page.text_content("#answer-confidence")
+    assert next_words in t.page.text_content("#next-step")
+    assert "_" not in t.page.text_content("#state")  # a state in words, never its internal name
+
+
+def _sees_the_picture(t: Tab, n_points: int, sets: int):
+    """The deviation arrows on the outline (top and side), the stated factor, the bars against the tolerance."""
+    t.wait("document.getElementById('fig-deviation-views').data && document.getElementById('fig-deviation-bars').data")
+    scale = float(t.page.text_content("#deviation-scale"))
+    layout = t.page.evaluate("() => document.getElementById('fig-deviation-views').layout")
+    assert f"exaggerated {scale:g} times" in layout["title"]["text"]
+    assert len([a for a in layout["annotations"] if a.get("showarrow")]) == 2 * sets * n_points  # two views
+    assert layout["xaxis"]["title"]["text"] == "x (mm)" and layout["yaxis2"]["title"]["text"] == "z (mm)"
+    bars = t.page.evaluate("() => document.getElementById('fig-deviation-bars').data.map(d => [d.name, d.y.length])")
+    assert [b[0] for b in bars[:-1]] == ["before the move", "after the move"][:sets] and all(b[1] == n_points for b in bars[:-1])
+    assert bars[-1][0].startswith("tolerance ") and bars[-1][0].endswith(" mm")
+
+
+def _sees_the_live_panel(t: Tab):
+    """Each axis on its own scale (mm from the start), the safety signals with their units,
+    legend and limit lines (the limits of the cell)."""
+    from wingalign.model.cell import load_cell
+    from wingalign.servo.supervisor import internal_force_limit
+
+    cell = load_cell(CELLS["paper-2009-limits"])
+    axes = t.page.evaluate("() => { const d = document.getElementById('live-axes'); return [d.data.length, "
+                           "Object.keys(d.layout).filter(k => k.startsWith('yaxis')).map(k => [d.layout[k].title.text, d.layout[k].matches || null])]; }")
+    assert axes[0] == 9 and len(axes[1]) == 9 and all(title == "mm" and m is None for title, m in axes[1])
+    notes = t.page.evaluate("() => document.getElementById('live-axes').layout.annotations.map(a => a.text)")
+    assert all("displacement from start" in n for n in notes) and "to the lower stroke limit" in notes[0]
+    safety = t.page.evaluate("() => { const d = document.getElementById('live-safety'); return {names: d.data.map(x => x.name), "
+                             "legend: d.layout.showlegend !== false, y: [d.layout.yaxis.title.text, d.layout.yaxis2.title.text], "
+                             "limits: d.layout.shapes.map(s => s.y0), ranges: [d.layout.yaxis.range, d.layout.yaxis2.range]}; }")
+    assert safety["names"] == ["largest following error (µm)", "internal force (N)", "limit (dashed)"] and safety["legend"]
+    assert safety["y"] == ["largest following error (µm)", "internal force (N)"]
+    want = [cell.servo.max_following_error * 1e6, internal_force_limit(cell)]
+    assert safety["limits"] == pytest.approx(want)
+    assert all(r[1] >= lim for r, lim in zip(safety["ranges"], want))  # the limit lines are in view
+    line = t.page.text_content("#live")
+    assert f"(limit {want[0]:.0f} µm)" in line and f"(limit {want[1]:.0f} N)" in line and "least cup margin" in line
+
+
+def test_a_bad_upload_comes_back_beside_the_field_with_the_inputs_kept(tabs, tmp_path):
+    eng = tabs()
+    eng.log_in("engineer")
+    eng.go("/sessions/new")
+    eng.page.select_option("#cell", "paper-2009-limits")
+    eng.page.fill("#tolerance", "0.25")
+    eng.page.fill("#target-x", "12.5")
+    eng.page.fill("#unit", "kg")
+    eng.page.set_input_files("#nominal", str(EXAMPLES / "wing-nominal.csv"))
+    eng.page.set_input_files("#measured", str(EXAMPLES / "wing-measured.csv"))
+    eng.page.click("#create")
+    eng.ready()
+    assert eng.page.url.endswith("/sessions/new")
+    msg = eng.page.text_content("#error-unit")
+    assert "'kg'" in msg and "not a unit of length" in msg and "--" not in msg
+    assert eng.page.get_attribute("#unit", "aria-invalid") == "true"
+    assert eng.page.input_value("#tolerance") == "0.25" and eng.page.input_value("#target-x") == "12.5"
+    assert eng.page.input_value("#unit") == "kg" and eng.page.input_value("#cell") == "paper-2009-limits"
+    bad = tmp_path / "tracker-run.csv"
+    bad.write_text("name,x,y,z\nERS1,1,2\n")
+    eng.page.fill("#unit", "mm")
+    eng.page.set_input_files("#nominal", str(EXAMPLES / "wing-nominal.csv"))
+    eng.page.set_input_files("#measured", str(bad))
+    eng.page.fill("#tolerance", "-1")
+    eng.page.click("#create")
+    eng.ready()
+    assert "must be more than 0" in eng.page.text_content("#error-tolerance")
+    eng.page.fill("#tolerance", "0.25")
+    eng.page.set_input_files("#nominal", str(EXAMPLES / "wing-nominal.csv"))
+    eng.page.set_input_files("#measured", str(bad))
+    eng.page.click("#create")
+    eng.ready()
+    msg = eng.page.text_content("#error-measured")
+    assert msg.startswith("tracker-run.csv: line 2") and str(tmp_path) not in msg and "/tmp" not in msg and "--" not in msg
+    main = eng.page.text_content("main")
+    assert "{'loc'" not in main and "Traceback" not in main and "wingalign-upload" not in main
+    assert axe_violations(eng.page, axe_source()) == []
+    assert eng.errors == ["Failed to load resource: the server responded with a status of 422 (Unprocessable Entity)"] * 3
+
+
+def test_every_page_passes_axe_fits_a_tablet_and_stop_is_one_key_away(tabs, station):
+    _, app, records = station
+    for day, v in enumerate([0.05, 0.06, 0.05, 0.07, 0.3]):  # a cell's history: the last one breaks rule 1
+        add_session(records, "paper-2009-limits", day, [0.5, v])
+    add_session(records, "paper-2009-limits", 6, [0.9, 0.8], virtual=True)
+    src = axe_source()
+    eng = tabs()
+    eng.go("/login")
+    assert axe_violations(eng.page, src) == []
+    eng.log_in("engineer")
+    sid = _create_session(eng)
+    adm = tabs()
+    adm.log_in("admin")
+    pages = [(eng, "/sessions"), (eng, "/sessions/new"), (eng, f"/sessions/{sid}"), (eng, "/cells"),
+             (eng, "/cells/paper-2009-limits"), (eng, "/cells/paper-2009-limits?virtual=true"), (eng, "/docs"),
+             (eng, "/sessions/999999"), (adm, "/users")]
+    for t, path in pages:
+        t.go(path)
+        assert axe_violations(t.page, src) == [], path
+        width = t.page.evaluate("() => document.documentElement.scrollWidth")
+        assert width <= 1024, (path, width)  # nothing wider than the tablet
+        t.page.evaluate("() => { document.activeElement && document.activeElement.blur(); window.scrollTo(0, 0); }")
+        t.page.keyboard.press("Tab")
+        assert t.page.evaluate("() => document.activeElement.id") == "stop-button", path
+    # the cell's page: the chart with its limits, the broken rule marked, the virtual session kept out
+    eng.go("/cells/paper-2009-limits")
+    assert "5 real sessions" in eng.page.text_content("#trend-answer")
+    assert "1 session breaks a Western Electric rule" in eng.page.text_content("#trend-flags")
+    eng.wait("document.getElementById('fig-trend-chart').data")
+    chart = eng.page.evaluate("() => { const d = document.getElementById('fig-trend-chart'); return {x: d.data[0].x, "
+                              "symbols: d.data[0].marker.symbol, lines: d.layout.shapes.map(s => s.y0)}; }")
+    assert len(chart["x"]) == 5 and chart["symbols"] == ["circle"] * 4 + ["x"] and len(chart["lines"]) == 3
+    assert "one point beyond 3 sigma" in eng.page.text_content("#trend")
+    eng.page.click("#toggle-virtual")
+    eng.ready()
+    assert "6 virtual and real sessions" in eng.page.text_content("#trend-answer")
+    assert eng.page.locator("#trend .tag").count() == 1
+    # the floor: every cell and what it is doing, in words
+    eng.go("/cells")
+    assert "Waiting for approval" in eng.page.text_content("#cells")
+    eng.go("/sessions")
+    assert eng.page.locator("#sessions .tag").count() >= 2  # the virtual sessions are marked
+    # STOP by keyboard at once: Tab, Enter
+    eng.page.evaluate("() => document.activeElement && document.activeElement.blur()")
+    eng.page.keyboard.press("Tab")
+    eng.page.keyboard.press("Enter")
+    eng.page.wait_for_url(re.compile(r".*/sessions$"))
+    events = app.state.station.service.detail(sid)["events"]
+    assert eng.offsite() == [] and adm.offsite() == []
+    from wingalign.station.users import list_events
+
+    assert any(e["kind"] == "stop" and e["actor"] == "engineer" for e in list_events(records, limit=50))
 
 
 def test_viewer_sees_no_controls_and_a_forged_request_is_403(tabs, station):
