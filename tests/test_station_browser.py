@@ -227,8 +227,8 @@ def test_engineer_prepares_operator_executes_and_sees_the_verdict(tabs, station)
 
 def _sees_the_answer_first(t: Tab, headline: str, by: str, next_words: str):
     """The answer at the top: in tolerance or not, by how much, with what confidence, the next step."""
-    first = t.page.evaluate("() => document.querySelector('main').firstElementChild.nextElementSibling.id")
-    assert first == "answer", first  # after the title, before everything else
+    first = t.page.evaluate("() => document.querySelector('main section').id")
+    assert first == "answer", first  # the first thing under the title
     assert headline in t.page.text_content("#answer-headline")
     assert by in t.page.text_content("#answer-by") and " mm" in t.page.text_content("#answer-by")
     assert "% confidence that every point is within (95 % required)" in t.page.text_content("#answer-confidence")

@@ -8,7 +8,7 @@ from __future__ import annotations
 import functools
 import tomllib
 
-from sqlalchemy import select
+import numpy as np
 
 from wingalign.session import models as m
 
@@ -68,21 +68,28 @@ def live_of(records, session_id: int, job) -> dict | None:
         fb = None if ex is None or ex.feedback_file_id is None else s.get(m.File, ex.feedback_file_id)
         fb_path = None if fb is None else records.resolve(fb.path)
         cup = None if ex is None else ex.min_cup_margin
+        plans = [pl for pl in it.plans] or [pl for i2 in row.iterations for pl in i2.plans]
+        plan_start = list(plans[-1].start) if plans else None
     try:
         cell = cell_of(text, source)
     except Exception:  # noqa: BLE001 - a recorded cell this version cannot read: no panel layout, said so
         return {"error": "the recorded cell file cannot be read by this version: no live panel"}
     axes = livefig.axis_names(cell)
+    planned = None
+    if plan_start is not None:  # before the first sample: where the plan starts the axes
+        from wingalign.core.kinematics import joint_positions
+
+        planned = dict(zip(axes, (float(v) for v in np.ravel(joint_positions(cell, np.asarray(plan_start, float))))))
     if running:
         samples = [e[1] for e in job.since(0)]
-        start = start or (samples[0]["joint"] if samples else None)
+        start = start or (samples[0]["joint"] if samples else planned)
         history = livefig.backlog(samples, axes, livefig.start_vector(axes, start))
         source_text = "this move, as it runs"
     elif fb_path is not None and fb_path.is_file():
         import pyarrow.parquet as pq
 
         table = pq.read_table(fb_path)
-        start = start or livefig.first_joints(table, axes)
+        start = start or livefig.first_joints(table, axes) or planned
         history = livefig.recorded(table, len(axes), livefig.start_vector(axes, start))
         source_text = "the recorded feedback of the last move"
     else:
