@@ -417,7 +417,8 @@ def test_the_stop_button_stops_a_running_move(tabs, station):
     op.wait("window.waLive.last.t > 0.5")
     v.go("/sessions")
     job = app.state.station.moves.get(sid)
-    assert "moving" in v.page.text_content("#stop-button"), f"the move ended before the stop: {job.stop_reason} {job.error} {job.result}"
+    assert "moving" in v.page.text_content("#stop-button"), (f"the move ended before the stop: {job.stop_reason} {job.error} {job.result}",
+                                                            op.errors, op.page.evaluate("() => window.waLive && window.waLive.events"))
     v.page.click("#stop-button")
     v.page.wait_for_url(re.compile(rf".*/sessions/{sid}#live$"))
     op.wait(ENDED, timeout=60_000)

@@ -77,10 +77,15 @@
         return batch.map(function (s) { return s.joint[a] === null ? null : 1e3 * (s.joint[a] - self.start[i]); }); })}, idx, MAX_POINTS);
     const ferr = batch.map(function (s) { return self.largest(s.following_error); });
     const force = batch.map(function (s) { return s.internal_force; });
+    const before = [this.maxE, this.maxF];
     ferr.forEach(function (v) { if (v > self.maxE) self.maxE = v; });
     force.forEach(function (v) { if (v > self.maxF) self.maxF = v; });
     Plotly.extendTraces(this.divSafety, {x: [ts, ts], y: [ferr, force]}, [0, 1], MAX_POINTS);
-    Plotly.relayout(this.divSafety, {"yaxis.range": this.rescaled().yaxis.range, "yaxis2.range": this.layoutSafety.yaxis2.range});
+    const l = this.limits;
+    if ((this.maxE > l.following_error_um && this.maxE > before[0]) || (this.maxF > l.internal_force_n && this.maxF > before[1])) {
+      // a value beyond its limit: the range grows to show it (only then: a relayout redraws everything)
+      Plotly.relayout(this.divSafety, {"yaxis.range": this.rescaled().yaxis.range, "yaxis2.range": this.layoutSafety.yaxis2.range});
+    }
   };
   Panel.prototype.largest = function (fe) {
     let m = 0;
@@ -141,9 +146,10 @@
     const data = document.getElementById("live-data");
     const panel = data ? new Panel(JSON.parse(data.textContent)) : null;
     if (hook) startLive(hook, panel);
-    // while a move runs the page draws the live panel first; the other figures after it
+    // while a move runs the page draws the live panel only (the other figures come back with
+    // the page reloaded at the end): the browser's time goes to the stream and the stop button
     setTimeout(function () {
-      drawFigures();
+      if (!hook || hook.dataset.watch !== "1") drawFigures();
       document.body.setAttribute("data-ready", "1");
     }, 0);
   });
