@@ -12,7 +12,7 @@ FLOOR_STAMP := $(FLOOR_VENV)/.installed
 FLOOR_IGNORE := --ignore=tests/test_engine_pinocchio.py --ignore=tests/test_servo_mujoco.py
 PYTEST_WORKERS ?= 2
 
-.PHONY: venv run warm test test-floor lock bench clean browser
+.PHONY: venv run warm test test-floor lock bench clean browser js
 
 # Debian's chromium for the report's browser tests (tests/test_report.py); skipped when present
 CHROMIUM := /usr/bin/chromium
@@ -63,7 +63,15 @@ browser:
 	  done; \
 	fi
 
-test: $(STAMP) browser
+# the JavaScript the browser tests load (axe-core, pinned by tests/js/package-lock.json)
+JS_STAMP := tests/js/node_modules/.installed
+$(JS_STAMP): tests/js/package.json tests/js/package-lock.json
+	cd tests/js && npm ci --no-audit --no-fund
+	touch $(JS_STAMP)
+
+js: $(JS_STAMP)
+
+test: $(STAMP) browser js
 	$(BIN)/python -m pytest -n $(PYTEST_WORKERS)
 
 $(FLOOR_STAMP): pyproject.toml constraints-floor.txt
@@ -72,7 +80,7 @@ $(FLOOR_STAMP): pyproject.toml constraints-floor.txt
 	$(FLOOR_VENV)/bin/python -m pip install --quiet -e '.[test]' -c constraints-floor.txt
 	touch $(FLOOR_STAMP)
 
-test-floor: $(FLOOR_STAMP) browser
+test-floor: $(FLOOR_STAMP) browser js
 	$(FLOOR_VENV)/bin/python -m pytest -n $(PYTEST_WORKERS) $(FLOOR_IGNORE)
 
 bench: $(STAMP)
