@@ -239,9 +239,13 @@ def _sees_the_answer_first(t: Tab, headline: str, by: str, next_words: str):
 def _sees_the_picture(t: Tab, n_points: int, sets: int):
     """The deviation arrows on the outline (top and side), the stated factor, the bars against the tolerance."""
     t.wait("document.getElementById('fig-deviation-views').data && document.getElementById('fig-deviation-bars').data")
-    scale = float(t.page.text_content("#deviation-scale"))
     layout = t.page.evaluate("() => document.getElementById('fig-deviation-views').layout")
-    assert f"exaggerated {scale:g} times" in layout["title"]["text"]
+    scales, labels = layout["meta"]["scales"], layout["meta"]["labels"]
+    assert labels == ["before the move", "after the move"][:sets]
+    stated = t.page.text_content("#deviation-scale")
+    for label, scale in zip(labels, scales):  # each factor stated on the page and in the figure
+        assert "exaggerated" in stated and f"{scale:g} times {label}" in stated
+        assert f"{label} × {scale:g}" in layout["title"]["text"]
     assert len([a for a in layout["annotations"] if a.get("showarrow")]) == 2 * sets * n_points  # two views
     assert layout["xaxis"]["title"]["text"] == "x (mm)" and layout["yaxis2"]["title"]["text"] == "z (mm)"
     bars = t.page.evaluate("() => document.getElementById('fig-deviation-bars').data.map(d => [d.name, d.y.length])")

@@ -75,13 +75,18 @@ def test_the_arrows_are_the_recorded_vectors_times_the_stated_factor_and_names_a
     after = {n: [v / 10 for v in vec] for n, vec in before.items()}
     figs = deviation_figures(names, nominal, target, 1.5e-4, before, after)
     views = figs["deviation-views"]
-    scale = views["layout"]["meta"]["scale"]
-    assert f"exaggerated {scale:g} times" in views["layout"]["title"]["text"]
+    scale, scale_after = views["layout"]["meta"]["scales"]
+    assert scale_after == 10 * scale  # each measurement its own round factor (after: ten times smaller)
+    assert f"before the move × {scale:g}; after the move × {scale_after:g}" in views["layout"]["title"]["text"]
     P = target_points(nominal, target)
     assert np.allclose(P, nominal + [0.1, 0.2, 0.3])  # identity rotation: a shift
     arrows = [a for a in views["layout"]["annotations"] if a.get("showarrow")]
     assert len(arrows) == 2 * 2 * 3  # two views, before and after, three points
     top_before = arrows[:3]
+    side_after = arrows[9:12]
+    for a, n in zip(side_after, names):  # the after row: its own factor, the x-z components
+        e = np.array(after[n])
+        assert a["x"] - a["ax"] == pytest.approx(scale_after * e[0] * 1e3) and a["y"] - a["ay"] == pytest.approx(scale_after * e[2] * 1e3)
     for a, n in zip(top_before, names):
         e = np.array(before[n])
         assert a["ax"] == pytest.approx(P[names.index(n), 0] * 1e3)
@@ -92,6 +97,10 @@ def test_the_arrows_are_the_recorded_vectors_times_the_stated_factor_and_names_a
     bars = figs["deviation-bars"]["data"]
     assert bars[0]["y"] == pytest.approx([0.1, np.hypot(2e-4, 1e-4) * 1e3, np.hypot(5e-5, 5e-5) * 1e3])
     assert bars[0]["text"] == ["", "over", ""] and bars[-1]["y"] == [0.15, 0.15]
+    assert figs["deviation-bars"]["layout"]["yaxis"].get("type") != "log"  # 0.007 .. 0.22 mm: within 50x
+    far = deviation_figures(names, nominal, target, 1.5e-4, before, {n: [v / 1000 for v in vec] for n, vec in before.items()})
+    assert far["deviation-bars"]["layout"]["yaxis"]["type"] == "log"
+    assert "log scale" in far["deviation-bars"]["layout"]["yaxis"]["title"]["text"]
 
 
 def test_the_live_panel_carries_the_cells_limits():

@@ -68,30 +68,39 @@ def deviation_figures(names, nominal_xyz, target, tolerance: float, before: dict
     """{"deviation-views": top and side views, "deviation-bars": the bars} as plotly dicts.
 
     names (K,); nominal_xyz (K, 3) m in {M}; target (6,); tolerance m; before / after:
-    {name: (3,) m} deviation vectors in {F} (or None). {} without any vectors."""
+    {name: (3,) m} deviation vectors in {F} (or None). {} without any vectors. Each
+    measurement (before, after) is a row of the views with its own stated factor (a
+    correction shrinks the deviations a thousandfold: one factor would hide the after);
+    the views' layout.meta.scales lists them, row by row."""
     sets = _sets(list(names), before, after)
     if not sets:
         return {}
     P = target_points(nominal_xyz, target)
     idx = {n: i for i, n in enumerate(names)}
-    largest = max(float(np.linalg.norm(v)) for _, vec in sets for v in vec.values())
     span = float(np.max(np.ptp(P, axis=0))) if len(P) > 1 else 1.0
-    scale = exaggeration(span, largest)
-    return {"deviation-views": _views(names, P, idx, sets, scale, tolerance),
+    scales = [exaggeration(span, max((float(np.linalg.norm(v)) for v in vec.values()), default=0.0)) for _, vec in sets]
+    return {"deviation-views": _views(names, P, idx, sets, scales, tolerance),
             "deviation-bars": _bars(names, sets, tolerance)}
 
 
-def _views(names, P, idx, sets, scale, tol) -> dict:
-    data, annotations = [], []
-    for col, (j, view) in enumerate(((1, "top view (x-y)"), (2, "side view (x-z)")), start=1):
-        xa, ya = ("x", "y") if col == 1 else ("x2", "y2")
-        H = _hull(P[:, [0, j]]) * 1e3
-        data.append({"type": "scatter", "x": H[:, 0].tolist(), "y": H[:, 1].tolist(), "mode": "lines", "xaxis": xa, "yaxis": ya,
-                     "line": {"color": GREY, "width": 1}, "name": "wing outline (target posture)", "showlegend": col == 1,
-                     "hoverinfo": "skip", "legendgroup": "outline"})
-        for label, vec in sets:
-            color = GREY if label.startswith("before") else DARK
-            heads, bad = [], []
+def _axis(row: int, col: int, n_cols: int = 2) -> str:
+    k = (row - 1) * n_cols + col
+    return "" if k == 1 else str(k)
+
+
+def _views(names, P, idx, sets, scales, tol) -> dict:
+    data, annotations, layout = [], [], {}
+    rows = len(sets)
+    for r, ((label, vec), scale) in enumerate(zip(sets, scales), start=1):
+        color = GREY if label.startswith("before") else DARK
+        for col, j in ((1, 1), (2, 2)):
+            k = _axis(r, col)
+            xa, ya = "x" + k, "y" + k
+            H = _hull(P[:, [0, j]]) * 1e3
+            data.append({"type": "scatter", "x": H[:, 0].tolist(), "y": H[:, 1].tolist(), "mode": "lines", "xaxis": xa,
+                         "yaxis": ya, "line": {"color": GREY, "width": 1}, "name": "wing outline (target posture)",
+                         "showlegend": r == 1 and col == 1, "hoverinfo": "skip", "legendgroup": "outline"})
+            heads = []
             for n, e in vec.items():
                 p = P[idx[n]]
                 tail = np.array([p[0], p[j]]) * 1e3
@@ -101,7 +110,6 @@ def _views(names, P, idx, sets, scale, tol) -> dict:
                                     "xref": xa, "yref": ya, "axref": xa, "ayref": ya, "showarrow": True, "arrowhead": 2,
                                     "arrowwidth": 1.5, "arrowcolor": RED if over else color, "text": ""})
                 heads.append((n, tail, e, over))
-                bad.append(over)
             data.append({"type": "scatter", "mode": "markers", "xaxis": xa, "yaxis": ya, "name": f"points, {label}",
                          "legendgroup": label, "showlegend": col == 1,
                          "x": [float(t[0]) for _, t, _, _ in heads], "y": [float(t[1]) for _, t, _, _ in heads],
@@ -110,34 +118,40 @@ def _views(names, P, idx, sets, scale, tol) -> dict:
                          "hovertext": [f"{html.escape(n)}: {np.linalg.norm(e) * 1e3:.3f} mm {label}"
                                        + (" (over the tolerance)" if o else "") for n, _, e, o in heads],
                          "hoverinfo": "text"})
-    layout = {"title": {"text": f"Deviation of every target point, arrows exaggerated {scale:g} times", "font": {"size": 14}},
-              "grid": {"rows": 1, "columns": 2, "pattern": "independent"},
-              "xaxis": {"title": {"text": "x (mm)"}, "domain": [0, 0.47]},
-              "yaxis": {"title": {"text": "y (mm)"}, "scaleanchor": "x"},
-              "xaxis2": {"title": {"text": "x (mm)"}, "domain": [0.53, 1]},
-              "yaxis2": {"title": {"text": "z (mm)"}, "scaleanchor": "x2"},
-              "annotations": annotations + [
-                  {"text": "top view (x-y)", "xref": "x domain", "yref": "y domain", "x": 0, "y": 1.08, "showarrow": False},
-                  {"text": "side view (x-z)", "xref": "x2 domain", "yref": "y2 domain", "x": 0, "y": 1.08, "showarrow": False}],
-              "legend": {"orientation": "h", "y": -0.32}, "margin": {"l": 60, "r": 10, "t": 60, "b": 40},
-              "paper_bgcolor": "#ffffff", "plot_bgcolor": "#ffffff", "meta": {"scale": scale}}
+            view = "top view (x-y)" if col == 1 else "side view (x-z)"
+            layout["xaxis" + k] = {"title": {"text": "x (mm)"}, "anchor": ya}
+            layout["yaxis" + k] = {"title": {"text": "y (mm)" if col == 1 else "z (mm)"}, "anchor": xa, "scaleanchor": xa}
+            annotations.append({"text": f"{label}, {view}: arrows × {scale:g}", "xref": f"{xa} domain", "yref": f"{ya} domain",
+                                "x": 0, "y": 1.04, "xanchor": "left", "yanchor": "bottom", "showarrow": False,
+                                "font": {"size": 12}})
+    text = "; ".join(f"{label} × {scale:g}" for (label, _), scale in zip(sets, scales))
+    layout.update({"title": {"text": f"Deviation of every target point: arrows exaggerated ({text})", "font": {"size": 14}},
+                   "grid": {"rows": rows, "columns": 2, "pattern": "independent", "ygap": 0.3},
+                   "height": 330 * rows + 80, "annotations": annotations, "legend": {"orientation": "h", "y": -0.12 / rows},
+                   "margin": {"l": 60, "r": 10, "t": 70, "b": 40}, "paper_bgcolor": "#ffffff", "plot_bgcolor": "#ffffff",
+                   "meta": {"scales": scales, "labels": [label for label, _ in sets]}})
     return {"data": data, "layout": layout}
 
 
 def _bars(names, sets, tol) -> dict:
     shown = [html.escape(n) for n in names]
-    data = []
+    data, values = [], []
     for label, vec in sets:
         color = GREY if label.startswith("before") else DARK
         d = [float(np.linalg.norm(vec[n])) * 1e3 if n in vec else None for n in names]
+        values += [v for v in d if v]
         data.append({"type": "bar", "name": label, "x": shown, "y": d,
                      "marker": {"color": [RED if v is not None and v > tol * 1e3 else color for v in d]},
                      "text": ["over" if v is not None and v > tol * 1e3 else "" for v in d], "textposition": "outside",
                      "hovertemplate": "%{x}: %{y:.3f} mm " + label + "<extra></extra>"})
     data.append({"type": "scatter", "mode": "lines", "name": f"tolerance {tol * 1e3:.3f} mm", "x": [shown[0], shown[-1]],
                  "y": [tol * 1e3, tol * 1e3], "line": {"color": RED, "dash": "dash", "width": 1.5}, "hoverinfo": "skip"})
+    # deviations a thousandfold apart (before and after a correction) on one axis: a log scale, said so
+    log = bool(values) and max(values + [tol * 1e3]) / min(values + [tol * 1e3]) > 50
+    yaxis = {"title": {"text": "deviation (mm, log scale)" if log else "deviation (mm)"}}
+    yaxis.update({"type": "log"} if log else {"rangemode": "tozero"})
     layout = {"title": {"text": "Deviation of every point against the tolerance", "font": {"size": 14}}, "barmode": "group",
-              "xaxis": {"title": {"text": "point"}, "type": "category"}, "yaxis": {"title": {"text": "deviation (mm)"}, "rangemode": "tozero"},
+              "xaxis": {"title": {"text": "point"}, "type": "category"}, "yaxis": yaxis,
               "legend": {"orientation": "h", "y": -0.3}, "margin": {"l": 60, "r": 10, "t": 40, "b": 60},
               "paper_bgcolor": "#ffffff", "plot_bgcolor": "#ffffff"}
     return {"data": data, "layout": layout}
