@@ -191,7 +191,7 @@ def show_session(rec, session_id: int, *, full: bool = True) -> dict:
             "software_version": r.software_version, "operator": r.operator, "started": _iso(r.started_at),
             "ended": _iso(r.ended_at), "outcome": effective_outcome(r), "stop_reason": r.stop_reason, "exit_code": r.exit_code,
             "last_step": r.last_step, "target": r.target, "tolerance": r.tolerance, "max_iterations": r.max_iterations,
-            "tracker": r.tracker, "controller": r.controller, "settings": r.settings, "resumed": r.resumed_count,
+            "tracker": r.tracker, "controller": r.controller, "virtual": is_virtual(r), "settings": r.settings, "resumed": r.resumed_count,
             "nominal": r.nominal, "iterations": its, "problems": problems, "events": events, "files": files,
             **({"cell_text": r.cell_text} if full else {}),
         })
