@@ -127,7 +127,7 @@ def _views(names, P, idx, sets, scales, tol) -> dict:
     text = "; ".join(f"{label} × {scale:g}" for (label, _), scale in zip(sets, scales))
     layout.update({"title": {"text": f"Deviation of every target point: arrows exaggerated ({text})", "font": {"size": 14}},
                    "grid": {"rows": rows, "columns": 2, "pattern": "independent", "ygap": 0.3},
-                   "height": 330 * rows + 80, "annotations": annotations, "legend": {"orientation": "h", "y": -0.12 / rows},
+                   "height": 330 * rows + 80, "annotations": annotations, "legend": {"orientation": "h", "y": -0.24 / rows},
                    "margin": {"l": 60, "r": 10, "t": 70, "b": 40}, "paper_bgcolor": "#ffffff", "plot_bgcolor": "#ffffff",
                    "meta": {"scales": scales, "labels": [label for label, _ in sets]}})
     return {"data": data, "layout": layout}
