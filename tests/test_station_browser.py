@@ -362,9 +362,10 @@ def test_every_page_passes_axe_fits_a_tablet_and_stop_is_one_key_away(tabs, stat
     # STOP by keyboard at once: Tab, Enter
     eng.page.evaluate("() => document.activeElement && document.activeElement.blur()")
     eng.page.keyboard.press("Tab")
-    eng.page.keyboard.press("Enter")
-    eng.page.wait_for_url(re.compile(r".*/sessions$"))
-    events = app.state.station.service.detail(sid)["events"]
+    with eng.page.expect_response(lambda r: r.url.endswith("/stop") and r.request.method == "POST") as pressed:
+        eng.page.keyboard.press("Enter")
+    assert pressed.value.status == 303
+    eng.ready()
     assert eng.offsite() == [] and adm.offsite() == []
     from wingalign.station.users import list_events
 
