@@ -432,6 +432,11 @@ def test_the_stop_button_stops_a_running_move(tabs, station):
     assert ex["completed"] is False and ex["stopped_at"] is not None and ex["stopped_at"] < 19.0, ex
     assert ex["stop_reason"] == "stop pressed by viewer", ex
     assert d["outcome"] == "stopped" and "stopped" in op.page.text_content("#verdict")
+    # in words: the state, the answer, how the move ended
+    assert op.page.text_content("#state") == "Stopped by the operator (viewer)"
+    assert op.page.get_attribute("#answer", "data-kind") == "bad"
+    assert op.page.text_content("#move-words") == "Stopped by the operator (viewer)"
+    assert "check the cell" in op.page.text_content("#next-step")
     assert any(e["kind"] == "stop" and e["actor"] == "viewer" and e["detail"].get("moving") for e in d["events"])
     assert op.offsite() == [] and v.offsite() == []
 

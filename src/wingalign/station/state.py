@@ -3,8 +3,9 @@
 awaiting_approval (a go plan nobody approved), approved (waiting for an operator),
 awaiting_measurement (moved on a real cell: the tracker's new file is to be uploaded),
 moving, no_go (the plan is no-go or refused by the one verdict: nothing to approve), in_tolerance (no move
-needed or the last measurement is in tolerance), done (moved; see the verdict), or the
-session's outcome (stopped, not_reached, interrupted: a server that held it stopped).
+needed or the last measurement is in tolerance), the session's outcome once it ended
+otherwise (stopped, not_reached, interrupted: a server that held it stopped), or done
+(moved, not ended: see the verdict).
 """
 from __future__ import annotations
 
@@ -26,6 +27,8 @@ def session_state(d: dict, job, waiting: str | None) -> str:
     last = its[-1] if its else None
     if last is not None and last["plan"] is not None and last["plan"]["verdict"] != "go":
         return "no_go"
+    if d["outcome"] in ("stopped", "not_reached", "interrupted"):  # ended: say how, not just "moved"
+        return d["outcome"]
     if any(it["execution"] is not None for it in its):
         return "done"
     return d["outcome"]
