@@ -15,28 +15,35 @@ from wingalign.metrology import fit as fit_mod
 from wingalign.metrology.fit import COVARIANCE_ORDER, euler313_covariance, small_euler313
 from wingalign.metrology.pointfile import pair_points, read_points
 
-__all__ = ["measure_files", "fit_pairs", "measurement_dict", "input_files", "fit_target", "PlannedStart", "plan_start", "TARGET_RIGID_TOL"]
+__all__ = ["measure_files", "read_pair", "fit_pairs", "measurement_dict", "input_files", "fit_target", "PlannedStart", "plan_start", "TARGET_RIGID_TOL"]
 
 #: a target point file whose fit leaves a larger residual (m) is not a rigid image of the nominal points
 TARGET_RIGID_TOL = 1e-3
 
 
+def read_pair(nominal, measured, *, unit="mm", nominal_unit=None, measured_unit=None):
+    """The nominal and measured point sets: each file in its own unit (``nominal_unit``,
+    ``measured_unit``: --nominal-unit, --measured-unit; None: the file's own, else ``unit``)."""
+    return (read_points(nominal, nominal_unit, default=unit, option="--nominal-unit"),
+            read_points(measured, measured_unit, default=unit, option="--measured-unit"))
+
+
 def measure_files(nominal, measured, *, unit="mm", lock=None, k=3.0, reject=False, max_reject=1, frame=None,
-                  allow_missing=False, reference=None):
+                  allow_missing=False, reference=None, nominal_unit=None, measured_unit=None):
     """Read the point files and fit the posture. Returns (fit, registration or None, pairs, mon_pairs).
 
     nominal, measured: point files (names, {M} and {F}, or the tracker frame with ``frame``
-    = (monuments nominal, monuments measured) to register first). unit: their length unit.
+    = (monuments nominal, monuments measured) to register first). unit: the length unit of
+    files that do not state theirs; nominal_unit, measured_unit: of :func:`read_pair`.
     lock, k, reject, max_reject, reference: of :func:`~wingalign.metrology.fit.fit_points`.
     """
-    nom = read_points(nominal, unit)
-    meas = read_points(measured, unit)
+    nom, meas = read_pair(nominal, measured, unit=unit, nominal_unit=nominal_unit, measured_unit=measured_unit)
     pairs = pair_points(nom, meas, allow_missing=allow_missing)
     kw = dict(nominal_cov=pairs.nominal_cov, lock=lock, k=k, reject=reject, max_reject=max_reject, reference=reference)
     if frame is None:
         return fit_pairs(pairs, lock=lock, k=k, reject=reject, max_reject=max_reject, reference=reference), None, pairs, None
-    mn = read_points(frame[0], unit)
-    mm = read_points(frame[1], unit)
+    mn = read_points(frame[0], default=unit)
+    mm = read_points(frame[1], measured_unit, default=unit, option="--measured-unit")
     mpairs = pair_points(mn, mm, allow_missing=allow_missing)
     reg = fit_mod.register(mpairs.names, mpairs.nominal, mpairs.measured, mpairs.cov, k=k, reject=reject, max_reject=max_reject)
     fit = fit_mod.registered_fit(reg, pairs.names, pairs.nominal, pairs.measured, pairs.cov, **kw)
@@ -119,7 +126,7 @@ def fit_target(nominal, target, *, unit="mm", allow_missing=False):
 
     The record: {"source", "posture" (6,), "rms", "max" (m), "residuals" {name: m}}.
     """
-    tp = pair_points(read_points(nominal, unit), read_points(target, unit), allow_missing=allow_missing)
+    tp = pair_points(read_points(nominal, default=unit), read_points(target, default=unit), allow_missing=allow_missing)
     tfit = fit_mod.fit_points(tp.names, tp.nominal, tp.measured, tp.cov)
     info = {"source": str(target), "posture": tfit.U, "rms": tfit.rms, "max": tfit.max,
             "residuals": {n: float(d) for n, d in zip(tfit.names, tfit.distance)}}

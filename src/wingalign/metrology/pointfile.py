@@ -1,15 +1,33 @@
 """Point files (laser-tracker exports): reading, checking and pairing by name.
 
-Format: CSV text (UTF-8), a header line, one point per line::
+One reader for every point file the tools take (measure, plan, align, calibrate, the
+station's uploads, the tracker folder). The canonical format is CSV text (UTF-8)::
 
     # comments and blank lines are ignored
     name,x,y,z,sigma
     ERS1,512.301,1102.118,1201.560,0.025
 
-Columns: ``name,x,y,z`` (any order, case-insensitive) and optionally ``sigma`` (1-sigma
-per coordinate, isotropic) or ``sx,sy,sz`` (1-sigma per axis of the file's frame).
-Coordinates and sigmas are in the unit given to :func:`read_points` (default mm, as
-trackers export) and are converted to metres (wingalign.model.units).
+and the layouts metrologists bring read the same way (the text is split by
+:mod:`wingalign.metrology.pointtable`: csv's sniffer, no parser per format):
+
+* a header in any column order, case-insensitive, with units in it (``x [mm]``, ``X (in)``);
+  the name column is ``name`` (or ``point``, ``target``, ``label``, ``id``); ``sigma`` (or
+  ``uncertainty``, taken as 1-sigma) or ``sx,sy,sz`` (``ux,uy,uz``) give the point's
+  sigma; any other column (tolerance, time stamp, deviation, ...) is ignored and named in
+  the file's description;
+* semicolons with decimal commas (``ERS1;512,301;1102,118;1201,560``), tabs, runs of spaces;
+* no header: ``name x y z`` or SpatialAnalyzer's ``Collection Group Target x y z`` (extra
+  columns after z ignored); a name ``Collection::Group::Target`` is SA's and the point's
+  name is its target; ``//`` comments (SA) as well as ``#``;
+* PolyWorks text export (``#`` comments, tab-separated, header ``Name X Y Z ...``).
+
+Units: per file. A ``# Units: mm`` / ``// Units: Millimeters`` comment or the header's
+units state the file's unit; else the option (``--nominal-unit``, ``--measured-unit``),
+else ``--unit`` (default mm). A file that states a unit another than its option's is
+refused. A ``# part temperature: 25 degC`` comment gives the part temperature
+(:attr:`PointSet.part_temperature`, K). Values are converted to metres
+(wingalign.model.units). :attr:`PointSet.description` says how the file was read
+("SA ASCII export (tab-separated, no header), mm ('units:' line 2), 8 points").
 
 Points are paired by name, never by order (:func:`pair_points`). Every problem raises
 :class:`PointFileError` (an InputError: the command line exits 2) naming the file, the
@@ -32,8 +50,8 @@ from wingalign.model.units import UnitError, to_si
 
 __all__ = ["PointFileError", "PointSet", "PointPairs", "JointRows", "read_points", "write_points", "pair_points", "read_joint_rows", "length_unit", "FORMAT_HELP"]
 
-FORMAT_HELP = "expected a header line name,x,y,z with optional sigma or sx,sy,sz"
-_ALLOWED = ("name", "x", "y", "z", "sigma", "sx", "sy", "sz")
+FORMAT_HELP = ("expected a header line name,x,y,z (any order, units as x [mm]) with optional sigma or sx,sy,sz, "
+               "or rows name x y z / Collection Group Target x y z without a header")
 #: coordinates beyond 1000 km are no laser-tracker reading (and overflow the fit's squares)
 MAX_COORDINATE = 1e6
 #: a rigid move keeps the points' spread: measured / nominal spread outside this range is
@@ -52,6 +70,10 @@ class PointSet:
     names: K names, file order. xyz: (K, 3) m, the file's frame.
     sigma: (K, 3) 1-sigma per axis, m, or None when the file has no sigma column.
     lines: K line numbers (1-based). source: file path. unit: the unit the file was read in.
+    description: how the file was read, in words. ignored: the columns not used.
+    part_temperature: K, from the file's comment, or None. unit_source: where the unit
+    came from (a comment line, the header, the option, the default). option: the unit's
+    command-line option, for advice.
     """
 
     names: tuple
@@ -60,6 +82,11 @@ class PointSet:
     lines: tuple
     source: str
     unit: str
+    description: str = ""
+    ignored: tuple = ()
+    part_temperature: float | None = None
+    unit_source: str = ""
+    option: str = "--unit"
 
     def __len__(self) -> int:
         return len(self.names)
@@ -124,84 +151,224 @@ def _text(path: Path) -> str:
         raise _err(path, f"not a CSV text file (not UTF-8 text at byte {exc.start}); {FORMAT_HELP}") from None
 
 
-def _fields(path: Path, lineno: int, line: str, error=PointFileError) -> list[str]:
-    """The CSV fields of one line; a line the csv module cannot split (a carriage return
-    inside it, an unclosed quote) is refused naming the file and the line, as ``error``
-    (the measurements files of study.calfile read their lines with this too)."""
+def _fields(path: Path, lineno: int, line: str, error=PointFileError, **fmt) -> list[str]:
+    """The CSV fields of one line (``fmt``: csv format parameters, e.g. ``delimiter=";"``);
+    a line the csv module cannot split (a carriage return inside it, an unclosed quote) is
+    refused naming the file and the line, as ``error`` (the measurements files of
+    study.calfile read their lines with this too)."""
     try:
-        return next(csv.reader([line]))
+        return next(csv.reader([line], **fmt))
     except csv.Error as exc:
         why = "a carriage return inside the line" if "\r" in line.rstrip("\r\n") else str(exc)
         raise error(f"{path}: line {lineno}: not a CSV line ({why}: {line.strip()[:80]!r})") from None
+    except StopIteration:
+        return []
 
 
-def read_points(path, unit: str = "mm") -> PointSet:
-    """Read a point file. path: str or Path. unit: length unit of the numbers (default mm).
+#: header names (lower-case, single spaces: pointtable.split_header) of each column's role;
+#: the first name of _NAME_COLS present is the name, other columns are ignored (and named)
+_NAME_COLS = ("name", "point", "point name", "point id", "target", "label", "id")
+_SIGMA_COLS = ("sigma", "uncertainty", "unc", "u", "std", "std dev", "1 sigma")
+_AXIS_COLS = {f"{pre}{a}": f"s{a}" for a in "xyz" for pre in ("s", "u", "sigma ", "unc ", "uncertainty ", "std ")}
+_UNIT_KEYS = ("units", "unit", "length unit", "length units", "linear units")
+_TEMPERATURE_KEYS = ("part temperature", "part temp", "wing temperature")
 
-    Returns a :class:`PointSet` in metres. Raises PointFileError (bad file, header, value,
-    NaN, duplicate name, non-positive sigma, empty file, unit that is not a length).
-    """
-    scale = length_unit(unit)
-    p = Path(path)
-    text = _text(p)
-    rows = []
-    for lineno, line in enumerate(io.StringIO(text), start=1):
-        s = line.strip()
-        if not s or s.startswith("#"):
+
+def _roles(p: Path, table) -> tuple[dict, list]:
+    """Header column index -> (role, unit or None); and the ignored columns' names."""
+    from wingalign.metrology.pointtable import split_header
+
+    heads = [split_header(f) for f in table.header]
+    names = [h[0] for h in heads]
+    roles, ignored, seen = {}, [], {}
+    name_col = next((names.index(n) for n in _NAME_COLS if n in names), None)
+    if name_col is None:
+        raise _err(p, f"line {table.header_line}: the header names no point-name column ({', '.join(table.header)}); {FORMAT_HELP}")
+    for i, (n, u) in enumerate(heads):
+        role = ("name" if i == name_col else n if n in ("x", "y", "z", "collection", "group") else
+                "sigma" if n in _SIGMA_COLS else _AXIS_COLS.get(n))
+        if role is None:
+            ignored.append(table.header[i] or f"column {i + 1}")
             continue
-        rows.append((lineno, line))
-    if not rows:
-        raise _err(p, f"empty point file (no header, no points); {FORMAT_HELP}")
-    head_line, head = rows[0]
-    cols = [c.strip().lower() for c in _fields(p, head_line, head)]
-    if "," not in head or not {"name", "x", "y", "z"} <= set(cols):
-        shown = head.strip()[:80]
-        raise _err(p, f"line {head_line}: not a point CSV header ({shown!r}); {FORMAT_HELP}")
-    for i, c in enumerate(cols):
-        if c not in _ALLOWED:
-            raise _err(p, f"line {head_line}: unknown column {c!r} (allowed: {', '.join(_ALLOWED)})")
-        if cols.index(c) != i:
-            raise _err(p, f"line {head_line}: column {c!r} appears twice")
-    per_axis = [c for c in ("sx", "sy", "sz") if c in cols]
-    if "sigma" in cols and per_axis:
-        raise _err(p, f"line {head_line}: give either sigma or sx,sy,sz, not both")
+        if role in seen:
+            raise _err(p, f"line {table.header_line}: column {n!r} appears twice (columns {seen[role] + 1} and {i + 1})")
+        seen[role] = i
+        roles[i] = (role, u)
+    per_axis = [r for r in ("sx", "sy", "sz") if r in seen]
+    if "sigma" in seen and per_axis:
+        raise _err(p, f"line {table.header_line}: give either sigma (or uncertainty) or sx,sy,sz, not both")
     if per_axis and len(per_axis) != 3:
-        raise _err(p, f"line {head_line}: per-axis sigmas need all of sx, sy, sz (found {', '.join(per_axis)})")
-    sig_cols = ["sigma"] if "sigma" in cols else per_axis
-    names, xyz, sig, lines, first = [], [], [], [], {}
-    for lineno, line in rows[1:]:
-        fields = _fields(p, lineno, line)
-        if len(fields) != len(cols):
-            raise _err(p, f"line {lineno}: {len(fields)} fields, the header has {len(cols)} ({line.strip()[:80]!r})")
-        rec = dict(zip(cols, (f.strip() for f in fields)))
-        name = rec["name"]
+        raise _err(p, f"line {table.header_line}: per-axis sigmas need all of sx, sy, sz (found {', '.join(per_axis)})")
+    return roles, ignored
+
+
+def _plain_layout(p: Path, table) -> tuple[dict, list]:
+    """The roles of a file without a header, from its first row: ``name x y z`` or SA's
+    ``collection group target x y z`` (a first column of numbers is the point number);
+    columns after z are ignored (no header names them)."""
+    from wingalign.metrology.pointtable import is_number_text
+
+    lineno, first = table.rows[0]
+    lead = next((i for i, f in enumerate(first) if is_number_text(f)), len(first))
+    if lead == 0 and len(first) >= 4:
+        lead = 1  # numbered points: "12 512.3 1102.1 1201.5"
+    if lead not in (1, 3) or len(first) < lead + 3:
+        raise _err(p, f"line {lineno}: not a point header nor a point row ({first!r} read as {len(first)} fields, "
+                      f"{table.layout}); {FORMAT_HELP}")
+    names = ["name"] if lead == 1 else ["collection", "group", "name"]
+    roles = {i: (r, None) for i, r in enumerate(names + ["x", "y", "z"])}
+    extra = len(first) - lead - 3
+    return roles, [f"column {lead + 4 + j}" for j in range(extra)]
+
+
+def _unit_word(text: str) -> str:
+    """A unit as exports write it ("Millimeters", "MM", "inch") -> a unit text length_unit takes."""
+    t = text.strip().lower()
+    return {"millimeters": "mm", "millimetres": "mm", "millimeter": "mm", "millimetre": "mm", "meters": "m", "metres": "m",
+            "meter": "m", "metre": "m", "inches": "inch", "microns": "um", "micrometers": "um"}.get(t, t)
+
+
+def _file_unit(p: Path, table, roles: dict, unit, default: str, option: str) -> tuple[str, str]:
+    """The file's length unit and where it comes from: a ``Units:`` comment or the header's
+    x, y, z units, else ``unit`` (the option), else ``default``. A unit stated by the file
+    and an option that says otherwise is an error naming both."""
+    stated = None
+    for key in _UNIT_KEYS:
+        if key in table.meta:
+            val, line = table.meta[key]
+            word = _unit_word(val.split()[0] if val.split() else val)
+            try:
+                length_unit(word)
+            except PointFileError:
+                raise _err(p, f"line {line}: {key}: {val!r} is not a unit of length (e.g. '// Units: mm')") from None
+            stated = (word, f"'{key}:' comment, line {line}")
+            break
+    head = {u for r, u in roles.values() if r in ("x", "y", "z") and u}
+    if len(head) > 1:
+        raise _err(p, f"line {table.header_line}: the x, y, z columns have different units ({', '.join(sorted(head))})")
+    if head:
+        hu = head.pop()
+        if stated is not None and length_unit(hu) != length_unit(stated[0]):
+            raise _err(p, f"line {table.header_line}: the header says {hu}, the {stated[1]} says {stated[0]}")
+        stated = (hu, f"header line {table.header_line}")
+    if stated is not None:
+        if unit is not None and length_unit(unit) != length_unit(stated[0]):
+            raise _err(p, f"{option} {unit} but the file says {stated[0]} ({stated[1]}): drop {option} or fix the file")
+        return stated
+    if unit is not None:
+        return unit, option
+    return default, "the default" if option == "--unit" else f"the default; {option} sets it"
+
+
+def part_temperature(p, table) -> float | None:
+    """The part temperature (K) of a ``# part temperature: 25 degC`` comment, or None.
+    A value without a unit, or not a temperature, is an error naming the line."""
+    from wingalign.model.units import to_si
+
+    for key in _TEMPERATURE_KEYS:
+        if key in table.meta:
+            val, line = table.meta[key]
+            try:
+                return to_si(val, "temperature")
+            except UnitError as exc:
+                raise _err(p, f"line {line}: {key}: {val!r}: {exc} (write it with its unit, e.g. '25 degC')") from None
+    return None
+
+
+def _family(table, three_part: bool) -> str:
+    if "polyworks" in table.text:
+        return "PolyWorks text export"
+    if "//" in table.comments or three_part or "spatialanalyzer" in table.text:
+        return "SA ASCII export"
+    return "CSV" if table.delimiter == "," and table.header is not None else "point file"
+
+
+def read_points(path, unit: str | None = None, *, default: str = "mm", option: str = "--unit") -> PointSet:
+    """Read a point file in any of the layouts of the module text. path: str or Path.
+
+    unit: the length unit the caller was told (e.g. ``--measured-unit``; a file that states
+    another unit is refused); None: the file's own (a ``Units:`` comment, the header's
+    ``x [mm]``), else ``default``. option: the option's name, in messages.
+    Returns a :class:`PointSet` in metres whose ``description`` says how the file was read.
+    Raises PointFileError (bad file, header, value, NaN, duplicate name, non-positive
+    sigma, empty file, unit that is not a length).
+    """
+    from wingalign.metrology.pointtable import read_table
+
+    if unit is not None:
+        length_unit(unit)
+    p = Path(path)
+    table = read_table(_text(p), lambda lineno, line, **fmt: _fields(p, lineno, line, **fmt))
+    if not table.rows and table.header is None:
+        raise _err(p, f"empty point file (no header, no points); {FORMAT_HELP}")
+    if not table.rows:
+        raise _err(p, f"no points (only the header on line {table.header_line}); {FORMAT_HELP}")
+    roles, ignored = _roles(p, table) if table.header is not None else _plain_layout(p, table)
+    fu, source = _file_unit(p, table, roles, unit, default, option)
+    base = length_unit(fu)
+    col = {r: i for i, (r, _) in roles.items()}
+    scale = {r: (length_unit(u) if u else base) for i, (r, u) in roles.items()}
+    sig_cols = ["sigma"] if "sigma" in col else [c for c in ("sx", "sy", "sz") if c in col]
+    width = len(table.header) if table.header is not None else None
+    need = max(col.values()) + 1
+    names, xyz, sig, lines, first, groups = [], [], [], [], {}, set()
+    for lineno, fields in table.rows:
+        if width is not None and len(fields) > width and table.delimiter == " " and width - 1 not in roles:
+            fields = fields[:width - 1] + [" ".join(fields[width - 1:])]  # a time stamp with a space, in the last (ignored) column
+        if width is not None and len(fields) != width or len(fields) < need:
+            expect = f"the header has {width}" if width is not None else f"expected at least {need} ({table.layout})"
+            raise _err(p, f"line {lineno}: {len(fields)} fields, {expect} ({fields!r})"[:300])
+        name = fields[col["name"]]
+        parts = name.split("::")
+        if len(parts) == 3 and all(x.strip() for x in parts):  # SA: Collection::Group::Target
+            groups.add("::".join(x.strip() for x in parts[:2]))
+            name = parts[2].strip()
+        elif "collection" in col:
+            groups.add(f"{fields[col['collection']]}::{fields[col['group']]}" if "group" in col else fields[col["collection"]])
         if not name:
             raise _err(p, f"line {lineno}: empty point name")
         if name in first:
             raise _err(p, f"line {lineno}: duplicate point name {name!r} (first on line {first[name]})")
         first[name] = lineno
 
-        def num(col):
-            return _number(p, f"line {lineno}, point {name!r}", col, rec[col], scale)
+        def num(c):
+            return _number(p, f"line {lineno}, point {name!r}", c, fields[col[c]], scale[c])
 
         xyz.append([num("x"), num("y"), num("z")])
         if sig_cols:
             s = [num(c) for c in sig_cols]
             for c, v in zip(sig_cols, s):
                 if not v > 0:
-                    raise _err(p, f"line {lineno}, point {name!r}: {c} = {rec[c]!r} must be positive")
+                    raise _err(p, f"line {lineno}, point {name!r}: {c} = {fields[col[c]]!r} must be positive")
             sig.append(s * 3 if len(s) == 1 else s)
         names.append(name)
         lines.append(lineno)
-    if not names:
-        raise _err(p, f"no points (only the header on line {head_line}); {FORMAT_HELP}")
+    temp = part_temperature(p, table)
+    fam = _family(table, bool(groups))
+    how = [table.layout] if (table.delimiter, table.decimal_comma) != (",", False) else []
+    how += [] if table.header is not None else ["no header"]
+    desc = [fam + (f" ({', '.join(how)})" if how else ""), f"{fu} ({source})", f"{len(names)} points"]
+    if ignored:
+        desc.append(f"{len(ignored)} column{'s' if len(ignored) > 1 else ''} ignored ({', '.join(ignored)})")
+    if sig_cols:
+        sname = table.header[col[sig_cols[0]]] if table.header is not None else sig_cols[0]
+        desc.append(f"sigma from {sname!r}" + ("" if sname.lower().startswith(("sigma", "s")) else " (read as 1-sigma)"))
+    if len(groups) > 1:
+        desc.append(f"groups {', '.join(sorted(groups))}")
+    if temp is not None:
+        desc.append(f"part temperature {temp - 273.15:.4g} degC")
     return PointSet(
         names=tuple(names),
         xyz=np.array(xyz, dtype=float),
         sigma=np.array(sig, dtype=float) if sig_cols else None,
         lines=tuple(lines),
         source=str(p),
-        unit=unit,
+        unit=fu,
+        description=", ".join(desc),
+        ignored=tuple(ignored),
+        part_temperature=temp,
+        unit_source=source,
+        option=option,
     )
 
 
@@ -267,7 +434,7 @@ def pair_points(nominal: PointSet, measured: PointSet, *, allow_missing: bool = 
     cn = condition_number(P)
     if not cn <= max_condition:
         raise PointFileError(f"{nominal.source}: {collinearity_message(common, cn, max_condition)}")
-    check_scale(P, measured.xyz[mi], nominal.source, measured.source, nominal.unit)
+    check_scale(P, measured.xyz[mi], nominal, measured)
     return PointPairs(
         names=tuple(common),
         nominal=P,
@@ -280,25 +447,40 @@ def pair_points(nominal: PointSet, measured: PointSet, *, allow_missing: bool = 
     )
 
 
-def check_scale(nominal: np.ndarray, measured: np.ndarray, nominal_src: str, measured_src: str, unit: str) -> None:
+def check_scale(nominal: np.ndarray, measured: np.ndarray, nom: PointSet, meas: PointSet) -> None:
     """Refuse a pairing whose spreads differ: a rigid move keeps the rms distance of the
     points from their centroid, so a ratio outside :data:`SCALE_RANGE` is a unit mistake.
+    The advice names the option (or the file's units line) of each file that can fix it.
 
-    nominal, measured: (K, 3) m, paired points."""
+    nominal, measured: (K, 3) m, paired points. nom, meas: their point sets."""
     rn = float(np.sqrt(((nominal - nominal.mean(0)) ** 2).sum(1).mean()))
     rm = float(np.sqrt(((measured - measured.mean(0)) ** 2).sum(1).mean()))
     if rn <= 0 or SCALE_RANGE[0] <= rm / rn <= SCALE_RANGE[1]:
         return
     ratio = rm / rn
     k = round(math.log10(ratio))
-    hint = ""
+    advice = []
     if k != 0 and abs(ratio / 10.0**k - 1) < 0.25:
-        hint = (f" (a factor of 1e{k:+d}: one file looks like it is in {'m' if k < 0 else 'µm'} and the other in mm)" if abs(k) == 3
-                else f" (a factor of about 1e{k:+d})")
+        for ps, f in ((meas, ratio), (nom, 1.0 / ratio)):  # the unit that makes this file's spread match the other's
+            u = _unit_for(length_unit(ps.unit) / f)
+            if u is None:
+                continue
+            fix = (f"fix its units line ({ps.unit_source})" if "line" in ps.unit_source else f"pass {ps.option} {u}")
+            advice.append(f"if {ps.source} is in {u}, {fix}")
+    hint = f" (a factor of about 1e{k:+d})" if k != 0 else ""
     raise PointFileError(
-        f"{measured_src} vs {nominal_src}: the measured points spread {ratio:.4g} times as far as the nominal ones "
-        f"(rms from their centroid {rm * 1e3:.6g} mm vs {rn * 1e3:.6g} mm, both read in --unit {unit}){hint}: a rigid move "
-        "keeps the spread, so the units (or the files) do not match; convert one file or fix --unit")
+        f"{meas.source} vs {nom.source}: the measured points spread {ratio:.4g} times as far as the nominal ones "
+        f"(rms from their centroid {rm * 1e3:.6g} mm vs {rn * 1e3:.6g} mm; measured read in {meas.unit} ({meas.unit_source}), "
+        f"nominal in {nom.unit} ({nom.unit_source})){hint}: a rigid move keeps the spread, so the units (or the files) do not match"
+        + (": " + "; ".join(advice) if advice else "; convert one file or give its unit"))
+
+
+def _unit_for(metres: float) -> str | None:
+    """The common length unit of ``metres`` per unit (within 1 %), or None."""
+    for u, f in (("m", 1.0), ("mm", 1e-3), ("um", 1e-6), ("cm", 1e-2), ("inch", 0.0254), ("km", 1e3)):
+        if abs(metres / f - 1) < 0.01:
+            return u
+    return None
 
 
 @dataclass(frozen=True)

@@ -39,6 +39,8 @@ KINDS: dict[str, str] = {
     "stiffness": "N/m",
     "damping": "N*s/m",
     "dimensionless": "",
+    "temperature": "K",
+    "expansion": "1/K",
 }
 
 
@@ -46,7 +48,8 @@ KINDS: dict[str, str] = {
 #: as pint converts it (tests/test_units.py compares every entry with pint)
 FACTORS: dict[str, dict[str, float]] = {
     "length": {"m": 1.0, "mm": 0.001, "cm": 0.01, "um": 1e-06, "µm": 1e-06, "km": 1000.0},
-    "angle": {"rad": 1.0, "mrad": 0.001, "deg": 0.017453292519943295, "degree": 0.017453292519943295},
+    "angle": {"rad": 1.0, "mrad": 0.001, "urad": 1e-06, "µrad": 1e-06, "deg": 0.017453292519943295, "degree": 0.017453292519943295,
+              "arcsec": 4.84813681109536e-06},
     "mass": {"kg": 1.0, "g": 0.001, "t": 1000.0},
     "inertia": {"kg*m^2": 1.0, "kg*mm^2": 1e-06, "kg*cm^2": 0.0001, "g*mm^2": 1e-09},
     "time": {"s": 1.0, "ms": 0.001, "min": 60.0},
@@ -60,6 +63,8 @@ FACTORS: dict[str, dict[str, float]] = {
     "stiffness": {"N/m": 1.0, "N/mm": 1000.0, "kN/mm": 1000000.0},
     "damping": {"N*s/m": 1.0, "N*s/mm": 1000.0},
     "dimensionless": {},
+    "temperature": {"K": 1.0},  # degC is an offset: pint converts it
+    "expansion": {"1/K": 1.0},
 }
 
 #: a plain decimal number, then (optionally) a unit
@@ -114,6 +119,9 @@ def _parse(text: str, kind: str) -> float:
         return known
     import pint
 
+    if kind == "expansion" and re.search(r"deg|°|celsius|fahrenheit", text, re.IGNORECASE):
+        # pint reads 1/degC as per absolute temperature (274.15 K): a coefficient 274 times too small
+        raise UnitError(f"{text!r}: write an expansion coefficient per kelvin (e.g. '23.1e-6 1/K'), not per degree Celsius or Fahrenheit")
     check_grammar(text)  # pint's parser evaluates arithmetic: nothing but a number and units reaches it
     ureg = registry()
     try:
