@@ -78,3 +78,17 @@ def test_the_spread_check_advises_the_option_of_the_file_that_can_be_fixed(tmp_p
     with pytest.raises(PointFileError, match=r"is in um, fix its units line \('units:' comment, line 2\)"):
         pair_points(read_points(DATA / "nominal-sa.txt"), meas)
     pair_points(nom, read_points(meas_m, "m"))  # the advice works
+
+
+def test_measure_says_how_each_file_was_read_and_refuses_a_unit_conflict():
+    from typer.testing import CliRunner
+
+    from wingalign.cli import app
+
+    r = CliRunner().invoke(app, ["measure", str(DATA / "nominal-sa.txt"), str(DATA / "polyworks-text.txt"), "--json"])
+    assert r.exit_code == 0, r.output
+    assert "read " + str(DATA / "polyworks-text.txt") + ": PolyWorks text export" in r.stderr
+    r = CliRunner().invoke(app, ["measure", str(DATA / "nominal.csv"), str(DATA / "sa-ascii-colons-tab.txt"), "--measured-unit", "m"])
+    assert r.exit_code == 2 and "--measured-unit m but the file says mm" in r.output and "Traceback" not in r.output
+    r = CliRunner().invoke(app, ["measure", str(DATA / "nominal.csv"), str(DATA / "metres-reordered.csv"), "--json"])
+    assert r.exit_code == 0, r.output

@@ -257,7 +257,7 @@ def _new_setup(cell_arg, nominal, target_posture, tolerance, confidence, max_ite
         raise InputError(f"--rate {rate!r}: must be a positive number of samples per second")
     require_samples(int(round((c.move.duration if duration is None else duration) * (c.move.rate if rate is None else rate))) + 1,
                     "a correcting move")  # refused before the database opens (a session would record it refused)
-    nom = read_points(nominal, unit)
+    nom = read_points(nominal, default=unit)
     target = parse_posture(target_posture, unit) if target_posture else np.array(c.move.target, dtype=float)
     tol = parse_tolerance(tolerance, unit, confidence)
     setup = Setup(cell=c, nominal=nom, target=target, tolerance=tol,

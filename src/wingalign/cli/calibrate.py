@@ -89,7 +89,7 @@ def calibrate_cmd(
     from wingalign.metrology.pointfile import read_points
 
     c = load_cell_arg(cell)
-    nom = read_points(nominal, unit) if nominal is not None else None
+    nom = read_points(nominal, default=unit) if nominal is not None else None
     if plan_mode:
         if measurements is not None:
             raise InputError("--plan proposes configurations: give it no --measurements")

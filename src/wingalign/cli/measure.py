@@ -55,7 +55,11 @@ def _json_text(obj) -> str:
 
 
 def _warn_measurement(fit, reg, pairs, mpairs) -> None:
-    """Warnings of a measurement on stderr: points in one file only, outliers, rejections, notes."""
+    """Warnings of a measurement on stderr: how each file was read, points in one file only,
+    outliers, rejections, notes."""
+    for pp in (mpairs, pairs):
+        for src, how in (pp.read if pp is not None else ()):
+            err_console.print(f"read {escape(src)}: {escape(how)}", highlight=False, soft_wrap=True)
     _warn_missing(mpairs, "monuments: ")
     _warn_missing(pairs)
     if reg is not None:
@@ -127,7 +131,9 @@ def _print_fit(fit, reg=None) -> None:
 # Commands
 # ---------------------------------------------------------------------------
 
-_UNIT = typer.Option("mm", "--unit", help="Length unit of the point files and of plain numbers on the command line.")
+_UNIT = typer.Option("mm", "--unit", help="Length unit of plain numbers on the command line and of point files that do not state theirs.")
+_NOMUNIT = typer.Option(None, "--nominal-unit", help="Length unit of the nominal point file (default: the file's own '# Units:' or header unit, else --unit).")
+_MEASUNIT = typer.Option(None, "--measured-unit", help="Length unit of the measured point files (default: the file's own, else --unit).")
 _LOCK = typer.Option(None, "--lock", help="Locked DOF: x,y,z,rx,ry,rz or phi,theta,psi, e.g. 'z,theta' or 'z=0,theta=-0.022' (value default 0).")
 _REJECT = typer.Option(False, "--reject", help="Drop the worst point scoring above k sigma and refit.")
 _MAXREJ = typer.Option(1, "--max-reject", min=0, help="With --reject: at most this many points are dropped (one at a time).")
@@ -153,6 +159,8 @@ def measure_cmd(
     nominal: Path = typer.Argument(..., help="Nominal points in the wing frame {M} (CSV name,x,y,z[,sigma|sx,sy,sz])."),
     measured: Path = typer.Argument(..., help="Measured points in {F} (or in the tracker frame with --frame)."),
     unit: str = _UNIT,
+    nominal_unit: Optional[str] = _NOMUNIT,
+    measured_unit: Optional[str] = _MEASUNIT,
     as_json: bool = JsonOpt,
     lock: Optional[str] = _LOCK,
     reject: bool = _REJECT,
@@ -168,8 +176,8 @@ def measure_cmd(
 
     locks = parse_lock(lock, unit)
     gate = _max_rms(max_rms, unit)
-    fit, reg, pairs, mpairs = measure_files(nominal, measured, unit=unit, lock=locks, k=k, reject=reject,
-                                            max_reject=max_reject, frame=frame, allow_missing=allow_missing)
+    fit, reg, pairs, mpairs = measure_files(nominal, measured, unit=unit, lock=locks, k=k, reject=reject, max_reject=max_reject, frame=frame,
+                                            allow_missing=allow_missing, nominal_unit=nominal_unit, measured_unit=measured_unit)
     _note_inputs(nominal, measured, frame)
     _warn_measurement(fit, reg, pairs, mpairs)
     verdict = combine(_measure_findings(fit, reg, gate))
@@ -253,6 +261,8 @@ def plan_cmd(
     figures: bool = typer.Option(True, help="Write displacement.png and torque.png."),
     report: bool = typer.Option(False, "--report", help="Also write report.html (plots, 3D animation, summary, fit residuals)."),
     unit: str = _UNIT,
+    nominal_unit: Optional[str] = _NOMUNIT,
+    measured_unit: Optional[str] = _MEASUNIT,
     lock: Optional[str] = _LOCK,
     reject: bool = _REJECT,
     max_reject: int = _MAXREJ,
@@ -293,7 +303,8 @@ def plan_cmd(
     else:
         target_info = {"source": f"{c.source}: [move] to", "posture": np.array(c.move.target, dtype=float)}
     fit, reg, pairs, mpairs = measure_files(measured[0], measured[1], unit=unit, lock=locks, k=k, reject=reject, max_reject=max_reject,
-                                            frame=frame, allow_missing=allow_missing, reference=np.asarray(target_info["posture"])[3:])
+                                            frame=frame, allow_missing=allow_missing, reference=np.asarray(target_info["posture"])[3:],
+                                            nominal_unit=nominal_unit, measured_unit=measured_unit)
     _note_inputs(measured, frame or (), target)
     _warn_measurement(fit, reg, pairs, mpairs)
     ps = plan_start(fit, reg, pairs, mpairs, target_info, files=input_files(measured[0], measured[1], frame), unit=unit)

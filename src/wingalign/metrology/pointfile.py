@@ -100,6 +100,8 @@ class PointPairs:
     cov: (K, 3, 3) covariance of the measured points (target-frame axes), m^2, or None.
     nominal_cov: (K, 3, 3) covariance of the nominal points (source frame), or None.
     nominal_only, measured_only: names found in one file only. condition: of the nominal points.
+    read: ((source, description) of the nominal file, of the measured file): how each was read.
+    part_temperature: K, the measured file's (its comment), or None.
     """
 
     names: tuple
@@ -110,6 +112,8 @@ class PointPairs:
     nominal_only: tuple
     measured_only: tuple
     condition: float
+    read: tuple = ()
+    part_temperature: float | None = None
 
 
 def length_unit(unit: str) -> float:
@@ -444,6 +448,8 @@ def pair_points(nominal: PointSet, measured: PointSet, *, allow_missing: bool = 
         nominal_only=nom_only,
         measured_only=meas_only,
         condition=cn,
+        read=((nominal.source, nominal.description), (measured.source, measured.description)),
+        part_temperature=measured.part_temperature,
     )
 
 

@@ -197,7 +197,7 @@ class FolderSource:
                                      "an old measurement, not used")
         try:
             raw = path.read_bytes()
-            ps = read_points(path, self.unit)
+            ps = read_points(path, default=self.unit)
         except PointFileError as exc:
             raise RefusedFile("malformed", f"{exc}; file not used") from None
         except OSError as exc:

@@ -84,7 +84,7 @@ def _read_upload(field: str, name: str, data: bytes, unit: str):
         path = Path(tmp) / name
         path.write_bytes(data)
         try:
-            ps = read_points(path, unit)
+            ps = read_points(path, default=unit)  # a file that states its unit is read in it
         except InputError as exc:
             raise FieldError(field, str(exc).replace(str(path), name)) from None
     return ps
