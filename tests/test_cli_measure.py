@@ -106,8 +106,17 @@ def test_tracker_registration_to_monuments():
     assert plain["registration"] is None
 
 
+def test_angles_carry_their_unit_on_the_command_line():
+    for text, rad in (("0.02 deg", np.radians(0.02)), ("0.35 mrad", 3.5e-4), ("20 urad", 2e-5), ("36 arcsec", np.radians(0.01)), ("0", 0.0)):
+        from wingalign.cli.runs import parse_value
+
+        assert parse_value(text, "angle", "mm", "--x") == pytest.approx(rad, rel=1e-12, abs=0)
+    r = run("measure", EX / "wing-nominal.csv", EX / "wing-measured.csv", "--lock", "theta=-0.022")
+    assert r.exit_code == 2 and "--lock theta = '-0.022'" in r.stderr and "Traceback" not in r.output
+
+
 def test_locks_on_the_command_line():
-    d = measure_json(EX / "wing-nominal.csv", EX / "wing-measured.csv", "--lock", "z=-35,theta=-0.022")
+    d = measure_json(EX / "wing-nominal.csv", EX / "wing-measured.csv", "--lock", "z=-35,theta=-0.022 rad")
     assert d["position"][2] == pytest.approx(-0.035, abs=1e-15)
     assert d["euler313"][1] == pytest.approx(-0.022, abs=1e-15)
     assert d["locked"] == {"z": -0.035, "theta": -0.022}
@@ -227,7 +236,7 @@ def test_plan_from_measurement_writes_results_and_measurement(tmp_path):
 def test_plan_with_target_posture_and_euler_path(tmp_path):
     out = tmp_path / "p2"
     r = run("plan", "--measured", EX / "wing-nominal.csv", EX / "wing-measured.csv",
-            "--target-posture", "10,20,-5,0.01,0,0", "--path", "euler313", "--out", out, "--rate", "5", "--no-figures", "--allow-unchecked")
+            "--target-posture", "10,20,-5,0.01 rad,0,0", "--path", "euler313", "--out", out, "--rate", "5", "--no-figures", "--allow-unchecked")
     assert r.exit_code == 0, r.output
     summ = json.loads((out / "summary.json").read_text())
     assert summ["path"] == "euler313"
@@ -241,7 +250,9 @@ def test_plan_errors_exit_2_and_write_nothing(tmp_path):
     base = ["plan", "--measured", EX / "wing-nominal.csv", EX / "wing-measured.csv", "--out", out]
     for extra, match in ((["--target-posture", "1,2,3"], "expected 6"),
                          (["--target-posture", "1,2,3,4,5,6", "--target", EX / "wing-target.csv"], "not both"),
-                         (["--target-posture", "1,2,3,4,5,kg"], "psi = 'kg'"),
+                         (["--target-posture", "1,2,3,4 deg,5 deg,kg"], "psi = 'kg'"),
+                         # a bare angle: 0.02 deg or 0.02 rad (a wing moved 57 times too far); both readings shown
+                         (["--target-posture", "0,0,0,0.02,0,0"], "'0.02 deg' is 0.000349066 rad, '0.02 rad' is 1.14592 deg"),
                          (["--path", "spline"], "--path")):
         r = run(*base, *extra)
         assert r.exit_code == 2, (extra, r.output)

@@ -25,7 +25,7 @@ from wingalign.virtual.tracker import points_in_cell
 
 NOM = REPO / "examples" / "wing-nominal.csv"
 START = (3e-3, -2e-3, 2.5e-3, math.radians(0.2), math.radians(-0.15), math.radians(0.1))
-START_MM = ",".join(f"{v:.12g}" for v in (*np.array(START[:3]) * 1e3, *START[3:]))
+START_MM = ",".join([f"{v:.12g}" for v in np.array(START[:3]) * 1e3] + [f"{v:.12g} rad" for v in START[3:]])
 
 
 def _query(db, sql, default=None):

@@ -160,7 +160,7 @@ def _sim_settings(unit, seed, errors, noise, start, faults, speed):
 def align_cmd(
     cell: Optional[Path] = CellArg,
     nominal: Optional[Path] = typer.Option(None, "--nominal", help="Nominal points of the wing in {M} (point file); the target points."),
-    target_posture: Optional[str] = typer.Option(None, "--target-posture", help="Target posture 'x,y,z,phi,theta,psi' (lengths in --unit, angles rad unless a unit is given). Default: the cell's move target."),
+    target_posture: Optional[str] = typer.Option(None, "--target-posture", help="Target posture 'x,y,z,phi,theta,psi' (lengths in --unit, angles with their unit: '0,0,0,0.02 deg,0,0'). Default: the cell's move target."),
     db: Optional[Path] = typer.Option(None, "--db", help="Records database (SQLite file, or an SQLAlchemy URL). Default: wingalign.db beside the cell."),
     tracker: str = typer.Option("sim", "--tracker", help="'sim' (the virtual tracker) or the folder a real tracker drops its point files into."),
     tracker_timeout: float = typer.Option(600.0, "--tracker-timeout", help="Seconds to wait for a new point file in the tracker folder."),

@@ -82,7 +82,7 @@ def calibrate_cmd(
     sigma: str = typer.Option("0.01 mm", "--sigma", help="--plan: the tracker's 1-sigma per coordinate."),
     span: Optional[str] = typer.Option(None, "--span", help="--plan: joint range about the move target's joints for axes without a stroke."),
     shift: str = typer.Option("50 mm", "--shift", help="--plan: wing configurations within this translation of the move target."),
-    tilt: float = typer.Option(0.03, "--tilt", help="--plan: ... and this rotation about each axis, rad."),
+    tilt: str = typer.Option("0.03 rad", "--tilt", help="--plan: ... and this rotation about each axis, an angle with its unit ('1.7 deg')."),
     seed: int = typer.Option(0, "--seed", help="--plan: seed of the candidate draws."),
 ):
     """Identify base origins, yaws and ball centres from tracker measurements (writes the corrected cell), or --plan the configurations to measure."""
@@ -94,7 +94,7 @@ def calibrate_cmd(
         if measurements is not None:
             raise InputError("--plan proposes configurations: give it no --measurements")
         _plan(c, out, nom, unit, configs, not no_ball, _length(sigma, unit, "--sigma"), _length(span, unit, "--span"),
-              _length(shift, unit, "--shift"), tilt, seed, report)
+              _length(shift, unit, "--shift"), _angle(tilt), seed, report)
         return
     if measurements is None:
         raise InputError("calibrate: give --measurements FILE (or --plan)")
@@ -147,6 +147,12 @@ def _print_result(res, meas):
     dist = np.linalg.norm(r, axis=1)
     console.print(f"{meas.rows} points in {len(meas.configs)} configurations; residual RMS {np.sqrt((dist**2).mean()) * 1e3:.4f} mm, "
                   f"max {dist.max() * 1e3:.4f} mm; chi2 {res.chi2:.1f} on {res.dof} dof; rank {res.rank} of {len(res.labels)}", highlight=False)
+
+
+def _angle(text: str) -> float:
+    from wingalign.cli.runs import parse_value
+
+    return parse_value(text, "angle", "mm", "--tilt")
 
 
 def _plan(c, out, nom, unit, configs, ball, sigma, span, shift, tilt, seed, report):

@@ -28,7 +28,7 @@ def controller_cmd(
     fault: List[str] = typer.Option([], "--fault", "-f", help="Servo fault of every move, repeatable, times from the move's start: P2.z:stall@5s, P1:release@8s, ..."),
     seed: int = typer.Option(0, help="Seed of the calibration errors, the tracker noise and the e-stop brake order."),
     errors: Optional[str] = typer.Option(None, help="Sigmas of the true geometry POSITION,ANGLE, e.g. 0.2mm,0.002deg (default: the ideal cell)."),
-    start_posture: Optional[str] = typer.Option(None, help="The wing's true starting posture x,y,z,phi,theta,psi (mm, rad); default the cell's move start."),
+    start_posture: Optional[str] = typer.Option(None, help="The wing's true starting posture x,y,z,phi,theta,psi (mm; angles with their unit, e.g. '0.2 deg'); default the cell's move start."),
     watchdog: float = typer.Option(0.5, help="Seconds without a heartbeat after which a running move is stopped."),
     max_samples: int = typer.Option(200_001, help="Longest program accepted, samples per axis."),
     secure: Optional[Path] = typer.Option(None, help="Folder of --make-certificates: Basic256Sha256 Sign & Encrypt and user/password required."),

@@ -2,8 +2,8 @@
 joint readings, and the move from the measured posture to a target.
 
 Lengths on the command line (``--lock z=...``, ``--target-posture``, ``--threshold``)
-are plain numbers in ``--unit`` (default mm) or strings with a unit ("1.2 m"); angles are
-rad unless a unit is given ("0.5 deg"). Outputs are SI (m, rad) in JSON, mm and degrees in
+are plain numbers in ``--unit`` (default mm) or strings with a unit ("1.2 m"); angles carry
+their unit ("0.5 deg", "2 mrad", "10 arcsec"): a bare non-zero angle is refused. Outputs are SI (m, rad) in JSON, mm and degrees in
 the tables. Each command ends with its verdict (wingalign.check.verdict) as its exit code.
 """
 from __future__ import annotations
@@ -251,7 +251,7 @@ def fk_cmd(
 def plan_cmd(
     cell: Optional[Path] = CellArg,
     measured: Tuple[Path, Path] = typer.Option(..., "--measured", help="NOMINAL.csv MEASURED.csv: the wing points, nominal ({M}) and measured."),
-    target_posture: Optional[str] = typer.Option(None, "--target-posture", help="Target posture 'x,y,z,phi,theta,psi' (lengths in --unit, angles in rad)."),
+    target_posture: Optional[str] = typer.Option(None, "--target-posture", help="Target posture 'x,y,z,phi,theta,psi' (lengths in --unit, angles with their unit: '0,0,0,0.02 deg,0,0')."),
     target: Optional[Path] = typer.Option(None, "--target", help="Point file: where the nominal points must be in {F} at the end of the move."),
     out: Path = typer.Option(Path("out/plan"), "--out", "-o", parser=out_path, help="Results folder (written atomically)."),
     path: Optional[PathChoice] = typer.Option(None, "--path", help="Orientation path: geodesic (default for plans from measurements) or euler313."),

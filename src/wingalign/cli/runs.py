@@ -174,12 +174,18 @@ def report_files(run, out, extra_files=None, **options):
 
 
 def parse_value(text: str, kind: str, unit: str, what: str) -> float:
-    """A number (in ``unit`` for lengths, rad for angles) or a string with its own unit."""
+    """A number (in ``unit`` for lengths) or a string with its own unit. An angle needs its
+    unit (model.units.angle_value): a bare non-zero angle is refused showing both readings."""
     import numpy as np
 
-    from wingalign.model.units import UnitError, to_si
+    from wingalign.model.units import UnitError, angle_value, to_si
 
     s = text.strip()
+    if kind == "angle":
+        try:
+            return angle_value(s)
+        except UnitError as exc:
+            raise InputError(f"{what} = {text!r}: {exc}") from None
     try:
         x = float(s)
     except ValueError:
@@ -197,7 +203,7 @@ def parse_value(text: str, kind: str, unit: str, what: str) -> float:
 
 
 def parse_posture(text: str, unit: str = "mm", option: str = "--target-posture") -> np.ndarray:
-    """``"x,y,z,phi,theta,psi"`` (lengths in ``unit``, angles in rad) -> (6,) SI posture.
+    """``"x,y,z,phi,theta,psi"`` (lengths in ``unit``, angles with their unit, e.g. "0.02 deg") -> (6,) SI posture.
     option: the option's name in error messages."""
     import numpy as np
 

@@ -15,7 +15,7 @@ import math
 import re
 from functools import lru_cache
 
-__all__ = ["KINDS", "FACTORS", "to_si", "UnitError", "registry"]
+__all__ = ["KINDS", "FACTORS", "to_si", "UnitError", "registry", "ANGLE_UNITS", "angle_value", "bare_angle_message"]
 
 
 class UnitError(ValueError):
@@ -177,3 +177,37 @@ def to_si(value, kind: str) -> float:
     if not math.isfinite(v):
         raise UnitError(f"{value!r} is not finite")
     return v
+
+
+#: the angle units people give (command line, forms, API): the bare number is ambiguous
+ANGLE_UNITS = ("deg", "rad", "mrad", "urad", "arcsec")
+
+
+def bare_angle_message(number: float, text: str) -> str:
+    """The refusal of a bare non-zero angle, showing both readings."""
+    return (f"{text!r} has no unit: an angle needs one ({', '.join(ANGLE_UNITS)}): '{text.strip()} deg' is "
+            f"{math.radians(number):.6g} rad, '{text.strip()} rad' is {math.degrees(number):.6g} deg")
+
+
+def angle_value(value) -> float:
+    """An angle people give (command line, station form, API) -> rad.
+
+    value: a string with its unit ("0.02 deg", "0.35 mrad", "12 arcsec") or a number. A
+    bare non-zero number, string or not, is refused (UnitError, both readings shown): the
+    tool prints degrees and a radian taken for a degree moved a wing 57 times too far.
+    Zero needs no unit."""
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        x, text = float(value), repr(value)
+    elif isinstance(value, str):
+        text = value.strip()
+        try:
+            x = float(text)
+        except ValueError:
+            return to_si(text, "angle")
+    else:
+        return to_si(value, "angle")
+    if not math.isfinite(x):
+        raise UnitError(f"{text!r} is not finite")
+    if x != 0.0:
+        raise UnitError(bare_angle_message(x, text))
+    return 0.0
