@@ -220,6 +220,11 @@ def test_bad_input_is_422_with_the_field_named(station):
 
     assert field_of(_create(c, csrf, tolerance="-1"))[0] == ["tolerance"]
     assert field_of(_create(c, csrf, x="abc"))[0] == ["x"]
+    fields, msg = field_of(_create(c, csrf, phi="0.02"))  # a bare angle: degrees or radians? refused, both readings shown
+    assert fields == ["phi"] and "'0.02 deg' is 0.000349066 rad, '0.02 rad' is 1.14592 deg" in msg
+    fields, msg = field_of(_create(c, csrf, angle_tolerance="0.01"))
+    assert fields == ["angle_tolerance"] and "has no unit" in msg
+    assert field_of(_create(c, csrf, theta="3 kg"))[0] == ["theta"]
     fields, msg = field_of(_create(c, csrf, cell="../../etc/passwd"))
     assert fields == ["cell"] and "not a cell of this station" in msg
     fields, msg = field_of(_create(c, csrf, unit="kg"))

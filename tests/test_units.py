@@ -68,3 +68,34 @@ def test_reading_the_paper_cell_does_not_import_pint():
     code = "import sys, wingalign; wingalign.load_cell(None); print('pint' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120, check=True).stdout
     assert out.strip() == "False"
+
+
+def test_angles_need_their_unit_and_take_each_common_one():
+    import math
+
+    from wingalign.model.units import UnitError, angle_value
+
+    for text, rad in (("0.02 deg", math.radians(0.02)), ("2 mrad", 2e-3), ("35 urad", 35e-6), ("3600 arcsec", math.radians(1.0)),
+                      ("0.01 rad", 0.01), ("0", 0.0), (0, 0.0), ("-0", 0.0)):
+        assert angle_value(text) == pytest.approx(rad, rel=1e-13, abs=0)
+    for bare in ("0.02", 0.02, "-1e-3", 1):
+        with pytest.raises(UnitError, match=r"has no unit: .* deg' is .* rad, .* rad' is .* deg"):
+            angle_value(bare)
+    with pytest.raises(UnitError):
+        angle_value("2 mm")
+    with pytest.raises(UnitError, match="not finite"):
+        angle_value("nan")
+
+
+def test_station_angle_fields_are_degrees_or_refused_naming_the_field():
+    from fastapi import HTTPException
+
+    from wingalign.station.actions import angle_field
+
+    assert angle_field("phi", "36 arcsec") == pytest.approx(0.01, rel=1e-13)
+    assert angle_field("phi", "") is None and angle_field("phi", "0") == 0.0
+    with pytest.raises(HTTPException) as ei:
+        angle_field("psi", "0.5")
+    assert ei.value.status_code == 422 and ei.value.detail[0]["loc"] == ["body", "psi"]
+    with pytest.raises(HTTPException):
+        angle_field("angle_tolerance", "0 deg", positive=True)

@@ -17,7 +17,7 @@ from wingalign.station.moves import MoveBusy
 from wingalign.station.security import LoginSession
 
 __all__ = ["NewSession", "FieldError", "Conflict", "log_in", "set_cookie", "log_out", "detail_or_404", "create", "approve", "measure",
-           "execute", "stop", "safe_filename", "field_error"]
+           "execute", "stop", "safe_filename", "field_error", "angle_field"]
 
 
 @dataclass(frozen=True)
@@ -46,6 +46,25 @@ class Conflict(Exception):
 
 def field_error(field: str, message: str) -> HTTPException:
     return HTTPException(422, [{"loc": ["body", field], "msg": message, "type": "value_error"}])
+
+
+def angle_field(field: str, text: str | None, *, positive: bool = False) -> float | None:
+    """An angle typed with its unit ("0.02 deg", "0.3 mrad", "10 arcsec"), in degrees
+    (NewSession's unit); None for an empty field. A bare non-zero number is refused (422
+    naming the field, both readings shown: model.units.angle_value)."""
+    import math
+
+    from wingalign.model.units import UnitError, angle_value
+
+    if text is None or not str(text).strip():
+        return None
+    try:
+        v = angle_value(str(text))
+    except UnitError as exc:
+        raise field_error(field, str(exc)) from None
+    if positive and not v > 0:
+        raise field_error(field, f"{text!r} must be positive")
+    return math.degrees(v)
 
 
 def _audit(st: Station, actor: str, kind: str, session_id: int | None = None, **detail) -> None:

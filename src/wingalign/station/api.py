@@ -79,16 +79,18 @@ def api_session(session_id: int, who: LoginSession = Depends(login), st: Station
 
 @router.post("/sessions", response_model=ActionOut, status_code=201)
 async def api_create(cell: str = Form(...), nominal: UploadFile = File(...), measured: UploadFile = File(...),
-                     x: float = Form(0.0), y: float = Form(0.0), z: float = Form(0.0), phi: float = Form(0.0),
-                     theta: float = Form(0.0), psi: float = Form(0.0), tolerance: float = Form(..., gt=0),
-                     angle_tolerance: Optional[float] = Form(None, gt=0), unit: str = Form("mm"),
+                     x: float = Form(0.0), y: float = Form(0.0), z: float = Form(0.0), phi: str = Form("0"),
+                     theta: str = Form("0"), psi: str = Form("0"), tolerance: float = Form(..., gt=0),
+                     angle_tolerance: Optional[str] = Form(None), unit: str = Form("mm"),
                      who: LoginSession = Depends(may("create")), st: Station = Depends(station)):
     """Create a session from point files (nominal in {M}, measured in {F}; ``unit`` their
-    length unit), the target posture (x, y, z mm; phi, theta, psi deg, Euler 313) and the
-    tolerance (mm on every point; angle_tolerance deg): fits, plans, checks; then the
+    length unit), the target posture (x, y, z mm; phi, theta, psi Euler 313, each angle with
+    its unit, "0.02 deg") and the tolerance (mm on every point; angle_tolerance an angle
+    with its unit): fits, plans, checks; then the
     plan waits for an engineer's approval."""
-    form = actions.NewSession(cell=cell, target_mm_deg=(x, y, z, phi, theta, psi), tolerance_mm=tolerance,
-                              angle_tolerance_deg=angle_tolerance, unit=unit)
+    angles = tuple(actions.angle_field(k, v) or 0.0 for k, v in (("phi", phi), ("theta", theta), ("psi", psi)))
+    form = actions.NewSession(cell=cell, target_mm_deg=(x, y, z, *angles), tolerance_mm=tolerance,
+                              angle_tolerance_deg=actions.angle_field("angle_tolerance", angle_tolerance, positive=True), unit=unit)
     sid = await actions.create(st, who, form, nominal, measured, api=True)
     return ActionOut(id=sid, action="create", state=st.service.state(sid))
 

@@ -94,27 +94,15 @@ def new_page(request: Request, who: LoginSession = Depends(may("create", change=
 
 @router.post("/sessions/new")
 async def new_post(request: Request, cell: str = Form(...), nominal: UploadFile = File(...), measured: UploadFile = File(...),
-                   x: float = Form(0.0), y: float = Form(0.0), z: float = Form(0.0), phi: float = Form(0.0),
-                   theta: float = Form(0.0), psi: float = Form(0.0), tolerance: float = Form(..., gt=0),
+                   x: float = Form(0.0), y: float = Form(0.0), z: float = Form(0.0), phi: str = Form("0"),
+                   theta: str = Form("0"), psi: str = Form("0"), tolerance: float = Form(..., gt=0),
                    angle_tolerance: Optional[str] = Form(None), unit: str = Form("mm"),
                    who: LoginSession = Depends(may("create")), st: Station = Depends(station)):
-    angle = _optional_positive("angle_tolerance", angle_tolerance)
-    form = actions.NewSession(cell=cell, target_mm_deg=(x, y, z, phi, theta, psi), tolerance_mm=tolerance,
-                              angle_tolerance_deg=angle, unit=unit)
+    angles = tuple(actions.angle_field(k, v) or 0.0 for k, v in (("phi", phi), ("theta", theta), ("psi", psi)))
+    form = actions.NewSession(cell=cell, target_mm_deg=(x, y, z, *angles), tolerance_mm=tolerance,
+                              angle_tolerance_deg=actions.angle_field("angle_tolerance", angle_tolerance, positive=True), unit=unit)
     sid = await actions.create(st, who, form, nominal, measured, api=False)
     return _back(f"/sessions/{sid}")
-
-
-def _optional_positive(field: str, text: str | None) -> float | None:
-    if text is None or not text.strip():
-        return None
-    try:
-        v = float(text)
-    except ValueError:
-        raise actions.field_error(field, f"{text!r} is not a number") from None
-    if not v > 0:
-        raise actions.field_error(field, f"{text!r} must be positive")
-    return v
 
 
 @router.get("/sessions/{session_id}")
