@@ -114,12 +114,13 @@ def _print_fit(fit, reg=None) -> None:
         console.print(f"tracker origin in {{F}}: {np.array2string(reg.X * 1e3, precision=3)} mm; "
                       f"rms {mf.rms * 1e3:.4f} mm, max {mf.max * 1e3:.4f} mm", highlight=False)
     console.print(_residual_table(fit, "wing points: residuals ({F})"))
+    from wingalign.model.display import format_angles, format_mm, format_number
+
     std = np.sqrt(np.clip(np.diag(fit.covariance), 0, None))
-    ang = fit.euler313
-    console.print(f"position X: {np.array2string(fit.X * 1e3, precision=4)} mm  (1-sigma {np.array2string(std[:3] * 1e3, precision=4)} mm)", highlight=False)
-    console.print(f"Euler 313 (phi, theta, psi): {np.array2string(np.degrees(ang), precision=5)} deg", highlight=False)
-    console.print(f"quaternion (x, y, z, w): {np.array2string(fit.quaternion, precision=8)}; "
-                  f"rotation 1-sigma about {{F}} x, y, z: {np.array2string(np.degrees(std[3:]), precision=4)} deg", highlight=False)
+    console.print(f"position X: {format_mm(fit.X)}  (1-sigma {format_mm(std[:3])})", highlight=False)
+    console.print(f"orientation about {{F}} x, y, z: {format_angles(fit.rxyz)}  (1-sigma {format_angles(std[3:])})", highlight=False)
+    console.print(f"quaternion (x, y, z, w): {', '.join(format_number(v, 9) for v in fit.quaternion)}; Euler 313 (phi, theta, psi) in --json",
+                  highlight=False)
     console.print(f"rms {fit.rms * 1e3:.4f} mm, max {fit.max * 1e3:.4f} mm over {len(fit.names)} points; "
                   f"sigmas from {fit.sigma_source}" + (f", variance factor {fit.variance_factor:.3g}" if fit.sigma_source == "file" else ""),
                   highlight=False)
@@ -230,10 +231,14 @@ def fk_cmd(
     verdict = combine(findings)
     if not as_json:
         tab = Table(title=escape(f"{c.name}: posture from joint readings ({joints})"))
-        for col in ("line", "X (mm)", "phi, theta, psi (deg)", "rms (mm)", "max (mm)", ""):
+        from wingalign.core.rotations import euler313_to_matrix, matrix_to_rxyz
+        from wingalign.model.display import angle_unit, format_angle
+
+        rxyz = matrix_to_rxyz(euler313_to_matrix(U[:, 3:]))
+        for col in ("line", "X (mm)", f"rx, ry, rz ({angle_unit()})", "rms (mm)", "max (mm)", ""):
             tab.add_column(col, justify="right")
         for i, ln in enumerate(rows.lines):
-            tab.add_row(str(ln), ", ".join(f"{v * 1e3:.3f}" for v in U[i, :3]), ", ".join(f"{np.degrees(v):.5f}" for v in U[i, 3:]),
+            tab.add_row(str(ln), ", ".join(f"{v * 1e3:.3f}" for v in U[i, :3]), ", ".join(format_angle(v, with_unit=False) for v in rxyz[i]),
                         f"{jp.rms[i] * 1e3:.4f}", f"{worst[i] * 1e3:.4f}", "FAULT?" if flagged[i] else "")
         console.print(tab)
     for i in np.flatnonzero(flagged):
@@ -319,8 +324,10 @@ def plan_cmd(
 
     U0 = ps.start
     if not as_json:
-        console.print(f"measured posture: X = {np.array2string(U0[:3] * 1e3, precision=4)} mm, "
-                      f"Euler 313 = {np.array2string(np.degrees(U0[3:]), precision=5)} deg (rms {fit.rms * 1e3:.4f} mm over {len(fit.names)} points); "
+        from wingalign.model.display import format_angles, format_mm
+
+        console.print(f"measured posture: X = {format_mm(U0[:3])}, "
+                      f"{format_angles(fit.rxyz)} (rms {fit.rms * 1e3:.4f} mm over {len(fit.names)} points); "
                       f"path {c.move.path}", highlight=False)
     _run, verdict, doc = run_and_write(c, out, distribution=distribution, figures=figures, extra_files=extra, extra_summary={"measurement": ps.summary},
                                        report=report, margin=req, findings=_measure_findings(fit, reg, gate), allow_unchecked=allow_unchecked,

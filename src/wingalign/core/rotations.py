@@ -10,7 +10,10 @@ Our default is:
 
 Euler angles are an input/output format only: they are singular at ``theta = 0``
 (the paper's target), where only ``phi + psi`` is defined. Everything inside the
-package works on rotation matrices.
+package works on rotation matrices. What people read is the fixed-axis angles
+``(rx, ry, rz)`` about the cell's x, y, z axes, ``R = Rz(rz) @ Ry(ry) @ Rx(rx)`` (scipy's
+extrinsic ``"xyz"``, as SpatialAnalyzer and PolyWorks show an orientation): singular
+only at ``ry = ±90 deg``, far from a level wing, and tiny for a tiny rotation.
 
 All functions broadcast over leading batch dimensions: an argument of shape
 ``(..., 3)`` gives a result of shape ``(..., 3, 3)`` and so on.
@@ -32,6 +35,8 @@ __all__ = [
     "rotvec_to_matrix",
     "matrix_to_rotvec",
     "rz",
+    "matrix_to_rxyz",
+    "rxyz_to_matrix",
 ]
 
 
@@ -274,3 +279,28 @@ def matrix_to_rotvec(R):
     a2 = angle**2
     scale = np.where(small, 2 + a2 / 12 + 7 * a2 * a2 / 2880, angle / np.sin(np.where(small, 1.0, angle) / 2))
     return (scale[:, None] * v).reshape(R.shape[:-2] + (3,))
+
+
+def rxyz_to_matrix(r):
+    """Fixed-axis angles (rx, ry, rz) about {F} x, y, z -> rotation matrices.
+
+    r: (..., 3) rad. Returns (..., 3, 3) ``Rz(rz) @ Ry(ry) @ Rx(rx)``."""
+    r = np.asarray(r, dtype=float)
+    cx, cy, cz = np.cos(r[..., 0]), np.cos(r[..., 1]), np.cos(r[..., 2])
+    sx, sy, sz = np.sin(r[..., 0]), np.sin(r[..., 1]), np.sin(r[..., 2])
+    R = np.empty(r.shape[:-1] + (3, 3))
+    R[..., 0, 0], R[..., 0, 1], R[..., 0, 2] = cz * cy, cz * sy * sx - sz * cx, cz * sy * cx + sz * sx
+    R[..., 1, 0], R[..., 1, 1], R[..., 1, 2] = sz * cy, sz * sy * sx + cz * cx, sz * sy * cx - cz * sx
+    R[..., 2, 0], R[..., 2, 1], R[..., 2, 2] = -sy, cy * sx, cy * cx
+    return R
+
+
+def matrix_to_rxyz(R):
+    """Rotation matrices -> fixed-axis angles (rx, ry, rz) about {F} x, y, z (see the module text).
+
+    R: (..., 3, 3). Returns (..., 3) rad: rx, rz in (-pi, pi], ry in [-pi/2, pi/2]."""
+    R = np.asarray(R, dtype=float)
+    rx = np.arctan2(R[..., 2, 1], R[..., 2, 2])
+    ry = np.arctan2(-R[..., 2, 0], np.hypot(R[..., 2, 1], R[..., 2, 2]))
+    rz = np.arctan2(R[..., 1, 0], R[..., 0, 0])
+    return np.stack([rx, ry, rz], axis=-1)

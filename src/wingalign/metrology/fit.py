@@ -57,7 +57,7 @@ from wingalign.metrology.stats import (
     posture_covariance,
     sigma_to_cov,
 )
-from wingalign.core.rotations import matrix_to_quaternion, skew
+from wingalign.core.rotations import matrix_to_quaternion, matrix_to_rxyz, skew
 
 __all__ = [
     "DOF",
@@ -170,6 +170,11 @@ class Fit:
         """(3,) rad (phi, theta, psi): the fitted angles of an Euler-locked fit, else the
         branch with the smallest phi, psi."""
         return small_euler313(self.R) if self.angles is None else self.angles
+
+    @property
+    def rxyz(self) -> np.ndarray:
+        """(3,) rad: fixed-axis angles about {F} x, y, z (core.rotations.matrix_to_rxyz), as people read them."""
+        return matrix_to_rxyz(self.R)
 
     @property
     def U(self) -> np.ndarray:

@@ -83,6 +83,7 @@ def measurement_dict(fit, reg=None, pairs=None, mpairs=None, *, files=None, unit
     d = {
         "position": fit.X,
         "euler313": fit.euler313,
+        "rxyz": fit.rxyz,
         "quaternion": fit.quaternion,
         "posture": fit.U,
         **_fit_block(fit),
