@@ -201,6 +201,12 @@ def test_create_fits_plans_checks_and_waits_for_approval(station, records):
     U0 = load_cell(None).move.start
     assert fit["posture"][:3] == pytest.approx(list(U0[:3]), abs=2e-4)
     assert all(s > 0 for s in fit["sigma"])
+    # the orientation shown as rx, ry, rz about the cell's axes (no Euler-313 phi/psi on the page), in the display unit
+    from wingalign.core.rotations import euler313_to_matrix, matrix_to_rxyz
+
+    assert fit["rxyz"] == pytest.approx(list(matrix_to_rxyz(euler313_to_matrix(U0[3:]))), abs=1e-4)
+    posture_card = page.split('id="posture"')[1].split("</section>")[0]
+    assert "<th>rx</th>" in posture_card and "phi" not in posture_card and " deg" in posture_card
     names = [row["name"] for row in d["deviations"]]
     assert names == d["points"] and len(names) >= 3
     assert all(row["before"] > 0.2e-3 and row["after"] is None for row in d["deviations"])  # far from the target

@@ -31,7 +31,10 @@ def _sigma(cov) -> list | None:
 def _fit(f) -> dict | None:
     if f is None:
         return None
-    return {"posture": list(f.posture), "sigma": _sigma(f.covariance), "rms": f.rms, "deviations": dict(f.deviations),
+    from wingalign.core.rotations import euler313_to_matrix, matrix_to_rxyz
+
+    rxyz = [float(v) for v in matrix_to_rxyz(euler313_to_matrix(np.asarray(f.posture[3:], dtype=float)))]
+    return {"posture": list(f.posture), "rxyz": rxyz, "sigma": _sigma(f.covariance), "rms": f.rms, "deviations": dict(f.deviations),
             "deviation_max": f.deviation_max, "angle_deviation": f.angle_deviation, "in_tolerance": f.in_tolerance,
             "confidence": f.confidence, "rejected": list(f.rejected), "flagged": list(f.flagged), "at": f.at}
 

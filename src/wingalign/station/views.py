@@ -5,7 +5,7 @@ import datetime as dt
 import json
 import math
 
-__all__ = ["FILTERS", "mm", "deg", "when", "tojson_script"]
+__all__ = ["FILTERS", "mm", "deg", "angle", "when", "tojson_script"]
 
 
 def _finite(v) -> bool:
@@ -23,6 +23,13 @@ def um(v, digits: int = 1) -> str:
 
 def deg(v, digits: int = 4) -> str:
     return f"{math.degrees(v):.{digits}f}°" if _finite(v) else "-"
+
+
+def angle(v) -> str:
+    """rad -> the angle in the display unit (model.display: the terminal's and the reports' too)."""
+    from wingalign.model.display import format_angle
+
+    return format_angle(v) if _finite(v) else "-"
 
 
 def newton(v, digits: int = 1) -> str:
@@ -49,4 +56,4 @@ def tojson_script(obj) -> str:
     return Markup(text.replace("<", "\\u003c").replace(">", "\\u003e").replace("&", "\\u0026"))
 
 
-FILTERS = {"mm": mm, "um": um, "deg": deg, "newton": newton, "pct": pct, "when": when, "tojson_script": tojson_script}
+FILTERS = {"mm": mm, "um": um, "deg": deg, "angle": angle, "newton": newton, "pct": pct, "when": when, "tojson_script": tojson_script}
