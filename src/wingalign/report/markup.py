@@ -200,8 +200,13 @@ def _measurement_html(m) -> str:
     head += f"; rejected: {_e(', '.join(rej))}.</p>" if rej else ".</p>"
     pos, ang = m.get("position"), m.get("euler313")
     if isinstance(pos, list) and isinstance(ang, list) and len(pos) == 3 and len(ang) == 3:
-        head += (f"<p>Measured posture: X = [{', '.join(_num(_mm(v), 6) for v in pos)}] mm, Euler 313 = [{', '.join(_num(v, 6) for v in ang)}] rad"
-                 + (f" (1-sigma {', '.join(_num(v, 2) for v in m['std'])}, SI)" if isinstance(m.get("std"), list) else "") + ".</p>")
+        from wingalign.core.rotations import euler313_to_matrix, matrix_to_rxyz
+        from wingalign.model.display import format_angles, format_mm
+
+        std = m.get("std") if isinstance(m.get("std"), list) and len(m["std"]) == 6 else None
+        rxyz = matrix_to_rxyz(euler313_to_matrix(np.asarray(ang, dtype=float)))  # what people read: about the cell's axes
+        head += (f"<p>Measured posture: X = {_e(format_mm(pos))}, orientation about the cell's x, y, z: {_e(format_angles(rxyz))}"
+                 + (f" (1-sigma {_e(format_mm(std[:3]))}; {_e(format_angles(std[3:]))})" if std else "") + ".</p>")
     reg = m.get("registration")
     if isinstance(reg, dict):
         head += f"<p>Tracker registered to the floor monuments: RMS {_num(_mm(reg.get('rms')))} mm, max {_num(_mm(reg.get('max')))} mm.</p>"
