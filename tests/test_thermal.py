@@ -67,3 +67,34 @@ def test_fit_scale_refuses_locks_and_nonsense():
         fit_scale(NAMES, P, measured(293.15), lock={"z": 0.0})
     with pytest.raises(InputError, match="not a thermally grown image"):
         fit_scale(NAMES, P, 1.5 * measured(293.15))
+
+
+def test_measure_compensates_a_warm_wing_from_its_files_temperature():
+    import json
+
+    from paths import REPO
+    from typer.testing import CliRunner
+
+    from wingalign.cli import app
+
+    nom, warm = REPO / "examples" / "wing-nominal.csv", REPO / "tests" / "data" / "pointfiles" / "warm-25degC.csv"
+
+    def run(*a):
+        return CliRunner().invoke(app, ["measure", str(nom), str(warm), *a])
+
+    r = run("--json")
+    assert r.exit_code == 1 and "part temperature 25 degC not used: no cte" in r.stderr  # 0.2 mm of growth: every point an outlier
+    r = run("--json", "--cte", "23.1e-6 1/K")
+    assert r.exit_code == 0, r.output
+    d = json.loads(r.stdout)
+    assert d["rms"] < 0.02e-3 and d["thermal"]["scale"] == pytest.approx(1 + 5 * CTE, rel=1e-15)
+    assert d["thermal"]["part_temperature"] == pytest.approx(298.15)
+    d = json.loads(run("--json", "--cte", "23.1e-6 1/K", "--fit-scale").stdout)
+    th = d["thermal"]
+    assert th["fitted"] and abs(th["implied_temperature"] - 298.15) < 3 * th["implied_sigma"] and th["implied_sigma"] < 0.5
+    for args, msg in ((["--part-temperature", "25"], "not a temperature"), (["--cte", "23.1e-6 1/degC"], "per kelvin"),
+                      (["--part-temperature", "25 degC"], "expansion coefficient is needed")):
+        r = run(*args)
+        assert r.exit_code == 2 and msg in r.output and "Traceback" not in r.output, (args, r.output)
+    r = CliRunner().invoke(app, ["measure", str(nom), str(REPO / "examples" / "wing-measured.csv"), "--cte", "23.1e-6 1/K"])
+    assert r.exit_code == 2 and "--cte needs the part temperature" in r.output

@@ -124,6 +124,8 @@ def _print_fit(fit, reg=None) -> None:
     console.print(f"rms {fit.rms * 1e3:.4f} mm, max {fit.max * 1e3:.4f} mm over {len(fit.names)} points; "
                   f"sigmas from {fit.sigma_source}" + (f", variance factor {fit.variance_factor:.3g}" if fit.sigma_source == "file" else ""),
                   highlight=False)
+    if fit.thermal is not None:
+        console.print(f"temperature: {fit.thermal.describe()}", highlight=False)
     if fit.lock:
         console.print("locked: " + ", ".join(f"{n} = {v:g}" for n, v in fit.lock.items()) + " (SI)", highlight=False)
 
@@ -141,6 +143,9 @@ _MAXREJ = typer.Option(1, "--max-reject", min=0, help="With --reject: at most th
 _K = typer.Option(3.0, "--k", help="Outlier threshold, in sigmas.")
 _FRAME = typer.Option(None, "--frame", help="MONUMENTS_NOMINAL.csv MONUMENTS_MEASURED.csv: register the tracker to the floor monuments first.")
 _MISSING = typer.Option(False, "--allow-missing", help="Fit the common points when some names are in one file only.")
+_CTE = typer.Option(None, "--cte", help="The wing's linear expansion coefficient with its unit ('23.1e-6 1/K', aluminium): nominal points are at 20 degC.")
+_PARTT = typer.Option(None, "--part-temperature", help="The wing's temperature with its unit ('25 degC'); default the measured file's '# part temperature:' line.")
+_FITSCALE = typer.Option(False, "--fit-scale", help="Fit the scale of the nominal points too, with its uncertainty, and report the temperature it implies.")
 _MAXRMS = typer.Option("1 mm", "--max-rms", help="Largest acceptable fit rms (plain number: --unit); above it the verdict is NO-GO. 'none': no gate.")
 
 
@@ -170,6 +175,9 @@ def measure_cmd(
     frame: Optional[Tuple[Path, Path]] = _FRAME,
     allow_missing: bool = _MISSING,
     max_rms: str = _MAXRMS,
+    cte: Optional[str] = _CTE,
+    part_temperature: Optional[str] = _PARTT,
+    fit_scale: bool = _FITSCALE,
 ):
     """The wing posture from laser-tracker points: weighted rigid fit, residuals, covariance, verdict (outliers, --max-rms)."""
     from wingalign.check.verdict import combine
@@ -178,7 +186,8 @@ def measure_cmd(
     locks = parse_lock(lock, unit)
     gate = _max_rms(max_rms, unit)
     fit, reg, pairs, mpairs = measure_files(nominal, measured, unit=unit, lock=locks, k=k, reject=reject, max_reject=max_reject, frame=frame,
-                                            allow_missing=allow_missing, nominal_unit=nominal_unit, measured_unit=measured_unit)
+                                            allow_missing=allow_missing, nominal_unit=nominal_unit, measured_unit=measured_unit,
+                                            thermal=thermal_option(cte, part_temperature, fit_scale))
     _note_inputs(nominal, measured, frame)
     _warn_measurement(fit, reg, pairs, mpairs)
     verdict = combine(_measure_findings(fit, reg, gate))
@@ -187,6 +196,36 @@ def measure_cmd(
         finish(verdict, measurement_dict(fit, reg, pairs, mpairs, files=files, unit=unit))
     _print_fit(fit, reg)
     finish(verdict)
+
+
+def thermal_option(cte: Optional[str], part_temperature: Optional[str], fit_scale: bool, *, cell_cte=None, cell_source="the cell file"):
+    """The ``thermal`` argument of measure_files from --cte (or the cell's [wing] cte),
+    --part-temperature and --fit-scale: a function of the pairs (the measured file may
+    carry the part temperature) printing its notes. InputError for a bad value."""
+    from wingalign.metrology.thermal import thermal_request
+    from wingalign.model.units import UnitError, to_si
+
+    def value(text, kind, opt):
+        try:
+            return to_si(text.strip(), kind)
+        except UnitError as exc:
+            raise InputError(f"{opt} = {text!r}: {exc}") from None
+
+    c = value(cte, "expansion", "--cte") if cte is not None else cell_cte
+    c_src = "--cte" if cte is not None else f"{cell_source}'s [wing] cte"
+    T = value(part_temperature, "temperature", "--part-temperature") if part_temperature is not None else None
+    if T is not None and not T > 0:
+        raise InputError(f"--part-temperature = {part_temperature!r}: below absolute zero")
+
+    def decide(pairs):
+        src = f"{pairs.read[1][0]}'s part temperature line" if pairs.read else "the measured file"
+        req, notes = thermal_request(cte=c, cte_source=c_src, temperature=T, file_temperature=pairs.part_temperature, file_source=src,
+                                     fit=fit_scale)
+        for note in notes:
+            err_console.print(f"[yellow]note:[/] {escape(note)}", highlight=False, soft_wrap=True)
+        return req
+
+    return decide
 
 
 def _note_inputs(*files) -> None:
@@ -275,6 +314,8 @@ def plan_cmd(
     frame: Optional[Tuple[Path, Path]] = _FRAME,
     allow_missing: bool = _MISSING,
     max_rms: str = _MAXRMS,
+    part_temperature: Optional[str] = _PARTT,
+    fit_scale: bool = _FITSCALE,
     margin: Optional[str] = MarginOpt,
     allow_unchecked: bool = AllowUncheckedOpt,
     force: bool = ForceOpt,
@@ -309,7 +350,8 @@ def plan_cmd(
         target_info = {"source": f"{c.source}: [move] to", "posture": np.array(c.move.target, dtype=float)}
     fit, reg, pairs, mpairs = measure_files(measured[0], measured[1], unit=unit, lock=locks, k=k, reject=reject, max_reject=max_reject,
                                             frame=frame, allow_missing=allow_missing, reference=np.asarray(target_info["posture"])[3:],
-                                            nominal_unit=nominal_unit, measured_unit=measured_unit)
+                                            nominal_unit=nominal_unit, measured_unit=measured_unit,
+                                            thermal=thermal_option(None, part_temperature, fit_scale, cell_cte=c.cte, cell_source=str(c.source or "the cell")))
     _note_inputs(measured, frame or (), target)
     _warn_measurement(fit, reg, pairs, mpairs)
     ps = plan_start(fit, reg, pairs, mpairs, target_info, files=input_files(measured[0], measured[1], frame), unit=unit)

@@ -154,6 +154,7 @@ class Fit:
     notes: tuple = ()
     angles: np.ndarray | None = None
     rejected_at: dict = field(default_factory=dict)
+    thermal: object | None = None  # metrology.thermal.Thermal of a temperature-compensated fit
 
     @property
     def free(self) -> int:

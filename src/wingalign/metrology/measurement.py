@@ -6,7 +6,7 @@ in SI (m, rad); :func:`plan_start` the start posture and the move's record of ``
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -29,33 +29,46 @@ def read_pair(nominal, measured, *, unit="mm", nominal_unit=None, measured_unit=
 
 
 def measure_files(nominal, measured, *, unit="mm", lock=None, k=3.0, reject=False, max_reject=1, frame=None,
-                  allow_missing=False, reference=None, nominal_unit=None, measured_unit=None):
+                  allow_missing=False, reference=None, nominal_unit=None, measured_unit=None, thermal=None):
     """Read the point files and fit the posture. Returns (fit, registration or None, pairs, mon_pairs).
 
     nominal, measured: point files (names, {M} and {F}, or the tracker frame with ``frame``
     = (monuments nominal, monuments measured) to register first). unit: the length unit of
     files that do not state theirs; nominal_unit, measured_unit: of :func:`read_pair`.
     lock, k, reject, max_reject, reference: of :func:`~wingalign.metrology.fit.fit_points`.
+    thermal: a function (pairs -> metrology.thermal.Thermal request or None) deciding the
+    temperature compensation once the measured file (and its part temperature) is read.
     """
     nom, meas = read_pair(nominal, measured, unit=unit, nominal_unit=nominal_unit, measured_unit=measured_unit)
     pairs = pair_points(nom, meas, allow_missing=allow_missing)
-    kw = dict(nominal_cov=pairs.nominal_cov, lock=lock, k=k, reject=reject, max_reject=max_reject, reference=reference)
+    request = thermal(pairs) if thermal is not None else None
     if frame is None:
-        return fit_pairs(pairs, lock=lock, k=k, reject=reject, max_reject=max_reject, reference=reference), None, pairs, None
+        return fit_pairs(pairs, lock=lock, k=k, reject=reject, max_reject=max_reject, reference=reference, thermal=request), None, pairs, None
+    if request is not None and request.fitted:
+        from wingalign.model.errors import InputError
+
+        raise InputError("--fit-scale cannot be combined with --frame (give the part temperature instead)")
+    if request is not None:
+        pairs = replace(pairs, nominal=request.scale * pairs.nominal,
+                        nominal_cov=None if pairs.nominal_cov is None else request.scale**2 * pairs.nominal_cov)
+    kw = dict(nominal_cov=pairs.nominal_cov, lock=lock, k=k, reject=reject, max_reject=max_reject, reference=reference)
     mn = read_points(frame[0], default=unit)
     mm = read_points(frame[1], measured_unit, default=unit, option="--measured-unit")
     mpairs = pair_points(mn, mm, allow_missing=allow_missing)
     reg = fit_mod.register(mpairs.names, mpairs.nominal, mpairs.measured, mpairs.cov, k=k, reject=reject, max_reject=max_reject)
     fit = fit_mod.registered_fit(reg, pairs.names, pairs.nominal, pairs.measured, pairs.cov, **kw)
-    return fit, reg, pairs, mpairs
+    return (fit if request is None else replace(fit, thermal=request)), reg, pairs, mpairs
 
 
-def fit_pairs(pairs, *, lock=None, k=3.0, reject=False, max_reject=1, reference=None):
+def fit_pairs(pairs, *, lock=None, k=3.0, reject=False, max_reject=1, reference=None, thermal=None):
     """The posture fit of paired points (:class:`~wingalign.metrology.pointfile.PointPairs`),
     weighted by their sigmas (measured and nominal), with locks and outlier rejection:
-    what ``measure`` fits (also the alignment session's fit)."""
-    return fit_mod.fit_points(pairs.names, pairs.nominal, pairs.measured, pairs.cov, nominal_cov=pairs.nominal_cov, lock=lock,
-                              k=k, reject=reject, max_reject=max_reject, reference=reference)
+    what ``measure`` fits (also the alignment session's fit). thermal: a
+    :class:`~wingalign.metrology.thermal.Thermal` request (metrology.thermal.thermal_request) or None."""
+    from wingalign.metrology.thermal import thermal_fit
+
+    return thermal_fit(pairs.names, pairs.nominal, pairs.measured, pairs.cov, thermal, nominal_cov=pairs.nominal_cov, lock=lock,
+                       k=k, reject=reject, max_reject=max_reject, reference=reference)
 
 
 def _fit_block(fit) -> dict:
@@ -99,6 +112,7 @@ def measurement_dict(fit, reg=None, pairs=None, mpairs=None, *, files=None, unit
         "unit": unit,
         "files": files or {},
         "registration": None,
+        "thermal": None if fit.thermal is None else fit.thermal.as_dict(),
     }
     if reg is not None:
         mf = reg.monuments

@@ -23,7 +23,7 @@ from wingalign.core.rotations import skew
 from wingalign.metrology.fit import _information, fit_points
 from wingalign.model.errors import InputError
 
-__all__ = ["REFERENCE_TEMPERATURE", "Thermal", "thermal_scale", "implied_temperature", "scaled_fit", "fit_scale", "ScaleFit"]
+__all__ = ["REFERENCE_TEMPERATURE", "Thermal", "thermal_request", "thermal_fit", "thermal_scale", "implied_temperature", "scaled_fit", "fit_scale", "ScaleFit"]
 
 #: ISO 1 reference temperature of the nominal points, K (20 degC)
 REFERENCE_TEMPERATURE = 293.15
@@ -154,3 +154,54 @@ def fit_scale(names, P, Q, cov=None, *, nominal_cov=None, lock=None, tol: float 
         vf = float(np.einsum("ki,kij,kj->", e, W, e)) / dof if dof > 0 else float("nan")
         C = C * vf
     return ScaleFit(fit=fit, scale=s, sigma=float(math.sqrt(C[6, 6])) if np.isfinite(C[6, 6]) else float("nan"), iterations=it)
+
+
+def thermal_request(*, cte=None, cte_source: str = "--cte", temperature=None, temperature_source: str = "--part-temperature",
+                    file_temperature=None, file_source: str = "", fit: bool = False) -> tuple[Thermal | None, list]:
+    """The compensation to apply, and notes for the operator.
+
+    cte: 1/K (from ``cte_source``: "--cte" or the cell file). temperature: K given by the
+    operator (``temperature_source``), else file_temperature (K) from the measured file's
+    comment (``file_source``). fit: fit the scale (--fit-scale).
+    A temperature the operator gave without a cte, or a --cte without any temperature,
+    is an InputError; a cell's cte without a temperature, or a file's temperature
+    without a cte, is a note (no compensation).
+    """
+    notes = []
+    if temperature is not None and file_temperature is not None and abs(temperature - file_temperature) > 1e-9:
+        notes.append(f"{temperature_source} {temperature - 273.15:.4g} degC is used, not the {file_temperature - 273.15:.4g} degC of {file_source}")
+    T, src = (temperature, temperature_source) if temperature is not None else (file_temperature, file_source)
+    if fit:
+        return Thermal(cte=cte, part_temperature=T, source=src if T is not None else "", fitted=True), notes
+    if T is None:
+        if cte is not None and cte_source == "--cte":
+            raise InputError("--cte needs the part temperature: --part-temperature '25 degC' or a '# part temperature: 25 degC' line "
+                             "in the measured file (or --fit-scale to fit it)")
+        if cte is not None:
+            notes.append(f"no part temperature (--part-temperature, or a '# part temperature:' line): the nominal points are used at "
+                         f"their 20 degC size although {cte_source} gives the wing's cte")
+        return None, notes
+    if cte is None:
+        if temperature is not None:
+            raise InputError(f"{temperature_source} {T - 273.15:.4g} degC: the wing's expansion coefficient is needed too "
+                             "(--cte '23.1e-6 1/K', or cte in the cell file's [wing])")
+        notes.append(f"{file_source}: part temperature {T - 273.15:.4g} degC not used: no cte (--cte, or the cell file's [wing] cte)")
+        return None, notes
+    return Thermal(cte=cte, part_temperature=T, source=src, scale=thermal_scale(cte, T)), notes
+
+
+def thermal_fit(names, P, Q, cov, request: Thermal | None, *, nominal_cov=None, **kw):
+    """The fit of P onto Q under ``request`` (:func:`thermal_request`): rigid (None), of
+    the scaled points, or with the scale fitted. Returns the Fit with ``thermal`` set."""
+    from dataclasses import replace
+
+    if request is None:
+        return fit_points(names, P, Q, cov, nominal_cov=nominal_cov, **kw)
+    if not request.fitted:
+        f = scaled_fit(names, P, Q, cov, scale=request.scale, nominal_cov=nominal_cov, **kw)
+        return replace(f, thermal=request)
+    sf = fit_scale(names, P, Q, cov, nominal_cov=nominal_cov, **kw)
+    th = replace(request, scale=sf.scale, scale_sigma=sf.sigma)
+    if request.cte:
+        th = replace(th, implied_temperature=implied_temperature(sf.scale, request.cte), implied_sigma=sf.sigma / abs(request.cte))
+    return replace(sf.fit, thermal=th)

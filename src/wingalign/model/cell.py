@@ -136,6 +136,7 @@ def _build(f: CellFile, data: dict, source: str) -> Cell:
         servo=_servo(f.servo, P),
         mesh=f.wing.mesh,
         mesh_unit=f.wing.mesh_unit,
+        cte=f.wing.cte,
         source=source,
         raw=data,
         move=Move(start=_ro(m.from_), target=_ro(m.to), duration=m.duration, rate=m.rate, profile=m.profile, path=m.path),

@@ -142,6 +142,7 @@ class Hardware:
     torque_weight: (N, 3) weights of squared motor torques for the optimal distribution.
     limits, contact, servo: :class:`Limits`, :class:`Contact`, :class:`ServoSettings`.
     mesh, mesh_unit: the wing's drawing (path, metres per file unit), for reports.
+    cte: the wing's linear expansion coefficient, 1/K, or None (no temperature compensation).
     source, sha256, raw: the cell file's path, hash and parsed contents (provenance).
     """
 
@@ -165,6 +166,7 @@ class Hardware:
     servo: ServoSettings
     mesh: str | None = None
     mesh_unit: float = 1.0
+    cte: float | None = None
     source: str | None = None
     sha256: str | None = None
     raw: dict = field(default_factory=dict, repr=False, compare=False)

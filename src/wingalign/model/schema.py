@@ -41,6 +41,7 @@ Stiffness = Annotated[float, _unit("stiffness")]
 Damping = Annotated[float, _unit("damping")]
 Plain = Annotated[float, _unit("dimensionless")]
 Rate = Annotated[float, _unit("rate")]
+Expansion = Annotated[float, _unit("expansion")]
 
 
 class _Strict(BaseModel):
@@ -61,6 +62,7 @@ class _Wing(_Strict):
     center_of_mass: tuple[Length, Length, Length] = (0.0, 0.0, 0.0)
     mesh: str | None = None  # optional STL/OBJ path (relative to the cell file), for reports
     mesh_unit: Length = 1.0  # metres per mesh-file unit: "mm" for a mesh drawn in mm
+    cte: Expansion | None = None  # linear expansion coefficient, "23.1e-6 1/K": nominal points are at 20 degC (metrology.thermal)
 
 
 class _Base(_Strict):
