@@ -193,6 +193,9 @@ def align_cmd(
     k: float = _K,
     allow_missing: bool = _MISSING,
     as_json: bool = JsonOpt,
+    part_temperature: Optional[str] = typer.Option(None, "--part-temperature", help="The wing's temperature with its unit ('25 degC'), with the cell's [wing] cte; default each measured file's '# part temperature:' line."),
+    fit_scale: bool = typer.Option(False, "--fit-scale", help="Fit the scale of the nominal points at each measurement (and report the temperature it implies)."),
+    sim_part_temperature: Optional[str] = typer.Option(None, "--sim-part-temperature", help="The virtual wing's temperature ('25 degC'; default 20 degC): it is grown by the cell's [wing] cte and the virtual tracker reports it."),
 ):
     """Measure, fit, plan, check, execute and re-measure until the wing is in tolerance; every step on record.
 
@@ -215,7 +218,8 @@ def align_cmd(
     # everything is read and checked before the database is opened: bad input leaves nothing behind
     setup, sim = _new_setup(cell, nominal, target_posture, tolerance, confidence, max_iterations, duration, rate, path,
                             distribution, unit, lock, reject, max_reject, k, allow_missing, controller, sim_start_posture, sim_seed,
-                            sim_errors, sim_noise, sim_fault, sim_speed, margin, max_rms)
+                            sim_errors, sim_noise, sim_fault, sim_speed, margin, max_rms, part_temperature=part_temperature, fit_scale=fit_scale,
+                            sim_part_temperature=sim_part_temperature)
     link, vc = _connect(setup, controller, tracker, sim, user, password, security, as_json=as_json, db=db)
     tracker = tracker if tracker == "sim" else str(Path(tracker).resolve())  # recorded so: --resume from anywhere
     source = _source(tracker, vc, unit, tracker_timeout)
@@ -237,7 +241,7 @@ def _end(rec, sid, code: int, as_json: bool):
 
 def _new_setup(cell_arg, nominal, target_posture, tolerance, confidence, max_iterations, duration, rate, path, distribution, unit,
                lock, reject, max_reject, k, allow_missing, controller, sim_start, seed, errors, noise, faults, speed, margin=None,
-               max_rms="1 mm"):
+               max_rms="1 mm", *, part_temperature=None, fit_scale=False, sim_part_temperature=None):
     """(Setup, SimSettings or None) from the command line; InputError for anything wrong."""
     import numpy as np
 
@@ -262,15 +266,42 @@ def _new_setup(cell_arg, nominal, target_posture, tolerance, confidence, max_ite
     tol = parse_tolerance(tolerance, unit, confidence)
     setup = Setup(cell=c, nominal=nom, target=target, tolerance=tol,
                   fit=FitOptions(lock=parse_lock(lock, unit), k=k, reject=reject, max_reject=max_reject, allow_missing=allow_missing,
-                                 max_rms=parse_max_rms(max_rms, unit)),
+                                 max_rms=parse_max_rms(max_rms, unit), part_temperature=_temperature(part_temperature, "--part-temperature", c),
+                                 fit_scale=fit_scale),
                   plan=PlanOptions(duration=duration, rate=rate, path=path, distribution=distribution, margin=parse_margin(margin)),
                   max_iterations=max_iterations)
     sim = _sim_settings(unit, seed, errors, noise, sim_start, faults, speed) if controller == "sim" else None
+    if sim_part_temperature is not None:
+        if sim is None:
+            raise InputError("--sim-part-temperature is the virtual wing's: it needs --controller sim")
+        from dataclasses import replace
+
+        from wingalign.virtual.cell import wing_scale
+
+        sim = replace(sim, part_temperature=_temperature(sim_part_temperature, "--sim-part-temperature", c))
+        wing_scale(c, sim.part_temperature)  # refused now (no cte) rather than once the database is open
     if sim is not None and sim.faults:
         from wingalign.servo.faults import parse_faults
 
         parse_faults(sim.faults, c.names)
     return setup, sim
+
+
+def _temperature(text, option, cell):
+    """A temperature option with its unit -> K (None for None); a part temperature needs the cell's cte."""
+    from wingalign.model.units import UnitError, to_si
+
+    if text is None:
+        return None
+    try:
+        T = to_si(text.strip(), "temperature")
+    except UnitError as exc:
+        raise InputError(f"{option} = {text!r}: {exc} (e.g. '25 degC')") from None
+    if not T > 0:
+        raise InputError(f"{option} = {text!r}: below absolute zero")
+    if option == "--part-temperature" and cell.cte is None:
+        raise InputError(f"{option} {text}: the cell file gives no [wing] cte (e.g. cte = \"23.1e-6 1/K\") to compensate with")
+    return T
 
 
 def _connect(setup, controller, tracker, sim, user, password, security=None, *, as_json=False, db=None):

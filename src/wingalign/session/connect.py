@@ -29,7 +29,8 @@ class SimSettings:
     """seed; errors: (position m, angle rad) calibration sigmas; noise: (constant m, per
     metre) of the tracker's MPE (0, 0: noiseless); start_posture: (6,) or None (the
     cell's move start); faults: servo fault specs applied to every move; speed: simulated
-    seconds per wall second (inf: as fast as possible); dropout: tracker point loss."""
+    seconds per wall second (inf: as fast as possible); dropout: tracker point loss;
+    part_temperature: the virtual wing's temperature, K (None: 20 degC)."""
 
     seed: int = 0
     errors: tuple = (2e-4, math.radians(0.002))
@@ -38,18 +39,20 @@ class SimSettings:
     faults: tuple = ()
     speed: float = math.inf
     dropout: float = 0.0
+    part_temperature: float | None = None
 
     def to_dict(self) -> dict:
         return {"seed": self.seed, "errors": list(self.errors), "noise": list(self.noise),
                 "start_posture": None if self.start_posture is None else list(self.start_posture), "faults": list(self.faults),
-                "speed": None if math.isinf(self.speed) else self.speed, "dropout": self.dropout}
+                "speed": None if math.isinf(self.speed) else self.speed, "dropout": self.dropout, "part_temperature": self.part_temperature}
 
     @classmethod
     def from_dict(cls, d: dict) -> "SimSettings":
         sp = d.get("speed")
         return cls(seed=int(d.get("seed", 0)), errors=tuple(d.get("errors", cls.errors)), noise=tuple(d.get("noise", cls.noise)),
                    start_posture=None if d.get("start_posture") is None else tuple(d["start_posture"]),
-                   faults=tuple(d.get("faults", ())), speed=math.inf if sp is None else float(sp), dropout=float(d.get("dropout", 0.0)))
+                   faults=tuple(d.get("faults", ())), speed=math.inf if sp is None else float(sp), dropout=float(d.get("dropout", 0.0)),
+                   part_temperature=None if d.get("part_temperature") is None else float(d["part_temperature"]))
 
 
 def make_virtual_cell(cell, sim: SimSettings, *, last_joint: dict | None = None):
@@ -57,16 +60,19 @@ def make_virtual_cell(cell, sim: SimSettings, *, last_joint: dict | None = None)
     those encoder positions put it on the true cell (a resumed session)."""
     from wingalign.core.kinematics import forward_kinematics
     from wingalign.virtual import CalibrationErrors, TrackerSpec, VirtualCell, true_cell
+    from wingalign.virtual.cell import wing_scale
+    from wingalign.virtual.geometry import warm_wing
 
     errors = CalibrationErrors(*sim.errors)
     start = None if sim.start_posture is None else np.asarray(sim.start_posture, dtype=float)
     if last_joint:
-        tc = true_cell(cell, errors, np.random.default_rng(int(sim.seed)))  # VirtualCell draws the same geometry
+        tc = warm_wing(true_cell(cell, errors, np.random.default_rng(int(sim.seed))), wing_scale(cell, sim.part_temperature))  # VirtualCell's geometry
         j = np.array([[last_joint[f"{n}.{a}"] for a in "xyz"] for n in cell.names], dtype=float)
         ref = cell.move.start[3:] if start is None else start[3:]
         start = forward_kinematics(tc, j, reference=ref).U
     spec = TrackerSpec(mpe_constant=float(sim.noise[0]), mpe_per_metre=float(sim.noise[1]), dropout=float(sim.dropout))
-    return VirtualCell(cell, seed=int(sim.seed), errors=errors, start_posture=start, faults=tuple(sim.faults), tracker=spec)
+    return VirtualCell(cell, seed=int(sim.seed), errors=errors, start_posture=start, faults=tuple(sim.faults), tracker=spec,
+                       part_temperature=sim.part_temperature)
 
 
 def make_link(controller: str, cell, sim: SimSettings | None = None, *, virtual_cell=None, user=None, password=None, security=None):

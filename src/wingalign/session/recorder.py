@@ -55,7 +55,8 @@ def _fit_detail(fit) -> dict:
     return _plain({"rms": fit.rms, "max": fit.max, "variance_factor": fit.variance_factor, "sigma_source": fit.sigma_source,
                    "dof": fit.dof, "notes": list(fit.notes), "k": fit.k, "condition": fit.condition,
                    "normalized": {n: (float(z) if np.isfinite(z) else None) for n, z in zip(fit.names, fit.normalized)},
-                   "rejected_at": {n: list(v) for n, v in fit.rejected_at.items()}, "points": list(fit.names)})
+                   "rejected_at": {n: list(v) for n, v in fit.rejected_at.items()}, "points": list(fit.names),
+                   "thermal": None if getattr(fit, "thermal", None) is None else fit.thermal.as_dict()})
 
 
 def feedback_parquet(feedback) -> bytes:

@@ -52,10 +52,13 @@ class FitOptions:
     max_reject: int = 1
     allow_missing: bool = False
     max_rms: float | None = 1e-3
+    part_temperature: float | None = None  # K, the operator's; None: each measurement's own (its file's line)
+    fit_scale: bool = False
 
     def to_dict(self) -> dict:
         return {"lock": dict(self.lock), "k": self.k, "reject": self.reject, "max_reject": self.max_reject,
-                "allow_missing": self.allow_missing, "max_rms": self.max_rms}
+                "allow_missing": self.allow_missing, "max_rms": self.max_rms, "part_temperature": self.part_temperature,
+                "fit_scale": self.fit_scale}
 
 
 @dataclass(frozen=True)
@@ -180,10 +183,20 @@ def measure_and_fit(setup: Setup, source, recorder=None, iteration: int | None =
 
 def fit_and_judge(setup: Setup, measured: PointSet):
     """(Fit, Deviation) of measured points against the setup's nominal points and target."""
+    from dataclasses import replace
+
+    from wingalign.metrology.thermal import thermal_request
+
     o = setup.fit
     pairs = pair_points(setup.nominal, measured, allow_missing=o.allow_missing)
-    fit = fit_pairs(pairs, lock=o.lock, k=o.k, reject=o.reject, max_reject=o.max_reject, reference=setup.target[3:])
-    dev = deviation(setup.nominal.names, setup.nominal.xyz, fit.R, fit.X, fit.covariance, setup.target, setup.tolerance)
+    request, notes = thermal_request(cte=getattr(setup.cell, "cte", None), cte_source="the cell file", temperature=o.part_temperature,
+                                     temperature_source="--part-temperature", file_temperature=measured.part_temperature,
+                                     file_source=f"{measured.source}'s part temperature line", fit=o.fit_scale)
+    fit = fit_pairs(pairs, lock=o.lock, k=o.k, reject=o.reject, max_reject=o.max_reject, reference=setup.target[3:], thermal=request)
+    if notes:
+        fit = replace(fit, notes=fit.notes + tuple(notes))
+    s = 1.0 if fit.thermal is None else fit.thermal.scale  # the wing's points as they are now (a warm wing is larger)
+    dev = deviation(setup.nominal.names, s * setup.nominal.xyz, fit.R, fit.X, fit.covariance, setup.target, setup.tolerance)
     return fit, dev
 
 

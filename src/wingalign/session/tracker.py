@@ -11,10 +11,11 @@
   :class:`MeasurementTimeout` says what it waited for.
 
 A point file may carry the conditions of the measurement in comment lines, ``# key:
-value`` (case-insensitive keys): ``instrument``, ``station`` (x, y, z of the tracker in
-{F}, in the file's unit), ``temperature`` (deg C, or with a unit such as "293.1 K"),
-``pressure`` (Pa, or with a unit such as "1013 hPa"). They are recorded with the
-measurement.
+value`` or ``// key: value`` (case-insensitive keys): ``instrument``, ``station`` (x, y, z
+of the tracker in {F}, in the file's unit), ``temperature`` (the air's, deg C, or with a
+unit such as "293.1 K"), ``pressure`` (Pa, or with a unit such as "1013 hPa"). They are
+recorded with the measurement. ``part temperature`` (the wing's, with its unit: "25 degC")
+is the point file's own (metrology.pointfile) and compensates the fit (metrology.thermal).
 """
 from __future__ import annotations
 
@@ -70,9 +71,10 @@ def conditions(text: str, unit: str) -> dict:
     out: dict = {}
     for line in io.StringIO(text):
         s = line.strip()
-        if not s.startswith("#") or ":" not in s:
+        mark = "#" if s.startswith("#") else "//" if s.startswith("//") else None
+        if mark is None or ":" not in s:
             continue
-        key, _, val = s[1:].partition(":")
+        key, _, val = s[len(mark):].partition(":")
         key, val = key.strip().lower(), val.strip()
         try:
             if key == "instrument":
@@ -108,12 +110,20 @@ class VirtualSource:
 
         ps = self.vc.measure(nominal)
         if ps.sigma is not None and not (ps.sigma > 0).all():  # a noiseless tracker: no sigmas to write
-            ps = PointSet(names=ps.names, xyz=ps.xyz, sigma=None, lines=ps.lines, source=ps.source, unit=ps.unit)
+            ps = PointSet(names=ps.names, xyz=ps.xyz, sigma=None, lines=ps.lines, source=ps.source, unit=ps.unit,
+                          part_temperature=ps.part_temperature)
+        comment = f"instrument: {self.instrument}"
+        if ps.part_temperature is not None:  # as a tracker's software writes its probe's reading
+            spec = self.vc.tracker.spec
+            comment += (f"\npart temperature: {ps.part_temperature - 273.15:.3f} degC"
+                        f"\npart thermometer: 1-sigma {spec.thermometer_sigma:g} K")
         with tempfile.TemporaryDirectory() as tmp:
-            path = write_points(Path(tmp) / "virtual-tracker.csv", ps, "mm", comment=f"instrument: {self.instrument}")
+            path = write_points(Path(tmp) / "virtual-tracker.csv", ps, "mm", comment=comment)
             raw = path.read_bytes()
             back = read_points(path, "mm")
-        back = PointSet(names=back.names, xyz=back.xyz, sigma=back.sigma, lines=back.lines, source="virtual tracker", unit="mm")
+        from dataclasses import replace
+
+        back = replace(back, source="virtual tracker")
         pair_points(nominal, back, allow_missing=allow_missing)
         station = getattr(getattr(self.vc.tracker, "spec", None), "station", None)
         return Reading(points=back, source="virtual tracker", raw=raw, raw_name="virtual-tracker.csv", instrument=self.instrument,

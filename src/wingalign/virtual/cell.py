@@ -23,7 +23,7 @@ from wingalign.metrology.pointfile import PointSet
 from wingalign.servo.faults import parse_faults
 from wingalign.servo.inputs import build_inputs, initial_wing_pose
 from wingalign.servo.stepper import ServoStepper
-from wingalign.virtual.geometry import CalibrationErrors, true_cell
+from wingalign.virtual.geometry import CalibrationErrors, true_cell, warm_wing
 from wingalign.virtual.tracker import TrackerSpec, VirtualTracker
 
 __all__ = ["VirtualCell", "static_contact_forces"]
@@ -42,6 +42,20 @@ def static_contact_forces(cell, posture) -> np.ndarray:
     return np.einsum("tij,tnj->tni", motion.R, F_wing)[0]
 
 
+def wing_scale(cell, part_temperature) -> float:
+    """The growth of the cell's wing at ``part_temperature`` (K; None: 1). A temperature
+    away from 20 degC needs the cell's ``[wing] cte`` (InputError)."""
+    from wingalign.metrology.thermal import REFERENCE_TEMPERATURE, thermal_scale
+    from wingalign.model.errors import InputError
+
+    if part_temperature is None or part_temperature == REFERENCE_TEMPERATURE:
+        return 1.0
+    if cell.cte is None:
+        raise InputError(f"a virtual wing at {part_temperature - 273.15:.4g} degC: the cell file gives no [wing] cte "
+                         "(e.g. cte = \"23.1e-6 1/K\")")
+    return thermal_scale(cell.cte, part_temperature)
+
+
 class VirtualCell:
     """The wing on the true cell.
 
@@ -51,14 +65,22 @@ class VirtualCell:
     wing's true posture at the start (default the cell's ``move.start``): the joints are
     the true cell's inverse kinematics of it and the wing rests there on its springs.
     faults: servo fault specs applied to every move (times from the move's start).
-    tracker: :class:`TrackerSpec`.
+    tracker: :class:`TrackerSpec`. part_temperature: the wing's temperature, K (None: the
+    20 degC of its drawing): the wing is grown by 1 + cte (T - 20 degC) (the cell's
+    ``[wing] cte``) about its frame's origin, ball centres included
+    (:func:`~wingalign.virtual.geometry.warm_wing`), and the tracker reports T with its
+    thermometer's error.
     """
 
-    def __init__(self, cell, *, seed: int = 0, errors: CalibrationErrors = CalibrationErrors(), start_posture=None, faults=(), tracker: TrackerSpec = TrackerSpec()):
+    def __init__(self, cell, *, seed: int = 0, errors: CalibrationErrors = CalibrationErrors(), start_posture=None, faults=(),
+                 tracker: TrackerSpec = TrackerSpec(), part_temperature: float | None = None):
         self.cell = cell
         self.seed = int(seed)
         self.errors = errors
-        self.true_cell = true_cell(cell, errors, np.random.default_rng(self.seed))
+        self.part_temperature = None if part_temperature is None else float(part_temperature)
+        self.scale = wing_scale(cell, self.part_temperature)
+        self.true_cell = warm_wing(true_cell(cell, errors, np.random.default_rng(self.seed)), self.scale)
+        self._thermometer = np.random.default_rng([self.seed, 2])
         self.tracker = VirtualTracker(tracker, np.random.default_rng([self.seed, 1]))
         self.faults = parse_faults(faults, cell.names)
         U0 = np.array(cell.move.start if start_posture is None else start_posture, dtype=float)
@@ -113,7 +135,8 @@ class VirtualCell:
 
     def measure(self, nominal: PointSet) -> PointSet:
         """The virtual tracker's measurement of the nominal points (in {M}) on the wing now."""
-        return self.tracker.measure_set(nominal, self.posture)
+        return self.tracker.measure_set(nominal, self.posture, scale=self.scale, part_temperature=self.part_temperature,
+                                        thermometer=self._thermometer)
 
     # ------------------------------------------------------------------ moves
     def prepare_move(self, program, *, faults=None):

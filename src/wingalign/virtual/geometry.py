@@ -63,6 +63,17 @@ def true_cell(cell, errors: CalibrationErrors, rng: np.random.Generator):
     )
 
 
+def warm_wing(cell, scale: float):
+    """The cell with its wing grown by ``scale`` about the wing frame's origin {M}
+    (metrology.thermal.thermal_scale: a wing warmer than the 20 degC of its drawing): the
+    ball centres and the centre of mass scaled by it, the inertia by its square. The
+    positioners (on the floor) are unchanged. ``scale`` 1: the cell itself."""
+    if scale == 1.0:
+        return cell
+    s = float(scale)
+    return cell.replace(attach=cell.attach * s, com=cell.com * s, inertia=cell.inertia * s * s, name=f"{cell.name} (warm)")
+
+
 def geometry_deviation(nominal, true) -> dict:
     """What :func:`true_cell` changed, SI: per positioner the base-origin, ball-centre (m)
     and yaw (rad) deviations, and the largest of each."""

@@ -31,6 +31,9 @@ class TrackerSpec:
     mpe_constant: float = 15e-6
     mpe_per_metre: float = 6e-6
     dropout: float = 0.0
+    #: 1-sigma, K, of the part-temperature probe the tracker software reads (a contact
+    #: probe on aluminium: a few tenths of a kelvin, the wing's own gradients included)
+    thermometer_sigma: float = 0.2
 
     def __post_init__(self):
         st = np.asarray(self.station, dtype=float)
@@ -40,6 +43,8 @@ class TrackerSpec:
             v = getattr(self, nm)
             if not (np.isfinite(v) and v >= 0):
                 raise InputError(f"tracker {nm} = {v!r} must be finite and >= 0")
+        if not (np.isfinite(self.thermometer_sigma) and self.thermometer_sigma >= 0):
+            raise InputError(f"tracker thermometer_sigma = {self.thermometer_sigma!r} must be finite and >= 0")
         if not (0.0 <= self.dropout < 1.0):
             raise InputError(f"tracker dropout = {self.dropout!r} must be in [0, 1)")
 
@@ -87,9 +92,19 @@ class VirtualTracker:
             unit="m",
         )
 
-    def measure_set(self, nominal: PointSet, posture) -> PointSet:
-        """:meth:`measure` of a nominal point file's points ({M}, m)."""
-        return self.measure(nominal.names, nominal.xyz, posture)
+    def measure_set(self, nominal: PointSet, posture, *, scale: float = 1.0, part_temperature: float | None = None,
+                    thermometer: np.random.Generator | None = None) -> PointSet:
+        """:meth:`measure` of a nominal point file's points ({M}, m) on a wing grown by
+        ``scale`` (a warm wing: its points are ``scale * P``). part_temperature: the wing's
+        true temperature, K; the set then reports it as the probe reads it, with the
+        spec's ``thermometer_sigma`` (drawn from ``thermometer``, its own stream)."""
+        from dataclasses import replace
+
+        ps = self.measure(nominal.names, float(scale) * nominal.xyz, posture)
+        if part_temperature is None:
+            return ps
+        rng = thermometer if thermometer is not None else self.rng
+        return replace(ps, part_temperature=float(part_temperature) + float(rng.standard_normal()) * self.spec.thermometer_sigma)
 
     @staticmethod
     def write(path, points: PointSet, unit: str = "mm", *, comment: str | None = None):
