@@ -138,3 +138,17 @@ def test_mathtext_escape():
     fig.canvas.draw()
     assert ax.title.get_text() == r"cell \$x_1\$ \\alpha"
     plt.close(fig)
+
+
+def test_the_part_temperature_spread_of_a_study(paper):
+    spec = parse_spec({"part": {"temperature": "25 degC", "temperature_spread": "2 K"}})
+    assert spec.part_temperature == pytest.approx(298.15) and spec.part_temperature_spread == 2.0
+    with pytest.raises(StudyFileError, match="temperature difference in kelvin"):
+        parse_spec({"part": {"temperature_spread": "2 degC"}})  # an absolute temperature to pint: 275 K
+    d = [drawmod.draw(paper, spec, 3, i) for i in range(400)]
+    T = np.array([x.part_temperature for x in d])
+    assert abs(T.mean() - 298.15) < 0.3 and abs(T.std() - 2.0) < 0.2
+    # drawn last: the other draws are a study's without a temperature
+    plain = drawmod.draw(paper, StudySpec(), 3, 5)
+    np.testing.assert_array_equal(plain.start, d[5].start)
+    assert plain.part_temperature == 293.15

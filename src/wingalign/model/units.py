@@ -40,6 +40,7 @@ KINDS: dict[str, str] = {
     "damping": "N*s/m",
     "dimensionless": "",
     "temperature": "K",
+    "temperature_difference": "K",
     "expansion": "1/K",
 }
 
@@ -64,6 +65,7 @@ FACTORS: dict[str, dict[str, float]] = {
     "damping": {"N*s/m": 1.0, "N*s/mm": 1000.0},
     "dimensionless": {},
     "temperature": {"K": 1.0},  # degC is an offset: pint converts it
+    "temperature_difference": {"K": 1.0, "mK": 0.001},
     "expansion": {"1/K": 1.0},
 }
 
@@ -119,6 +121,8 @@ def _parse(text: str, kind: str) -> float:
         return known
     import pint
 
+    if kind == "temperature_difference" and re.search(r"deg|°|celsius|fahrenheit", text, re.IGNORECASE):
+        raise UnitError(f"{text!r}: write a temperature difference in kelvin (e.g. '2 K'): pint reads degC as an absolute temperature")
     if kind == "expansion" and re.search(r"deg|°|celsius|fahrenheit", text, re.IGNORECASE):
         # pint reads 1/degC as per absolute temperature (274.15 K): a coefficient 274 times too small
         raise UnitError(f"{text!r}: write an expansion coefficient per kelvin (e.g. '23.1e-6 1/K'), not per degree Celsius or Fahrenheit")

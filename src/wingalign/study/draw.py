@@ -34,6 +34,8 @@ class RunDraw:
     kp, kv, ki. start: (6,) the true start posture (m, rad), drawn about ``move.target`` (or
     ``move.start``, the study's ``start_about``). physics: the cell as built
     (friction and gains drawn; the virtual cell adds the geometry errors).
+    part_temperature: K, the wing's (drawn last: the other draws are those of a study
+    without a temperature spread).
     """
 
     index: int
@@ -43,6 +45,7 @@ class RunDraw:
     gains: np.ndarray
     start: np.ndarray
     physics: object
+    part_temperature: float = 293.15
 
 
 def draw(cell, spec, seed: int, index: int) -> RunDraw:
@@ -59,7 +62,8 @@ def draw(cell, spec, seed: int, index: int) -> RunDraw:
     gains = resolve_gains(cell)
     servo = dataclasses.replace(cell.servo, kp=_ro(gains.kp * g[0]), kv=_ro(gains.kv * g[1]), ki=_ro(gains.ki * g[2]))
     physics = cell.replace(friction=cell.friction * f, servo=servo)
-    return RunDraw(index=int(index), seed=int(seed), cell_seed=cell_seed, friction=f, gains=g, start=start, physics=physics)
+    T = float(spec.part_temperature + spec.part_temperature_spread * rng.standard_normal()) if spec.part_temperature_spread else float(spec.part_temperature)
+    return RunDraw(index=int(index), seed=int(seed), cell_seed=cell_seed, friction=f, gains=g, start=start, physics=physics, part_temperature=T)
 
 
 def _ro(a):

@@ -75,7 +75,8 @@ def _nominal_points(cell, spec):
 def _true_deviation(vc, nominal, target) -> float:
     from wingalign.virtual.tracker import points_in_cell
 
-    return float(np.linalg.norm(points_in_cell(nominal.xyz, vc.posture) - points_in_cell(nominal.xyz, target), axis=1).max())
+    P = getattr(vc, "scale", 1.0) * nominal.xyz  # a warm wing's points as they are
+    return float(np.linalg.norm(points_in_cell(P, vc.posture) - points_in_cell(P, target), axis=1).max())
 
 
 def run_one(cell, spec, seed: int, index: int, *, true=None, model=None) -> dict:
@@ -120,7 +121,8 @@ def _session(cell, spec, d, row, records, *, true=None, model=None) -> None:
         true = true_cell(d.physics, CalibrationErrors(position=spec.position, angle=spec.angle), np.random.default_rng(d.cell_seed))
     else:
         true = d.physics.replace(base_origin=true.base_origin, base_yaw=true.base_yaw, attach=true.attach)
-    vc = VirtualCell(true, seed=d.cell_seed, start_posture=d.start, tracker=tracker)
+    vc = VirtualCell(true, seed=d.cell_seed, start_posture=d.start, tracker=tracker,
+                     part_temperature=None if d.part_temperature == 293.15 else d.part_temperature)
     nominal = _nominal_points(cell, spec)
     target = np.asarray(cell.move.target, float)
     model = cell if model is None else model

@@ -31,6 +31,12 @@ A plain number is SI; a string carries its unit (as in the cell file)::
                                 # "start": move.start
     half_range = ["2 mm", "2 mm", "1 mm", "1 mrad", "1 mrad", "1 mrad"]
 
+    [part]                      # the wing's temperature (the nominal points are at 20 degC)
+    temperature = "20 degC"     # mean; away from 20 degC the cell file needs [wing] cte
+    temperature_spread = "0 K"  # 1-sigma of each run's draw (normal); the virtual tracker
+                                # reports it with its thermometer's error, the session
+                                # compensates with the cell's cte (metrology.thermal)
+
     [move]
     duration = "2 s"            # of each correcting move (corrections are millimetres;
                                 # the cell's own move.duration is for the big move)
@@ -92,6 +98,8 @@ class StudySpec:
     points: np.ndarray | None = field(default=None, compare=False)
     point_names: tuple = ()
     duration: float | None = 2.0
+    part_temperature: float = 293.15
+    part_temperature_spread: float = 0.0
     distance: float | None = None
     spacing: float | None = None
     source: str = "<defaults>"
@@ -108,13 +116,15 @@ _SCALARS = {
     "calibration.angle": ("angle", "angle"),
     "friction.spread": ("friction_spread", "dimensionless"),
     "gains.spread": ("gain_spread", "dimensionless"),
+    "part.temperature": ("part_temperature", "temperature"),
+    "part.temperature_spread": ("part_temperature_spread", "temperature_difference"),
 }
 SWEEP_KEYS = tuple(_SCALARS) + ("tracker.distance", "layout.spacing", "move.duration")
 _SWEEP_FIELDS = {"tracker.distance": ("distance", "length"), "layout.spacing": ("spacing", "dimensionless"),
                  "move.duration": ("duration", "time")}
 _TABLES = {"study": {"max_iterations", "tolerance"}, "tracker": {"station", "mpe_constant", "mpe_per_metre", "dropout"},
            "calibration": {"position", "angle", "calibrate"}, "friction": {"spread"}, "gains": {"spread"}, "start": {"about", "half_range"},
-           "points": {"file"}, "move": {"duration"}}
+           "points": {"file"}, "move": {"duration"}, "part": {"temperature", "temperature_spread"}}
 
 
 def _si(source, key, v, kind):
@@ -137,7 +147,7 @@ def _check(spec: StudySpec) -> StudySpec:
         v = getattr(spec, f)
         if v is None:
             continue
-        positive = f in ("tolerance", "distance", "spacing", "duration")
+        positive = f in ("tolerance", "distance", "spacing", "duration", "part_temperature")
         if (positive and not v > 0) or v < 0:
             raise StudyFileError(f"{s}: {key} = {v!r}: must be {'positive' if positive else '>= 0'}")
     if not spec.dropout < 1:
