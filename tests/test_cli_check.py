@@ -63,6 +63,11 @@ def test_json_of_the_tight_cell():
     m = d["margins"]["P2"]["z"]["motor_speed"]
     assert m["margin_pct"] == pytest.approx(100 * (1 - v["worst"] / v["limit"]))
     assert d["unchecked"] == []
+    # one display unit per quantity: the verdict says rpm, as the table does (not rad/s)
+    reasons = " ".join(d["verdict"]["reasons"])
+    assert "P2.z motor_speed: 360" in reasons and "rpm against a limit of 3000 rpm" in reasons and "rad/s" not in reasons
+    table = invoke("check", TIGHT).output
+    assert "rpm" in table and "rad/s" not in table
 
 
 def test_optimal_saves_the_pad():

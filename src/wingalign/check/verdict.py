@@ -154,8 +154,9 @@ def combine(*parts, allow_unchecked: bool = False, require: tuple = (), offer: b
 
 
 def _fmt_si(x: float, unit: str) -> str:
-    scale = {"m": (1e3, "mm"), "m/s": (1e3, "mm/s"), "m/s^2": (1e3, "mm/s²")}.get(unit)
-    return f"{x * scale[0]:.5g} {scale[1]}" if scale else f"{x:.5g} {unit}".strip()
+    from wingalign.model.display import format_si
+
+    return format_si(x, unit)  # the display unit of the check's table and the report (rpm for a motor speed)
 
 
 def from_limits(res) -> list[Finding]:

@@ -84,20 +84,24 @@ class _Display:
 
     def _table(self) -> Table:
         t = Table(title="alignment session" + (f": {escape(self.status)}" if self.status else ""))
-        for c in ("iteration", "largest deviation (mm)", "angle (mrad)", "confidence", "in tolerance", "plan", "move"):
+        from wingalign.model.display import angle_unit
+
+        for c in ("iteration", "largest deviation (mm)", f"angle ({angle_unit()})", "confidence", "in tolerance", "plan", "move"):
             t.add_column(c, justify="right")
         for r in self.rows:
             t.add_row(*[escape(str(v)) for v in r])
         return t
 
     def event(self, kind: str, info: dict) -> None:
+        from wingalign.model.display import format_angle
+
         if kind == "measuring" and info.get("waiting_for"):
             self.status = f"iteration {info['number']}: waiting for {info['waiting_for']}"
             if self.live is None:
                 console.print(escape(self.status), highlight=False, soft_wrap=True)
         elif kind == "measured":
             d = info["measured"].deviation
-            self.rows.append([info["number"], f"{d.max * 1e3:.4f}", f"{d.angle * 1e3:.4f}", f"{d.confidence:.3f}",
+            self.rows.append([info["number"], f"{d.max * 1e3:.4f}", format_angle(d.angle, with_unit=False), f"{d.confidence:.3f}",
                               "yes" if d.in_tolerance else "no", "", ""])
             self.status = f"iteration {info['number']} measured"
         elif kind == "planned":
@@ -444,11 +448,13 @@ def _run(setup, source, link, recorder, ask, who, controller, point, as_json=Fal
 
 def _final_table(out, setup) -> None:
     t = Table(title=f"session result: {out.outcome} ({out.moves} correcting moves)")
-    for c in ("iteration", "largest deviation (mm)", "angle (mrad)", "confidence", "in tolerance", "plan", "executed"):
+    from wingalign.model.display import angle_unit, format_angle
+
+    for c in ("iteration", "largest deviation (mm)", f"angle ({angle_unit()})", "confidence", "in tolerance", "plan", "executed"):
         t.add_column(c, justify="right")
     for r in out.iterations:
         t.add_row(str(r["number"]), "-" if r.get("deviation_max") is None else f"{r['deviation_max'] * 1e3:.4f}",
-                  "-" if r.get("angle") is None else f"{r['angle'] * 1e3:.4f}",
+                  "-" if r.get("angle") is None else format_angle(r["angle"], with_unit=False),
                   "-" if r.get("confidence") is None else f"{r['confidence']:.3f}", str(r.get("in_tolerance", "-")),
                   str(r["plan_verdict"] or "-"), str("-" if r["execution_completed"] is None else r["execution_completed"]))
     console.print(t)

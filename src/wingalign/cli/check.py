@@ -7,7 +7,7 @@ bad input.
 """
 from __future__ import annotations
 
-import math
+import functools
 from pathlib import Path
 from typing import Optional
 
@@ -22,17 +22,24 @@ from wingalign.cli.runs import apply_move_options
 __all__ = ["check_cmd", "print_check", "DISPLAY"]
 
 #: quantity -> (display unit, factor from SI)
-DISPLAY = {
-    "stroke": ("mm", 1e3), "speed": ("mm/s", 1e3), "accel": ("mm/s²", 1e3), "force": ("N", 1.0), "torque": ("N m", 1.0),
-    "rms_torque": ("N m", 1.0), "motor_speed": ("rpm", 60 / (2 * math.pi)), "hold": ("N", 1.0), "min_press": ("N", 1.0),
-    "no_slip": ("N", 1.0), "qp_status": ("", 1.0),
-}
+@functools.lru_cache(maxsize=1)
+def _display() -> dict:
+    from wingalign.check.limits import QUANTITIES
+    from wingalign.model.display import DISPLAY_UNITS
+
+    return {**{q: DISPLAY_UNITS[si] for q, (_, si, _) in QUANTITIES.items()}, "qp_status": ("", 1.0)}
+
+
+def __getattr__(name: str):
+    if name == "DISPLAY":  # model.display's units (the verdict and the report show the same), built on first use
+        return _display()
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def _fmt(x, q):
     if x is None or isinstance(x, str):
         return "—" if x is None else x
-    unit, f = DISPLAY.get(q, ("", 1.0))
+    unit, f = _display().get(q, ("", 1.0))
     return f"{x * f:.5g}"
 
 
@@ -51,7 +58,7 @@ def print_check(res, *, limit_rows: int | None = None) -> None:
     shown = rows if limit_rows is None else rows[:limit_rows]
     for m, pos, axis, q, e in shown:
         style = "bold red" if m < 100 * res.required_margin - 1e-7 else ("yellow" if m < 100 * res.required_margin + 10 else "green")
-        tab.add_row(esc(f"{pos}.{axis}"), q, _fmt(e["value"], q), _fmt(e["limit"], q), DISPLAY[q][0], f"[{style}]{m:.4g}[/]",
+        tab.add_row(esc(f"{pos}.{axis}"), q, _fmt(e["value"], q), _fmt(e["limit"], q), _display()[q][0], f"[{style}]{m:.4g}[/]",
                     "—" if e["time"] is None else f"{e['time']:.3f}")
     if rows:
         console.print(tab)

@@ -6,6 +6,9 @@ The angle unit is one setting, ``WINGALIGN_ANGLE_UNIT`` (deg by default; rad, mr
 arcsec), read when a value is shown, so the terminal, the station and the reports agree.
 Each unit is shown to about 0.2 urad (the fit's angles are good to a few urad); a value
 that rounds to zero is shown as 0, never ``-0.00000`` or ``-6.93889e-17``.
+
+Every other quantity has one display unit (:data:`DISPLAY_UNITS`, by its SI unit): the
+check's table, its verdict and the report agree (a motor speed is rpm in all three).
 """
 from __future__ import annotations
 
@@ -14,7 +17,8 @@ import os
 
 from wingalign.model.units import ANGLE_UNITS, FACTORS
 
-__all__ = ["ANGLE_ENV", "angle_unit", "format_angle", "format_angles", "format_number", "format_mm", "ANGLE_DECIMALS", "MM_DECIMALS"]
+__all__ = ["ANGLE_ENV", "angle_unit", "format_angle", "format_angles", "format_number", "format_mm", "ANGLE_DECIMALS", "MM_DECIMALS",
+           "DISPLAY_UNITS", "display_unit", "format_si"]
 
 ANGLE_ENV = "WINGALIGN_ANGLE_UNIT"
 #: decimals of each angle unit: about 0.2 urad
@@ -22,6 +26,9 @@ ANGLE_DECIMALS = {"deg": 5, "rad": 7, "mrad": 4, "urad": 1, "arcsec": 2}
 _FACTOR = {u: FACTORS["angle"][u] for u in ANGLE_UNITS}
 #: lengths people read are in mm to 0.1 um (a laser tracker's best is a few um)
 MM_DECIMALS = 4
+#: SI unit -> (display unit, factor from SI): what people read of each quantity
+DISPLAY_UNITS = {"m": ("mm", 1e3), "m/s": ("mm/s", 1e3), "m/s^2": ("mm/s²", 1e3), "N": ("N", 1.0), "N*m": ("N m", 1.0),
+                 "rad/s": ("rpm", 60 / (2 * math.pi)), "s": ("s", 1.0), "": ("", 1.0)}
 
 
 def angle_unit() -> str:
@@ -59,3 +66,21 @@ def format_mm(metres, *, decimals: int = MM_DECIMALS) -> str:
     vals = [float(v) * 1e3 for v in (metres if hasattr(metres, "__len__") else [metres])]
     body = ", ".join(format_number(v, decimals) for v in vals)
     return (f"[{body}]" if hasattr(metres, "__len__") else body) + " mm"
+
+
+def display_unit(si_unit: str) -> tuple[str, float]:
+    """(display unit, factor from SI) of a quantity in ``si_unit`` ("rad": the angle setting)."""
+    if si_unit == "rad":
+        u = angle_unit()
+        return u, 1.0 / _FACTOR[u]
+    return DISPLAY_UNITS.get(si_unit, (si_unit, 1.0))
+
+
+def format_si(value: float, si_unit: str, digits: int = 5) -> str:
+    """An SI value in its display unit with ``digits`` significant digits: "3605.2 rpm"."""
+    u, f = display_unit(si_unit)
+    if not math.isfinite(value):
+        return f"{value} {u}".strip()
+    x = float(value) * f
+    text = f"{x:.{digits}g}"
+    return f"{'0' if float(text) == 0 else text} {u}".strip()

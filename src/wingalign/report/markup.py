@@ -118,14 +118,13 @@ def _limits_html(rows) -> str:
     return _table(head, out, cls="limits", left=1)
 
 
-_SI_DISPLAY = {"m": ("mm", 1e3), "m/s": ("mm/s", 1e3), "m/s^2": ("mm/s²", 1e3), "N": ("N", 1.0), "N*m": ("N mm", 1e3), "rad/s": ("rpm", 60 / (2 * np.pi))}
-
-
 def _si(v, unit) -> str:
-    """A value of the check (SI) in display units."""
+    """A value of the check (SI) in display units (model.display: the terminal's)."""
+    from wingalign.model.display import display_unit
+
     if not isinstance(v, (int, float)) or isinstance(v, bool):
         return _e(v)
-    u, f = _SI_DISPLAY.get(unit, (unit, 1.0))
+    u, f = display_unit(unit)
     return f"{_num(v * f)} {_e(u)}"
 
 

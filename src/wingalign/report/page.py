@@ -59,6 +59,17 @@ REPORT_NAME = "report.html"
 _PLOTLY_CONFIG = {"displaylogo": False, "responsive": True, "modeBarButtonsToRemove": ["sendDataToCloud"]}
 
 
+def _posture_text(U) -> str:
+    """A posture (6,) (m, rad, Euler 313) as people read it: "X [0, 0, 0] mm, rx 0, ry 0, rz 0 deg"."""
+    import numpy as np
+
+    from wingalign.core.rotations import euler313_to_matrix, matrix_to_rxyz
+    from wingalign.model.display import format_angles, format_mm
+
+    U = np.asarray(U, dtype=float)
+    return f"X {format_mm(U[:3])}, {format_angles(matrix_to_rxyz(euler313_to_matrix(U[3:])))}"
+
+
 def build_report(run, *, folders=(), frames: int = 100, exaggerate: float = 1.0, check="auto", mesh="cell", progress=None, title=None,
                  verdict=None, cite_as=None) -> str:
     """The report page of ``run`` as one HTML string (self-contained, offline).
@@ -119,14 +130,13 @@ def build_report(run, *, folders=(), frames: int = 100, exaggerate: float = 1.0,
     prov_rows = [[(_e(k), "l"), ("<code>" + _e(v) + "</code>" if v else "none", "l")] for k, v in prov.items()]
     title = title or f"wingalign report: {cell.name}"
     mv = cell.move
-    u0 = ", ".join(f"{v:.6g}" for v in run.U[0])
-    uf = ", ".join(f"{v:.6g}" for v in run.U[-1])
+    u0, uf = _posture_text(run.U[0]), _posture_text(run.U[-1])
     body = f"""
 <header><h1>{_e(title)}</h1><p>{cell.n} positioners · move {mv.duration:g} s ({mv.profile}, path {_e(mv.path)}), {len(run.t)} samples ·
 {_e(run.distribution)} force distribution</p>
 <nav><a href="#scene-sec">3D view</a><a href="#plots-sec">plots</a><a href="#summary-sec">summary</a><a href="#measure-sec">measurement</a><a href="#servo-sec">servo</a><a href="#prov-sec">provenance</a></nav></header>
 <main>
-<section id="verdict-sec">{verdict}<p>U from [{u0}] to [{uf}] (m, m, m, rad, rad, rad; Euler 313).</p></section>
+<section id="verdict-sec">{verdict}<p>The wing from {_e(u0)} to {_e(uf)} (orientation about the cell's x, y, z).</p></section>
 <section id="scene-sec"><h2>3D view</h2>{_fig_div("wa-scene")}
 <p class=muted>Floor, the x rails, and each positioner's x carriage, y rail, y carriage, z cylinder and rod at their true positions
 (b_i, yaw, joint coordinates); the wing as the polygon of its attachment points{" and its mesh" if scene_meta["mesh"] else ""}; {{F}} (solid) and {{M}} (dashed) axes.

@@ -49,11 +49,19 @@ def _chart(its) -> str:
             f'<text x="{pad}" y="15">largest deviation (mm, log scale) per iteration</text></svg>')
 
 
+def _angle(v) -> str:
+    from wingalign.model.display import format_angle
+
+    return format_angle(v)
+
+
 def _iterations(its) -> str:
-    rows = [[_e(it["number"]), _mm(it["deviation_max"]), _e("-" if it["angle_deviation"] is None else f"{it['angle_deviation'] * 1e3:.4f}"),
+    from wingalign.model.display import angle_unit, format_angle
+
+    rows = [[_e(it["number"]), _mm(it["deviation_max"]), _e("-" if it["angle_deviation"] is None else format_angle(it["angle_deviation"], with_unit=False)),
              _e("-" if it["confidence"] is None else f"{it['confidence']:.3f}"), _e(it["in_tolerance"]), _e(it["plan_verdict"] or "-"),
              _e("-" if it["execution_completed"] is None else it["execution_completed"]), _e(it["step"])] for it in its]
-    return _table(["iteration", "largest deviation (mm)", "angle (mrad)", "confidence", "in tolerance", "plan", "executed", "step"], rows)
+    return _table(["iteration", "largest deviation (mm)", f"angle ({angle_unit()})", "confidence", "in tolerance", "plan", "executed", "step"], rows)
 
 
 def _deviations(its) -> str:
@@ -106,7 +114,7 @@ def session_page(d: dict) -> str:
         ("software", d["software_version"]), ("operator", d["operator"]), ("started", d["started"]), ("ended", d["ended"]),
         ("outcome", d["outcome"]), ("reason", d["stop_reason"] or "-"),
         ("tolerance", f"{_mm(tol.get('position'))} mm on every target point"
-                      + (f", {tol['angle'] * 1e3:.4f} mrad" if tol.get("angle") else "") + f", confidence {tol.get('confidence')}"),
+                      + (f", {_angle(tol['angle'])}" if tol.get("angle") else "") + f", confidence {tol.get('confidence')}"),
         ("tracker", d["tracker"]), ("controller", d["controller"]), ("resumed", d["resumed"]))])
     probs = _table(["at", "kind", "message"], [[_e(p["at"]), _e(p["kind"]), _e(p["message"])] for p in d["problems"]])
     events = _table(["at", "actor", "kind", "detail"], [[_e(e["at"]), _e(e["actor"]), _e(e["kind"]), _e(e["detail"])] for e in d["events"]])
