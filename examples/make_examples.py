@@ -10,7 +10,10 @@ Files written (mm): wing-nominal.csv ({M}), wing-measured.csv ({F}, sigma),
 wing-measured-outlier.csv (one point off by 0.4 mm), wing-target.csv (the nominal
 points at the target posture U = 0), monuments-nominal.csv ({F}),
 monuments-measured.csv and wing-measured-tracker.csv (tracker frame {T}, sx,sy,sz),
-joints.csv (joint readings along the paper's move, one row corrupted).
+joints.csv (joint readings along the paper's move, one row corrupted),
+calibration-measurements.csv (``wingalign calibrate``'s input: the virtual tracker's
+readings of a true paper cell, 0.2 mm / 0.002 deg off the drawing, at 12 planned
+configurations: balls alone and the wing's ERS points).
 """
 from __future__ import annotations
 
@@ -73,6 +76,7 @@ def main(out=HERE) -> None:
     QF = P @ R0.T + U0[:3]
 
     write(out, "wing-nominal.csv", names, P, comment="ERS points of the wing, wing frame {M}, mm")
+    calibration(out)
     meas = QF + SIGMA_F * rng.standard_normal(QF.shape)
     write(out, "wing-measured.csv", names, meas, np.full(len(names), SIGMA_F), "sigma",
           "ERS points measured in the cell frame {F}, mm; wing at the paper's U0")
@@ -108,6 +112,23 @@ def main(out=HERE) -> None:
         fh.write("t," + ",".join(f"{n}_{a}" for n in cell.names for a in "xyz") + "\n")
         for i in range(len(t)):
             fh.write(f"{t[i]:g}," + ",".join(f"{v * 1e3:.4f}" for v in J[i].ravel()) + "\n")
+
+
+def calibration(out=HERE) -> None:
+    """calibration-measurements.csv: the virtual cell's measurements for ``wingalign calibrate``."""
+    from wingalign.study.calfile import write_measurements
+    from wingalign.study.calrun import design, measure_true_cell
+    from wingalign.virtual import CalibrationErrors, TrackerSpec, VirtualTracker, true_cell
+
+    cell = load_cell(None)
+    names = list(ERS)
+    P = np.array([ERS[n] for n in names])
+    spec = TrackerSpec()
+    pl = design(cell, P, float(spec.sigma(np.zeros((1, 3)))[0]), configs=12, span=0.2, seed=0)
+    true = true_cell(cell, CalibrationErrors(position=2e-4, angle=np.radians(0.002)), np.random.default_rng(3))
+    meas = measure_true_cell(true, cell, pl, P, names, VirtualTracker(spec, np.random.default_rng(2012)))
+    write_measurements(meas, Path(out) / "calibration-measurements.csv",
+                       comment="virtual tracker readings of the paper cell (true geometry: 0.2 mm, 0.002 deg off the drawing, seed 3)")
 
 
 if __name__ == "__main__":

@@ -1,0 +1,47 @@
+"""The README's examples run in order, copy-pasted: every command writes its own results
+folder (a later one would refuse an earlier one's), and every file they name ships."""
+import re
+import shlex
+
+from paths import REPO
+
+DEFAULT_OUT = {"simulate": "out/simulate", "plan": "out/plan", "report": "out/report", "servo": "out/servo", "study": "out/study"}
+FOLDER_COMMANDS = set(DEFAULT_OUT) | {"execute", "export"}
+
+
+def _commands():
+    text = (REPO / "README.md").read_text()
+    for block in re.findall(r"```sh\n(.*?)```", text, flags=re.S):
+        for cmd in block.replace("\\\n", " ").splitlines():
+            cmd = cmd.split("  #")[0].strip()
+            if cmd.startswith("wingalign "):
+                yield shlex.split(cmd)[1:]
+
+
+def _out(args):
+    for i, a in enumerate(args):
+        if a in ("--out", "-o") and i + 1 < len(args):
+            return args[i + 1]
+    return DEFAULT_OUT.get(args[0])
+
+
+def test_each_readme_command_writes_its_own_folder():
+    seen = {}
+    for args in _commands():
+        if args[0] not in FOLDER_COMMANDS or "CELL" in args or "--help" in args:
+            continue
+        out = _out(args)
+        if out is None:
+            continue
+        assert out not in seen, f"{' '.join(args)} writes {out}, as {' '.join(seen[out])} does before it"
+        seen[out] = args
+    assert len(seen) >= 10
+
+
+def test_every_file_the_readme_examples_name_ships():
+    named = set()
+    for args in _commands():
+        named |= {a for a in args if re.match(r"(examples|cells|tests/data|src/wingalign/data)/", a)}
+    assert "examples/calibration-measurements.csv" in named
+    missing = sorted(n for n in named if not (REPO / n).exists())
+    assert not missing, missing
