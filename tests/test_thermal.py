@@ -98,3 +98,25 @@ def test_measure_compensates_a_warm_wing_from_its_files_temperature():
         assert r.exit_code == 2 and msg in r.output and "Traceback" not in r.output, (args, r.output)
     r = CliRunner().invoke(app, ["measure", str(nom), str(REPO / "examples" / "wing-measured.csv"), "--cte", "23.1e-6 1/K"])
     assert r.exit_code == 2 and "--cte needs the part temperature" in r.output
+
+
+def test_plan_takes_the_cells_cte(tmp_path):
+    from paths import REPO
+    from typer.testing import CliRunner
+
+    from wingalign.cli import app
+
+    warm = REPO / "tests" / "data" / "pointfiles" / "warm-25degC.csv"
+    nom = REPO / "examples" / "wing-nominal.csv"
+    base = ["plan", "--measured", str(nom), str(warm), "--no-figures", "--allow-unchecked", "--rate", "5"]
+    r = CliRunner().invoke(app, base + ["--out", str(tmp_path / "a"), "--part-temperature", "25 degC"])
+    assert r.exit_code == 2 and "expansion coefficient is needed" in r.output and not (tmp_path / "a").exists()
+    text = (REPO / "src" / "wingalign" / "data" / "paper-2009.toml").read_text()
+    cell = tmp_path / "warm.toml"
+    cell.write_text(text.replace('center_of_mass = ["0 mm", "0 mm", "0 mm"]', 'center_of_mass = ["0 mm", "0 mm", "0 mm"]\ncte = "23.1e-6 1/K"', 1))
+    r = CliRunner().invoke(app, [base[0], str(cell), *base[1:], "--out", str(tmp_path / "b"), "--json"])
+    assert r.exit_code == 0, r.output
+    import json
+
+    m = json.loads((tmp_path / "b" / "measurement.json").read_text())
+    assert m["thermal"]["scale"] == pytest.approx(1 + 5 * CTE) and m["rms"] < 0.02e-3
