@@ -118,6 +118,18 @@ def _limits_html(rows) -> str:
     return _table(head, out, cls="limits", left=1)
 
 
+def posture_text(U) -> str:
+    """A posture (6,) (m, rad, Euler 313) as people read it, plain text (escape it for HTML):
+    "X [50.0000, 60.0000, -35.0000] mm, rx -1.26011, ry 0.03151, rz 1.71853 deg" (the
+    orientation about the cell's axes, in the angle display unit: model.display). The
+    report and the station show postures with it."""
+    from wingalign.core.rotations import euler313_to_matrix, matrix_to_rxyz
+    from wingalign.model.display import format_angles, format_mm
+
+    U = np.asarray(U, dtype=float)
+    return f"X {format_mm(U[:3])}, {format_angles(matrix_to_rxyz(euler313_to_matrix(U[3:])))}"
+
+
 def _si(v, unit) -> str:
     """A value of the check (SI) in display units (model.display: the terminal's)."""
     from wingalign.model.display import display_unit

@@ -23,6 +23,7 @@ from pathlib import Path
 
 from wingalign.io.jsonplain import to_plain
 from wingalign.report import figures as rf
+from wingalign.report.markup import posture_text
 from wingalign.report.markup import (
     _CSS,
     _JS,
@@ -57,17 +58,6 @@ __all__ = [
 
 REPORT_NAME = "report.html"
 _PLOTLY_CONFIG = {"displaylogo": False, "responsive": True, "modeBarButtonsToRemove": ["sendDataToCloud"]}
-
-
-def _posture_text(U) -> str:
-    """A posture (6,) (m, rad, Euler 313) as people read it: "X [0, 0, 0] mm, rx 0, ry 0, rz 0 deg"."""
-    import numpy as np
-
-    from wingalign.core.rotations import euler313_to_matrix, matrix_to_rxyz
-    from wingalign.model.display import format_angles, format_mm
-
-    U = np.asarray(U, dtype=float)
-    return f"X {format_mm(U[:3])}, {format_angles(matrix_to_rxyz(euler313_to_matrix(U[3:])))}"
 
 
 def build_report(run, *, folders=(), frames: int = 100, exaggerate: float = 1.0, check="auto", mesh="cell", progress=None, title=None,
@@ -130,7 +120,7 @@ def build_report(run, *, folders=(), frames: int = 100, exaggerate: float = 1.0,
     prov_rows = [[(_e(k), "l"), ("<code>" + _e(v) + "</code>" if v else "none", "l")] for k, v in prov.items()]
     title = title or f"wingalign report: {cell.name}"
     mv = cell.move
-    u0, uf = _posture_text(run.U[0]), _posture_text(run.U[-1])
+    u0, uf = posture_text(run.U[0]), posture_text(run.U[-1])
     body = f"""
 <header><h1>{_e(title)}</h1><p>{cell.n} positioners · move {mv.duration:g} s ({mv.profile}, path {_e(mv.path)}), {len(run.t)} samples ·
 {_e(run.distribution)} force distribution</p>

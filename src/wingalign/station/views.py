@@ -21,8 +21,19 @@ def um(v, digits: int = 1) -> str:
     return f"{v * 1e6:.{digits}f} µm" if _finite(v) else "-"
 
 
-def deg(v, digits: int = 4) -> str:
-    return f"{math.degrees(v):.{digits}f}°" if _finite(v) else "-"
+def deg(v, digits: int | None = None) -> str:
+    """rad -> the angle in the display unit (model.display: deg unless WINGALIGN_ANGLE_UNIT
+    says otherwise), at its rounding; ``digits`` is kept for old templates and ignored."""
+    return angle(v)
+
+
+def posture(U) -> str:
+    """A posture (6,) (m, rad, Euler 313) as X mm and rx, ry, rz about the cell's axes (report.markup.posture_text)."""
+    from wingalign.report.markup import posture_text
+
+    if U is None or len(U) != 6:
+        return "-"
+    return posture_text(U)
 
 
 def angle(v) -> str:
@@ -56,4 +67,4 @@ def tojson_script(obj) -> str:
     return Markup(text.replace("<", "\\u003c").replace(">", "\\u003e").replace("&", "\\u0026"))
 
 
-FILTERS = {"mm": mm, "um": um, "deg": deg, "angle": angle, "newton": newton, "pct": pct, "when": when, "tojson_script": tojson_script}
+FILTERS = {"mm": mm, "um": um, "deg": deg, "angle": angle, "posture": posture, "newton": newton, "pct": pct, "when": when, "tojson_script": tojson_script}
