@@ -205,6 +205,13 @@ def test_create_fits_plans_checks_and_waits_for_approval(station, records):
     U0 = load_cell(None).move.start
     assert fit["posture"][:3] == pytest.approx(list(U0[:3]), abs=2e-4)
     assert all(s > 0 for s in fit["sigma"])
+    # the orientation shown as rx, ry, rz about the cell's axes (no Euler-313 phi/psi on the page), in the display unit
+    from wingalign.core.rotations import euler313_to_matrix, matrix_to_rxyz
+
+    assert fit["rxyz"] == pytest.approx(list(matrix_to_rxyz(euler313_to_matrix(U0[3:]))), abs=1e-4)
+    posture_card = page.split('id="posture"')[1].split("</section>")[0]
+    assert "<th>rx</th>" in posture_card and "phi" not in posture_card and " deg" in posture_card
+    assert "<th>target</th><td>X [0.0000, 0.0000, 0.0000] mm, rx 0.00000, ry 0.00000, rz 0.00000 deg</td>" in page
     names = [row["name"] for row in d["deviations"]]
     assert names == d["points"] and len(names) >= 3
     assert all(row["before"] > 0.2e-3 and row["after"] is None for row in d["deviations"])  # far from the target
@@ -224,6 +231,11 @@ def test_bad_input_is_422_with_the_field_named(station):
 
     assert field_of(_create(c, csrf, tolerance="-1"))[0] == ["tolerance"]
     assert field_of(_create(c, csrf, x="abc"))[0] == ["x"]
+    fields, msg = field_of(_create(c, csrf, phi="0.02"))  # a bare angle: degrees or radians? refused, both readings shown
+    assert fields == ["phi"] and "'0.02 deg' is 0.000349066 rad, '0.02 rad' is 1.14592 deg" in msg
+    fields, msg = field_of(_create(c, csrf, angle_tolerance="0.01"))
+    assert fields == ["angle_tolerance"] and "has no unit" in msg
+    assert field_of(_create(c, csrf, theta="3 kg"))[0] == ["theta"]
     fields, msg = field_of(_create(c, csrf, cell="../../etc/passwd"))
     assert fields == ["cell"] and "not a cell of this station" in msg
     fields, msg = field_of(_create(c, csrf, unit="kg"))

@@ -85,20 +85,24 @@ class _Display:
 
     def _table(self) -> Table:
         t = Table(title="alignment session" + (f": {escape(self.status)}" if self.status else ""))
-        for c in ("iteration", "largest deviation (mm)", "angle (mrad)", "confidence", "in tolerance", "plan", "move"):
+        from wingalign.model.display import angle_unit
+
+        for c in ("iteration", "largest deviation (mm)", f"angle ({angle_unit()})", "confidence", "in tolerance", "plan", "move"):
             t.add_column(c, justify="right")
         for r in self.rows:
             t.add_row(*[escape(str(v)) for v in r])
         return t
 
     def event(self, kind: str, info: dict) -> None:
+        from wingalign.model.display import format_angle
+
         if kind == "measuring" and info.get("waiting_for"):
             self.status = f"iteration {info['number']}: waiting for {info['waiting_for']}"
             if self.live is None:
                 console.print(escape(self.status), highlight=False, soft_wrap=True)
         elif kind == "measured":
             d = info["measured"].deviation
-            self.rows.append([info["number"], f"{d.max * 1e3:.4f}", f"{d.angle * 1e3:.4f}", f"{d.confidence:.3f}",
+            self.rows.append([info["number"], f"{d.max * 1e3:.4f}", format_angle(d.angle, with_unit=False), f"{d.confidence:.3f}",
                               "yes" if d.in_tolerance else "no", "", ""])
             self.status = f"iteration {info['number']} measured"
         elif kind == "planned":
@@ -164,7 +168,7 @@ def _sim_settings(unit, seed, errors, noise, start, faults, speed):
 def align_cmd(
     cell: Optional[Path] = CellArg,
     nominal: Optional[Path] = typer.Option(None, "--nominal", help="Nominal points of the wing in {M} (point file); the target points."),
-    target_posture: Optional[str] = typer.Option(None, "--target-posture", help="Target posture 'x,y,z,phi,theta,psi' (lengths in --unit, angles rad unless a unit is given). Default: the cell's move target."),
+    target_posture: Optional[str] = typer.Option(None, "--target-posture", help="Target posture 'x,y,z,phi,theta,psi' (lengths in --unit, angles with their unit: '0,0,0,0.02 deg,0,0'). Default: the cell's move target."),
     db: Optional[str] = typer.Option(None, "--db", help="Records database: a SQLite file (or sqlite:///PATH) or postgresql://USER@HOST:PORT/DB. Default: wingalign.db beside the cell."),
     tracker: str = typer.Option("sim", "--tracker", help="'sim' (the virtual tracker) or the folder a real tracker drops its point files into."),
     tracker_timeout: float = typer.Option(600.0, "--tracker-timeout", help="Seconds to wait for a new point file in the tracker folder."),
@@ -201,6 +205,9 @@ def align_cmd(
     k: float = _K,
     allow_missing: bool = _MISSING,
     as_json: bool = JsonOpt,
+    part_temperature: Optional[str] = typer.Option(None, "--part-temperature", help="The wing's temperature with its unit ('25 degC'), with the cell's [wing] cte; default each measured file's '# part temperature:' line."),
+    fit_scale: bool = typer.Option(False, "--fit-scale", help="Fit the scale of the nominal points at each measurement (and report the temperature it implies)."),
+    sim_part_temperature: Optional[str] = typer.Option(None, "--sim-part-temperature", help="The virtual wing's temperature ('25 degC'; default 20 degC): it is grown by the cell's [wing] cte and the virtual tracker reports it."),
 ):
     """Measure, fit, plan, check, execute and re-measure until the wing is in tolerance; every step on record.
 
@@ -226,7 +233,8 @@ def align_cmd(
     setup, sim = _new_setup(cell, nominal, target_posture, tolerance, confidence, max_iterations, duration, rate, path,
                             distribution, unit, lock, reject, max_reject, k, allow_missing, controller, sim_start_posture, sim_seed,
                             sim_errors, sim_noise, sim_fault, sim_speed, margin, max_rms,
-                            join=(join, join_fit, sim_mating_error, sim_mating_drift))
+                            join=(join, join_fit, sim_mating_error, sim_mating_drift), part_temperature=part_temperature, fit_scale=fit_scale,
+                            sim_part_temperature=sim_part_temperature)
     link, vc = _connect(setup, controller, tracker, sim, user, password, security, as_json=as_json, db=shown)
     tracker = tracker if tracker == "sim" else str(Path(tracker).resolve())  # recorded so: --resume from anywhere
     source = _source(tracker, vc, unit, tracker_timeout)
@@ -260,7 +268,8 @@ def _end(rec, sid, code: int, as_json: bool):
 
 def _new_setup(cell_arg, nominal, target_posture, tolerance, confidence, max_iterations, duration, rate, path, distribution, unit,
                lock, reject, max_reject, k, allow_missing, controller, sim_start, seed, errors, noise, faults, speed, margin=None,
-               max_rms="1 mm", join=(None, "tolerance", None, None)):
+               max_rms="1 mm", join=(None, "tolerance", None, None), *, part_temperature=None, fit_scale=False,
+               sim_part_temperature=None):
     """(Setup, SimSettings or None) from the command line; InputError for anything wrong.
     join: (--join, --join-fit, --sim-mating-error, --sim-mating-drift)."""
     import numpy as np
@@ -291,12 +300,13 @@ def _new_setup(cell_arg, nominal, target_posture, tolerance, confidence, max_ite
         raise InputError(f"--rate {rate!r}: must be a positive number of samples per second")
     require_samples(int(round((c.move.duration if duration is None else duration) * (c.move.rate if rate is None else rate))) + 1,
                     "a correcting move")  # refused before the database opens (a session would record it refused)
-    nom = read_points(nominal, unit)
+    nom = read_points(nominal, default=unit)
     target = parse_posture(target_posture, unit) if target_posture else np.array(c.move.target, dtype=float)
     tol = parse_tolerance(tolerance, unit, confidence)
     setup = Setup(cell=c, nominal=nom, target=target, tolerance=tol,
                   fit=FitOptions(lock=parse_lock(lock, unit), k=k, reject=reject, max_reject=max_reject, allow_missing=allow_missing,
-                                 max_rms=parse_max_rms(max_rms, unit)),
+                                 max_rms=parse_max_rms(max_rms, unit), part_temperature=_temperature(part_temperature, "--part-temperature", c),
+                                 fit_scale=fit_scale),
                   plan=PlanOptions(duration=duration, rate=rate, path=path, distribution=distribution, margin=parse_margin(margin)),
                   max_iterations=max_iterations, join=_join(join, target_posture, nom, unit))
     sim = _sim_settings(unit, seed, errors, noise, sim_start, faults, speed) if controller == "sim" else None
@@ -308,6 +318,15 @@ def _new_setup(cell_arg, nominal, target_posture, tolerance, confidence, max_ite
     elif join[2] is not None or join[3] is not None:
         raise InputError("--sim-mating-error and --sim-mating-drift place the virtual cell's mating part: they need --join and "
                          "--controller sim")
+    if sim_part_temperature is not None:
+        if sim is None:
+            raise InputError("--sim-part-temperature is the virtual wing's: it needs --controller sim")
+        from dataclasses import replace
+
+        from wingalign.virtual.cell import wing_scale
+
+        sim = replace(sim, part_temperature=_temperature(sim_part_temperature, "--sim-part-temperature", c))
+        wing_scale(c, sim.part_temperature)  # refused now (no cte) rather than once the database is open
     if sim is not None and sim.faults:
         from wingalign.servo.faults import parse_faults
 
@@ -340,6 +359,23 @@ def _join(join, target_posture, nominal, unit):
     from wingalign.session.join import load_join
 
     return load_join(path, nominal, unit=unit, method=method)
+
+
+def _temperature(text, option, cell):
+    """A temperature option with its unit -> K (None for None); a part temperature needs the cell's cte."""
+    from wingalign.model.units import UnitError, to_si
+
+    if text is None:
+        return None
+    try:
+        T = to_si(text.strip(), "temperature")
+    except UnitError as exc:
+        raise InputError(f"{option} = {text!r}: {exc} (e.g. '25 degC')") from None
+    if not T > 0:
+        raise InputError(f"{option} = {text!r}: below absolute zero")
+    if option == "--part-temperature" and cell.cte is None:
+        raise InputError(f"{option} {text}: the cell file gives no [wing] cte (e.g. cte = \"23.1e-6 1/K\") to compensate with")
+    return T
 
 
 def _connect(setup, controller, tracker, sim, user, password, security=None, *, as_json=False, db=None):
@@ -494,11 +530,13 @@ def _run(setup, source, link, recorder, ask, who, controller, point, as_json=Fal
 
 def _final_table(out, setup) -> None:
     t = Table(title=f"session result: {out.outcome} ({out.moves} correcting moves)")
-    for c in ("iteration", "largest deviation (mm)", "angle (mrad)", "confidence", "in tolerance", "plan", "executed"):
+    from wingalign.model.display import angle_unit, format_angle
+
+    for c in ("iteration", "largest deviation (mm)", f"angle ({angle_unit()})", "confidence", "in tolerance", "plan", "executed"):
         t.add_column(c, justify="right")
     for r in out.iterations:
         t.add_row(str(r["number"]), "-" if r.get("deviation_max") is None else f"{r['deviation_max'] * 1e3:.4f}",
-                  "-" if r.get("angle") is None else f"{r['angle'] * 1e3:.4f}",
+                  "-" if r.get("angle") is None else format_angle(r["angle"], with_unit=False),
                   "-" if r.get("confidence") is None else f"{r['confidence']:.3f}", str(r.get("in_tolerance", "-")),
                   str(r["plan_verdict"] or "-"), str("-" if r["execution_completed"] is None else r["execution_completed"]))
     console.print(t)

@@ -2,8 +2,8 @@
 joint readings, and the move from the measured posture to a target.
 
 Lengths on the command line (``--lock z=...``, ``--target-posture``, ``--threshold``)
-are plain numbers in ``--unit`` (default mm) or strings with a unit ("1.2 m"); angles are
-rad unless a unit is given ("0.5 deg"). Outputs are SI (m, rad) in JSON, mm and degrees in
+are plain numbers in ``--unit`` (default mm) or strings with a unit ("1.2 m"); angles carry
+their unit ("0.5 deg", "2 mrad", "10 arcsec"): a bare non-zero angle is refused. Outputs are SI (m, rad) in JSON, mm and degrees in
 the tables. Each command ends with its verdict (wingalign.check.verdict) as its exit code.
 """
 from __future__ import annotations
@@ -55,7 +55,11 @@ def _json_text(obj) -> str:
 
 
 def _warn_measurement(fit, reg, pairs, mpairs) -> None:
-    """Warnings of a measurement on stderr: points in one file only, outliers, rejections, notes."""
+    """Warnings of a measurement on stderr: how each file was read, points in one file only,
+    outliers, rejections, notes."""
+    for pp in (mpairs, pairs):
+        for src, how in (pp.read if pp is not None else ()):
+            err_console.print(f"read {escape(src)}: {escape(how)}", highlight=False, soft_wrap=True)
     _warn_missing(mpairs, "monuments: ")
     _warn_missing(pairs)
     if reg is not None:
@@ -110,15 +114,18 @@ def _print_fit(fit, reg=None) -> None:
         console.print(f"tracker origin in {{F}}: {np.array2string(reg.X * 1e3, precision=3)} mm; "
                       f"rms {mf.rms * 1e3:.4f} mm, max {mf.max * 1e3:.4f} mm", highlight=False)
     console.print(_residual_table(fit, "wing points: residuals ({F})"))
+    from wingalign.model.display import format_angles, format_mm, format_number
+
     std = np.sqrt(np.clip(np.diag(fit.covariance), 0, None))
-    ang = fit.euler313
-    console.print(f"position X: {np.array2string(fit.X * 1e3, precision=4)} mm  (1-sigma {np.array2string(std[:3] * 1e3, precision=4)} mm)", highlight=False)
-    console.print(f"Euler 313 (phi, theta, psi): {np.array2string(np.degrees(ang), precision=5)} deg", highlight=False)
-    console.print(f"quaternion (x, y, z, w): {np.array2string(fit.quaternion, precision=8)}; "
-                  f"rotation 1-sigma about {{F}} x, y, z: {np.array2string(np.degrees(std[3:]), precision=4)} deg", highlight=False)
+    console.print(f"position X: {format_mm(fit.X)}  (1-sigma {format_mm(std[:3])})", highlight=False)
+    console.print(f"orientation about {{F}} x, y, z: {format_angles(fit.rxyz)}  (1-sigma {format_angles(std[3:])})", highlight=False)
+    console.print(f"quaternion (x, y, z, w): {', '.join(format_number(v, 9) for v in fit.quaternion)}; Euler 313 (phi, theta, psi) in --json",
+                  highlight=False)
     console.print(f"rms {fit.rms * 1e3:.4f} mm, max {fit.max * 1e3:.4f} mm over {len(fit.names)} points; "
                   f"sigmas from {fit.sigma_source}" + (f", variance factor {fit.variance_factor:.3g}" if fit.sigma_source == "file" else ""),
                   highlight=False)
+    if fit.thermal is not None:
+        console.print(f"temperature: {fit.thermal.describe()}", highlight=False)
     if fit.lock:
         console.print("locked: " + ", ".join(f"{n} = {v:g}" for n, v in fit.lock.items()) + " (SI)", highlight=False)
 
@@ -127,13 +134,18 @@ def _print_fit(fit, reg=None) -> None:
 # Commands
 # ---------------------------------------------------------------------------
 
-_UNIT = typer.Option("mm", "--unit", help="Length unit of the point files and of plain numbers on the command line.")
+_UNIT = typer.Option("mm", "--unit", help="Length unit of plain numbers on the command line and of point files that do not state theirs.")
+_NOMUNIT = typer.Option(None, "--nominal-unit", help="Length unit of the nominal point file (default: the file's own '# Units:' or header unit, else --unit).")
+_MEASUNIT = typer.Option(None, "--measured-unit", help="Length unit of the measured point files (default: the file's own, else --unit).")
 _LOCK = typer.Option(None, "--lock", help="Locked DOF: x,y,z,rx,ry,rz or phi,theta,psi, e.g. 'z,theta' or 'z=0,theta=-0.022' (value default 0).")
 _REJECT = typer.Option(False, "--reject", help="Drop the worst point scoring above k sigma and refit.")
 _MAXREJ = typer.Option(1, "--max-reject", min=0, help="With --reject: at most this many points are dropped (one at a time).")
 _K = typer.Option(3.0, "--k", help="Outlier threshold, in sigmas.")
 _FRAME = typer.Option(None, "--frame", help="MONUMENTS_NOMINAL.csv MONUMENTS_MEASURED.csv: register the tracker to the floor monuments first.")
 _MISSING = typer.Option(False, "--allow-missing", help="Fit the common points when some names are in one file only.")
+_CTE = typer.Option(None, "--cte", help="The wing's linear expansion coefficient with its unit ('23.1e-6 1/K', aluminium): nominal points are at 20 degC.")
+_PARTT = typer.Option(None, "--part-temperature", help="The wing's temperature with its unit ('25 degC'); default the measured file's '# part temperature:' line.")
+_FITSCALE = typer.Option(False, "--fit-scale", help="Fit the scale of the nominal points too, with its uncertainty, and report the temperature it implies.")
 _MAXRMS = typer.Option("1 mm", "--max-rms", help="Largest acceptable fit rms (plain number: --unit); above it the verdict is NO-GO. 'none': no gate.")
 
 
@@ -153,6 +165,8 @@ def measure_cmd(
     nominal: Path = typer.Argument(..., help="Nominal points in the wing frame {M} (CSV name,x,y,z[,sigma|sx,sy,sz])."),
     measured: Path = typer.Argument(..., help="Measured points in {F} (or in the tracker frame with --frame)."),
     unit: str = _UNIT,
+    nominal_unit: Optional[str] = _NOMUNIT,
+    measured_unit: Optional[str] = _MEASUNIT,
     as_json: bool = JsonOpt,
     lock: Optional[str] = _LOCK,
     reject: bool = _REJECT,
@@ -161,6 +175,9 @@ def measure_cmd(
     frame: Optional[Tuple[Path, Path]] = _FRAME,
     allow_missing: bool = _MISSING,
     max_rms: str = _MAXRMS,
+    cte: Optional[str] = _CTE,
+    part_temperature: Optional[str] = _PARTT,
+    fit_scale: bool = _FITSCALE,
 ):
     """The wing posture from laser-tracker points: weighted rigid fit, residuals, covariance, verdict (outliers, --max-rms)."""
     from wingalign.check.verdict import combine
@@ -168,8 +185,9 @@ def measure_cmd(
 
     locks = parse_lock(lock, unit)
     gate = _max_rms(max_rms, unit)
-    fit, reg, pairs, mpairs = measure_files(nominal, measured, unit=unit, lock=locks, k=k, reject=reject,
-                                            max_reject=max_reject, frame=frame, allow_missing=allow_missing)
+    fit, reg, pairs, mpairs = measure_files(nominal, measured, unit=unit, lock=locks, k=k, reject=reject, max_reject=max_reject, frame=frame,
+                                            allow_missing=allow_missing, nominal_unit=nominal_unit, measured_unit=measured_unit,
+                                            thermal=thermal_option(cte, part_temperature, fit_scale))
     _note_inputs(nominal, measured, frame)
     _warn_measurement(fit, reg, pairs, mpairs)
     verdict = combine(_measure_findings(fit, reg, gate))
@@ -178,6 +196,36 @@ def measure_cmd(
         finish(verdict, measurement_dict(fit, reg, pairs, mpairs, files=files, unit=unit))
     _print_fit(fit, reg)
     finish(verdict)
+
+
+def thermal_option(cte: Optional[str], part_temperature: Optional[str], fit_scale: bool, *, cell_cte=None, cell_source="the cell file"):
+    """The ``thermal`` argument of measure_files from --cte (or the cell's [wing] cte),
+    --part-temperature and --fit-scale: a function of the pairs (the measured file may
+    carry the part temperature) printing its notes. InputError for a bad value."""
+    from wingalign.metrology.thermal import thermal_request
+    from wingalign.model.units import UnitError, to_si
+
+    def value(text, kind, opt):
+        try:
+            return to_si(text.strip(), kind)
+        except UnitError as exc:
+            raise InputError(f"{opt} = {text!r}: {exc}") from None
+
+    c = value(cte, "expansion", "--cte") if cte is not None else cell_cte
+    c_src = "--cte" if cte is not None else f"{cell_source}'s [wing] cte"
+    T = value(part_temperature, "temperature", "--part-temperature") if part_temperature is not None else None
+    if T is not None and not T > 0:
+        raise InputError(f"--part-temperature = {part_temperature!r}: below absolute zero")
+
+    def decide(pairs):
+        src = f"{pairs.read[1][0]}'s part temperature line" if pairs.read else "the measured file"
+        req, notes = thermal_request(cte=c, cte_source=c_src, temperature=T, file_temperature=pairs.part_temperature, file_source=src,
+                                     fit=fit_scale)
+        for note in notes:
+            err_console.print(f"[yellow]note:[/] {escape(note)}", highlight=False, soft_wrap=True)
+        return req
+
+    return decide
 
 
 def _note_inputs(*files) -> None:
@@ -222,10 +270,14 @@ def fk_cmd(
     verdict = combine(findings)
     if not as_json:
         tab = Table(title=escape(f"{c.name}: posture from joint readings ({joints})"))
-        for col in ("line", "X (mm)", "phi, theta, psi (deg)", "rms (mm)", "max (mm)", ""):
+        from wingalign.core.rotations import euler313_to_matrix, matrix_to_rxyz
+        from wingalign.model.display import angle_unit, format_angle
+
+        rxyz = matrix_to_rxyz(euler313_to_matrix(U[:, 3:]))
+        for col in ("line", "X (mm)", f"rx, ry, rz ({angle_unit()})", "rms (mm)", "max (mm)", ""):
             tab.add_column(col, justify="right")
         for i, ln in enumerate(rows.lines):
-            tab.add_row(str(ln), ", ".join(f"{v * 1e3:.3f}" for v in U[i, :3]), ", ".join(f"{np.degrees(v):.5f}" for v in U[i, 3:]),
+            tab.add_row(str(ln), ", ".join(f"{v * 1e3:.3f}" for v in U[i, :3]), ", ".join(format_angle(v, with_unit=False) for v in rxyz[i]),
                         f"{jp.rms[i] * 1e3:.4f}", f"{worst[i] * 1e3:.4f}", "FAULT?" if flagged[i] else "")
         console.print(tab)
     for i in np.flatnonzero(flagged):
@@ -243,7 +295,7 @@ def fk_cmd(
 def plan_cmd(
     cell: Optional[Path] = CellArg,
     measured: Tuple[Path, Path] = typer.Option(..., "--measured", help="NOMINAL.csv MEASURED.csv: the wing points, nominal ({M}) and measured."),
-    target_posture: Optional[str] = typer.Option(None, "--target-posture", help="Target posture 'x,y,z,phi,theta,psi' (lengths in --unit, angles in rad)."),
+    target_posture: Optional[str] = typer.Option(None, "--target-posture", help="Target posture 'x,y,z,phi,theta,psi' (lengths in --unit, angles with their unit: '0,0,0,0.02 deg,0,0')."),
     target: Optional[Path] = typer.Option(None, "--target", help="Point file: where the nominal points must be in {F} at the end of the move."),
     out: Path = typer.Option(Path("out/plan"), "--out", "-o", parser=out_path, help="Results folder (written atomically)."),
     path: Optional[PathChoice] = typer.Option(None, "--path", help="Orientation path: geodesic (default for plans from measurements) or euler313."),
@@ -253,6 +305,8 @@ def plan_cmd(
     figures: bool = typer.Option(True, help="Write displacement.png and torque.png."),
     report: bool = typer.Option(False, "--report", help="Also write report.html (plots, 3D animation, summary, fit residuals)."),
     unit: str = _UNIT,
+    nominal_unit: Optional[str] = _NOMUNIT,
+    measured_unit: Optional[str] = _MEASUNIT,
     lock: Optional[str] = _LOCK,
     reject: bool = _REJECT,
     max_reject: int = _MAXREJ,
@@ -260,6 +314,8 @@ def plan_cmd(
     frame: Optional[Tuple[Path, Path]] = _FRAME,
     allow_missing: bool = _MISSING,
     max_rms: str = _MAXRMS,
+    part_temperature: Optional[str] = _PARTT,
+    fit_scale: bool = _FITSCALE,
     margin: Optional[str] = MarginOpt,
     allow_unchecked: bool = AllowUncheckedOpt,
     force: bool = ForceOpt,
@@ -293,7 +349,9 @@ def plan_cmd(
     else:
         target_info = {"source": f"{c.source}: [move] to", "posture": np.array(c.move.target, dtype=float)}
     fit, reg, pairs, mpairs = measure_files(measured[0], measured[1], unit=unit, lock=locks, k=k, reject=reject, max_reject=max_reject,
-                                            frame=frame, allow_missing=allow_missing, reference=np.asarray(target_info["posture"])[3:])
+                                            frame=frame, allow_missing=allow_missing, reference=np.asarray(target_info["posture"])[3:],
+                                            nominal_unit=nominal_unit, measured_unit=measured_unit,
+                                            thermal=thermal_option(None, part_temperature, fit_scale, cell_cte=c.cte, cell_source=str(c.source or "the cell")))
     _note_inputs(measured, frame or (), target)
     _warn_measurement(fit, reg, pairs, mpairs)
     ps = plan_start(fit, reg, pairs, mpairs, target_info, files=input_files(measured[0], measured[1], frame), unit=unit)
@@ -308,8 +366,10 @@ def plan_cmd(
 
     U0 = ps.start
     if not as_json:
-        console.print(f"measured posture: X = {np.array2string(U0[:3] * 1e3, precision=4)} mm, "
-                      f"Euler 313 = {np.array2string(np.degrees(U0[3:]), precision=5)} deg (rms {fit.rms * 1e3:.4f} mm over {len(fit.names)} points); "
+        from wingalign.model.display import format_angles, format_mm
+
+        console.print(f"measured posture: X = {format_mm(U0[:3])}, "
+                      f"{format_angles(fit.rxyz)} (rms {fit.rms * 1e3:.4f} mm over {len(fit.names)} points); "
                       f"path {c.move.path}", highlight=False)
     _run, verdict, doc = run_and_write(c, out, distribution=distribution, figures=figures, extra_files=extra, extra_summary={"measurement": ps.summary},
                                        report=report, margin=req, findings=_measure_findings(fit, reg, gate), allow_unchecked=allow_unchecked,

@@ -15,7 +15,7 @@ import math
 import re
 from functools import lru_cache
 
-__all__ = ["KINDS", "FACTORS", "to_si", "UnitError", "registry"]
+__all__ = ["KINDS", "FACTORS", "to_si", "UnitError", "registry", "ANGLE_UNITS", "angle_value", "bare_angle_message"]
 
 
 class UnitError(ValueError):
@@ -39,6 +39,9 @@ KINDS: dict[str, str] = {
     "stiffness": "N/m",
     "damping": "N*s/m",
     "dimensionless": "",
+    "temperature": "K",
+    "temperature_difference": "K",
+    "expansion": "1/K",
 }
 
 
@@ -46,7 +49,8 @@ KINDS: dict[str, str] = {
 #: as pint converts it (tests/test_units.py compares every entry with pint)
 FACTORS: dict[str, dict[str, float]] = {
     "length": {"m": 1.0, "mm": 0.001, "cm": 0.01, "um": 1e-06, "µm": 1e-06, "km": 1000.0},
-    "angle": {"rad": 1.0, "mrad": 0.001, "deg": 0.017453292519943295, "degree": 0.017453292519943295},
+    "angle": {"rad": 1.0, "mrad": 0.001, "urad": 1e-06, "µrad": 1e-06, "deg": 0.017453292519943295, "degree": 0.017453292519943295,
+              "arcsec": 4.84813681109536e-06},
     "mass": {"kg": 1.0, "g": 0.001, "t": 1000.0},
     "inertia": {"kg*m^2": 1.0, "kg*mm^2": 1e-06, "kg*cm^2": 0.0001, "g*mm^2": 1e-09},
     "time": {"s": 1.0, "ms": 0.001, "min": 60.0},
@@ -60,6 +64,9 @@ FACTORS: dict[str, dict[str, float]] = {
     "stiffness": {"N/m": 1.0, "N/mm": 1000.0, "kN/mm": 1000000.0},
     "damping": {"N*s/m": 1.0, "N*s/mm": 1000.0},
     "dimensionless": {},
+    "temperature": {"K": 1.0},  # degC is an offset: pint converts it
+    "temperature_difference": {"K": 1.0, "mK": 0.001},
+    "expansion": {"1/K": 1.0},
 }
 
 #: a plain decimal number, then (optionally) a unit
@@ -114,6 +121,11 @@ def _parse(text: str, kind: str) -> float:
         return known
     import pint
 
+    if kind == "temperature_difference" and re.search(r"deg|°|celsius|fahrenheit", text, re.IGNORECASE):
+        raise UnitError(f"{text!r}: write a temperature difference in kelvin (e.g. '2 K'): pint reads degC as an absolute temperature")
+    if kind == "expansion" and re.search(r"deg|°|celsius|fahrenheit", text, re.IGNORECASE):
+        # pint reads 1/degC as per absolute temperature (274.15 K): a coefficient 274 times too small
+        raise UnitError(f"{text!r}: write an expansion coefficient per kelvin (e.g. '23.1e-6 1/K'), not per degree Celsius or Fahrenheit")
     check_grammar(text)  # pint's parser evaluates arithmetic: nothing but a number and units reaches it
     ureg = registry()
     try:
@@ -169,3 +181,37 @@ def to_si(value, kind: str) -> float:
     if not math.isfinite(v):
         raise UnitError(f"{value!r} is not finite")
     return v
+
+
+#: the angle units people give (command line, forms, API): the bare number is ambiguous
+ANGLE_UNITS = ("deg", "rad", "mrad", "urad", "arcsec")
+
+
+def bare_angle_message(number: float, text: str) -> str:
+    """The refusal of a bare non-zero angle, showing both readings."""
+    return (f"{text!r} has no unit: an angle needs one ({', '.join(ANGLE_UNITS)}): '{text.strip()} deg' is "
+            f"{math.radians(number):.6g} rad, '{text.strip()} rad' is {math.degrees(number):.6g} deg")
+
+
+def angle_value(value) -> float:
+    """An angle people give (command line, station form, API) -> rad.
+
+    value: a string with its unit ("0.02 deg", "0.35 mrad", "12 arcsec") or a number. A
+    bare non-zero number, string or not, is refused (UnitError, both readings shown): the
+    tool prints degrees and a radian taken for a degree moved a wing 57 times too far.
+    Zero needs no unit."""
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        x, text = float(value), repr(value)
+    elif isinstance(value, str):
+        text = value.strip()
+        try:
+            x = float(text)
+        except ValueError:
+            return to_si(text, "angle")
+    else:
+        return to_si(value, "angle")
+    if not math.isfinite(x):
+        raise UnitError(f"{text!r} is not finite")
+    if x != 0.0:
+        raise UnitError(bare_angle_message(x, text))
+    return 0.0

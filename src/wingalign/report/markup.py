@@ -118,14 +118,25 @@ def _limits_html(rows) -> str:
     return _table(head, out, cls="limits", left=1)
 
 
-_SI_DISPLAY = {"m": ("mm", 1e3), "m/s": ("mm/s", 1e3), "m/s^2": ("mm/s²", 1e3), "N": ("N", 1.0), "N*m": ("N mm", 1e3), "rad/s": ("rpm", 60 / (2 * np.pi))}
+def posture_text(U) -> str:
+    """A posture (6,) (m, rad, Euler 313) as people read it, plain text (escape it for HTML):
+    "X [50.0000, 60.0000, -35.0000] mm, rx -1.26011, ry 0.03151, rz 1.71853 deg" (the
+    orientation about the cell's axes, in the angle display unit: model.display). The
+    report and the station show postures with it."""
+    from wingalign.core.rotations import euler313_to_matrix, matrix_to_rxyz
+    from wingalign.model.display import format_angles, format_mm
+
+    U = np.asarray(U, dtype=float)
+    return f"X {format_mm(U[:3])}, {format_angles(matrix_to_rxyz(euler313_to_matrix(U[3:])))}"
 
 
 def _si(v, unit) -> str:
-    """A value of the check (SI) in display units."""
+    """A value of the check (SI) in display units (model.display: the terminal's)."""
+    from wingalign.model.display import display_unit
+
     if not isinstance(v, (int, float)) or isinstance(v, bool):
         return _e(v)
-    u, f = _SI_DISPLAY.get(unit, (unit, 1.0))
+    u, f = display_unit(unit)
     return f"{_num(v * f)} {_e(u)}"
 
 
@@ -200,8 +211,13 @@ def _measurement_html(m) -> str:
     head += f"; rejected: {_e(', '.join(rej))}.</p>" if rej else ".</p>"
     pos, ang = m.get("position"), m.get("euler313")
     if isinstance(pos, list) and isinstance(ang, list) and len(pos) == 3 and len(ang) == 3:
-        head += (f"<p>Measured posture: X = [{', '.join(_num(_mm(v), 6) for v in pos)}] mm, Euler 313 = [{', '.join(_num(v, 6) for v in ang)}] rad"
-                 + (f" (1-sigma {', '.join(_num(v, 2) for v in m['std'])}, SI)" if isinstance(m.get("std"), list) else "") + ".</p>")
+        from wingalign.core.rotations import euler313_to_matrix, matrix_to_rxyz
+        from wingalign.model.display import format_angles, format_mm
+
+        std = m.get("std") if isinstance(m.get("std"), list) and len(m["std"]) == 6 else None
+        rxyz = matrix_to_rxyz(euler313_to_matrix(np.asarray(ang, dtype=float)))  # what people read: about the cell's axes
+        head += (f"<p>Measured posture: X = {_e(format_mm(pos))}, orientation about the cell's x, y, z: {_e(format_angles(rxyz))}"
+                 + (f" (1-sigma {_e(format_mm(std[:3]))}; {_e(format_angles(std[3:]))})" if std else "") + ".</p>")
     reg = m.get("registration")
     if isinstance(reg, dict):
         head += f"<p>Tracker registered to the floor monuments: RMS {_num(_mm(reg.get('rms')))} mm, max {_num(_mm(reg.get('max')))} mm.</p>"

@@ -58,14 +58,29 @@ def _number(errors: dict, field: str, text: str | None, *, positive: bool = Fals
     return v
 
 
+def _angle(errors: dict, field: str, text: str | None, *, positive: bool = False):
+    """An angle typed with its unit, in degrees (None when empty); a bare non-zero number is
+    refused with both readings (:func:`wingalign.station.actions.angle_field`)."""
+    from fastapi import HTTPException
+
+    from wingalign.station.actions import angle_field
+
+    try:
+        return angle_field(field, text, positive=positive)
+    except HTTPException as exc:
+        errors.update(errors_of(exc.detail))
+        return None
+
+
 def read_new_session(values: dict):
     """(NewSession or None, {field: message}) from the typed values (strings)."""
     from wingalign.station.actions import NewSession
 
     errors: dict[str, str] = {}
-    target = [_number(errors, k, values.get(k)) for k in ("x", "y", "z", "phi", "theta", "psi")]
+    target = [_number(errors, k, values.get(k)) for k in ("x", "y", "z")]
+    target += [_angle(errors, k, values.get(k)) or 0.0 for k in ("phi", "theta", "psi")]
     tol = _number(errors, "tolerance", values.get("tolerance"), positive=True)
-    angle = _number(errors, "angle_tolerance", values.get("angle_tolerance"), positive=True, optional=True)
+    angle = _angle(errors, "angle_tolerance", values.get("angle_tolerance"), positive=True)
     if not (values.get("cell") or "").strip():
         errors["cell"] = "choose a cell"
     if errors:

@@ -89,7 +89,7 @@ def sessions_page(request: Request, cell: Optional[str] = None, since: Optional[
 
 def _new_form(st: Station, request: Request, who, values: dict | None = None, errors: dict | None = None, status: int = 200):
     defaults = st.service.defaults()
-    typed = {k: v for k, v in zip(("x", "y", "z", "phi", "theta", "psi"), defaults["target"])}
+    typed = {k: v if i < 3 else f"{v:g} deg" for i, (k, v) in enumerate(zip(("x", "y", "z", "phi", "theta", "psi"), defaults["target"]))}
     typed.update(tolerance=defaults["tolerance"], unit="mm", angle_tolerance="", cell=st.service.cell_names()[0])
     typed.update({k: v for k, v in (values or {}).items() if v is not None})
     return _page(st, request, "new.html", who, status, cells=st.service.cell_names(), values=typed, errors=errors or {})

@@ -35,6 +35,8 @@ class RunDraw:
     ``move.start``, the study's ``start_about``). physics: the cell as built
     (friction and gains drawn; the virtual cell adds the geometry errors). mating_error:
     (6,) the mating part's error (a study with a join), else None.
+    part_temperature: K, the wing's (drawn last: the other draws are those of a study
+    without a temperature spread).
     """
 
     index: int
@@ -45,6 +47,7 @@ class RunDraw:
     start: np.ndarray
     physics: object
     mating_error: np.ndarray | None = None
+    part_temperature: float = 293.15
 
 
 def draw(cell, spec, seed: int, index: int) -> RunDraw:
@@ -62,8 +65,9 @@ def draw(cell, spec, seed: int, index: int) -> RunDraw:
     servo = dataclasses.replace(cell.servo, kp=_ro(gains.kp * g[0]), kv=_ro(gains.kv * g[1]), ki=_ro(gains.ki * g[2]))
     physics = cell.replace(friction=cell.friction * f, servo=servo)
     mating = None if spec.join_file is None else rng.standard_normal(6) * np.asarray(spec.mating_error, float)
+    T = float(spec.part_temperature + spec.part_temperature_spread * rng.standard_normal()) if spec.part_temperature_spread else float(spec.part_temperature)
     return RunDraw(index=int(index), seed=int(seed), cell_seed=cell_seed, friction=f, gains=g, start=start, physics=physics,
-                   mating_error=mating)
+                   mating_error=mating, part_temperature=T)
 
 
 def _ro(a):
