@@ -38,9 +38,9 @@ def test_confidence_matches_the_noncentral_chi_square(offset, s, tol):
     Pone = P[:1]
     cov = np.zeros((6, 6))
     cov[:3, :3] = s**2 * np.eye(3)
-    dev = deviation("A", Pone, np.eye(3), np.array([offset, 0, 0]), cov, target, Tolerance(tol), samples=40000)
+    dev = deviation("A", Pone, np.eye(3), np.array([offset, 0, 0]), cov, target, Tolerance(tol))
     exact = stats.ncx2.cdf(tol**2 / s**2, df=3, nc=offset**2 / s**2) if offset else stats.chi2.cdf(tol**2 / s**2, df=3)
-    assert dev.confidence == pytest.approx(exact, abs=4 * 0.5 / np.sqrt(40000))
+    assert dev.confidence == pytest.approx(exact, abs=1e-8)
     assert dev.in_tolerance == (dev.confidence >= 0.95)
 
 

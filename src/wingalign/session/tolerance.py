@@ -9,14 +9,18 @@ not the raw tracker reading (which carries the tracker's noise; the fit's residu
 recorded beside it). The angle deviation is the rotation angle of R_fit R_t^T.
 
 Confidence. The fitted posture is uncertain: to first order the true posture is the fit
-perturbed by delta = [x, a] ~ N(0, Sigma) (the fit's (6, 6) covariance, in the order and
-frame of :data:`wingalign.metrology.fit.COVARIANCE_ORDER`: the posture (exp([a]x) R,
-X + x)). The confidence is the probability, under that distribution, that every target
-point is within the position tolerance (and the angle within the angle tolerance, when
-one is given), estimated from ``samples`` draws with a fixed seed (its standard error is
-at most 0.5 / sqrt(samples), 0.008 at 4000). The wing is in tolerance when that
-probability is at least the required confidence (default 0.95): a point estimate inside
-the tolerance whose uncertainty reaches outside is not enough.
+perturbed by delta = [x, a] ~ N(0, Sigma) (the fit's, or the session's estimate's,
+(6, 6) covariance, in the order and frame of
+:data:`wingalign.metrology.fit.COVARIANCE_ORDER`: the posture (exp([a]x) R, X + x)),
+rotations included: a point p_k moves by J_k delta, J_k = [I, -[R p_k]x]. The confidence
+is the conformity probability (JCGM 106:2012) that every target point is within the
+position tolerance (and the orientation within the angle tolerance, when one is given),
+computed by :func:`wingalign.metrology.conformity.conformity` (each point's probability
+exactly, by Imhof's formula; all of them together by the Bonferroni lower bound, which
+never overstates it). The wing is in tolerance when that probability is at least the
+required confidence (default 0.95): a point estimate inside the tolerance whose
+uncertainty reaches outside is not enough (the guard band of ISO 14253-1, here sized by
+the uncertainty of this estimate).
 """
 from __future__ import annotations
 
@@ -24,11 +28,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from wingalign.core.rotations import euler313_to_matrix, matrix_to_rotvec, rotvec_to_matrix, skew
+from wingalign.core.rotations import euler313_to_matrix, matrix_to_rotvec
 
-__all__ = ["Tolerance", "Deviation", "deviation", "SAMPLES"]
-
-SAMPLES = 4000
+__all__ = ["Tolerance", "Deviation", "deviation"]
 
 
 @dataclass(frozen=True)
@@ -74,44 +76,28 @@ def _apply(R, X, P):
     return P @ np.swapaxes(R, -1, -2) + X[..., None, :]
 
 
-def deviation(names, P, R_fit, X_fit, covariance, target, tol: Tolerance, *, samples: int = SAMPLES,
-              seed: int = 0) -> Deviation:
+def deviation(names, P, R_fit, X_fit, covariance, target, tol: Tolerance) -> Deviation:
     """The deviation of the fitted posture (R_fit, X_fit) from ``target`` at the points P.
 
     names: K names. P: (K, 3) nominal points in {M}, m. R_fit: (3, 3). X_fit: (3,) m.
     covariance: (6, 6) of the fit (COVARIANCE_ORDER, {F}). target: (6,) posture (m, rad,
     Euler 313). tol: :class:`Tolerance`. Returns a :class:`Deviation`.
     """
+    from wingalign.metrology.conformity import Sphere, conformity, point_jacobians, propagate, sphere_probability
+
     P = np.asarray(P, dtype=float)
     target = np.asarray(target, dtype=float)
     R_t, X_t = euler313_to_matrix(target[3:]), target[:3]
-    at_target = _apply(R_t, X_t, P)
-    e = _apply(R_fit, X_fit, P) - at_target
+    e = _apply(R_fit, X_fit, P) - _apply(R_t, X_t, P)
     d = np.linalg.norm(e, axis=-1)
-    ang = float(np.linalg.norm(matrix_to_rotvec(R_fit @ R_t.T)))
+    rot = matrix_to_rotvec(R_fit @ R_t.T)
+    ang = float(np.linalg.norm(rot))
     C = 0.5 * (np.asarray(covariance, dtype=float) + np.asarray(covariance, dtype=float).T)
-    # first-order sigma of d_k: J_k = [I, -[R p_k]x] maps delta to the change of the point
-    J = np.concatenate([np.broadcast_to(np.eye(3), (len(P), 3, 3)), -skew(P @ R_fit.T)], axis=-1)  # (K, 3, 6)
-    Ck = J @ C @ np.swapaxes(J, -1, -2)
+    Ck = propagate(point_jacobians(P @ R_fit.T), C)  # (K, 3, 3), the rotation's part included
     u = e / np.where(d > 0, d, 1.0)[:, None]
     radial = np.einsum("ki,kij,kj->k", u, Ck, u)
     sig = np.sqrt(np.clip(np.where(d > 0, radial, np.einsum("kii->k", Ck)), 0.0, None))
-    conf = _confidence(P, R_fit, X_fit, C, at_target, R_t, tol, samples, seed)
+    extra = () if tol.angle is None else tuple(sphere_probability(rot[None], C[None, 3:, 3:], tol.angle))
+    conf = conformity(e, Ck, Sphere(tol.position), extra=extra).probability
     return Deviation(names=tuple(names), vectors=e, distance=d, max=float(d.max()), angle=ang, sigma=sig,
                      confidence=conf, in_tolerance=bool(conf >= tol.confidence))
-
-
-def _confidence(P, R, X, C, at_target, R_t, tol, samples, seed) -> float:
-    """P(every point within tol.position, and the angle within tol.angle) over delta ~ N(0, C)."""
-    w, V = np.linalg.eigh(C)
-    L = V * np.sqrt(np.clip(w, 0.0, None))
-    z = np.random.default_rng(seed).standard_normal((samples, 6))
-    delta = z @ L.T
-    Rs = rotvec_to_matrix(delta[:, 3:]) @ R
-    Xs = X + delta[:, :3]
-    dist = np.linalg.norm(_apply(Rs, Xs, P) - at_target, axis=-1)
-    ok = (dist <= tol.position).all(axis=-1)
-    if tol.angle is not None:
-        ang = np.linalg.norm(matrix_to_rotvec(Rs @ R_t.T), axis=-1)
-        ok &= ang <= tol.angle
-    return float(ok.mean())
