@@ -114,7 +114,10 @@ def test_a_measurement_outlier_is_a_no_go_the_wing_is_measured_again_and_nothing
     d = first["plan"].decision
     assert d.reasons and all("outlier" in r for r in d.reasons) and "limits" in d.checked  # the limits held
     assert np.array_equal(moved[0], before)  # the first move sent came after the re-measurement
-    assert [p["kind"] for p in rec.problems] == ["no_go"]
+    # the second reading disagrees with the estimate made of the first (a point 1 mm off):
+    # the consistency test starts the estimate afresh from it (wingalign.session.estimate)
+    assert [p["kind"] for p in rec.problems] == ["no_go", "inconsistent"]
+    assert rec.iterations[1]["estimate"]["reset"] and rec.iterations[1]["estimate"]["made_of"] == ["measurement 2"]
 
 
 def test_a_correction_the_check_refuses_is_recorded_refused_and_not_sent(limits_cell, tmp_path):

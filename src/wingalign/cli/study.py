@@ -46,6 +46,7 @@ def study_cmd(
 ):
     """Monte Carlo of the whole alignment session: how often tolerance is reached in 1, 2, 3 moves, how close the cups come to slipping."""
     from wingalign.study import runner
+    from wingalign.study.summary import headline
     from wingalign.study.output import grid, write_study, write_sweep
     from wingalign.study.spec import load_spec, parse_sweep, with_value
 
@@ -96,11 +97,13 @@ def study_cmd(
     if sweeps:
         for pt in d["points"]:
             p1 = pt["summary"]["tolerance_probability"][0]["probability"]
-            console.print(f"{escape(str(pt['values']))}: P(in tolerance after 1 move) = {p1:.3f}", highlight=False)
+            console.print(f"{escape(str(pt['values']))}: P(in tolerance after 1 move) = {p1:.3f}; "
+                          f"{escape(headline(pt['summary']['decisions']))}", highlight=False)
     else:
         for p in d["tolerance_probability"]:
             console.print(f"P(in tolerance after {p['iterations']} move(s)) = {p['probability']:.3f} "
                           f"[{p['ci_low']:.3f}, {p['ci_high']:.3f}]", highlight=False)
+        console.print(escape(headline(d["decisions"])), highlight=False)
         if d["errors"]:
             console.print(f"[yellow]{d['errors']} run(s) raised an error[/] (see study.parquet, column error)")
     console.print(f"{runs * len(points)} runs in {wall:.1f} s ({wall / (runs * len(points)):.3f} s per run); wrote {escape(str(out))}", highlight=False)

@@ -45,6 +45,10 @@ import numpy as np
 
 from wingalign.core.rotations import skew
 
+#: a direction of a point's covariance with less than this fraction of the largest
+#: variance is counted by its second moment (see :func:`sphere_probability`)
+FLAT = 1e-4
+
 __all__ = ["Sphere", "Box", "Conformity", "point_jacobians", "propagate", "sphere_probability", "box_probability",
            "zone_probabilities", "all_within", "conformity", "smallest_radius"]
 
@@ -97,7 +101,7 @@ def _imhof_cdf(lam, nc, x) -> float:
     (u rho(u)) du, by the midpoint rule as Davies (1980) does it: a step h = 2 pi / L puts
     the rule's aliasing error below P(Q > L - x) (L: the mean of Q plus 12 standard
     deviations plus x), and the sum stops where the envelope 1 / (u rho(u)) has fallen
-    below 1e-9 (its tail below about 1e-9)."""
+    below 1e-8 (its tail below about 1e-8)."""
     s = lam.max()
     lam, x = lam / s, x / s  # scale-free
     mu = float(np.sum(lam * (1.0 + nc)))
@@ -109,7 +113,7 @@ def _imhof_cdf(lam, nc, x) -> float:
         return 0.25 * np.sum(np.log1p(lu2)) + 0.5 * np.sum(nc * lu2 / (1.0 + lu2)) + np.log(u)
 
     U = 1.0
-    while envelope(U) < np.log(1e9) and U < 1e7:
+    while envelope(U) < np.log(1e8) and U < 1e7:
         U *= 1.5
     n = int(min(np.ceil(U / h), 2_000_000))
     u = (np.arange(n) + 0.5) * h
@@ -124,8 +128,11 @@ def _imhof_cdf(lam, nc, x) -> float:
 def sphere_probability(mean, cov, radius) -> np.ndarray:
     """P(|mean_k + n_k| <= radius_k), n_k ~ N(0, cov_k), for each point (see the module text).
 
-    mean: (K, 3) m; cov: (K, 3, 3) m^2; radius: float or (K,) m. Returns (K,). Directions of
-    zero variance (locked degrees of freedom, an exact measurement) count at their mean.
+    mean: (K, 3) m; cov: (K, 3, 3) m^2; radius: float or (K,) m. Returns (K,). Directions
+    whose variance is below :data:`FLAT` of the largest (locked degrees of freedom, a point
+    near the rotation's axis) count by their mean square plus their variance (their
+    second moment): exact at zero variance, and otherwise off by far less than the
+    probability's own uncertainty, while the quadrature stays short.
     """
     mean = np.atleast_2d(np.asarray(mean, dtype=float))
     cov = np.asarray(cov, dtype=float).reshape(-1, 3, 3)
@@ -134,8 +141,8 @@ def sphere_probability(mean, cov, radius) -> np.ndarray:
     for k in range(len(mean)):
         w, V = np.linalg.eigh(cov[k])
         b = V.T @ mean[k]
-        live = w > 1e-12 * max(w.max(), 1e-300) if w.max() > 0 else np.zeros(3, bool)
-        x = r[k] ** 2 - float(np.sum(b[~live] ** 2))
+        live = w > FLAT * max(w.max(), 1e-300) if w.max() > 0 else np.zeros(3, bool)
+        x = r[k] ** 2 - float(np.sum(b[~live] ** 2 + np.clip(w[~live], 0.0, None)))
         far = 13.0 * np.sqrt(w.max()) if live.any() else 0.0  # P(|n| > 13 sigma_max) < 1e-35
         bl = float(np.sqrt(np.sum(b[live] ** 2)))
         if x <= 0 or (live.any() and np.sqrt(x) < bl - far):
@@ -173,7 +180,7 @@ def box_probability(mean, cov, axes, half) -> np.ndarray:
             out[k] = 1.0
             continue
         Sl = S[np.ix_(live, live)]
-        mvn = multivariate_normal(mean=m[live], cov=Sl, allow_singular=True)
+        mvn = multivariate_normal(mean=m[live], cov=Sl, allow_singular=True, seed=0)  # Genz: randomised, seeded
         out[k] = float(np.clip(mvn.cdf(h[k][live], lower_limit=-h[k][live]), 0.0, 1.0))
     return out
 
@@ -205,12 +212,12 @@ def conformity(mean, cov, zone, *, extra=()) -> Conformity:
     return Conformity(points=p, probability=all_within(allp), worst=int(np.argmin(p)) if len(p) else -1)
 
 
-def smallest_radius(cov, confidence: float, *, mean=None, extra=()) -> float:
+def smallest_radius(cov, confidence: float, *, mean=None, extra=(), rtol: float = 1e-3) -> float:
     """The smallest sphere radius r (m) with conformity(mean, cov, Sphere(r)) >= confidence.
 
     cov: (K, 3, 3); mean: (K, 3) (default zero: each point estimated exactly on target).
     The tolerance floor of a measurement: asked for less, no estimate this uncertain can
-    show conformity. Bisection to 0.1 % of r."""
+    show conformity. Bisection to ``rtol`` of r."""
     cov = np.asarray(cov, dtype=float).reshape(-1, 3, 3)
     mean = np.zeros((len(cov), 3)) if mean is None else np.asarray(mean, dtype=float)
     sd = float(np.sqrt(np.max(np.einsum("kii->k", cov))))
@@ -226,7 +233,7 @@ def smallest_radius(cov, confidence: float, *, mean=None, extra=()) -> float:
         lo, hi = hi, hi * 2.0
         if hi > base + 1e3 * sd:
             return float("inf")
-    while hi - lo > 1e-3 * hi:
+    while hi - lo > rtol * hi:
         mid = 0.5 * (lo + hi)
         lo, hi = (lo, mid) if ok(mid) else (mid, hi)
     return hi

@@ -1,25 +1,40 @@
-"""The whole alignment loop: measure, fit, (in tolerance? stop) plan, check, execute, again.
+"""The whole alignment loop: measure, estimate, (in tolerance? stop) measure again or move, again.
 
-:func:`align` runs the steps of :mod:`wingalign.session.steps` until the wing is in
-tolerance or ``max_iterations`` correcting moves were made (then one more measurement
-judges the last move). Every step is recorded (through the recorder) before the next.
+:func:`align` runs the steps of :mod:`wingalign.session.steps` until the wing is shown in
+tolerance, or no measurement (``max_measurements``: every tracker use counts) or useful
+step is left. Every step is recorded (through the recorder) before the next.
+
+Each measurement is joined to the session's posture estimate
+(:mod:`wingalign.session.estimate`: the readings of a still wing averaged, what was known
+before a move carried across it, a reading that disagrees with the prediction starting
+the estimate afresh); the estimate is judged (its conformity probability,
+:mod:`wingalign.session.tolerance`), and :func:`wingalign.session.decide.next_step`
+decides: done, move (the estimated offset is real and a move leaves less than now), or
+measure again (to confirm, to average). After the first measurement (before anything
+moves) the session asks whether the tolerance can be shown at all
+(:func:`wingalign.session.decide.feasibility`): if not, it is refused (exit 2), saying
+what can be shown and what would help.
 
 Outcomes and exit codes (the ``wingalign align`` command's):
 
-- ``in_tolerance`` (0): a measurement says the wing is in tolerance with the required
+- ``in_tolerance`` (0): the estimate shows the wing in tolerance with the required
   confidence;
-- ``not_reached`` (1): still out of tolerance after ``max_iterations`` moves;
+- ``not_reached`` (1): still not shown in tolerance when no measurement, or no move where
+  one is needed, is left;
+- ``refused`` (2): the tolerance cannot be shown with this tracker, points and
+  ``max_measurements`` (recorded as stopped with exit code 2; nothing moved);
 - ``stopped`` (1): a step could not go on (no usable measurement in time, a plan whose
   verdict is not "go": a broken limit, nothing checked, a measurement outlier, a check
   that refused the move; a declined approval, a move the controller or the supervision stopped,
   a start offset beyond the limit); the reason is recorded; ``stopped`` (3): the link to
   the controller was lost.
 
-An iteration is one measurement and, unless it is in tolerance, one correcting move. The
-correction's go/no-go is the one verdict of every command (:mod:`wingalign.check.verdict`,
-computed by :func:`~wingalign.session.steps.plan_correction`); when its only failing part
-is the measurement (an outlier score above k sigma that was not rejected: about 4 % of
-the virtual tracker's readings of the paper's eight points at k = 3, or the rms above
+An iteration is one measurement and then one of: done, a correcting move, a measurement
+again. The correction's go/no-go is the one verdict of every command
+(:mod:`wingalign.check.verdict`, computed by
+:func:`~wingalign.session.steps.plan_correction`); when its only failing part is the
+measurement (an outlier score above k sigma that was not rejected: about 4 % of the
+virtual tracker's readings of the paper's eight points at k = 3, or the rms above
 ``--max-rms``), nothing moves and the next iteration measures again, at most
 :data:`REMEASURE` times in a row, then the session stops.
 """
@@ -28,11 +43,13 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from wingalign.model.errors import InputError
+from wingalign.session.decide import feasibility, next_step
+from wingalign.session.estimate import predict_move
 from wingalign.session.steps import Setup, execute_plan, measure_and_fit, plan_correction
 
 __all__ = ["Outcome", "align", "EXIT_CODES"]
 
-EXIT_CODES = {"in_tolerance": 0, "not_reached": 1, "stopped": 1, "link_lost": 3}
+EXIT_CODES = {"in_tolerance": 0, "not_reached": 1, "stopped": 1, "refused": 2, "link_lost": 3}
 #: a correction whose only no-go is the measurement (an outlier not rejected, the rms above
 #: --max-rms) is not sent and the wing is measured again, at most this many times in a row
 REMEASURE = 2
@@ -40,17 +57,22 @@ REMEASURE = 2
 
 @dataclass
 class Outcome:
-    """outcome: in_tolerance, not_reached or stopped; exit_code 0/1/3; reason (None when
-    in tolerance); moves: correcting moves made in this run; iterations: [{"number",
-    "deviation_max" (m), "angle", "confidence", "in_tolerance", "plan_verdict",
-    "execution_completed"}] of this run; last: the last :class:`Measured`."""
+    """outcome: in_tolerance, not_reached, refused or stopped; exit_code 0/1/2/3; reason
+    (None when in tolerance); moves: correcting moves made in this run; measurements:
+    tracker uses of this run; iterations: [{"number", "measurement_reason",
+    "deviation_max" (m), "angle", "confidence", "in_tolerance", "next" (the next step in
+    words), "plan_verdict", "execution_completed"}] of this run; last: the last
+    :class:`Measured`; feasibility: the :class:`~wingalign.session.decide.Feasibility`
+    found after the first measurement."""
 
     outcome: str
     exit_code: int
     reason: str | None
     moves: int = 0
+    measurements: int = 0
     iterations: list = field(default_factory=list)
     last: object = None
+    feasibility: object = None
 
 
 def _measurement_only(decision) -> bool:
@@ -65,17 +87,29 @@ def _joints(link):
     return st.joint_dict() if hasattr(st, "joint_dict") else None
 
 
+def _delta(U, target):
+    """The posture U (6,) (m, rad Euler 313) as a perturbation (6,) of the target."""
+    from wingalign.core.rotations import euler313_to_matrix
+    from wingalign.metrology.stats import perturbation
+
+    return perturbation(euler313_to_matrix(U[3:]), U[:3], euler313_to_matrix(target[3:]), target[:3])
+
+
 def align(setup: Setup, source, link, recorder, *, approve, controller: str = "", first_number: int = 0, moves_done: int = 0,
-          on_event=None, on_feedback=None, should_stop=None) -> Outcome:
+          measurements_done: int = 0, on_event=None, on_feedback=None, should_stop=None) -> Outcome:
     """Iterate until in tolerance (see the module text); returns an :class:`Outcome`.
 
     source: measurement source; link: :class:`wingalign.execute.Link`; recorder: a
     :class:`~wingalign.session.recorder.Recorder` whose session has begun.
     approve(planned, measured) -> the approver's name, or None to decline the move.
-    first_number, moves_done: where a resumed session goes on (its iteration count and
-    the moves already made count towards ``max_iterations``).
+    first_number, moves_done, measurements_done: where a resumed session goes on (its
+    iteration count; the moves and measurements already made count towards
+    ``max_iterations`` and ``max_measurements``; the estimate starts afresh: the wing
+    may have moved).
     on_event(kind, info): "measuring" (info "waiting_for": what a tracker folder waits
-    for, or None), "measured", "planned", "executing", "executed", "refused" for a live display. on_feedback(sample) and should_stop() go to the link.
+    for, or None; "reason"), "measured" (info "measured", "step": the
+    :class:`~wingalign.session.decide.Step`), "feasibility", "planned", "executing",
+    "executed", "refused" for a live display. on_feedback(sample) and should_stop() go to the link.
     """
     from wingalign.execute.link import LinkLost
     from wingalign.execute.program import ProgramError
@@ -83,16 +117,19 @@ def align(setup: Setup, source, link, recorder, *, approve, controller: str = ""
 
     tell = on_event or (lambda kind, info: None)
     out = Outcome("stopped", 1, None)
-    number, moves = first_number, moves_done
+    number, moves, measurements = first_number, moves_done, measurements_done
     remeasured = 0
+    est, reason = None, "first"
+    target = setup.target
 
     def finish(outcome, reason, code, it=None, step=None, kind="stopped"):
         if it is not None:
             recorder.end_iteration(it, step or outcome)
         if reason is not None and kind is not None and outcome != "not_reached":
             recorder.problem(it, kind, reason)
-        recorder.end_session(outcome, reason, code)
+        recorder.end_session("stopped" if outcome == "refused" else outcome, reason, code)
         out.outcome, out.reason, out.exit_code = outcome, reason, code
+        out.moves, out.measurements = moves - moves_done, measurements - measurements_done
         return out
 
     while True:
@@ -100,36 +137,52 @@ def align(setup: Setup, source, link, recorder, *, approve, controller: str = ""
             it = recorder.begin_iteration(number, _joints(link))
         except LinkLost as exc:
             return finish("stopped", f"link lost: {exc}", 3, kind="link_lost")
-        row = {"number": number, "plan_verdict": None, "execution_completed": None}
+        row = {"number": number, "measurement_reason": reason, "plan_verdict": None, "execution_completed": None}
         out.iterations.append(row)
         wait = getattr(source, "waiting_for", None)
-        tell("measuring", {"number": number, "waiting_for": wait(setup.nominal) if wait is not None else None})
+        tell("measuring", {"number": number, "reason": reason, "waiting_for": wait(setup.nominal) if wait is not None else None})
         try:
-            meas = measure_and_fit(setup, source, recorder, it, on_refused=lambda k, msg, p: tell("refused", {"kind": k, "message": msg}))
+            meas = measure_and_fit(setup, source, recorder, it, prior=est, reason=reason, label=f"measurement {measurements + 1}",
+                                   on_refused=lambda k, msg, p: tell("refused", {"kind": k, "message": msg}))
         except MeasurementTimeout as exc:
             return finish("stopped", str(exc), 1, it, "no measurement", kind="timeout")
         except InputError as exc:
             return finish("stopped", f"measurement not usable: {exc}", 1, it, "measurement not usable", kind="measurement")
-        dev = meas.deviation
+        measurements += 1
+        est, dev = meas.estimate, meas.deviation
         out.last = meas
-        row.update(deviation_max=dev.max, angle=dev.angle, confidence=dev.confidence, in_tolerance=dev.in_tolerance)
-        tell("measured", {"number": number, "measured": meas})
-        if dev.in_tolerance:
-            out.moves = moves - moves_done
+        if est.reset:
+            recorder.problem(it, "inconsistent", est.notes[0], {"nis": est.nis, "dof": est.dof})
+        if out.feasibility is None:  # before anything moves: can this tolerance be shown at all?
+            out.feasibility = feas = feasibility(setup, meas.fit.covariance, setup.max_measurements, setup.move,
+                                                 points=len(meas.fit.names))
+            recorder.event("feasibility", "session", feas.to_dict())
+            tell("feasibility", {"feasibility": feas})
+            if not feas.ok and not dev.in_tolerance:
+                row.update(deviation_max=dev.max, angle=dev.angle, confidence=dev.confidence, in_tolerance=False, next="refused")
+                return finish("refused", feas.words, 2, it, "refused: floor", kind="tolerance_floor")
+        step = next_step(setup, est, dev, measurements=measurements, moves=moves, max_measurements=setup.max_measurements,
+                         max_moves=setup.max_iterations, move_uncertainty=setup.move,
+                         needed=getattr(out.feasibility, "needed", None))
+        row.update(deviation_max=dev.max, angle=dev.angle, confidence=dev.confidence, in_tolerance=dev.in_tolerance,
+                   next=step.words)
+        tell("measured", {"number": number, "measured": meas, "step": step})
+        if step.action == "done":
             return finish("in_tolerance", None, 0, it, "done: in tolerance")
-        if moves >= setup.max_iterations:
-            out.moves = moves - moves_done
-            reason = (f"not in tolerance after {moves} correcting moves (--max-iterations {setup.max_iterations}): largest "
-                      f"deviation {dev.max * 1e3:.4f} mm, confidence {dev.confidence:.3f}")
-            return finish("not_reached", reason, 1, it, "done: not reached")
+        if step.action == "stop":
+            return finish("not_reached", step.reason, 1, it, "done: not reached")
+        if step.action == "measure":
+            recorder.end_iteration(it, "measure: " + step.measure.split()[-1])  # at most 20 characters
+            reason, number = step.measure, number + 1
+            continue
         planned = plan_correction(setup, meas, recorder, it)
         row["plan_verdict"] = planned.verdict
         tell("planned", {"number": number, "planned": planned})
         if planned.verdict != "go":  # the one verdict (wingalign.check.verdict) says no-go, or refused the check
-            if _measurement_only(planned.decision) and remeasured < REMEASURE:
+            if _measurement_only(planned.decision) and remeasured < REMEASURE and measurements < setup.max_measurements:
                 remeasured += 1  # what the verdict advises for an outlier: re-measure (nothing moved)
                 recorder.end_iteration(it, "no-go: re-measure")
-                number += 1
+                reason, number = "after an outlier", number + 1
                 continue
             return finish("stopped", f"the correction was not sent: {planned.decision.headline()}", 1, it,
                           planned.verdict, kind=None)  # plan_correction recorded the problem
@@ -155,5 +208,6 @@ def align(setup: Setup, source, link, recorder, *, approve, controller: str = ""
                                      "itself (watchdog); re-measure before going on", 3, it, "link lost", kind="link_lost")
         if not rec.completed:
             return finish("stopped", f"the move stopped: {rec.stop_reason}", 1, it, "move stopped", kind="move_stopped")
+        est = predict_move(est, _delta(planned.start, target), _delta(planned.target, target), setup.move, f"move {moves}")
         recorder.end_iteration(it, "executed")
-        number += 1
+        reason, number = "after a move", number + 1

@@ -36,7 +36,7 @@ class Recorder(Protocol):
     def begin_session(self, info: dict) -> int: ...
     def begin_iteration(self, number: int, joint_before: dict | None) -> int: ...
     def measurement(self, iteration: int, reading) -> int: ...
-    def fit(self, iteration: int, measurement: int, fit, deviation) -> int: ...
+    def fit(self, iteration: int, measurement: int, fit, deviation, estimate: dict | None = None) -> int: ...
     def plan(self, iteration: int, fit: int | None, planned) -> int: ...
     def approval(self, plan: int, actor: str) -> None: ...
     def begin_execution(self, iteration: int, plan: int, controller: str, approved_by: str | None) -> int: ...
@@ -186,9 +186,11 @@ class DatabaseRecorder:
             self._step(s, f"iteration {it.number}: measured")
             return row.id
 
-    def fit(self, iteration: int, measurement: int, fit, deviation) -> int:
+    def fit(self, iteration: int, measurement: int, fit, deviation, estimate: dict | None = None) -> int:
         """fit: a :class:`wingalign.metrology.fit.Fit`; deviation: a
-        :class:`wingalign.session.tolerance.Deviation`."""
+        :class:`wingalign.session.tolerance.Deviation` (of the session's estimate);
+        estimate: why the measurement was taken and what the estimate is made of
+        (kept in ``detail["estimate"]``)."""
         with self._tx() as s:
             row = m.FitRecord(iteration_id=iteration, measurement_id=measurement, at=utcnow(), posture=_plain(fit.U),
                               covariance=_plain(fit.covariance), residuals={n: _plain(e) for n, e in zip(fit.names, fit.residual)},
@@ -196,7 +198,8 @@ class DatabaseRecorder:
                               deviations={n: float(d) for n, d in zip(deviation.names, deviation.distance)},
                               deviation_max=deviation.max, angle_deviation=deviation.angle,
                               in_tolerance=deviation.in_tolerance, confidence=deviation.confidence,
-                              detail={**_fit_detail(fit), "deviation": _plain(deviation.to_dict())})
+                              detail={**_fit_detail(fit), "deviation": _plain(deviation.to_dict()),
+                                      **({} if estimate is None else {"estimate": _plain(estimate)})})
             s.add(row)
             it = s.get(m.Iteration, iteration)
             it.step, it.deviation_max, it.angle_deviation = "fitted", deviation.max, deviation.angle
@@ -390,8 +393,8 @@ class MemoryRecorder:
         self.iterations[iteration].update(reading=reading, step="measured")
         return self._add("measurement", iteration=iteration)
 
-    def fit(self, iteration, measurement, fit, deviation):
-        self.iterations[iteration].update(fit=fit, deviation=deviation, step="fitted")
+    def fit(self, iteration, measurement, fit, deviation, estimate=None):
+        self.iterations[iteration].update(fit=fit, deviation=deviation, estimate=estimate, step="fitted")
         return self._add("fit", iteration=iteration)
 
     def plan(self, iteration, fit, planned):

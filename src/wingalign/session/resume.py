@@ -14,6 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from wingalign.metrology.pointfile import PointSet
+from wingalign.session.estimate import MoveUncertainty
 from wingalign.session.steps import FitOptions, PlanOptions, Setup
 from wingalign.session.tolerance import Tolerance
 
@@ -44,7 +45,8 @@ def session_info(setup: Setup, *, operator: str, tracker: str, controller: str, 
         "max_iterations": int(setup.max_iterations),
         "nominal": {"names": list(nom.names), "xyz": nom.xyz, "sigma": nom.sigma, "source": nom.source, "unit": nom.unit},
         "tracker": tracker, "controller": controller,
-        "settings": {**settings, "fit": setup.fit.to_dict(), "plan": setup.plan.to_dict()},
+        "settings": {**settings, "fit": setup.fit.to_dict(), "plan": setup.plan.to_dict(),
+                     "max_measurements": int(setup.max_measurements), "move_uncertainty": setup.move.to_dict()},
     }
 
 
@@ -62,12 +64,15 @@ def setup_from_session(row) -> Setup:
     tol = Tolerance(**row.tolerance)
     s = row.settings or {}
     return Setup(cell=cell, nominal=nominal, target=np.array(row.target, dtype=float), tolerance=tol,
-                 fit=FitOptions(**s.get("fit", {})), plan=PlanOptions(**s.get("plan", {})), max_iterations=row.max_iterations)
+                 fit=FitOptions(**s.get("fit", {})), plan=PlanOptions(**s.get("plan", {})), max_iterations=row.max_iterations,
+                 max_measurements=int(s.get("max_measurements", Setup.max_measurements)),
+                 move=MoveUncertainty(**s.get("move_uncertainty", {})))
 
 
 def resume_point(row) -> dict:
     """{"first_number": next iteration number, "moves_done": executions sent so far,
-    "last_joint": {"P1.x": m} the encoders last recorded (or None)}."""
+    "last_joint": {"P1.x": m} the encoders last recorded (or None), "measurements_done":
+    tracker uses so far (they count towards max_measurements)}."""
     its = list(row.iterations)
     moves = sum(len(it.executions) for it in its)
     last = None
@@ -77,4 +82,5 @@ def resume_point(row) -> dict:
         for ex in it.executions:
             if ex.completed is not None and ex.final_joint:
                 last = ex.final_joint
-    return {"first_number": (its[-1].number + 1) if its else 0, "moves_done": moves, "last_joint": last}
+    return {"first_number": (its[-1].number + 1) if its else 0, "moves_done": moves, "last_joint": last,
+            "measurements_done": sum(len(it.measurements) for it in its)}

@@ -30,10 +30,11 @@ from wingalign.metrology.fit import closest_euler313
 from wingalign.metrology.measurement import fit_pairs
 from wingalign.metrology.pointfile import PointSet, pair_points
 from wingalign.model.errors import InputError
+from wingalign.session.estimate import Estimate, MoveUncertainty, first, update
 from wingalign.session.tolerance import Deviation, Tolerance, deviation
 
 __all__ = ["Setup", "FitOptions", "PlanOptions", "Measured", "Planned", "NotGo", "measure_and_fit", "plan_correction",
-           "judge_correction", "execute_plan"]
+           "judge_correction", "execute_plan", "judge_estimate"]
 
 
 class NotGo(Exception):
@@ -80,7 +81,9 @@ class PlanOptions:
 @dataclass(frozen=True)
 class Setup:
     """What a session aligns: the (nominal) cell, the nominal points ({M}, m), the target
-    posture (6,), the tolerance, the fit and plan options, the most correcting moves."""
+    posture (6,), the tolerance, the fit and plan options, the most correcting moves, the
+    most tracker uses (every measurement counts), the stated uncertainty of a correcting
+    move (:class:`~wingalign.session.estimate.MoveUncertainty`)."""
 
     cell: object
     nominal: PointSet
@@ -89,13 +92,19 @@ class Setup:
     fit: FitOptions = FitOptions()
     plan: PlanOptions = PlanOptions()
     max_iterations: int = 5
+    max_measurements: int = 10
+    move: MoveUncertainty = MoveUncertainty()
 
 
 @dataclass(frozen=True)
 class Measured:
     """reading (:class:`~wingalign.session.tracker.Reading`), fit
-    (:class:`~wingalign.metrology.fit.Fit`), deviation (:class:`Deviation`), posture (6,)
-    on the Euler branch nearest the target's; measurement_id, fit_id: the records."""
+    (:class:`~wingalign.metrology.fit.Fit`) of this reading; estimate: the session's
+    posture estimate with this reading joined (:mod:`wingalign.session.estimate`; this
+    reading alone when it is the first); deviation (:class:`Deviation`): the estimate's,
+    what the decision uses; single: this reading's alone; posture (6,): the estimate's, on
+    the Euler branch nearest the target's; reason: why it was taken; measurement_id,
+    fit_id: the records."""
 
     reading: object
     fit: object
@@ -103,6 +112,9 @@ class Measured:
     posture: np.ndarray
     measurement_id: int | None = None
     fit_id: int | None = None
+    estimate: Estimate | None = None
+    single: Deviation | None = None
+    reason: str = "first"
 
 
 @dataclass
@@ -156,13 +168,17 @@ class Planned:
         return "; ".join(r[:limit]) + (f"; and {more} more" if more > 0 else "")
 
 
-def measure_and_fit(setup: Setup, source, recorder=None, iteration: int | None = None, *, on_refused=None) -> Measured:
-    """Measure the wing, fit its posture, and judge it against the target.
+def measure_and_fit(setup: Setup, source, recorder=None, iteration: int | None = None, *, on_refused=None,
+                    prior: Estimate | None = None, reason: str = "first", label: str = "measurement 1") -> Measured:
+    """Measure the wing, fit its posture, join it to the estimate ``prior`` (None: start
+    one), and judge the estimate against the target.
 
     source: a measurement source (``.measure(nominal, allow_missing=, on_refused=)``).
     on_refused(kind, message, path): told of every refused tracker file (also recorded as
-    a problem). Raises :class:`~wingalign.session.tracker.MeasurementTimeout` or an
-    InputError (too few points, collinear) before anything is fitted.
+    a problem). reason: why this measurement is taken (recorded with the fit, as is what
+    the estimate is made of); label: its name in the estimate. Raises
+    :class:`~wingalign.session.tracker.MeasurementTimeout` or an InputError (too few
+    points, collinear) before anything is fitted.
     """
     def refused(kind, message, path):
         if recorder is not None:
@@ -172,10 +188,21 @@ def measure_and_fit(setup: Setup, source, recorder=None, iteration: int | None =
 
     reading = source.measure(setup.nominal, allow_missing=setup.fit.allow_missing, on_refused=refused)
     mid = recorder.measurement(iteration, reading) if recorder is not None else None
-    fit, dev = fit_and_judge(setup, reading.points)
-    fid = recorder.fit(iteration, mid, fit, dev) if recorder is not None else None
-    U = np.concatenate([fit.X, closest_euler313(fit.R, setup.target[3:])])
-    return Measured(reading=reading, fit=fit, deviation=dev, posture=U, measurement_id=mid, fit_id=fid)
+    fit, single = fit_and_judge(setup, reading.points)
+    est = first(fit, setup.target, label) if prior is None else update(prior, fit, setup.target, label)
+    dev = judge_estimate(setup, est)
+    info = {"reason": reason, "label": label, **est.to_dict(), "single": single.to_dict()}
+    fid = recorder.fit(iteration, mid, fit, dev, estimate=info) if recorder is not None else None
+    R, X = est.posture(setup.target)
+    U = np.concatenate([X, closest_euler313(R, setup.target[3:])])
+    return Measured(reading=reading, fit=fit, deviation=dev, posture=U, measurement_id=mid, fit_id=fid, estimate=est,
+                    single=single, reason=reason)
+
+
+def judge_estimate(setup: Setup, est: Estimate) -> Deviation:
+    """The deviation of the estimated posture from the target, with its conformity probability."""
+    R, X = est.posture(setup.target)
+    return deviation(setup.nominal.names, setup.nominal.xyz, R, X, est.covariance, setup.target, setup.tolerance)
 
 
 def fit_and_judge(setup: Setup, measured: PointSet):

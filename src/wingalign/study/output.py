@@ -34,9 +34,9 @@ def write_parquet(path: Path, table: dict, extra: dict | None = None) -> None:
     for k, v in table.items():
         if k in ("outcome", "stop_reason", "error"):
             cols[k] = pa.array([str(x) for x in v], pa.string())
-        elif k in ("in_tolerance", "stopped"):
+        elif k in ("in_tolerance", "true_in_tolerance", "stopped"):
             cols[k] = pa.array([bool(x) for x in v], pa.bool_())
-        elif k in ("index", "seed", "cell_seed", "iterations"):
+        elif k in ("index", "seed", "cell_seed", "iterations", "measurements"):
             cols[k] = pa.array([int(x) for x in v], pa.int64())
         else:
             cols[k] = pa.array([np.nan if x is None else float(x) for x in v], pa.float64())
@@ -79,7 +79,7 @@ def write_sweep(out, results: list[tuple[dict, dict, object]], meta: dict, *, fi
             name = f"point-{i:03d}"
             (tmp / name).mkdir()
             s = _one(tmp / name, table, spec, {**meta, "grid_point": values}, figures)
-            points.append({"folder": name, "values": values, "summary": {k: s[k] for k in ("runs", "tolerance_probability", "stopped_runs", "errors")}
+            points.append({"folder": name, "values": values, "summary": {k: s[k] for k in ("runs", "tolerance_probability", "stopped_runs", "errors", "decisions")}
                            | {"final_deviation_m": s["quantiles"].get("final_deviation_m")}})
             for c, v in table.items():
                 all_rows.setdefault(c, []).extend(v)

@@ -10,8 +10,12 @@ process achieves, not what an operator decides), and keep one row:
 =========================  =====================================================
 ``index``, ``seed``        the run and the study seed (redo: ``--only INDEX``)
 ``cell_seed``              the virtual cell's seed
-``in_tolerance``           the session ended in tolerance
+``in_tolerance``           the session ended in tolerance: *shown* in tolerance
+``true_in_tolerance``      the wing truly is in tolerance at the end (every
+                           reference point within the tolerance of its target,
+                           from the virtual cell's true posture)
 ``iterations``             correcting moves made (0: in tolerance as found)
+``measurements``           tracker uses of the run (every measurement counts)
 ``final_deviation_m``      the largest distance of a reference point from its
                            target at the end, from the wing's *true* posture
 ``measured_deviation_m``   the same, as the last measurement judged it
@@ -57,7 +61,8 @@ FINAL_COLUMNS = tuple(c.replace("start_", "final_") for c in START_COLUMNS)
 def columns(cell) -> list[str]:
     """The table's columns, in order."""
     axes = [f"{n}.{a}" for n in cell.names for a in "xyz"]
-    return (["index", "seed", "cell_seed", "outcome", "in_tolerance", "iterations", "final_deviation_m", "measured_deviation_m",
+    return (["index", "seed", "cell_seed", "outcome", "in_tolerance", "true_in_tolerance", "iterations", "measurements",
+             "final_deviation_m", "measured_deviation_m",
              "peak_internal_force_N", "min_cup_margin", "max_following_error_m"] + [f"peak_torque_{a}_Nm" for a in axes]
             + ["stopped", "stop_reason", "error", "calibration_rank"] + list(START_COLUMNS) + list(FINAL_COLUMNS))
 
@@ -88,7 +93,8 @@ def run_one(cell, spec, seed: int, index: int, *, true=None, model=None) -> dict
     ``cell``. Both default to the study's own (what ``wingalign study`` runs)."""
     d = draw(cell, spec, seed, index)
     row = dict.fromkeys(columns(cell))
-    row.update(index=int(index), seed=int(seed), cell_seed=d.cell_seed, stopped=False, stop_reason="", error="",
+    row.update(index=int(index), seed=int(seed), cell_seed=d.cell_seed, stopped=False, stop_reason="", error="", measurements=0,
+               true_in_tolerance=False,
                **{c: float(v) for c, v in zip(START_COLUMNS, d.start)}, **dict.fromkeys(FINAL_COLUMNS, math.nan))
     records = []
     try:
@@ -96,6 +102,7 @@ def run_one(cell, spec, seed: int, index: int, *, true=None, model=None) -> dict
     except Exception as exc:  # noqa: BLE001 - a run that raises is a result to count, not to hide
         where = traceback.extract_tb(exc.__traceback__)[-1]
         row.update(outcome="error", in_tolerance=False, iterations=len(records), stopped=True, stop_reason="error",
+                   measurements=row.get("measurements") or 0,
                    error=f"{type(exc).__name__}: {exc} (at {Path(where.filename).name}:{where.lineno})")
     _keep_records(row, cell, records)
     return row
@@ -131,11 +138,14 @@ def _session(cell, spec, d, row, records, *, true=None, model=None) -> None:
         model, cres = calibrated_cell(cell, true, pl, nominal.xyz, nominal.names, VirtualTracker(tracker, np.random.default_rng([d.cell_seed, 2])))
         row["calibration_rank"] = cres.rank
     setup = Setup(cell=model, nominal=nominal, target=target, tolerance=Tolerance(position=spec.tolerance),
-                  plan=PlanOptions(duration=spec.duration), max_iterations=spec.max_iterations)
+                  plan=PlanOptions(duration=spec.duration), max_iterations=spec.max_iterations,
+                  max_measurements=spec.max_measurements)
 
     def on_event(kind, info):
         if kind == "executed":
             records.append(info["record"])
+        elif kind == "measured":
+            row["measurements"] = (row.get("measurements") or 0) + 1
 
     recorder = MemoryRecorder()
     recorder.begin_session({"study": True, "seed": row["seed"], "index": row["index"]})
@@ -145,8 +155,10 @@ def _session(cell, spec, d, row, records, *, true=None, model=None) -> None:
     finally:
         link.close()
         row["final_deviation_m"] = _true_deviation(vc, nominal, target)
+        row["true_in_tolerance"] = bool(row["final_deviation_m"] <= spec.tolerance)
         row.update({c: float(v) for c, v in zip(FINAL_COLUMNS, vc.posture)})
     row.update(outcome=out.outcome, in_tolerance=out.outcome == "in_tolerance", iterations=int(out.moves),
+               measurements=int(out.measurements),
                stopped=out.outcome == "stopped", stop_reason=(out.reason or "") if out.outcome == "stopped" else "",
                measured_deviation_m=float(out.last.deviation.max) if out.last is not None else math.nan)
 

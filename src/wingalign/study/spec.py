@@ -3,7 +3,8 @@
 A plain number is SI; a string carries its unit (as in the cell file)::
 
     [study]
-    max_iterations = 3          # alignment iterations a run may take
+    max_iterations = 3          # correcting moves a run may take
+    max_measurements = 8        # tracker uses a run may take (every measurement counts)
     tolerance = "0.1 mm"        # deviation of every target point for "in tolerance"
 
     [tracker]                   # the virtual tracker (wingalign.virtual.TrackerSpec)
@@ -78,6 +79,7 @@ class StudySpec:
 
     max_iterations: int = 3
     tolerance: float = 1e-4
+    max_measurements: int = 8
     station: tuple = (0.0, -6.0, 1.5)
     mpe_constant: float = 15e-6
     mpe_per_metre: float = 6e-6
@@ -100,6 +102,7 @@ class StudySpec:
 # key -> (field, kind); kind None: plain number
 _SCALARS = {
     "study.max_iterations": ("max_iterations", "count"),
+    "study.max_measurements": ("max_measurements", "count"),
     "study.tolerance": ("tolerance", "length"),
     "tracker.mpe_constant": ("mpe_constant", "length"),
     "tracker.mpe_per_metre": ("mpe_per_metre", "dimensionless"),
@@ -112,7 +115,7 @@ _SCALARS = {
 SWEEP_KEYS = tuple(_SCALARS) + ("tracker.distance", "layout.spacing", "move.duration")
 _SWEEP_FIELDS = {"tracker.distance": ("distance", "length"), "layout.spacing": ("spacing", "dimensionless"),
                  "move.duration": ("duration", "time")}
-_TABLES = {"study": {"max_iterations", "tolerance"}, "tracker": {"station", "mpe_constant", "mpe_per_metre", "dropout"},
+_TABLES = {"study": {"max_iterations", "max_measurements", "tolerance"}, "tracker": {"station", "mpe_constant", "mpe_per_metre", "dropout"},
            "calibration": {"position", "angle", "calibrate"}, "friction": {"spread"}, "gains": {"spread"}, "start": {"about", "half_range"},
            "points": {"file"}, "move": {"duration"}}
 

@@ -8,11 +8,11 @@ import math
 import numpy as np
 from scipy.stats import norm
 
-__all__ = ["wilson", "summarize", "QUANTILES", "KEPT"]
+__all__ = ["wilson", "summarize", "decisions", "headline", "QUANTILES", "KEPT"]
 
 QUANTILES = (0.0, 0.05, 0.25, 0.5, 0.75, 0.95, 0.99, 1.0)
 #: the numeric columns whose quantiles are reported (plus every peak_torque_* column)
-KEPT = ("iterations", "final_deviation_m", "measured_deviation_m", "peak_internal_force_N", "min_cup_margin", "max_following_error_m")
+KEPT = ("iterations", "measurements", "final_deviation_m", "measured_deviation_m", "peak_internal_force_N", "min_cup_margin", "max_following_error_m")
 
 
 def wilson(k: int, n: int, confidence: float = 0.95) -> tuple[float, float]:
@@ -35,9 +35,51 @@ def _quantiles(x) -> dict | None:
     return {f"q{int(round(q * 100)):02d}": float(np.quantile(x, q)) for q in QUANTILES} | {"mean": float(x.mean()), "std": float(x.std(ddof=1)) if x.size > 1 else 0.0, "count": int(x.size)}
 
 
+def _rate(k: int, n: int, confidence: float) -> dict:
+    lo, hi = wilson(k, n, confidence)
+    return {"runs": int(k), "of": int(n), "probability": k / n if n else math.nan, "ci_low": lo, "ci_high": hi}
+
+
+def decisions(table: dict, confidence: float = 0.95) -> dict:
+    """What the sessions concluded against where the wings truly are, with Wilson intervals.
+
+    shown: runs that ended shown in tolerance (``in_tolerance``); truly: runs whose wing is
+    truly within the tolerance at the end (``true_in_tolerance``); false_accepts: shown in
+    but truly out, as a fraction of all runs and of the runs shown in; false_rejects: truly
+    in but not shown, of all runs and of the truly-in runs. moves_per_run,
+    measurements_per_run: means (tracker uses: every measurement of the session)."""
+    n = len(table["index"])
+    shown = np.asarray(table["in_tolerance"], bool)
+    truly = np.asarray(table.get("true_in_tolerance", [False] * n), bool)
+    fa, fr = int((shown & ~truly).sum()), int((~shown & truly).sum())
+    meas = np.asarray(table.get("measurements", [0] * n), float)
+    return {
+        "shown_in_tolerance": _rate(int(shown.sum()), n, confidence),
+        "truly_in_tolerance": _rate(int(truly.sum()), n, confidence),
+        "false_accepts": _rate(fa, n, confidence),
+        "false_accepts_of_shown": _rate(fa, int(shown.sum()), confidence),
+        "false_rejects": _rate(fr, n, confidence),
+        "false_rejects_of_truly_in": _rate(fr, int(truly.sum()), confidence),
+        "moves_per_run": float(np.mean(np.asarray(table["iterations"], float))) if n else math.nan,
+        "measurements_per_run": float(np.mean(meas)) if n else math.nan,
+    }
+
+
+def headline(d: dict) -> str:
+    """The one line a study prints: shown vs truly in tolerance, false accepts and rejects."""
+    def pct(r):
+        return f"{100 * r['probability']:.1f} % [{100 * r['ci_low']:.1f}, {100 * r['ci_high']:.1f}]"
+
+    return (f"shown in tolerance {pct(d['shown_in_tolerance'])}; truly in tolerance {pct(d['truly_in_tolerance'])}; "
+            f"false accepts {d['false_accepts']['runs']} ({pct(d['false_accepts'])}); false rejects "
+            f"{d['false_rejects']['runs']} ({pct(d['false_rejects'])}); per run {d['moves_per_run']:.2f} moves, "
+            f"{d['measurements_per_run']:.2f} tracker uses")
+
+
 def summarize(table: dict, *, max_iterations: int, worst: int = 10, confidence: float = 0.95) -> dict:
-    """study.json's content: P(in tolerance after k iterations) for k = 1..max with
-    Wilson intervals, quantiles of every kept quantity, stop reasons, the worst runs."""
+    """study.json's content: P(shown in tolerance after k moves) for k = 1..max with
+    Wilson intervals, the decisions against the truth (:func:`decisions`), quantiles of
+    every kept quantity, stop reasons, the worst runs."""
     n = len(table["index"])
     ok = np.asarray(table["in_tolerance"], bool)
     it = np.asarray(table["iterations"], float)
@@ -63,6 +105,7 @@ def summarize(table: dict, *, max_iterations: int, worst: int = 10, confidence: 
         "confidence": confidence,
         "interval": "Wilson score",
         "tolerance_probability": prob,
+        "decisions": decisions(table, confidence),
         "quantiles": {c: _quantiles(table[c]) for c in cols},
         "stopped_runs": int(np.asarray(table["stopped"], bool).sum()),
         "stop_reasons": reasons,
