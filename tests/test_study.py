@@ -135,12 +135,14 @@ def test_zero_errors_reach_tolerance_in_one_move(paper):
 
 
 def _noise_only_study(paper, n):
-    """n runs with only tracker noise: no calibration error, no spread, one move and an
-    unreachable tolerance (stopping on an "in tolerance" verdict would select the runs
-    whose error happened to be small)."""
-    spec = StudySpec(position=0.0, angle=0.0, friction_spread=0.0, gain_spread=0.0, tolerance=1e-9, max_iterations=1, **FAST)
+    """n runs with only tracker noise: no calibration error, no spread, exactly one move
+    (planned from the first measurement alone: the start is millimetres off, the
+    tolerance 0.3 mm) and one measurement after it, which ends the run whatever it shows
+    (--max-iterations 1): the final posture does not depend on what the last measurement
+    concluded."""
+    spec = StudySpec(position=0.0, angle=0.0, friction_spread=0.0, gain_spread=0.0, tolerance=3e-4, max_iterations=1, **FAST)
     t = runner.run_study(paper, spec, 3, range(n), scheduler="serial")
-    assert t["iterations"] == [1] * n and set(t["outcome"]) == {"not_reached"}, t["stop_reason"]
+    assert t["iterations"] == [1] * n and t["measurements"] == [2] * n, t["stop_reason"]
     return t
 
 
@@ -166,8 +168,10 @@ def test_only_tracker_noise_final_deviation_matches_the_fit_covariance(paper, no
     """A correction moves the wing by target - measured, exactly (the model is the truth),
     so the wing ends off its target by the error of the measurement the move was planned
     from: the true final deviation is distributed as the fit's covariance says (N(0, C),
-    drawn independently here), and the last measurement's deviation adds one more such
-    error (N(0, 2C))."""
+    drawn independently here). The session's estimate after the move joins what it knew
+    (the first measurement, carried across the move) with the second: its mean is half
+    the difference of the two readings' errors, N(0, C / 2) (the Kalman update of
+    wingalign.session.estimate, checked here against the truth it never saw)."""
     from scipy.stats import ks_2samp
 
     from wingalign.core.rotations import rotvec_to_matrix
@@ -182,7 +186,7 @@ def test_only_tracker_noise_final_deviation_matches_the_fit_covariance(paper, no
         return np.linalg.norm(P @ rotvec_to_matrix(d[3:]).T + d[:3] - P, axis=1).max()
 
     one = np.array([deviation(d) for d in rng.multivariate_normal(np.zeros(6), C, 4000)])
-    two = np.array([deviation(d) for d in rng.multivariate_normal(np.zeros(6), 2 * C, 4000)])
+    two = np.array([deviation(d) for d in rng.multivariate_normal(np.zeros(6), C / 2, 4000)])
     assert ks_2samp(final, one).pvalue > 0.01, (np.median(final), np.median(one))
     assert 0.75 < np.median(final) / np.median(one) < 1.33
     assert ks_2samp(measured, two).pvalue > 0.01, (np.median(measured), np.median(two))

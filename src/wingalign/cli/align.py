@@ -20,7 +20,7 @@ from wingalign.cli.common import (CellArg, DistributionChoice, JsonOpt, PathChoi
 from wingalign.cli.runs import duration_value, parse_lock, parse_max_rms, parse_posture, parse_value as _value
 from wingalign.model.errors import InputError
 
-__all__ = ["align_cmd", "parse_tolerance", "parse_errors", "parse_noise"]
+__all__ = ["align_cmd", "parse_tolerance", "parse_errors", "parse_noise", "parse_move_sigma"]
 
 
 def parse_tolerance(text: str, unit: str, confidence: float):
@@ -66,6 +66,26 @@ def parse_noise(text: str, unit: str) -> tuple:
     return (a, b)
 
 
+def parse_move_sigma(text: str, unit: str):
+    """``--move-sigma "3 um, 3 urad, 0.2 %"`` (position, angle, fraction of the move; 1 sigma
+    per axis) -> :class:`~wingalign.session.estimate.MoveUncertainty`."""
+    from wingalign.session.estimate import MoveUncertainty
+
+    parts = [p.strip() for p in text.split(",") if p.strip()]
+    if len(parts) != 3:
+        raise InputError(f"--move-sigma {text!r}: expected 'POSITION, ANGLE, FRACTION' (1 sigma per axis of a correcting "
+                         "move, e.g. '3 um, 3 urad, 0.2 %')")
+    pos, ang = _value(parts[0], "length", unit, "--move-sigma position"), _value(parts[1], "angle", unit, "--move-sigma angle")
+    frac_text = parts[2]
+    try:
+        frac = float(frac_text[:-1]) / 100.0 if frac_text.endswith("%") else float(frac_text)
+    except ValueError:
+        raise InputError(f"--move-sigma {text!r}: the fraction {frac_text!r} is not a number (e.g. '0.2 %' or 0.002)") from None
+    if not all(math.isfinite(v) and v >= 0 for v in (pos, ang, frac)):
+        raise InputError(f"--move-sigma {text!r}: sigmas and fraction must be finite and >= 0")
+    return MoveUncertainty(position=pos, angle=ang, fraction=frac)
+
+
 _UNIT = typer.Option("mm", "--unit", help="Length unit of the point files and of plain numbers on the command line.")
 _LOCK = typer.Option(None, "--lock", help="Locked DOF of the fit, as 'wingalign measure --lock'.")
 _REJECT = typer.Option(False, "--reject", help="Drop the worst point scoring above k sigma and refit.")
@@ -84,7 +104,8 @@ class _Display:
 
     def _table(self) -> Table:
         t = Table(title="alignment session" + (f": {escape(self.status)}" if self.status else ""))
-        for c in ("iteration", "largest deviation (mm)", "angle (mrad)", "confidence", "in tolerance", "plan", "move"):
+        for c in ("iteration", "why measured", "largest deviation (mm)", "angle (mrad)", "confidence", "in tolerance", "next",
+                  "plan", "move"):
             t.add_column(c, justify="right")
         for r in self.rows:
             t.add_row(*[escape(str(v)) for v in r])
@@ -97,28 +118,32 @@ class _Display:
                 console.print(escape(self.status), highlight=False, soft_wrap=True)
         elif kind == "measured":
             d = info["measured"].deviation
-            self.rows.append([info["number"], f"{d.max * 1e3:.4f}", f"{d.angle * 1e3:.4f}", f"{d.confidence:.3f}",
-                              "yes" if d.in_tolerance else "no", "", ""])
+            self.rows.append([info["number"], info["measured"].reason, f"{d.max * 1e3:.4f}", f"{d.angle * 1e3:.4f}",
+                              f"{d.confidence:.3f}", "yes" if d.in_tolerance else "no", info["step"].words, "", ""])
             self.status = f"iteration {info['number']} measured"
         elif kind == "planned":
             planned = info["planned"]
-            self.rows[-1][5] = planned.decision.label
+            self.rows[-1][7] = planned.decision.label
             self.status = f"iteration {info['number']} planned: {planned.decision.headline()}"
         elif kind == "executing":
-            self.rows[-1][6] = "moving"
+            self.rows[-1][8] = "moving"
             self.status = f"iteration {info['number']}: moving"
         elif kind == "executed":
             rec = info["record"]
-            self.rows[-1][6] = "done" if rec.completed else f"stopped: {rec.stop_reason}"
+            self.rows[-1][8] = "done" if rec.completed else f"stopped: {rec.stop_reason}"
+        elif kind == "feasibility":
+            feas = info["feasibility"]
+            (console if feas.ok else err_console).print(escape(feas.words), highlight=False, soft_wrap=True)
         elif kind == "refused":
             err_console.print(f"[yellow]refused:[/] {escape(info['message'])}", highlight=False, soft_wrap=True)
         if self.live is not None:
             self.live.update(self._table())
         elif kind == "measured":
             r = self.rows[-1]
-            console.print(f"iteration {r[0]}: largest deviation {r[1]} mm, confidence {r[3]}, in tolerance {r[4]}", highlight=False)
+            console.print(f"iteration {r[0]} (measured {escape(r[1])}): largest deviation {r[2]} mm, confidence {r[4]}, "
+                          f"in tolerance {r[5]}; next: {escape(r[6])}", highlight=False)
         elif kind == "executed":
-            console.print(f"iteration {self.rows[-1][0]}: move {escape(str(self.rows[-1][6]))}", highlight=False)
+            console.print(f"iteration {self.rows[-1][0]}: move {escape(str(self.rows[-1][8]))}", highlight=False)
 
     def __enter__(self):
         if self.live is not None:
@@ -179,6 +204,8 @@ def align_cmd(
     tolerance: str = typer.Option("0.1 mm", "--tolerance", help="Tolerance on the position of every target point, optionally then an angle: '0.05 mm' or '0.05 mm, 0.01 deg'."),
     confidence: float = typer.Option(0.95, "--confidence", help="Probability (from the fit's covariance) with which the wing must be shown in tolerance."),
     max_iterations: int = typer.Option(5, "--max-iterations", min=0, help="Most correcting moves."),
+    max_measurements: int = typer.Option(10, "--max-measurements", min=1, help="Most tracker uses (every measurement counts: the first, after a move, to confirm, to average)."),
+    move_sigma: str = typer.Option("3 um, 3 urad, 0.2 %", "--move-sigma", help="Stated 1-sigma error of a correcting move per axis: 'POSITION, ANGLE, FRACTION of the move' (servo positioning, calibration)."),
     approve: Optional[bool] = typer.Option(None, "--approve/--yes", help="Ask before each move, showing the plan's verdict (default for a real controller), or not (default for sim)."),
     operator: Optional[str] = typer.Option(None, "--operator", help="Operator name recorded (default: the login name)."),
     resume: Optional[int] = typer.Option(None, "--resume", help="Continue session ID (it measures first: the wing may have moved)."),
@@ -215,7 +242,9 @@ def align_cmd(
     # everything is read and checked before the database is opened: bad input leaves nothing behind
     setup, sim = _new_setup(cell, nominal, target_posture, tolerance, confidence, max_iterations, duration, rate, path,
                             distribution, unit, lock, reject, max_reject, k, allow_missing, controller, sim_start_posture, sim_seed,
-                            sim_errors, sim_noise, sim_fault, sim_speed, margin, max_rms)
+                            sim_errors, sim_noise, sim_fault, sim_speed, margin, max_rms, max_measurements, move_sigma)
+    if tracker == "sim" and sim is not None:
+        _can_show(setup, sim)  # the virtual tracker's model is known: refused before the database opens
     link, vc = _connect(setup, controller, tracker, sim, user, password, security, as_json=as_json, db=db)
     tracker = tracker if tracker == "sim" else str(Path(tracker).resolve())  # recorded so: --resume from anywhere
     source = _source(tracker, vc, unit, tracker_timeout)
@@ -228,16 +257,17 @@ def _end(rec, sid, code: int, as_json: bool):
     """Exit with ``code``; with --json, first the session as recorded, with its verdict."""
     if not as_json:
         raise typer.Exit(code)
-    from wingalign.check.verdict import combine, from_session
+    from wingalign.check.verdict import combine, from_session, refused
     from wingalign.session.query import show_session
 
     d = show_session(rec, sid, full=False)
-    finish(combine(from_session(d["outcome"], d["stop_reason"], code)), {**d, "records": str(rec.url)})
+    verdict = refused(d["stop_reason"]) if code == 2 else combine(from_session(d["outcome"], d["stop_reason"], code))
+    finish(verdict, {**d, "records": str(rec.url)})
 
 
 def _new_setup(cell_arg, nominal, target_posture, tolerance, confidence, max_iterations, duration, rate, path, distribution, unit,
                lock, reject, max_reject, k, allow_missing, controller, sim_start, seed, errors, noise, faults, speed, margin=None,
-               max_rms="1 mm"):
+               max_rms="1 mm", max_measurements=10, move_sigma="3 um, 3 urad, 0.2 %"):
     """(Setup, SimSettings or None) from the command line; InputError for anything wrong."""
     import numpy as np
 
@@ -264,13 +294,28 @@ def _new_setup(cell_arg, nominal, target_posture, tolerance, confidence, max_ite
                   fit=FitOptions(lock=parse_lock(lock, unit), k=k, reject=reject, max_reject=max_reject, allow_missing=allow_missing,
                                  max_rms=parse_max_rms(max_rms, unit)),
                   plan=PlanOptions(duration=duration, rate=rate, path=path, distribution=distribution, margin=parse_margin(margin)),
-                  max_iterations=max_iterations)
+                  max_iterations=max_iterations, max_measurements=int(max_measurements), move=parse_move_sigma(move_sigma, unit))
     sim = _sim_settings(unit, seed, errors, noise, sim_start, faults, speed) if controller == "sim" else None
     if sim is not None and sim.faults:
         from wingalign.servo.faults import parse_faults
 
         parse_faults(sim.faults, c.names)
     return setup, sim
+
+
+def _can_show(setup, sim) -> None:
+    """InputError (exit 2, nothing written) when the virtual tracker's model says the
+    tolerance cannot be shown within --max-measurements (wingalign.session.decide)."""
+    from wingalign.session.decide import expected_covariance, feasibility
+    from wingalign.virtual.tracker import TrackerSpec, points_in_cell
+
+    spec = TrackerSpec(mpe_constant=sim.noise[0], mpe_per_metre=sim.noise[1])
+    sigma = spec.sigma(points_in_cell(setup.nominal.xyz, setup.target))
+    if not (sigma > 0).all():
+        return  # a noiseless tracker: the fit's sigma comes from its residuals, known only after measuring
+    feas = feasibility(setup, expected_covariance(setup, sigma), setup.max_measurements, setup.move)
+    if not feas.ok:
+        raise InputError(feas.words)
 
 
 def _connect(setup, controller, tracker, sim, user, password, security=None, *, as_json=False, db=None):
@@ -395,7 +440,8 @@ def _run(setup, source, link, recorder, ask, who, controller, point, as_json=Fal
                 disp.event(kind, info)
 
             out = align(setup, source, link, recorder, approve=_approver(ask, who, as_json), controller=controller,
-                        first_number=point.get("first_number", 0), moves_done=point.get("moves_done", 0), on_event=on_event,
+                        first_number=point.get("first_number", 0), moves_done=point.get("moves_done", 0),
+                        measurements_done=point.get("measurements_done", 0), on_event=on_event,
                         should_stop=lambda: intr.requested)
     except KeyboardInterrupt:
         recorder.end_session("stopped", "interrupted by the operator (Ctrl-C)", 1)
@@ -412,17 +458,20 @@ def _run(setup, source, link, recorder, ask, who, controller, point, as_json=Fal
 
 
 def _final_table(out, setup) -> None:
-    t = Table(title=f"session result: {out.outcome} ({out.moves} correcting moves)")
-    for c in ("iteration", "largest deviation (mm)", "angle (mrad)", "confidence", "in tolerance", "plan", "executed"):
+    t = Table(title=f"session result: {out.outcome} ({out.moves} correcting moves, {out.measurements} measurements)")
+    for c in ("iteration", "why measured", "largest deviation (mm)", "angle (mrad)", "confidence", "in tolerance", "next", "plan",
+              "executed"):
         t.add_column(c, justify="right")
     for r in out.iterations:
-        t.add_row(str(r["number"]), "-" if r.get("deviation_max") is None else f"{r['deviation_max'] * 1e3:.4f}",
+        t.add_row(str(r["number"]), escape(str(r.get("measurement_reason", "-"))),
+                  "-" if r.get("deviation_max") is None else f"{r['deviation_max'] * 1e3:.4f}",
                   "-" if r.get("angle") is None else f"{r['angle'] * 1e3:.4f}",
                   "-" if r.get("confidence") is None else f"{r['confidence']:.3f}", str(r.get("in_tolerance", "-")),
-                  str(r["plan_verdict"] or "-"), str("-" if r["execution_completed"] is None else r["execution_completed"]))
+                  escape(str(r.get("next", "-"))), str(r["plan_verdict"] or "-"), str("-" if r["execution_completed"] is None else r["execution_completed"]))
     console.print(t)
     if out.last is not None:
         f, d = out.last.fit, out.last.deviation
-        console.print(f"last measurement: {len(f.names)} points, fit rms {f.rms * 1e3:.4f} mm (raw residuals), "
-                      f"largest target-point deviation {d.max * 1e3:.4f} mm (tolerance {setup.tolerance.position * 1e3:g} mm), "
-                      f"in tolerance with confidence {d.confidence:.3f}", highlight=False)
+        made = ", ".join(out.last.estimate.made_of) if out.last.estimate is not None else "the last measurement"
+        console.print(f"last measurement: {len(f.names)} points, fit rms {f.rms * 1e3:.4f} mm (raw residuals); the estimate "
+                      f"({escape(made)}): largest target-point deviation {d.max * 1e3:.4f} mm (tolerance "
+                      f"{setup.tolerance.position * 1e3:g} mm), in tolerance with confidence {d.confidence:.3f}", highlight=False)

@@ -36,7 +36,7 @@ import numpy as np
 
 from wingalign.metrology.conformity import point_jacobians, propagate, smallest_radius
 
-__all__ = ["Step", "next_step", "floor", "Feasibility", "feasibility", "MEASURE_REASONS", "SIGNIFICANCE"]
+__all__ = ["Step", "next_step", "floor", "Feasibility", "feasibility", "expected_covariance", "MEASURE_REASONS", "SIGNIFICANCE"]
 
 #: why a measurement is taken (recorded with it)
 MEASURE_REASONS = ("first", "after a move", "to confirm", "to average", "after an outlier")
@@ -188,3 +188,16 @@ def feasibility(setup, cov1, max_measurements: int, move_uncertainty, *, points:
              f"{max_measurements} measurements); expected: at least {needed} measurement{'s' if needed > 1 else ''} at the "
              f"final posture, one more before each correcting move")
     return Feasibility(True, fl, needed, max_measurements, words)
+
+
+def expected_covariance(setup, sigma) -> np.ndarray:
+    """The (6, 6) covariance one measurement will give, before it is taken: the analytic
+    fit covariance (:func:`wingalign.metrology.stats.posture_covariance`) of the nominal
+    points at the target posture, each measured with the isotropic 1-sigma ``sigma`` (K,)
+    m of the tracker's model (its MPE at the point's range, as 2 sigma)."""
+    from wingalign.metrology.stats import posture_covariance
+
+    target = np.asarray(setup.target, dtype=float)
+    s = np.asarray(sigma, dtype=float)
+    W = np.einsum("k,ij->kij", 1.0 / s**2, np.eye(3))
+    return posture_covariance(setup.nominal.xyz, _target_rotation(target), target[:3], W, lock=setup.fit.lock or None)
