@@ -166,6 +166,8 @@ def align(setup: Setup, source, link, recorder, *, approve, controller: str = ""
                          needed=getattr(out.feasibility, "needed", None))
         row.update(deviation_max=dev.max, angle=dev.angle, confidence=dev.confidence, in_tolerance=dev.in_tolerance,
                    next=step.words)
+        recorder.event("next_step", "session", {"iteration": number, "action": step.action, "words": step.words,
+                                                "reason": step.reason})
         tell("measured", {"number": number, "measured": meas, "step": step})
         if step.action == "done":
             return finish("in_tolerance", None, 0, it, "done: in tolerance")

@@ -152,7 +152,11 @@ class Alignments:
         """In tolerance: end. Else plan and check: go -> wait for approval; no-go -> end."""
         from wingalign.session.steps import plan_correction
 
+        from wingalign.session.decide import step_after
+
         dev = p.measured.deviation
+        step = step_after(p.setup, p.measured, measurements=p.number + 1, moves=p.number)  # the next step, in words
+        p.recorder.event("next_step", "station", {"iteration": p.number, "action": step.action, "words": step.words})
         if dev.in_tolerance:
             p.recorder.end_iteration(p.iteration, "done: in tolerance")
             p.recorder.end_session("in_tolerance", None, 0)

@@ -133,6 +133,7 @@ class Service:
                  "plan": with_plan[-1]["plan"] if with_plan else None,
                  "execution": with_exec[-1]["execution"] if with_exec else None}
         d["events"] = list_events(self.records, session_id=session_id, limit=200)
+        d["next_step"] = next((e["detail"].get("words") for e in d["events"] if e["kind"] == "next_step"), None)
         job = self.moves_job(session_id)
         p = self.alignments.pending(session_id)
         waiting = None if p is None else ("awaiting_measurement" if p.measured is None else
