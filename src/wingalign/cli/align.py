@@ -23,8 +23,9 @@ from wingalign.model.errors import InputError
 __all__ = ["align_cmd", "parse_tolerance", "parse_errors", "parse_noise", "parse_move_sigma"]
 
 
-def parse_tolerance(text: str, unit: str, confidence: float):
-    """``"0.05 mm"`` or ``"0.05 mm, 0.01 deg"`` -> Tolerance (position m, angle rad or None)."""
+def parse_tolerance(text: str, unit: str, confidence: float, stop: float = 0.99):
+    """``"0.05 mm"`` or ``"0.05 mm, 0.01 deg"`` -> Tolerance (position m, angle rad or None;
+    confidence, and the stop level of :mod:`wingalign.session.decide`)."""
     from wingalign.session.tolerance import Tolerance
 
     parts = [p.strip() for p in text.split(",") if p.strip()]
@@ -36,7 +37,9 @@ def parse_tolerance(text: str, unit: str, confidence: float):
         raise InputError(f"--tolerance {text!r}: must be positive")
     if not 0 < confidence < 1:
         raise InputError(f"--confidence {confidence!r}: a probability strictly between 0 and 1")
-    return Tolerance(position=pos, angle=ang, confidence=confidence)
+    if not confidence <= stop < 1:
+        raise InputError(f"--stop-confidence {stop!r}: a probability from --confidence ({confidence:g}) up to, not including, 1")
+    return Tolerance(position=pos, angle=ang, confidence=confidence, stop=stop)
 
 
 def parse_errors(text: str, unit: str) -> tuple:
@@ -204,6 +207,7 @@ def align_cmd(
     tolerance: str = typer.Option("0.1 mm", "--tolerance", help="Tolerance on the position of every target point, optionally then an angle: '0.05 mm' or '0.05 mm, 0.01 deg'."),
     confidence: float = typer.Option(0.95, "--confidence", help="Probability (from the fit's covariance) with which the wing must be shown in tolerance."),
     max_iterations: int = typer.Option(5, "--max-iterations", min=0, help="Most correcting moves."),
+    stop_confidence: float = typer.Option(0.99, "--stop-confidence", help="While measurements are left, the session stops only at this probability; between --confidence and it, it measures again to confirm (equal to --confidence: stop at the first look that passes)."),
     max_measurements: int = typer.Option(10, "--max-measurements", min=1, help="Most tracker uses (every measurement counts: the first, after a move, to confirm, to average)."),
     move_sigma: str = typer.Option("3 um, 3 urad, 0.2 %", "--move-sigma", help="Stated 1-sigma error of a correcting move per axis: 'POSITION, ANGLE, FRACTION of the move' (servo positioning, calibration)."),
     approve: Optional[bool] = typer.Option(None, "--approve/--yes", help="Ask before each move, showing the plan's verdict (default for a real controller), or not (default for sim)."),
@@ -242,7 +246,8 @@ def align_cmd(
     # everything is read and checked before the database is opened: bad input leaves nothing behind
     setup, sim = _new_setup(cell, nominal, target_posture, tolerance, confidence, max_iterations, duration, rate, path,
                             distribution, unit, lock, reject, max_reject, k, allow_missing, controller, sim_start_posture, sim_seed,
-                            sim_errors, sim_noise, sim_fault, sim_speed, margin, max_rms, max_measurements, move_sigma)
+                            sim_errors, sim_noise, sim_fault, sim_speed, margin, max_rms, max_measurements, move_sigma,
+                            stop_confidence)
     if tracker == "sim" and sim is not None:
         _can_show(setup, sim)  # the virtual tracker's model is known: refused before the database opens
     link, vc = _connect(setup, controller, tracker, sim, user, password, security, as_json=as_json, db=db)
@@ -267,7 +272,7 @@ def _end(rec, sid, code: int, as_json: bool):
 
 def _new_setup(cell_arg, nominal, target_posture, tolerance, confidence, max_iterations, duration, rate, path, distribution, unit,
                lock, reject, max_reject, k, allow_missing, controller, sim_start, seed, errors, noise, faults, speed, margin=None,
-               max_rms="1 mm", max_measurements=10, move_sigma="3 um, 3 urad, 0.2 %"):
+               max_rms="1 mm", max_measurements=10, move_sigma="3 um, 3 urad, 0.2 %", stop_confidence=0.99):
     """(Setup, SimSettings or None) from the command line; InputError for anything wrong."""
     import numpy as np
 
@@ -289,7 +294,7 @@ def _new_setup(cell_arg, nominal, target_posture, tolerance, confidence, max_ite
                     "a correcting move")  # refused before the database opens (a session would record it refused)
     nom = read_points(nominal, unit)
     target = parse_posture(target_posture, unit) if target_posture else np.array(c.move.target, dtype=float)
-    tol = parse_tolerance(tolerance, unit, confidence)
+    tol = parse_tolerance(tolerance, unit, confidence, stop_confidence)
     setup = Setup(cell=c, nominal=nom, target=target, tolerance=tol,
                   fit=FitOptions(lock=parse_lock(lock, unit), k=k, reject=reject, max_reject=max_reject, allow_missing=allow_missing,
                                  max_rms=parse_max_rms(max_rms, unit)),

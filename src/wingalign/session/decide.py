@@ -4,8 +4,16 @@ Given the posture estimate (:class:`~wingalign.session.estimate.Estimate`: mean 
 covariance P of delta from the target) and its judgement (the conformity probability of
 :func:`wingalign.session.tolerance.deviation`):
 
-1. **done** when the probability that every target point (and the angle) is within
-   tolerance is at least the required confidence;
+1. **done** when the probability p that every target point (and the angle) is within
+   tolerance is at least the stop level (``Tolerance.stop``, 0.99), or at least the
+   required confidence (``Tolerance.confidence``, 0.95) with no measurement left;
+   **measure again "to confirm"** when p is between the two and measurements are left.
+   Why two levels: the session looks after every measurement and stops at the first look
+   that passes; over many sessions, stopping at the first p >= 0.95 accepts about 1.7 %
+   wings that are truly out at 0.06 mm (the posterior probability is right at each look,
+   but a session stops where it has just crossed 0.95, so up to 5 % of those stopped so
+   are out). Asking 0.99 while measurements are left spends about one more reading when it
+   matters and accepts none of them (docs/session.md, "Measure or move");
 2. otherwise **move** when both
    - the expected squared deviation of the worst point after the move is smaller than
      now: ``max_k tr(J_k (P + Q) J_k^T) < max_k (|e_k|^2 + tr(J_k P J_k^T))`` (e_k the
@@ -86,10 +94,10 @@ def next_step(setup, est, dev, *, measurements: int, moves: int, max_measurement
     session; max_measurements, max_moves: the budgets; needed: the measurements expected
     at the final posture (:func:`feasibility`), for the words only."""
     tol = setup.tolerance
-    if dev.in_tolerance:
-        return Step("done", f"in tolerance with probability {dev.confidence:.3f} (>= {tol.confidence:g})", None,
-                    "done: the wing is in tolerance")
     left = max_measurements - measurements
+    if dev.in_tolerance and (dev.confidence >= tol.stop or left <= 0):
+        level = f">= {tol.stop:g}" if dev.confidence >= tol.stop else f">= {tol.confidence:g}, no measurement left"
+        return Step("done", f"in tolerance with probability {dev.confidence:.3f} ({level})", None, "done: the wing is in tolerance")
     now, after = expected_squares(setup, est, dev, move_uncertainty)
     s, q, dof = significance(est)
     real = s > q
@@ -100,9 +108,12 @@ def next_step(setup, est, dev, *, measurements: int, moves: int, max_measurement
                     f"move: correct the estimated {dev.max * 1e3:.3f} mm, then measure")
     if left >= 1:
         inside = dev.max <= tol.position and (tol.angle is None or dev.angle <= tol.angle)
-        why = "to confirm" if inside else "to average"
+        why = "to confirm" if inside or dev.in_tolerance else "to average"
         n = est.still + 1
-        if real and moves >= max_moves:
+        if dev.in_tolerance:
+            reason = (f"shown in tolerance with probability {dev.confidence:.3f} (>= {tol.confidence:g}) but not {tol.stop:g}: "
+                      "measuring again to confirm")
+        elif real and moves >= max_moves:
             reason = f"no correcting move left (--max-iterations {max_moves}): measuring again to average"
         elif inside:
             reason = (f"the estimate is inside the tolerance but shown with probability {dev.confidence:.3f} only "

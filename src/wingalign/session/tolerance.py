@@ -36,14 +36,18 @@ __all__ = ["Tolerance", "Deviation", "deviation"]
 @dataclass(frozen=True)
 class Tolerance:
     """position: m, on every target point; angle: rad on the wing's orientation, or None;
-    confidence: the probability required for the verdict "in tolerance"."""
+    confidence: the probability required for the verdict "in tolerance"; stop: the
+    probability at which a session that still has measurements left stops at once
+    (between ``confidence`` and ``stop`` it measures again to confirm: see
+    :mod:`wingalign.session.decide`)."""
 
     position: float
     angle: float | None = None
     confidence: float = 0.95
+    stop: float = 0.99
 
     def to_dict(self) -> dict:
-        return {"position": self.position, "angle": self.angle, "confidence": self.confidence}
+        return {"position": self.position, "angle": self.angle, "confidence": self.confidence, "stop": self.stop}
 
 
 @dataclass(frozen=True)
