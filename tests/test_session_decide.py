@@ -143,3 +143,17 @@ def paper_study():
     from wingalign.study.spec import StudySpec
 
     return runner.run_study(load_cell(CELL), StudySpec(tolerance=6e-5), 0, range(16), scheduler="serial")
+
+
+def test_the_study_headline_counts_false_accepts_and_rejects_against_the_truth():
+    from wingalign.study.summary import decisions, headline, wilson
+
+    t = {"index": list(range(10)), "in_tolerance": [True] * 8 + [False] * 2, "true_in_tolerance": [True] * 7 + [False, True, False],
+         "iterations": [1] * 10, "measurements": [2] * 9 + [5]}
+    d = decisions(t)
+    assert (d["shown_in_tolerance"]["runs"], d["truly_in_tolerance"]["runs"]) == (8, 8)
+    assert (d["false_accepts"]["runs"], d["false_rejects"]["runs"]) == (1, 1)  # run 7 shown but out; run 8 in, not shown
+    assert (d["false_accepts"]["ci_low"], d["false_accepts"]["ci_high"]) == wilson(1, 10)
+    assert d["false_accepts_of_shown"]["of"] == 8 and d["measurements_per_run"] == pytest.approx(2.3)
+    line = headline(d)
+    assert "false accepts 1 (10.0 %" in line and "2.30 tracker uses" in line and "shown in tolerance 80.0 %" in line

@@ -24,7 +24,8 @@ process achieves, not what an operator decides), and keep one row:
 ``max_following_error_m``  over every move
 ``peak_torque_<axis>_Nm``  the largest |motor torque| of each axis over every move
 ``stopped``, ``stop_reason``  the session stopped (a limit, a stopped move, ...) and why
-``outcome``                in_tolerance / not_reached / stopped
+``outcome``                in_tolerance / not_reached / refused (the tolerance
+                           cannot be shown) / stopped
 ``error``                  an exception's message (the run is kept, counted, not hidden)
 ``calibration_rank``       with ``calibration.calibrate``: the identified rank
 ``start_*``                the drawn start posture (m, rad)
@@ -159,7 +160,8 @@ def _session(cell, spec, d, row, records, *, true=None, model=None) -> None:
         row.update({c: float(v) for c, v in zip(FINAL_COLUMNS, vc.posture)})
     row.update(outcome=out.outcome, in_tolerance=out.outcome == "in_tolerance", iterations=int(out.moves),
                measurements=int(out.measurements),
-               stopped=out.outcome == "stopped", stop_reason=(out.reason or "") if out.outcome == "stopped" else "",
+               stopped=out.outcome in ("stopped", "refused"),
+               stop_reason=(out.reason or "") if out.outcome in ("stopped", "refused") else "",
                measured_deviation_m=float(out.last.deviation.max) if out.last is not None else math.nan)
 
 
