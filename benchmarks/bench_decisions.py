@@ -1,6 +1,6 @@
 """Benchmark of the session's decisions against the truth (issue 20: know when the wing is done).
 
-Run:  .venv/bin/python benchmarks/bench_decisions.py [--runs 1000] [--workers 2] [--json FILE]
+Run:  .venv/bin/python benchmarks/bench_decisions.py [--runs 1000] [--workers 2] [--json FILE] [--only 0.06]
 
 On ``cells/paper-2009-limits.toml`` with the default study (virtual tracker at 15 um +
 6 um/m taken as 2 sigma, calibration errors 0.1 mm / 0.1 mrad, start within 2 mm / 1 mrad
@@ -73,12 +73,15 @@ def main(argv=None) -> int:
     ap.add_argument("--scheduler", default="local", help="local (a LocalCluster) or serial")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--json", type=Path, default=None, help="write the figures to this file too")
+    ap.add_argument("--only", type=float, default=None, help="run only the case of this tolerance, mm (0.1 or 0.06)")
     a = ap.parse_args(argv)
     from wingalign import load_cell
 
     cell = load_cell(REPO / "cells" / "paper-2009-limits.toml")
     results, ok = [], True
     for case in CASES:
+        if a.only is not None and abs(case["tolerance"] * 1e3 - a.only) > 1e-9:
+            continue
         r = run_case(cell, case, a.runs, a.workers, a.scheduler, a.seed)
         results.append(r)
         ok &= all(r["targets"].values())
