@@ -62,6 +62,69 @@ def run_case(cell, case: dict, runs: int, workers: int, scheduler: str, seed: in
     return out
 
 
+def linear_case(cell, case: dict, runs: int, seed: int) -> dict:
+    """The same decisions (wingalign.session.decide, .estimate, .tolerance) on a linear model
+    of the loop, no servo: the true posture delta x, each reading x + N(0, C1) (C1: the fit
+    covariance of the study's points from the tracker's model at the target), each move
+    x - m + N(0, (2 um)^2) per axis (the virtual cell's measured move error). Fast: a check
+    of the rule itself with many runs."""
+    from wingalign.core.rotations import euler313_to_matrix, rotvec_to_matrix
+    from wingalign.metrology.conformity import point_jacobians
+    from wingalign.session.decide import expected_covariance, step_after
+    from wingalign.session.estimate import first, predict_move, update
+    from wingalign.session.steps import Measured, Setup, judge_estimate
+    from wingalign.session.tolerance import Tolerance
+    from wingalign.study.draw import study_cell, tracker_station
+    from wingalign.study.runner import _nominal_points
+    from wingalign.study.spec import StudySpec
+    from wingalign.study.summary import wilson
+    from wingalign.virtual.tracker import TrackerSpec, points_in_cell
+
+    spec = dataclasses.replace(StudySpec(), tolerance=case["tolerance"], max_iterations=case["moves"])
+    c = study_cell(cell, spec)
+    nom = _nominal_points(c, spec)
+    target = np.asarray(c.move.target, float)
+    setup = Setup(cell=c, nominal=nom, target=target, tolerance=Tolerance(spec.tolerance), max_iterations=spec.max_iterations,
+                  max_measurements=spec.max_measurements)
+    C1 = expected_covariance(setup, TrackerSpec(station=tracker_station(c, spec)).sigma(points_in_cell(nom.xyz, target)))
+    R_t = euler313_to_matrix(target[3:])
+    J = point_jacobians(nom.xyz @ R_t.T)
+
+    @dataclasses.dataclass
+    class _Fit:
+        R: np.ndarray
+        X: np.ndarray
+        covariance: np.ndarray
+
+    rng = np.random.default_rng(seed)
+    shown = truly = fa = 0
+    uses, moves = [], []
+    for _ in range(runs):
+        x = np.concatenate([rng.uniform(-1, 1, 3) * spec.start_half_range[:3], rng.uniform(-1, 1, 3) * spec.start_half_range[3:]])
+        est, n, mv = None, 0, 0
+        while True:
+            z = x + rng.multivariate_normal(np.zeros(6), C1)
+            fit = _Fit(rotvec_to_matrix(z[3:]) @ R_t, target[:3] + z[:3], C1)
+            est = first(fit, target, "m") if est is None else update(est, fit, target, "m")
+            n += 1
+            meas = Measured(reading=None, fit=fit, deviation=judge_estimate(setup, est), posture=None, estimate=est)
+            step = step_after(setup, meas, measurements=n, moves=mv)
+            if step.action in ("done", "stop"):
+                break
+            if step.action == "move":
+                x = x - est.mean + rng.normal(size=6) * 2e-6
+                est = predict_move(est, est.mean, np.zeros(6), setup.move, "move")
+                mv += 1
+        ok = bool(np.linalg.norm(np.einsum("kij,j->ki", J, x), axis=1).max() <= spec.tolerance)
+        s = step.action == "done" and mv <= case["moves"]
+        shown, truly, fa = shown + s, truly + ok, fa + (s and not ok)
+        uses.append(n)
+        moves.append(mv)
+    return {"tolerance_mm": case["tolerance"] * 1e3, "runs": runs, "shown": shown / runs, "shown_ci": wilson(shown, runs),
+            "truly": truly / runs, "false_accepts": fa, "false_accepts_ci": wilson(fa, runs), "measurements_per_run": float(np.mean(uses)),
+            "moves_per_run": float(np.mean(moves))}
+
+
 def _pct(r: dict) -> str:
     return f"{100 * r['probability']:.1f} % [{100 * r['ci_low']:.1f}, {100 * r['ci_high']:.1f}]"
 
@@ -73,6 +136,7 @@ def main(argv=None) -> int:
     ap.add_argument("--scheduler", default="local", help="local (a LocalCluster) or serial")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--json", type=Path, default=None, help="write the figures to this file too")
+    ap.add_argument("--linear", action="store_true", help="the linear model of the loop only (fast; see linear_case)")
     ap.add_argument("--only", type=float, default=None, help="run only the case of this tolerance, mm (0.1 or 0.06)")
     a = ap.parse_args(argv)
     from wingalign import load_cell
@@ -81,6 +145,16 @@ def main(argv=None) -> int:
     results, ok = [], True
     for case in CASES:
         if a.only is not None and abs(case["tolerance"] * 1e3 - a.only) > 1e-9:
+            continue
+        if a.linear:
+            r = linear_case(cell, case, a.runs, a.seed)
+            results.append(r)
+            ok &= r["shown"] >= case["shown"] and r["measurements_per_run"] <= case["uses"] and r["false_accepts"] <= FALSE_ACCEPTS * a.runs
+            print(f"linear model, tolerance {r['tolerance_mm']:g} mm, {a.runs} runs: shown within {case['moves']} moves "
+                  f"{100 * r['shown']:.1f} % [{100 * r['shown_ci'][0]:.1f}, {100 * r['shown_ci'][1]:.1f}], truly in "
+                  f"{100 * r['truly']:.1f} %, false accepts {r['false_accepts']} [{100 * r['false_accepts_ci'][0]:.1f}, "
+                  f"{100 * r['false_accepts_ci'][1]:.1f}] %, {r['moves_per_run']:.2f} moves, {r['measurements_per_run']:.2f} "
+                  "tracker uses per run", flush=True)
             continue
         r = run_case(cell, case, a.runs, a.workers, a.scheduler, a.seed)
         results.append(r)
