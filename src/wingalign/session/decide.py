@@ -27,7 +27,9 @@ covariance P of delta from the target) and its judgement (the conformity probabi
    estimate is inside the tolerance but not yet shown with the confidence, "to average"
    when what is left is within the noise, so that the next move, if any, is planned from
    an averaged posture;
-4. otherwise **stop** (not reached), saying what was reached.
+4. otherwise **stop** (not reached), saying what was reached; also when no move is left
+   and the estimate is significantly off and outside the tolerance (averaging would not
+   bring it in).
 
 :func:`floor`: the smallest tolerance the session can show, from the covariance of one
 measurement (tracker model, station, points) and the number of measurements that may
@@ -106,8 +108,12 @@ def next_step(setup, est, dev, *, measurements: int, moves: int, max_measurement
                             f"the worst point is expected {np.sqrt(after) * 1e3:.4f} mm off after the move against "
                             f"{np.sqrt(now) * 1e3:.4f} mm now", "after a move",
                     f"move: correct the estimated {dev.max * 1e3:.3f} mm, then measure")
+    inside = dev.max <= tol.position and (tol.angle is None or dev.angle <= tol.angle)
+    if real and not inside and moves >= max_moves:
+        return Step("stop", f"not in tolerance after {moves} correcting moves (--max-iterations {max_moves}): the estimate is "
+                            f"off by more than the uncertainty explains, largest deviation {dev.max * 1e3:.4f} mm, confidence "
+                            f"{dev.confidence:.3f}; measuring again would not bring it in", None, "stop: no correcting move left")
     if left >= 1:
-        inside = dev.max <= tol.position and (tol.angle is None or dev.angle <= tol.angle)
         why = "to confirm" if inside or dev.in_tolerance else "to average"
         n = est.still + 1
         if dev.in_tolerance:
