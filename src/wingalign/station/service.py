@@ -146,6 +146,7 @@ class Service:
                  "execution": with_exec[-1]["execution"] if with_exec else None}
             d["mating_name"], d["key_characteristics"] = _characteristics(row.iterations)
         d["events"] = list_events(self.records, session_id=session_id, limit=200)
+        d["next_step"] = next((e["detail"].get("words") for e in d["events"] if e["kind"] == "next_step"), None)
         job = self.moves_job(session_id)
         p = self.alignments.pending(session_id)
         waiting = None if p is None else ("awaiting_measurement" if p.measured is None else

@@ -10,8 +10,12 @@ process achieves, not what an operator decides), and keep one row:
 =========================  =====================================================
 ``index``, ``seed``        the run and the study seed (redo: ``--only INDEX``)
 ``cell_seed``              the virtual cell's seed
-``in_tolerance``           the session ended in tolerance
+``in_tolerance``           the session ended in tolerance: *shown* in tolerance
+``true_in_tolerance``      the wing truly is in tolerance at the end (every
+                           reference point within the tolerance of its target,
+                           from the virtual cell's true posture)
 ``iterations``             correcting moves made (0: in tolerance as found)
+``measurements``           tracker uses of the run (every measurement counts)
 ``final_deviation_m``      the largest distance of a reference point from its
                            target at the end, from the wing's *true* posture
 ``measured_deviation_m``   the same, as the last measurement judged it
@@ -20,7 +24,8 @@ process achieves, not what an operator decides), and keep one row:
 ``max_following_error_m``  over every move
 ``peak_torque_<axis>_Nm``  the largest |motor torque| of each axis over every move
 ``stopped``, ``stop_reason``  the session stopped (a limit, a stopped move, ...) and why
-``outcome``                in_tolerance / not_reached / stopped
+``outcome``                in_tolerance / not_reached / refused (the tolerance
+                           cannot be shown) / stopped
 ``error``                  an exception's message (the run is kept, counted, not hidden)
 ``calibration_rank``       with ``calibration.calibrate``: the identified rank
 ``start_*``                the drawn start posture (m, rad)
@@ -70,7 +75,8 @@ MATING_COLUMNS = ("mating_x", "mating_y", "mating_z", "mating_rx", "mating_ry", 
 def columns(cell) -> list[str]:
     """The table's columns, in order."""
     axes = [f"{n}.{a}" for n in cell.names for a in "xyz"]
-    return (["index", "seed", "cell_seed", "outcome", "in_tolerance", "iterations", "final_deviation_m", "measured_deviation_m",
+    return (["index", "seed", "cell_seed", "outcome", "in_tolerance", "true_in_tolerance", "iterations", "measurements",
+             "final_deviation_m", "measured_deviation_m",
              "peak_internal_force_N", "min_cup_margin", "max_following_error_m"] + [f"peak_torque_{a}_Nm" for a in axes]
             + ["stopped", "stop_reason", "error", "calibration_rank"] + list(START_COLUMNS) + list(FINAL_COLUMNS)
             + ["final_zone_fraction"] + list(MATING_COLUMNS))
@@ -103,7 +109,8 @@ def run_one(cell, spec, seed: int, index: int, *, true=None, model=None) -> dict
     ``cell``. Both default to the study's own (what ``wingalign study`` runs)."""
     d = draw(cell, spec, seed, index)
     row = dict.fromkeys(columns(cell))
-    row.update(index=int(index), seed=int(seed), cell_seed=d.cell_seed, stopped=False, stop_reason="", error="",
+    row.update(index=int(index), seed=int(seed), cell_seed=d.cell_seed, stopped=False, stop_reason="", error="", measurements=0,
+               true_in_tolerance=False,
                **{c: float(v) for c, v in zip(START_COLUMNS, d.start)}, **dict.fromkeys(FINAL_COLUMNS, math.nan),
                final_zone_fraction=math.nan,
                **dict(zip(MATING_COLUMNS, [math.nan] * 6 if d.mating_error is None else map(float, d.mating_error))))
@@ -113,6 +120,7 @@ def run_one(cell, spec, seed: int, index: int, *, true=None, model=None) -> dict
     except Exception as exc:  # noqa: BLE001 - a run that raises is a result to count, not to hide
         where = traceback.extract_tb(exc.__traceback__)[-1]
         row.update(outcome="error", in_tolerance=False, iterations=len(records), stopped=True, stop_reason="error",
+                   measurements=row.get("measurements") or 0,
                    error=f"{type(exc).__name__}: {exc} (at {Path(where.filename).name}:{where.lineno})")
     _keep_records(row, cell, records)
     return row
@@ -155,11 +163,14 @@ def _session(cell, spec, d, row, records, *, true=None, model=None) -> None:
         join = load_join(spec.join_file, nominal)
         attach_mating(vc, join, d.mating_error, spec.mating_drift)
     setup = Setup(cell=model, nominal=nominal, target=target, tolerance=Tolerance(position=spec.tolerance),
-                  plan=PlanOptions(duration=spec.duration), max_iterations=spec.max_iterations, join=join)
+                  plan=PlanOptions(duration=spec.duration), max_iterations=spec.max_iterations,
+                  max_measurements=spec.max_measurements, join=join)
 
     def on_event(kind, info):
         if kind == "executed":
             records.append(info["record"])
+        elif kind == "measured":
+            row["measurements"] = (row.get("measurements") or 0) + 1
 
     recorder = MemoryRecorder()
     recorder.begin_session({"study": True, "seed": row["seed"], "index": row["index"]})
@@ -171,9 +182,12 @@ def _session(cell, spec, d, row, records, *, true=None, model=None) -> None:
         if join is not None:
             target, row["final_zone_fraction"] = _true_join(vc, join, target)
         row["final_deviation_m"] = _true_deviation(vc, nominal, target)
+        row["true_in_tolerance"] = bool(row["final_deviation_m"] <= spec.tolerance)
         row.update({c: float(v) for c, v in zip(FINAL_COLUMNS, vc.posture)})
     row.update(outcome=out.outcome, in_tolerance=out.outcome == "in_tolerance", iterations=int(out.moves),
-               stopped=out.outcome == "stopped", stop_reason=(out.reason or "") if out.outcome == "stopped" else "",
+               measurements=int(out.measurements),
+               stopped=out.outcome in ("stopped", "refused"),
+               stop_reason=(out.reason or "") if out.outcome in ("stopped", "refused") else "",
                measured_deviation_m=float(out.last.deviation.max) if out.last is not None else math.nan)
 
 
