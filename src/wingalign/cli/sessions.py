@@ -92,19 +92,32 @@ def export_cmd(session: int = typer.Argument(..., help="Session id."), out: Path
 
 @sessions_app.command("verify")
 @handles_input_errors
-def verify_cmd(db: Path = _DB, session: Optional[int] = typer.Option(None, "--session", help="Only this session's files."),
+def verify_cmd(db: Path = _DB, session: Optional[int] = typer.Option(None, "--session", help="Only this session (exit 2 if there is none)."),
                as_json: bool = JsonOpt):
-    """Every referenced file exists and matches its SHA-256 (exit 1 if not)."""
+    """Every referenced file exists and matches its SHA-256, and every hash chain holds
+    (each recorded row as written, each link as made): exit 1 naming the first broken link if not."""
     from wingalign.session.records import verify_verdict
 
     with _open(db) as rec:
+        chains = rec.verify_chains(session)
         rows = rec.verify(session)
     bad = [r for r in rows if not r["ok"]]
-    verdict = verify_verdict(rows)
+    broken = [c for c in chains if not c["ok"]]
+    verdict = verify_verdict(rows, chains)
     if json_mode(as_json):
-        finish(verdict, {"ok": not bad, "files": len(rows), "problems": bad, "checked": rows, "session": session, "db": str(db)})
+        finish(verdict, {"ok": not bad and not broken, "files": len(rows), "problems": bad, "checked": rows, "session": session,
+                         "chains": [{**{k: c[k] for k in ("chain", "links", "head", "ok", "first")}, "problems": c["problems"][:20]}
+                                    for c in chains],
+                         "db": str(db)})
     for r in bad:
         err_console.print(f"[bold red]{escape(r['problem'])}:[/] {escape(r['path'])} (session {r['session_id']}, {escape(r['kind'])})",
                           highlight=False, soft_wrap=True)
-    console.print(f"{len(rows) - len(bad)} of {len(rows)} referenced files present and matching their SHA-256", highlight=False)
+    for c in broken:
+        err_console.print(f"[bold red]hash chain broken:[/] {escape(c['first'])}"
+                          + (f" (and {len(c['problems']) - 1} more)" if len(c["problems"]) > 1 else ""), highlight=False, soft_wrap=True)
+    console.print(f"{len(rows) - len(bad)} of {len(rows)} referenced files present and matching their SHA-256; "
+                  f"{len(chains) - len(broken)} of {len(chains)} hash chains hold", highlight=False)
+    for c in chains:
+        if c["chain"] == session or (session is None and c["ok"] and c["links"]):
+            console.print(f"chain {c['chain']}: {c['links']} links, head {c['head']}", highlight=False)
     raise typer.Exit(int(verdict.exit_code))

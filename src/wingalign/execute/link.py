@@ -32,7 +32,7 @@ from wingalign.execute.program import MAX_START_OFFSET, SetpointProgram
 from wingalign.execute.record import ExecutionRecord
 from wingalign.execute.supervision import Supervision
 
-__all__ = ["Link", "LinkStatus", "LinkLost", "Port", "SimLink", "run_program", "POLL_PERIOD"]
+__all__ = ["Link", "LinkStatus", "LinkLost", "Port", "SimLink", "StopAsked", "run_program", "POLL_PERIOD"]
 
 #: wall time between polls of the controller (heartbeat and feedback), s
 POLL_PERIOD = 0.05
@@ -132,6 +132,28 @@ def run_program(port: Port, program: SetpointProgram, cell, *, on_feedback=None,
     return rec
 
 
+class StopAsked(str):
+    """A reason to stop (what ``should_stop()`` returns) that names who asked: ``actor``
+    (a user's name, or "station" for its dead-man); recorded as the stop's actor."""
+
+    def __new__(cls, reason: str, actor: str):
+        obj = super().__new__(cls, reason)
+        obj.actor = actor
+        return obj
+
+
+def _stopped_by(own: bool, client_trip) -> str:
+    """Who stopped a move that did not complete (see ExecutionRecord.stopped_by)."""
+    if own:
+        return "controller"
+    if client_trip is None:
+        return "controller"  # stopped with no reason of ours: the controller's doing
+    actor = getattr(client_trip, "actor", None)
+    if actor:
+        return actor
+    return "station" if str(client_trip).startswith("client: ") else "operator"
+
+
 def _asked_stop(should_stop) -> str | None:
     """What the caller's ``should_stop()`` says: None (go on) or why to stop. It may return
     a reason (a string, e.g. the station's dead-man) or True (recorded as "operator")."""
@@ -194,6 +216,7 @@ def _follow(port, rec, cell, sup, on_feedback, should_stop, link_timeout, poll_p
         if not own and client_trip is None:  # a stop sent around this loop (the caller's stop() at once): ask why
             client_trip = _asked_stop(should_stop)
         rec.stop_reason = reason if own else (client_trip or reason)
+        rec.stopped_by = _stopped_by(own, client_trip)
     rec.controller["stop_reason"] = reason
     rec.controller["station_stop"] = client_trip
     rec.stopped_at = info.get("stopped_at")

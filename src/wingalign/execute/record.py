@@ -50,6 +50,10 @@ class ExecutionRecord:
     the least cup margin the controller reported (None if unchecked). commands: [{"command",
     "wall", "t", ...}]. state_changes: [{"state", "wall", "t", "reason"}]. feedback: dict of
     arrays (see :data:`FEEDBACK_FIELDS`). plan_hash, endpoint, shift ({"P1.x": m}).
+    stopped_by: who stopped a move that did not complete, for the audit trail: the
+    user who asked (a :class:`~wingalign.execute.link.StopAsked`'s actor), "station" for
+    the station's own supervision or dead-man, "controller" when the controller stopped
+    by itself (its watchdog, its supervisor), "operator" for a bare ``True``.
     """
 
     axes: tuple
@@ -70,6 +74,7 @@ class ExecutionRecord:
     state_changes: list = field(default_factory=list)
     notes: list = field(default_factory=list)
     controller: dict = field(default_factory=dict)
+    stopped_by: str | None = None
     _rows: list = field(default_factory=list, repr=False)
     _journal: object = field(default=None, repr=False)
 
@@ -150,7 +155,7 @@ class ExecutionRecord:
             "final_joint": self.final_joint, "link_lost_at": self.link_lost_at, "peak_internal_force": self.peak_internal_force,
             "min_cup_margin": self.min_cup_margin, "plan_hash": self.plan_hash, "endpoint": self.endpoint, "start_shift": self.shift,
             "samples": len(self._rows), "commands": self.commands, "state_changes": self.state_changes, "notes": self.notes,
-            "controller": self.controller,
+            "controller": self.controller, "stopped_by": self.stopped_by,
         })
 
     def table(self) -> tuple[list[str], np.ndarray, np.ndarray]:

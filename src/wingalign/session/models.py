@@ -26,7 +26,7 @@ from sqlalchemy.orm import DeclarativeBase, Mapped, mapped_column, relationship
 from sqlalchemy.types import TypeDecorator
 
 __all__ = ["Base", "Session", "Iteration", "Measurement", "Point", "FitRecord", "Plan", "Execution", "Command",
-           "StateChange", "File", "User", "Event", "Problem", "ROLES", "OUTCOMES", "utcnow"]
+           "StateChange", "File", "User", "Event", "Problem", "RecordLink", "ROLES", "OUTCOMES", "utcnow"]
 
 #: roles of station users, least to most privileged
 ROLES = ("viewer", "operator", "engineer", "admin")
@@ -365,3 +365,24 @@ class Event(Base):
     kind: Mapped[str] = mapped_column(String(40), index=True)
     session_id: Mapped[Optional[int]] = mapped_column(ForeignKey("sessions.id", ondelete="SET NULL"), index=True, nullable=True)
     detail: Mapped[dict[str, Any]]
+
+
+class RecordLink(Base):
+    """One link of the records' hash chain (:mod:`wingalign.session.chain`; migration
+    0005): chain (a session's id, 0 for rows of no session), seq 1, 2, ... within it, the
+    row (table_name, row_id) as written ("write") or deleted ("delete"), its canonical
+    hash, the previous link's hash and this link's."""
+
+    __tablename__ = "record_links"
+    __table_args__ = (Index("ix_record_links_chain_seq", "chain", "seq", unique=True),
+                      Index("ix_record_links_row", "table_name", "row_id"))
+
+    id: Mapped[int] = mapped_column(primary_key=True)
+    chain: Mapped[int]
+    seq: Mapped[int]
+    table_name: Mapped[str] = mapped_column(String(40))
+    row_id: Mapped[int]
+    op: Mapped[str] = mapped_column(String(10))
+    row_hash: Mapped[str] = mapped_column(String(64))
+    prev_hash: Mapped[str] = mapped_column(String(64))
+    link_hash: Mapped[str] = mapped_column(String(64))

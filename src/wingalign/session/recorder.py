@@ -277,7 +277,10 @@ class DatabaseRecorder:
             row.state_changes = _state_changes(_dicts(getattr(record, "state_changes", ())))
             it = s.get(m.Iteration, row.iteration_id)
             it.step = "executed"
-            s.add(m.Event(at=utcnow(), actor=row.approved_by or "", kind="stop" if not row.completed else "complete",
+            # a stop names who stopped (the user who pressed STOP, "station", "controller"),
+            # a completed move whoever approved it
+            actor = (getattr(record, "stopped_by", None) if not row.completed else None) or row.approved_by or ""
+            s.add(m.Event(at=utcnow(), actor=actor, kind="stop" if not row.completed else "complete",
                           session_id=self.session_id, detail={"execution": execution, "stop_reason": row.stop_reason}))
             self._step(s, f"iteration {it.number}: executed ({'completed' if row.completed else 'stopped'})")
 

@@ -40,6 +40,8 @@ __all__ = ["Records", "RecordsError", "open_records", "sha256_file", "is_alive",
 
 #: the packaged Alembic script location
 MIGRATIONS = "wingalign.session:migrations"
+#: SQLite's ``PRAGMA application_id`` of a wingalign records file ("WNGA")
+APPLICATION_ID = 0x574E4741
 
 
 class RecordsError(InputError):
@@ -98,11 +100,27 @@ def head_revision() -> str:
 
 
 def upgrade(engine, revision: str = "head") -> None:
-    """Apply the packaged migrations to ``engine`` up to ``revision``."""
+    """Apply the packaged migrations to ``engine`` up to ``revision``, all in one
+    transaction: a failure (a full disk, a crash) leaves the database as it was. SQLite:
+    its driver would commit each CREATE by itself, so the transaction is begun by hand
+    (BEGIN IMMEDIATE) and the file is marked ours (``PRAGMA application_id``) inside it."""
     from alembic import command
 
-    with engine.begin() as conn:
-        command.upgrade(_alembic_config(conn), revision)
+    if engine.dialect.name != "sqlite":
+        with engine.begin() as conn:
+            command.upgrade(_alembic_config(conn), revision)
+        return
+    with engine.connect() as conn:
+        raw = conn.connection.dbapi_connection
+        saved = raw.isolation_level
+        raw.isolation_level = None  # the driver's own implicit transactions off: ours only
+        try:
+            with conn.begin():
+                conn.exec_driver_sql("BEGIN IMMEDIATE")
+                command.upgrade(_alembic_config(conn), revision)
+                conn.exec_driver_sql(f"PRAGMA application_id = {APPLICATION_ID}")
+        finally:
+            raw.isolation_level = saved
 
 
 @contextlib.contextmanager
@@ -249,17 +267,42 @@ class Records:
                             "problem": problem})
         return out
 
+    def verify_chains(self, session_id: int | None = None) -> list[dict]:
+        """Recompute the hash chain of one session (RecordsError if there is no such
+        session), or of every session and chain 0 (the rows of no session); see
+        :func:`wingalign.session.chain.verify_chain` for each dict."""
+        from wingalign.session import chain
 
-def verify_verdict(rows: list[dict]):
-    """The verdict (:mod:`wingalign.check.verdict`) of :meth:`Records.verify`'s rows: a
-    no-go when any referenced file is missing or changed; no file to check passes."""
+        tables = Base.metadata.tables
+        with self.engine.connect() as conn:
+            ids = list(conn.execute(select(Session.id).order_by(Session.id)).scalars())
+            if session_id is not None:
+                if session_id not in ids:
+                    raise RecordsError(f"--session {session_id}: no such session in --db {self.url}"
+                                       f" ({'sessions ' + str(ids[0]) + ' to ' + str(ids[-1]) if ids else 'no sessions'})")
+                return [chain.verify_chain(conn, tables, session_id)]
+            links = tables[chain.LINKS]
+            linked = set(conn.execute(select(links.c.chain).distinct()).scalars())
+            return [chain.verify_chain(conn, tables, c) for c in sorted({0, *ids, *linked})]
+
+
+def verify_verdict(rows: list[dict], chains: list[dict] = ()):
+    """The verdict (:mod:`wingalign.check.verdict`) of :meth:`Records.verify`'s rows and
+    :meth:`Records.verify_chains`' chains: a no-go when any referenced file is missing or
+    changed, or a hash chain is broken (its first broken link named); nothing to check
+    passes."""
     from wingalign.check.verdict import Finding, combine
 
     bad = [r for r in rows if not r["ok"]]
     findings = [Finding("records", False, f"{r['path']}: {r['problem']} (session {r['session_id']}, {r['kind']})",
                         {"id": r["id"], "session_id": r["session_id"]}) for r in bad]
+    findings += [Finding("records", False, c["first"], {"chain": c["chain"], "problems": len(c["problems"])})
+                 for c in chains if not c["ok"]]
     if not bad:
         findings.append(Finding("records", True, f"{len(rows)} referenced file(s) present and matching their SHA-256"))
+    if chains and all(c["ok"] for c in chains):
+        findings.append(Finding("records", True, f"{len(chains)} hash chain(s), {sum(c['links'] for c in chains)} link(s), "
+                                                 "every link and row as recorded"))
     return combine(findings)
 
 
@@ -294,6 +337,98 @@ def _fsync_dir(folder: Path) -> None:
             os.close(fd)
 
 
+def _probe_sqlite(db: Path, where) -> bool:
+    """Whether the existing SQLite file ``db`` is ours (True), new/empty (False); a
+    RecordsError (nothing written: it is opened read-only) for another program's file."""
+    import sqlite3
+
+    if not db.exists() or db.stat().st_size == 0:
+        return False
+    try:
+        conn = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
+        try:
+            app_id = conn.execute("PRAGMA application_id").fetchone()[0]
+            tables = sorted(r[0] for r in conn.execute("SELECT name FROM sqlite_master WHERE type = 'table'"))
+            rev = conn.execute("SELECT version_num FROM alembic_version").fetchall() if "alembic_version" in tables else []
+        finally:
+            conn.close()
+    except sqlite3.OperationalError as exc:  # cannot be read here: say why when the storage tells
+        why = _storage_problem(db)
+        raise RecordsError(f"--db {where}: {why or 'cannot be opened'} ({exc})") from None
+    except sqlite3.DatabaseError as exc:
+        raise RecordsError(f"--db {where}: not a wingalign records database ({exc}); left untouched") from None
+    if app_id == APPLICATION_ID:
+        return True
+    if app_id == 0 and not tables:
+        return False
+    known = _known_revisions()
+    if app_id == 0 and "sessions" in tables and rev and all(r[0] in known for r in rev):
+        return True  # ours, written before the application id (migration 0005 sets it)
+    shown = ", ".join(tables[:8]) + (", ..." if len(tables) > 8 else "")
+    raise RecordsError(f"--db {where}: not a wingalign records database (another program's SQLite file: application_id "
+                       f"{app_id:#x}, tables {shown or 'none'}); refused, left untouched")
+
+
+def _known_revisions() -> set[str]:
+    from alembic.config import Config
+    from alembic.script import ScriptDirectory
+
+    cfg = Config()
+    cfg.set_main_option("script_location", MIGRATIONS)
+    return {r.revision for r in ScriptDirectory.from_config(cfg).walk_revisions()}
+
+
+#: SQLite's messages of a write that the disk or the file refused
+_WRITE_REFUSED = {"database or disk is full": "the disk is full", "readonly database": "the database is read-only",
+                  "disk I/O error": "a disk I/O error", "unable to open database file": "the file cannot be opened for writing"}
+
+
+def _storage_problem(db: Path | None) -> str | None:
+    """Why the storage of SQLite file ``db`` refuses writes, if it visibly does: a
+    read-only file system, file or folder, or a full disk (under 64 kB free)."""
+    if db is None:
+        return None
+    folder = db.parent if str(db.parent) else Path(".")
+    try:
+        st = os.statvfs(folder)
+    except OSError:
+        return None
+    if st.f_flag & os.ST_RDONLY:
+        return "the database is read-only (its file system is mounted read-only)"
+    if (db.exists() and not os.access(db, os.W_OK)) or not os.access(folder, os.W_OK):
+        return "the database is read-only (no write permission)"
+    if st.f_bavail * st.f_frsize < 65536:
+        return "the disk is full"
+    return None
+
+
+def _storage_errors(engine, where, db: Path | None = None) -> None:
+    """A full disk, a read-only file, an I/O error on ``engine`` -> RecordsError naming
+    the database (the command line's exit 2), never an internal error."""
+
+    @event.listens_for(engine, "handle_error")
+    def _named(ctx):
+        text = str(ctx.original_exception)
+        for key, what in _WRITE_REFUSED.items():
+            if key in text:
+                what = _storage_problem(db) or what
+                raise RecordsError(f"--db {where}: {what} ({text}); nothing more was recorded") from ctx.original_exception
+
+
+def _remove_new(db: Path) -> None:
+    """Remove a database file this process created and failed to migrate (and its WAL,
+    shared-memory files): nothing half-made is left behind (the failed migration's
+    transaction left it empty; a file another process has meanwhile made is kept)."""
+    try:
+        if _probe_sqlite(db, db):
+            return
+    except RecordsError:
+        return
+    for suffix in ("", "-wal", "-shm", "-journal"):
+        with contextlib.suppress(OSError):
+            os.unlink(db.with_name(db.name + suffix))
+
+
 def open_records(url_or_path, *, migrate: bool = True, busy_timeout: float = 60.0) -> Records:
     """Open (create) the records database and bring its schema to the newest migration.
 
@@ -303,18 +438,32 @@ def open_records(url_or_path, *, migrate: bool = True, busy_timeout: float = 60.
     """
     from sqlalchemy.exc import DatabaseError
 
+    from wingalign.session import chain
+
     engine, db = _engine_for(url_or_path, busy_timeout)
+    _storage_errors(engine, url_or_path, db)
+    created = db is not None and not db.exists()
     try:
+        if db is not None:
+            _probe_sqlite(db, url_or_path)
         if migrate:
             with _migration_lock(db):
                 _check_not_newer(engine, url_or_path)
                 upgrade(engine)
     except DatabaseError as exc:
         engine.dispose()
+        if created:
+            _remove_new(db)
         raise RecordsError(f"--db {url_or_path}: not a wingalign records database ({exc.orig})") from None
+    except BaseException:
+        engine.dispose()
+        if created:
+            _remove_new(db)
+        raise
     files_dir = (db.with_name(db.stem + "-files") if db is not None else Path.cwd() / "wingalign-files")
-    return Records(engine=engine, factory=sessionmaker(engine, expire_on_commit=False), path=db, files_dir=files_dir,
-                   url=str(url_or_path))
+    factory = sessionmaker(engine, expire_on_commit=False)
+    chain.install(factory, Base.metadata)
+    return Records(engine=engine, factory=factory, path=db, files_dir=files_dir, url=str(url_or_path))
 
 
 def _check_not_newer(engine, where) -> None:
@@ -325,9 +474,7 @@ def _check_not_newer(engine, where) -> None:
 
     with engine.connect() as conn:
         current = MigrationContext.configure(conn).get_current_heads()
-    cfg = Config()
-    cfg.set_main_option("script_location", MIGRATIONS)
-    known = {r.revision for r in ScriptDirectory.from_config(cfg).walk_revisions()}
+    known = _known_revisions()
     unknown = [r for r in current if r not in known]
     if unknown:
         raise RecordsError(f"--db {where}: made by a newer wingalign (schema revision {', '.join(unknown)}); upgrade wingalign")

@@ -157,7 +157,7 @@ def _ended(st: Station, job) -> None:
     the shutdown), or that it ran to its end; actor "station"."""
     result = job.result if isinstance(job.result, dict) else {}
     _audit(st, "station", "move_ended", job.session_id, started_by=job.started_by, stop_reason=job.stop_reason,
-           completed=bool(result.get("completed")), error=job.error)
+           stopped_by=job.stopped_by, completed=bool(result.get("completed")), error=job.error)
 
 
 def stop(st: Station, who: LoginSession, session_id: int | None = None) -> str:
@@ -166,7 +166,7 @@ def stop(st: Station, who: LoginSession, session_id: int | None = None) -> str:
     job = st.moves.running() if session_id is None else st.moves.get(session_id)
     moving = job is not None and job.running
     if moving:
-        job.request_stop(f"stop pressed by {who.user}")
+        job.request_stop(f"stop pressed by {who.user}", actor=who.user)
     else:
         st.service.stop_cell()
     _audit(st, who.user, "stop", job.session_id if moving else session_id, moving=moving)

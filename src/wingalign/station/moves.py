@@ -34,6 +34,7 @@ class MoveJob:
     deadman: float
     started: float = field(default_factory=time.monotonic)
     stop_reason: str | None = None
+    stopped_by: str | None = None
     result: object = None
     error: str | None = None
     done: threading.Event = field(default_factory=threading.Event)
@@ -61,15 +62,20 @@ class MoveJob:
     def should_stop(self) -> str | None:
         """None while the move may go on, else why it must stop (the execute link records it)."""
         if not self._stop.is_set() and time.monotonic() - self.last_watch > self.deadman:
-            self.request_stop(f"no live view watched the move for {self.deadman:g} s")
-        return self.stop_reason if self._stop.is_set() else None
+            self.request_stop(f"no live view watched the move for {self.deadman:g} s", actor="station")
+        if not self._stop.is_set():
+            return None
+        from wingalign.execute.link import StopAsked
 
-    def request_stop(self, reason: str) -> None:
-        """Ask the move to stop (first reason kept); also tells the link at once."""
+        return StopAsked(self.stop_reason, self.stopped_by or "station")
+
+    def request_stop(self, reason: str, actor: str = "station") -> None:
+        """Ask the move to stop (first reason and its ``actor`` kept: the user who pressed
+        STOP, "station" for the dead-man or the shutdown); also tells the link at once."""
         with self._lock:
             first = not self._stop.is_set()
             if first:
-                self.stop_reason = reason
+                self.stop_reason, self.stopped_by = reason, actor
                 self._stop.set()
         if first and self._on_stop is not None:
             try:
