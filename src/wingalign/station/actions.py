@@ -162,12 +162,18 @@ def _ended(st: Station, job) -> None:
 
 def stop(st: Station, who: LoginSession, session_id: int | None = None) -> str:
     """Stop the move (of ``session_id``, or whatever moves; allowed to every role):
-    "stopping", or "not moving" (the controller is told to stop all the same)."""
+    "stopping", or "not moving" (the controller is told to stop all the same).
+
+    Nothing here waits for a thread, the records or the controller: the move's stop flag
+    is set at once (the move's loop sends the stop at its next poll), and the link's stop
+    call, then the audit event, run on the station's own stop worker
+    (:class:`~wingalign.station.load.StopWorker`), never behind the reads."""
     job = st.moves.running() if session_id is None else st.moves.get(session_id)
     moving = job is not None and job.running
+    run = st.stopper.submit if st.stopper is not None else (lambda fn, *a: fn(*a))
     if moving:
-        job.request_stop(f"stop pressed by {who.user}", actor=who.user)
+        job.request_stop(f"stop pressed by {who.user}", actor=who.user, dispatch=run)
     else:
-        st.service.stop_cell()
-    _audit(st, who.user, "stop", job.session_id if moving else session_id, moving=moving)
+        run(st.service.stop_cell)
+    run(lambda: _audit(st, who.user, "stop", job.session_id if moving else session_id, moving=moving))
     return "stopping" if moving else "not moving"

@@ -119,7 +119,7 @@ async def api_measure(session_id: int, measured: UploadFile = File(...), unit: s
 
 
 @router.post("/sessions/{session_id}/stop", response_model=ActionOut)
-def api_stop(session_id: int, who: LoginSession = Depends(may("stop")), st: Station = Depends(station)):
+async def api_stop(session_id: int, who: LoginSession = Depends(may("stop")), st: Station = Depends(station)):
     state = actions.stop(st, who, session_id)
     return ActionOut(id=session_id, action="stop", state=state)
 
@@ -134,7 +134,7 @@ async def api_live(session_id: int, request: Request, who: LoginSession = Depend
 
 
 @router.post("/stop", response_model=ActionOut)
-def api_stop_all(who: LoginSession = Depends(may("stop")), st: Station = Depends(station)):
+async def api_stop_all(who: LoginSession = Depends(may("stop")), st: Station = Depends(station)):
     """Stop whatever moves (the always-visible stop button); every logged-in role may."""
     job = st.moves.running()
     state = actions.stop(st, who, None)

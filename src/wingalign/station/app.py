@@ -17,7 +17,8 @@ from fastapi.staticfiles import StaticFiles
 from fastapi.templating import Jinja2Templates
 from urllib.parse import quote
 
-from wingalign.station.deps import NotLoggedIn, Station, login
+from wingalign.station.deps import COOKIE, NotLoggedIn, Station, login
+from wingalign.station.load import LoadLimit, StopWorker
 from wingalign.station.limits import BodyLimit, SecurityHeaders
 from wingalign.station.moves import Moves
 from wingalign.station.security import LoginSessions, RateLimiter, allowed
@@ -93,10 +94,16 @@ def create_app(records, settings: StationSettings | None = None, *, service=None
     moves = Moves(deadman=settings.deadman, start_grace=settings.start_grace)
     service.moves = moves
 
+    stopper = StopWorker()
+
     @contextlib.asynccontextmanager
     async def lifespan(_app):
+        import anyio.to_thread
+
+        anyio.to_thread.current_default_thread_limiter().total_tokens = max(1, int(settings.read_threads))
         yield
         moves.shutdown()  # a server that stops leaves no move running
+        stopper.close()
 
     app = FastAPI(title="wingalign station", version=_version(), lifespan=lifespan, docs_url=None, redoc_url=None,
                   openapi_url=None,
@@ -105,7 +112,9 @@ def create_app(records, settings: StationSettings | None = None, *, service=None
     app.state.station = Station(records=records, settings=settings,
                                 logins=LoginSessions(lifetime=settings.session_lifetime, idle=settings.session_idle),
                                 limiter=RateLimiter(settings.login_attempts, settings.login_window),
-                                service=service, moves=moves, templates=_templates())
+                                service=service, moves=moves, templates=_templates(), stopper=stopper)
+    app.add_middleware(LoadLimit, cookie=COOKIE, rate=settings.load_rate, burst=settings.load_burst,
+                       inflight=settings.load_inflight, streams=settings.load_streams)
     app.add_middleware(SecurityHeaders)
     app.add_middleware(BodyLimit, limit=2 * settings.max_upload + 64 * 1024)
     _install_handlers(app)

@@ -32,13 +32,16 @@ class Station:
     service: object
     moves: object
     templates: object
+    stopper: object = None  # the stop worker (wingalign.station.load.StopWorker)
 
 
-def station(request: Request) -> Station:
+# the dependencies are ``async`` (cheap, in memory): run on the event loop, they never
+# wait for a thread of the pool the reads use, so a stop is taken at once whatever the load
+async def station(request: Request) -> Station:
     return request.app.state.station
 
 
-def login(request: Request, st: Station = Depends(station)) -> LoginSession:
+async def login(request: Request, st: Station = Depends(station)) -> LoginSession:
     """The request's log-in session; NotLoggedIn without one."""
     s = st.logins.get(request.cookies.get(COOKIE))
     if s is None:
@@ -61,7 +64,7 @@ async def csrf_ok(request: Request, who: LoginSession = Depends(login)) -> Login
 def may(action: str, *, change: bool = True):
     """Dependency: logged in, (CSRF right if ``change``), and the role allows ``action``."""
 
-    def check(who: LoginSession = Depends(csrf_ok if change else login)) -> LoginSession:
+    async def check(who: LoginSession = Depends(csrf_ok if change else login)) -> LoginSession:
         if not allowed(who.role, action):
             raise HTTPException(403, f"a {who.role} may not {action}")
         return who

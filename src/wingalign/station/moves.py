@@ -69,19 +69,27 @@ class MoveJob:
 
         return StopAsked(self.stop_reason, self.stopped_by or "station")
 
-    def request_stop(self, reason: str, actor: str = "station") -> None:
+    def request_stop(self, reason: str, actor: str = "station", dispatch=None) -> None:
         """Ask the move to stop (first reason and its ``actor`` kept: the user who pressed
-        STOP, "station" for the dead-man or the shutdown); also tells the link at once."""
+        STOP, "station" for the dead-man or the shutdown); also tells the link at once,
+        on this thread or through ``dispatch(fn)`` (the station's stop worker: the flag is
+        set here, the controller call made there)."""
         with self._lock:
             first = not self._stop.is_set()
             if first:
                 self.stop_reason, self.stopped_by = reason, actor
                 self._stop.set()
         if first and self._on_stop is not None:
-            try:
-                self._on_stop()
-            except Exception:  # noqa: BLE001 - the stop flag is set; the link's watchdog stays on
-                pass
+            if dispatch is not None:
+                dispatch(self._call_on_stop)
+            else:
+                self._call_on_stop()
+
+    def _call_on_stop(self) -> None:
+        try:
+            self._on_stop()
+        except Exception:  # noqa: BLE001 - the stop flag is set; the link's watchdog stays on
+            pass
 
     @property
     def running(self) -> bool:

@@ -154,13 +154,13 @@ async def measure_post(session_id: int, measured: UploadFile = File(...), unit: 
 
 
 @router.post("/sessions/{session_id}/stop")
-def stop_post(session_id: int, who: LoginSession = Depends(may("stop")), st: Station = Depends(station)):
+async def stop_post(session_id: int, who: LoginSession = Depends(may("stop")), st: Station = Depends(station)):
     actions.stop(st, who, session_id)
     return _back(f"/sessions/{session_id}#live")
 
 
 @router.post("/stop")
-def stop_all_post(request: Request, who: LoginSession = Depends(may("stop")), st: Station = Depends(station)):
+async def stop_all_post(request: Request, who: LoginSession = Depends(may("stop")), st: Station = Depends(station)):
     job = st.moves.running()
     actions.stop(st, who, None)
     return _back(f"/sessions/{job.session_id}#live" if job else "/sessions")

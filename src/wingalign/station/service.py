@@ -8,8 +8,11 @@ run in the background), :meth:`Service.stop_cell`.
 """
 from __future__ import annotations
 
+import copy
 import datetime as dt
 import math
+import threading
+from collections import OrderedDict
 
 import numpy as np
 from sqlalchemy import func, select
@@ -88,6 +91,8 @@ class Service:
         from wingalign.station.alignment import Alignments
 
         self.records, self.settings = records, settings
+        self._cache: OrderedDict = OrderedDict()  # session id -> (chain length, recorded detail)
+        self._cache_lock = threading.Lock()
         self.runs = PlanRuns()
         self.alignments = Alignments(records, settings)
 
@@ -113,7 +118,56 @@ class Service:
             return out
 
     def detail(self, session_id: int) -> dict | None:
-        """Everything about one session, or None."""
+        """Everything about one session, or None.
+
+        What the records hold is read once per change and kept (:meth:`_recorded`): a
+        change to any row of the session adds a link to its hash chain
+        (:mod:`wingalign.session.chain`), whatever process wrote it, so the chain's length
+        tells whether the kept copy is current. What lives in this process (the move, the
+        plan waiting here) and whether the owner process still runs are added on every call."""
+        base = self._recorded(session_id)
+        if base is None:
+            return None
+        d = copy.deepcopy(base["detail"])
+        d["outcome"] = rec.effective_outcome(base["row"])
+        job = self.moves_job(session_id)
+        p = self.alignments.pending(session_id)
+        waiting = None if p is None else ("awaiting_measurement" if p.measured is None else
+                                          "approved" if p.approved_by else "awaiting_approval")
+        d["state"] = session_state(d, job, waiting)
+        d["verdict"] = _verdict(d)
+        d["report"] = d["plan"] is not None
+        return d
+
+    def _stamp(self, session_id: int):
+        """How many links the session's hash chain has now (one more on every change)."""
+        from wingalign.session.models import RecordLink
+
+        with self.records.session() as s:
+            return s.scalar(select(func.max(RecordLink.seq)).where(RecordLink.chain == session_id))
+
+    def _recorded(self, session_id: int) -> dict | None:
+        """{"detail": the recorded part of :meth:`detail`, "row": the session's outcome and
+        owner}, read again only when the session's chain grew; None for no session."""
+        stamp = self._stamp(session_id)
+        with self._cache_lock:
+            hit = self._cache.get(session_id)
+            if hit is not None and stamp is not None and hit[0] == stamp:
+                self._cache.move_to_end(session_id)
+                return hit[1]
+        base = self._read_detail(session_id)
+        if base is None:
+            return None
+        with self._cache_lock:
+            self._cache[session_id] = (stamp, base)
+            self._cache.move_to_end(session_id)
+            while len(self._cache) > 64:
+                self._cache.popitem(last=False)
+        return base
+
+    def _read_detail(self, session_id: int) -> dict | None:
+        from types import SimpleNamespace
+
         from wingalign.station.users import list_events
 
         with self.records.session() as s:
@@ -126,21 +180,15 @@ class Service:
             with_exec = [it for it in its if it["execution"] is not None]
             fits = [it["fit"] for it in its if it["fit"] is not None]
             d = {"id": row.id, "cell": row.cell_name, "started_at": row.started_at, "ended_at": row.ended_at,
-                 "operator": row.operator, "outcome": rec.effective_outcome(row), "stop_reason": row.stop_reason,
+                 "operator": row.operator, "outcome": row.outcome, "stop_reason": row.stop_reason,
                  "last_step": row.last_step, "target": list(row.target), "tolerance": dict(row.tolerance),
                  "controller": row.controller, "points": names, "iterations": its,
                  "deviations": _deviation_rows(its, names), "fit": fits[-1] if fits else None,
                  "plan": with_plan[-1]["plan"] if with_plan else None,
                  "execution": with_exec[-1]["execution"] if with_exec else None}
+            owner = SimpleNamespace(outcome=row.outcome, owner_pid=row.owner_pid, owner_host=row.owner_host)
         d["events"] = list_events(self.records, session_id=session_id, limit=200)
-        job = self.moves_job(session_id)
-        p = self.alignments.pending(session_id)
-        waiting = None if p is None else ("awaiting_measurement" if p.measured is None else
-                                          "approved" if p.approved_by else "awaiting_approval")
-        d["state"] = session_state(d, job, waiting)
-        d["verdict"] = _verdict(d)
-        d["report"] = d["plan"] is not None
-        return d
+        return {"detail": d, "row": owner}
 
     def cell_names(self) -> list[str]:
         """The cells offered for new sessions."""

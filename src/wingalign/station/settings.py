@@ -25,6 +25,10 @@ class StationSettings:
       before the station stops it; start_grace: s after the start for a view to connect.
     secure_cookies: mark cookies Secure (set when serving over TLS).
     speed: the virtual link's time scale (1: real time; tests run faster).
+    read_threads: threads serving the reads (few: see :mod:`wingalign.station.load`).
+    load_rate / load_burst / load_inflight / load_streams: what one log-in may load
+      (requests per second, the burst above it, requests at once, live streams open);
+      429 beyond it. Stops are never limited.
     """
 
     cells: dict[str, Path] = field(default_factory=dict)
@@ -41,3 +45,8 @@ class StationSettings:
     start_grace: float = 15.0
     secure_cookies: bool = False
     speed: float = 1.0
+    read_threads: int = 4
+    load_rate: float = 25.0
+    load_burst: float = 100.0
+    load_inflight: int = 6
+    load_streams: int = 4
