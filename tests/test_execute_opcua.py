@@ -118,6 +118,7 @@ def test_client_killed_mid_move_the_watchdog_stops_the_axes(controller, tmp_path
         _wait_state(ctl.endpoint, "running", 120)
         other = _connect(ctl.endpoint, 60)  # the observer, connected before the kill
         time.sleep(1.0)
+        at_kill = other.status().state  # the move runs when its client dies (else the watchdog had nothing to stop)
         proc.send_signal(signal.SIGKILL)
         t_kill = time.monotonic()
         t_ctl_kill = other._call(other.v["ControllerTime"].read_value(), "read")  # a bit after the kill
@@ -133,6 +134,7 @@ def test_client_killed_mid_move_the_watchdog_stops_the_axes(controller, tmp_path
             other.close()
         if proc.poll() is None:
             proc.kill()
+    assert at_kill == "running", at_kill
     assert st.state == "stopped" and st.stop_reason == "watchdog"
     # in the controller's time: no heartbeat for the watchdog time (0.5 s; the heartbeat
     # ran 0.1 s apart), then the controlled stop, at most 2 stop_time to standstill

@@ -189,7 +189,9 @@ def test_a_lost_link_stops_the_session_with_exit_3_and_it_resumes(limits_cell, t
     # the controller's watchdog stops the axes: the virtual cell ends not running
     for _ in range(200):
         link.controller.step(1000)
-    assert link.controller.state in ("stopped", "fault", "idle")
+    # (stopped by its watchdog, not "idle": a move that ran to its end is no watchdog stop)
+    assert link.controller.state == "stopped" and link.controller.stop_reason == "watchdog", (link.controller.state,
+                                                                                              link.controller.stop_reason)
     # resumable: a new link, the session measures first and finishes
     r2 = DatabaseRecorder(rec)
     r2.resume_session(r.session_id, "t")

@@ -35,6 +35,7 @@ class MoveJob:
     started: float = field(default_factory=time.monotonic)
     stop_reason: str | None = None
     stopped_by: str | None = None
+    stop_asked_at: float | None = None  # time.monotonic() of the first stop request
     result: object = None
     error: str | None = None
     done: threading.Event = field(default_factory=threading.Event)
@@ -78,6 +79,7 @@ class MoveJob:
             first = not self._stop.is_set()
             if first:
                 self.stop_reason, self.stopped_by = reason, actor
+                self.stop_asked_at = time.monotonic()
                 self._stop.set()
         if first and self._on_stop is not None:
             if dispatch is not None:
