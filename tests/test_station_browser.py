@@ -189,13 +189,16 @@ def test_engineer_prepares_operator_executes_and_sees_the_verdict(tabs, station)
     # the move ends, the wing is measured again, the page shows the verdict
     op.wait(ENDED, timeout=120_000)
     op.wait("document.body.getAttribute('data-ready') === '1'")
-    verdict = op.page.text_content("#verdict")
-    assert "tolerance" in verdict, verdict
+    verdict = op.page.text_content("#verdict").strip()
     d = app.state.station.service.detail(sid)
+    # the exact outcome: the virtual cell (seed 0) is in tolerance after the one move, and
+    # the page says so in the verdict's own words, with the recorded numbers
+    fit, tol = d["fit"], d["tolerance"]["position"]
+    assert fit["in_tolerance"] is True and d["outcome"] == "in_tolerance", (fit, d["outcome"])
+    assert verdict == f"in tolerance: largest deviation {fit['deviation_max'] * 1e3:.3f} mm <= {tol * 1e3:.3f} mm", verdict
     assert d["execution"]["completed"] is True and d["execution"]["commands"] >= 2
     assert [it["number"] for it in d["iterations"]][:2] == [0, 1]
     assert all(row["after"] is not None for row in d["deviations"])
-    assert d["fit"]["in_tolerance"] == ("in tolerance" in verdict and "not in" not in verdict)
     kinds = [(e["kind"], e["actor"]) for e in reversed(d["events"])]
     assert ("approve", "engineer") in kinds and ("execute", "operator") in kinds
     for t in (eng, op):
@@ -263,6 +266,7 @@ def test_the_stop_button_stops_a_running_move(tabs, station):
     assert ex["stop_reason"] == "stop pressed by viewer", ex
     assert d["outcome"] == "stopped" and "stopped" in op.page.text_content("#verdict")
     assert any(e["kind"] == "stop" and e["actor"] == "viewer" and e["detail"].get("moving") for e in d["events"])
+    assert all(e["actor"] == "viewer" for e in d["events"] if e["kind"] == "stop"), d["events"]  # the recorder's too
     assert op.offsite() == [] and v.offsite() == []
 
 
@@ -283,8 +287,15 @@ def test_a_dead_browser_stops_the_move(tabs, station):
     t_closed = time.monotonic()
     assert job.done.wait(60), "the move went on unwatched"
     assert "no live view watched the move" in job.stop_reason, (job.stop_reason, job.error)
-    assert time.monotonic() - t_closed < 3.0 + 10.0  # the dead-man time and the stop ramp, generously
+    # the stop asked at the dead-man's 3 s after the browser died (not three times that;
+    # 1 s for the server to see the closed stream on a loaded machine), then the ramp
+    assert 3.0 - 0.1 <= job.stop_asked_at - t_closed <= 3.0 + 1.0, job.stop_asked_at - t_closed
+    ramp = 2 * app.state.station.service.load_cell("paper-2009-limits").servo.stop_time / 0.25  # simulated s at _slow's speed
+    assert time.monotonic() - job.stop_asked_at < ramp + 3.0
+    assert job.stopped_by == "station"
     d = app.state.station.service.detail(sid)
     ex = d["execution"]
     assert ex["completed"] is False and ex["stopped_at"] < 19.0, ex
     assert d["outcome"] == "stopped" and "no live view watched the move" in ex["stop_reason"], ex
+    stops = [e for e in d["events"] if e["kind"] == "stop"]
+    assert stops and all(e["actor"] == "station" for e in stops), stops  # the dead-man, not who started it

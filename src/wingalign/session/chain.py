@@ -138,6 +138,9 @@ def _append(conn, tables, entries: list[tuple[str, int, str, str | None]]) -> No
     out = []
     for chain, table, rid, op, rh in todo:
         if chain not in heads:
+            if chain:  # one writer at a time per chain where the backend locks rows (PostgreSQL; SQLite has one writer)
+                st = tables["sessions"]
+                conn.execute(select(st.c.id).where(st.c.id == chain).with_for_update())
             last = conn.execute(select(links.c.seq, links.c.link_hash).where(links.c.chain == chain)
                                 .order_by(links.c.seq.desc()).limit(1)).first()
             heads[chain] = (last[0], last[1]) if last else (0, GENESIS)

@@ -12,6 +12,7 @@ import datetime as dt
 from typing import Any, Optional
 
 from fastapi import APIRouter, Depends, File, Form, HTTPException, Request, Response, UploadFile
+from starlette.concurrency import run_in_threadpool
 from pydantic import BaseModel, Field
 
 from wingalign.station import actions
@@ -74,7 +75,10 @@ def api_sessions(cell: Optional[str] = None, since: Optional[dt.date] = None, un
 
 @router.get("/sessions/{session_id}", response_model=dict[str, Any])
 def api_session(session_id: int, who: LoginSession = Depends(login), st: Station = Depends(station)):
-    return actions.detail_or_404(st, session_id)
+    body = st.service.detail_json(session_id)  # encoded once per change (many viewers read it)
+    if body is None:
+        raise HTTPException(404, f"no session {session_id}")
+    return Response(body, media_type="application/json")
 
 
 @router.post("/sessions", response_model=ActionOut, status_code=201)
@@ -129,7 +133,8 @@ async def api_stop(session_id: int, who: LoginSession = Depends(may("stop")), st
 async def api_live(session_id: int, request: Request, who: LoginSession = Depends(login), st: Station = Depends(station)):
     """Server-sent events of the running move: ``sample`` (t s, joint positions m,
     following errors m, internal force N, state), then ``done`` with the verdict."""
-    actions.detail_or_404(st, session_id)
+    if await run_in_threadpool(st.service.detail_json, session_id) is None:  # the kept copy, off the event loop
+        raise HTTPException(404, f"no session {session_id}")
     return live_stream(st, session_id, request)
 
 

@@ -12,16 +12,25 @@ import copy
 import datetime as dt
 import math
 import threading
+import time
 from collections import OrderedDict
 
+from typing import Any
+
 import numpy as np
+from pydantic import TypeAdapter
 from sqlalchemy import func, select
 
 from wingalign.session import records as rec
 from wingalign.station.actions import Conflict, FieldError
 from wingalign.station.state import session_state
 
-__all__ = ["Service"]
+__all__ = ["Service", "STAMP_TTL"]
+
+#: s a session's chain length is trusted before it is asked again (see Service._stamp)
+STAMP_TTL = 0.1
+
+_JSON = TypeAdapter(dict[str, Any])  # what FastAPI's response_model=dict[str, Any] encodes with
 
 
 def _sigma(cov) -> list | None:
@@ -93,6 +102,15 @@ class Service:
         self.records, self.settings = records, settings
         self._cache: OrderedDict = OrderedDict()  # session id -> (chain length, recorded detail)
         self._cache_lock = threading.Lock()
+        self._stamps: dict = {}  # session id -> (when asked, chain length, local writes then)
+        self._writes = [0]  # commits of this process (the kept stamps are then stale)
+
+        def _wrote(_session):
+            self._writes[0] += 1
+
+        from sqlalchemy import event
+
+        event.listen(records.factory, "after_commit", _wrote)
         self.runs = PlanRuns()
         self.alignments = Alignments(records, settings)
 
@@ -128,7 +146,26 @@ class Service:
         base = self._recorded(session_id)
         if base is None:
             return None
-        d = copy.deepcopy(base["detail"])
+        return self._live(copy.deepcopy(base["detail"]), base, session_id)
+
+    def detail_json(self, session_id: int) -> bytes | None:
+        """:meth:`detail` as the JSON API sends it (pydantic's encoding of a dict), or None;
+        the bytes are kept until the session's records or its live state change, so a
+        room of viewers reading it costs one encoding per change, not one per read."""
+        base = self._recorded(session_id)
+        if base is None:
+            return None
+        d = self._live(dict(base["detail"]), base, session_id)  # top-level keys only: the kept copy is not changed
+        key = (base["stamp"], d["outcome"], d["state"], repr(d["verdict"]), d["report"])
+        hit = base.get("json")
+        if hit is not None and hit[0] == key:
+            return hit[1]
+        body = _JSON.dump_json(d)
+        base["json"] = (key, body)
+        return body
+
+    def _live(self, d: dict, base: dict, session_id: int) -> dict:
+        """``d`` with what lives in this process: outcome (owner alive?), state, verdict."""
         d["outcome"] = rec.effective_outcome(base["row"])
         job = self.moves_job(session_id)
         p = self.alignments.pending(session_id)
@@ -140,11 +177,21 @@ class Service:
         return d
 
     def _stamp(self, session_id: int):
-        """How many links the session's hash chain has now (one more on every change)."""
+        """How many links the session's hash chain has now (one more on every change).
+        Asked of the database at most every STAMP_TTL s while this process writes
+        nothing (its own commits count at once; another process's show within STAMP_TTL)."""
         from wingalign.session.models import RecordLink
 
-        with self.records.session() as s:
-            return s.scalar(select(func.max(RecordLink.seq)).where(RecordLink.chain == session_id))
+        now = time.monotonic()
+        seen = self._stamps.get(session_id)
+        if seen is not None and now - seen[0] < STAMP_TTL and seen[2] == self._writes[0]:
+            return seen[1]
+        writes = self._writes[0]
+        t = RecordLink.__table__
+        with self.records.engine.connect() as conn:
+            stamp = conn.execute(select(func.max(t.c.seq)).where(t.c.chain == session_id)).scalar()
+        self._stamps[session_id] = (now, stamp, writes)
+        return stamp
 
     def _recorded(self, session_id: int) -> dict | None:
         """{"detail": the recorded part of :meth:`detail`, "row": the session's outcome and
@@ -158,6 +205,7 @@ class Service:
         base = self._read_detail(session_id)
         if base is None:
             return None
+        base["stamp"] = stamp
         with self._cache_lock:
             self._cache[session_id] = (stamp, base)
             self._cache.move_to_end(session_id)
