@@ -18,10 +18,15 @@ import time
 import httpx
 
 
-async def reader(base, sid, user, password, t_end, lat, statuses, samples, ready, i):
-    async with httpx.AsyncClient(base_url=base, timeout=30.0) as c:
-        r = await c.post("/api/login", json={"user": user, "password": password})
-        r.raise_for_status()
+async def reader(base, sid, user, password, t_end, lat, statuses, samples, ready, i, failed):
+    async with httpx.AsyncClient(base_url=base, timeout=120.0) as c:
+        try:
+            r = await c.post("/api/login", json={"user": user, "password": password})
+            r.raise_for_status()
+        except httpx.HTTPError as exc:  # counted and reported, never a hang
+            failed[i] = f"log-in: {type(exc).__name__}: {exc}"
+            ready.add(i)
+            return
 
         async def stream():
             try:
@@ -52,12 +57,13 @@ async def reader(base, sid, user, password, t_end, lat, statuses, samples, ready
 
 
 async def main(base, sid, n, seconds, user, password):
-    lat, statuses, samples, ready = [], {}, {}, set()
-    t_end = time.monotonic() + 120.0
-    tasks = [asyncio.create_task(reader(base, sid, user, password, t_end, lat, statuses, samples, ready, i)) for i in range(n)]
-    while len(ready) < n:
+    lat, statuses, samples, ready, failed = [], {}, {}, set(), {}
+    t_end = time.monotonic() + 300.0
+    tasks = [asyncio.create_task(reader(base, sid, user, password, t_end, lat, statuses, samples, ready, i, failed)) for i in range(n)]
+    t_ready = time.monotonic() + 180.0  # bounded: the log-ins (argon2) of every reader on a loaded machine
+    while len(ready) < n and time.monotonic() < t_ready:
         await asyncio.sleep(0.05)
-    print("ready", flush=True)
+    print("ready" if len(ready) == n and not failed else f"not ready: {len(ready)} of {n}; {list(failed.values())[:3]}", flush=True)
     t_end_real = time.monotonic() + seconds
     # every reader stops at the same end
     while time.monotonic() < t_end_real:
@@ -68,7 +74,7 @@ async def main(base, sid, n, seconds, user, password):
     lat.sort()
     q = (lambda p: lat[min(len(lat) - 1, int(p * len(lat)))] if lat else None)
     print(json.dumps({"reads": len(lat), "p50": q(0.5), "p99": q(0.99), "statuses": {str(k): v for k, v in statuses.items()},
-                      "samples": sum(samples.values()), "streams_with_samples": len(samples)}), flush=True)
+                      "samples": sum(samples.values()), "streams_with_samples": len(samples), "failed": len(failed)}), flush=True)
 
 
 if __name__ == "__main__":

@@ -268,3 +268,16 @@ def test_the_gyroscopic_moment_does_no_work_and_is_normal_to_the_momentum(engine
     assert moving.sum() > 10 and np.abs(g[moving]).max() > 1e-6  # not vacuous: the wing turns, g is not nil
     assert np.abs(np.einsum("ij,ij->i", w, g)[moving] / scale[moving]).max() < 1e-9
     assert np.abs(np.einsum("ij,ij->i", Iw, g)[moving] / (scale[moving] * np.linalg.norm(Iw[moving], axis=1) + 1e-300)).max() < 1e-9
+
+
+def test_a_stop_asked_before_the_move_starts_sends_no_start(limits_cell, limits_program):
+    """A STOP pressed while the move is being prepared (the controller still idle: its
+    stop then does nothing) must not let the move start afterwards."""
+    from wingalign.execute.link import SimLink, StopAsked
+    from wingalign.virtual import VirtualCell
+
+    link = SimLink(VirtualCell(limits_cell))
+    rec = link.execute(limits_program, should_stop=lambda: StopAsked("stop pressed by ann", "ann"))
+    assert [c["command"] for c in rec.commands] == [] and not rec.completed
+    assert rec.stop_reason == "stop pressed by ann" and rec.stopped_by == "ann" and link.controller.state == "idle"
+    assert link.controller.samples == [] or len(link.controller.samples) == 0

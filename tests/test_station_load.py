@@ -72,7 +72,7 @@ def _stop_under_load(records, monkeypatch, readers: int, seconds: float = 8.0):
     stops = _ControllerStops(monkeypatch)
     # a slow move (the 20 s correction at 0.05: 400 s) surely running when stopped; a
     # dead-man long enough that only the readers' streams matter
-    app = create_app(records, StationSettings(cells=CELLS, speed=0.05, deadman=60.0, start_grace=60.0))
+    app = create_app(records, StationSettings(cells=CELLS, speed=0.05, deadman=300.0, start_grace=300.0))
     with serving(app) as base:
         op, csrf, sid = _moving_session(base)
         proc = None
@@ -80,23 +80,39 @@ def _stop_under_load(records, monkeypatch, readers: int, seconds: float = 8.0):
             proc = subprocess.Popen([sys.executable, str(REPO / "tests" / "load_readers.py"), base, str(sid), str(readers),
                                      str(seconds), "viewer", PASSWORD["viewer"]], stdout=subprocess.PIPE, text=True,
                                     env={**os.environ, "PYTHONPATH": str(REPO / "src")})
-            assert proc.stdout.readline().strip() == "ready"
+            first = proc.stdout.readline().strip()  # the readers bound their own wait (180 s)
+            if first != "ready":
+                proc.kill()
+            assert first == "ready", first
             time.sleep(seconds / 2)  # the readers at full pace
-        job = app.state.station.moves.get(sid)
-        assert job is not None and job.running and stops.first is None, "the move was not running when STOP was pressed"
-        t0 = time.monotonic()
-        r = op.post(f"/api/sessions/{sid}/stop", headers={"X-CSRF-Token": csrf})
-        answered = time.monotonic() - t0
-        assert r.status_code == 200 and r.json()["state"] == "stopping", r.text
-        assert job.done.wait(120), "the move did not end after STOP"
-        reached = stops.first - t0
-        summary = json.loads(proc.stdout.readline()) if proc else {}
-        if proc:
-            proc.wait(60)
-        d = app.state.station.service.detail(sid)
-        figures = {"readers": readers, "stop_answer_s": answered, "stop_reached_controller_s": reached, **summary}
-        print("\nLOAD", json.dumps(figures))
-        return figures, d
+        try:
+            return _press_stop(app, op, csrf, sid, stops, proc, readers)
+        finally:
+            if proc is not None and proc.poll() is None:
+                proc.kill()
+
+
+def _press_stop(app, op, csrf, sid, stops, proc, readers):
+    job = app.state.station.moves.get(sid)
+    t_end = time.monotonic() + 120
+    while job.seq == 0 and job.running:  # the controller moving (its first samples), not the move being prepared
+        assert time.monotonic() < t_end, "the move did not start"
+        time.sleep(0.02)
+    assert job is not None and job.running and stops.first is None, "the move was not running when STOP was pressed"
+    t0 = time.monotonic()
+    r = op.post(f"/api/sessions/{sid}/stop", headers={"X-CSRF-Token": csrf})
+    answered = time.monotonic() - t0
+    assert r.status_code == 200 and r.json()["state"] == "stopping", r.text
+    assert job.done.wait(120), "the move did not end after STOP"
+    reached = stops.first - t0
+    summary = json.loads(proc.stdout.readline()) if proc else {}
+    if proc:
+        proc.wait(60)
+        assert summary["failed"] == 0, summary
+    d = app.state.station.service.detail(sid)
+    figures = {"readers": readers, "stop_answer_s": answered, "stop_reached_controller_s": reached, **summary}
+    print("\nLOAD", json.dumps(figures))
+    return figures, d
 
 
 def test_stop_answers_and_reaches_the_controller_at_once_under_read_load(records, monkeypatch):

@@ -119,8 +119,12 @@ def run_program(port: Port, program: SetpointProgram, cell, *, on_feedback=None,
     prog = program.start_at(st.joint, max_start_offset)
     rec.shift = {a: float(v) for a, v in zip(prog.axes, prog.shift)}
     try:
+        if _stopped_before_start(rec, should_stop):
+            return rec
         rec.command("load", None, samples=prog.n_samples, plan_hash=prog.plan_hash, max_shift_m=float(np.abs(prog.shift).max()))
         port.load(prog)
+        if _stopped_before_start(rec, should_stop):  # a stop asked while the program loaded: never started
+            return rec
         rec.command("start", 0.0)
         port.start()
         _follow(port, rec, cell, sup, on_feedback, should_stop, link_timeout, poll_period, clock)
@@ -152,6 +156,20 @@ def _stopped_by(own: bool, client_trip) -> str:
     if actor:
         return actor
     return "station" if str(client_trip).startswith("client: ") else "operator"
+
+
+def _stopped_before_start(rec, should_stop) -> bool:
+    """A stop asked before the move started (the STOP pressed while the move was being
+    prepared: the controller, idle, had nothing to stop then): nothing is started, the
+    record says why and who."""
+    why = _asked_stop(should_stop)
+    if why is None:
+        return False
+    rec.completed = False
+    rec.stop_reason = why
+    rec.stopped_by = _stopped_by(False, why)
+    rec.note(f"stop asked before the start ({why}): the move was not started")
+    return True
 
 
 def _asked_stop(should_stop) -> str | None:

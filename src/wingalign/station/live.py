@@ -10,8 +10,9 @@ stream is open it tells the move it is watched (the dead-man).
 
 One :class:`Broadcast` per move, however many watch it: one task reads the feed at
 ``RATE`` and serialises each sample once; every stream waits for the next one and sends
-the same text; the ``done`` event is read from the records once (in a worker thread),
-not by every watcher.
+the same text, at most ``RATE`` a second and ``BUDGET`` a second for all watchers
+together (100 watchers: 4 a second each); the ``done`` event is read from the records
+once (in a worker thread), not by every watcher.
 """
 from __future__ import annotations
 
@@ -25,6 +26,7 @@ from starlette.concurrency import run_in_threadpool
 __all__ = ["live_stream", "RATE", "Broadcast", "broadcasts"]
 
 RATE = 20.0  # samples per second sent to the browser at most
+BUDGET = 400.0  # samples per second sent to all watchers together: many watchers, each fewer
 WATCH = 0.5  # s: a stream with nothing new still wakes this often (disconnect, dead-man)
 
 
@@ -106,13 +108,18 @@ async def _events(st, session_id: int, request, max_seconds: float):
     b = _broadcast_of(st, session_id, job)
     b.watchers += 1
     try:
-        version = 0
+        version, last = 0, 0.0
         while time.monotonic() < t_end:
             job.watched()
+            # at most RATE a second, and fewer when many watch (BUDGET in all): the event
+            # loop that takes a STOP is never busy sending samples
+            gap = max(1.0 / RATE, b.watchers / BUDGET) - (time.monotonic() - last)
+            if gap > 0 and b.done is None:
+                await asyncio.sleep(min(gap, WATCH))
             await b.next(version, WATCH)
             job.watched()
             if b.version > version and b.text is not None:
-                version = b.version
+                version, last = b.version, time.monotonic()
                 yield b.text
             if b.done is not None:
                 yield b.done
