@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 import os
+import time
 
 import numpy as np
 import pytest
@@ -186,7 +187,9 @@ def test_a_lost_link_stops_the_session_with_exit_3_and_it_resumes(limits_cell, t
         assert ex.link_lost_at is not None and ex.completed is False
         assert s.get(m.Session, r.session_id).outcome == "stopped"
         assert {p.kind for p in s.scalars(select(m.Problem))} == {"link_lost"}
-    # the controller's watchdog stops the axes: the virtual cell ends not running
+    # the controller's watchdog stops the axes: the virtual cell ends not running (its
+    # clock is the wall's: wait out the watchdog time first, or the move may simply finish)
+    time.sleep(link.controller.watchdog + 0.2)
     for _ in range(200):
         link.controller.step(1000)
     # (stopped by its watchdog, not "idle": a move that ran to its end is no watchdog stop)

@@ -287,9 +287,11 @@ def test_a_dead_browser_stops_the_move(tabs, station):
     t_closed = time.monotonic()
     assert job.done.wait(60), "the move went on unwatched"
     assert "no live view watched the move" in job.stop_reason, (job.stop_reason, job.error)
-    # the stop asked at the dead-man's 3 s after the browser died (not three times that;
-    # 1 s for the server to see the closed stream on a loaded machine), then the ramp
-    assert 3.0 - 0.1 <= job.stop_asked_at - t_closed <= 3.0 + 1.0, job.stop_asked_at - t_closed
+    # the stop asked at the dead-man's 3 s after the browser died, or at the end of the
+    # start's 10 s of grace if that is later (not three times that; 1 s for the server to
+    # see the closed stream on a loaded machine), then the ramp
+    expected = max(t_closed + 3.0, job.started + 10.0)
+    assert -0.1 <= job.stop_asked_at - expected <= 1.0, (job.stop_asked_at - t_closed, job.stop_asked_at - job.started)
     ramp = 2 * app.state.station.service.load_cell("paper-2009-limits").servo.stop_time / 0.25  # simulated s at _slow's speed
     assert time.monotonic() - job.stop_asked_at < ramp + 3.0
     assert job.stopped_by == "station"
