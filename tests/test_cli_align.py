@@ -45,7 +45,7 @@ def test_align_records_a_session_that_lists_shows_exports_and_verifies(tmp_path)
     r = align(db, "--sim-seed", "5", "--operator", "Ann <b>[bold]x[/]")
     assert r.returncode == 0, r.stderr
     assert "in_tolerance" in r.stdout and "Traceback" not in r.stderr
-    _, lst = sessions(db, "list", "--json")
+    _, lst = sessions(db, "list", "--virtual", "--json")
     assert [(s["id"], s["outcome"], s["cell"]) for s in lst["sessions"]] == [(1, "in_tolerance", "paper-2009-limits")]
     _, d = sessions(db, "show", "1", "--json")
     its = d["iterations"]
@@ -163,7 +163,7 @@ def test_one_cell_runs_one_session_at_a_time(tmp_path):
         p.kill()
     r = align(db, "--sim-seed", "4")
     assert r.returncode == 0, r.stderr
-    _, lst = sessions(db, "list", "--json")
+    _, lst = sessions(db, "list", "--virtual", "--json")
     assert [(s["id"], s["outcome"]) for s in lst["sessions"]] == [(1, "interrupted"), (2, "in_tolerance")]
     with sqlite3.connect(db) as conn:
         assert conn.execute("SELECT outcome FROM sessions WHERE id = 1").fetchone()[0] == "interrupted"
@@ -205,7 +205,7 @@ def test_kill_9_at_random_moments_then_verify_and_resume(tmp_path):
         if not db.exists():
             outcomes.append("before the database")
             continue
-        r, lst = sessions(db, "list", "--json")
+        r, lst = sessions(db, "list", "--virtual", "--json")
         assert r.returncode == 0, r.stderr  # the database opens
         r, v = sessions(db, "verify", "--json")
         assert r.returncode == 0 and v["ok"], v

@@ -216,7 +216,7 @@ def test_two_stations_at_once_a_killed_one_resumes_and_verify_passes(pg, tmp_pat
         assert p2.returncode == 0, err2
     finally:
         p1.kill()
-    _, lst = sessions(db, "list", "--json")
+    _, lst = sessions(db, "list", "--virtual", "--json")
     assert {(s["cell"], s["outcome"]) for s in lst["sessions"]} == {("left-wing", "interrupted"), ("right-wing", "in_tolerance")}
     r, v = sessions(db, "verify", "--json")
     assert r.returncode == 0 and v["ok"], v

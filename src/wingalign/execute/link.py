@@ -32,7 +32,7 @@ from wingalign.execute.program import MAX_START_OFFSET, SetpointProgram
 from wingalign.execute.record import ExecutionRecord
 from wingalign.execute.supervision import Supervision
 
-__all__ = ["Link", "LinkStatus", "LinkLost", "Port", "SimLink", "run_program", "POLL_PERIOD"]
+__all__ = ["Link", "LinkStatus", "LinkLost", "Port", "SimLink", "StopAsked", "run_program", "POLL_PERIOD"]
 
 #: wall time between polls of the controller (heartbeat and feedback), s
 POLL_PERIOD = 0.05
@@ -119,8 +119,12 @@ def run_program(port: Port, program: SetpointProgram, cell, *, on_feedback=None,
     prog = program.start_at(st.joint, max_start_offset)
     rec.shift = {a: float(v) for a, v in zip(prog.axes, prog.shift)}
     try:
+        if _stopped_before_start(rec, should_stop):
+            return rec
         rec.command("load", None, samples=prog.n_samples, plan_hash=prog.plan_hash, max_shift_m=float(np.abs(prog.shift).max()))
         port.load(prog)
+        if _stopped_before_start(rec, should_stop):  # a stop asked while the program loaded: never started
+            return rec
         rec.command("start", 0.0)
         port.start()
         _follow(port, rec, cell, sup, on_feedback, should_stop, link_timeout, poll_period, clock)
@@ -130,6 +134,42 @@ def run_program(port: Port, program: SetpointProgram, cell, *, on_feedback=None,
         if on_link_lost is not None:
             on_link_lost(str(exc))
     return rec
+
+
+class StopAsked(str):
+    """A reason to stop (what ``should_stop()`` returns) that names who asked: ``actor``
+    (a user's name, or "station" for its dead-man); recorded as the stop's actor."""
+
+    def __new__(cls, reason: str, actor: str):
+        obj = super().__new__(cls, reason)
+        obj.actor = actor
+        return obj
+
+
+def _stopped_by(own: bool, client_trip) -> str:
+    """Who stopped a move that did not complete (see ExecutionRecord.stopped_by)."""
+    if own:
+        return "controller"
+    if client_trip is None:
+        return "controller"  # stopped with no reason of ours: the controller's doing
+    actor = getattr(client_trip, "actor", None)
+    if actor:
+        return actor
+    return "station" if str(client_trip).startswith("client: ") else "operator"
+
+
+def _stopped_before_start(rec, should_stop) -> bool:
+    """A stop asked before the move started (the STOP pressed while the move was being
+    prepared: the controller, idle, had nothing to stop then): nothing is started, the
+    record says why and who."""
+    why = _asked_stop(should_stop)
+    if why is None:
+        return False
+    rec.completed = False
+    rec.stop_reason = why
+    rec.stopped_by = _stopped_by(False, why)
+    rec.note(f"stop asked before the start ({why}): the move was not started")
+    return True
 
 
 def _asked_stop(should_stop) -> str | None:
@@ -194,6 +234,7 @@ def _follow(port, rec, cell, sup, on_feedback, should_stop, link_timeout, poll_p
         if not own and client_trip is None:  # a stop sent around this loop (the caller's stop() at once): ask why
             client_trip = _asked_stop(should_stop)
         rec.stop_reason = reason if own else (client_trip or reason)
+        rec.stopped_by = _stopped_by(own, client_trip)
     rec.controller["stop_reason"] = reason
     rec.controller["station_stop"] = client_trip
     rec.stopped_at = info.get("stopped_at")

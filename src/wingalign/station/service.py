@@ -8,17 +8,29 @@ run in the background), :meth:`Service.stop_cell`.
 """
 from __future__ import annotations
 
+import copy
 import datetime as dt
 import math
+import threading
+import time
+from collections import OrderedDict
+
+from typing import Any
 
 import numpy as np
+from pydantic import TypeAdapter
 from sqlalchemy import func, select
 
 from wingalign.session import records as rec
 from wingalign.station.actions import Conflict, FieldError
 from wingalign.station.state import session_state
 
-__all__ = ["Service"]
+__all__ = ["Service", "STAMP_TTL"]
+
+#: s a session's chain length is trusted before it is asked again (see Service._stamp)
+STAMP_TTL = 0.1
+
+_JSON = TypeAdapter(dict[str, Any])  # what FastAPI's response_model=dict[str, Any] encodes with
 
 
 def _sigma(cov) -> list | None:
@@ -102,6 +114,17 @@ class Service:
         from wingalign.station.alignment import Alignments
 
         self.records, self.settings = records, settings
+        self._cache: OrderedDict = OrderedDict()  # session id -> (chain length, recorded detail)
+        self._cache_lock = threading.Lock()
+        self._stamps: dict = {}  # session id -> (when asked, chain length, local writes then)
+        self._writes = [0]  # commits of this process (the kept stamps are then stale)
+
+        def _wrote(_session):
+            self._writes[0] += 1
+
+        from sqlalchemy import event
+
+        event.listen(records.factory, "after_commit", _wrote)
         self.runs = PlanRuns()
         self.alignments = Alignments(records, settings)
 
@@ -124,7 +147,86 @@ class Service:
             return out
 
     def detail(self, session_id: int) -> dict | None:
-        """Everything about one session, or None."""
+        """Everything about one session, or None.
+
+        What the records hold is read once per change and kept (:meth:`_recorded`): a
+        change to any row of the session adds a link to its hash chain
+        (:mod:`wingalign.session.chain`), whatever process wrote it, so the chain's length
+        tells whether the kept copy is current. What lives in this process (the move, the
+        plan waiting here) and whether the owner process still runs are added on every call."""
+        base = self._recorded(session_id)
+        if base is None:
+            return None
+        return self._live(copy.deepcopy(base["detail"]), base, session_id)
+
+    def detail_json(self, session_id: int) -> bytes | None:
+        """:meth:`detail` as the JSON API sends it (pydantic's encoding of a dict), or None;
+        the bytes are kept until the session's records or its live state change, so a
+        room of viewers reading it costs one encoding per change, not one per read."""
+        base = self._recorded(session_id)
+        if base is None:
+            return None
+        d = self._live(dict(base["detail"]), base, session_id)  # top-level keys only: the kept copy is not changed
+        key = (base["stamp"], d["outcome"], d["state"], repr(d["verdict"]), d["report"])
+        hit = base.get("json")
+        if hit is not None and hit[0] == key:
+            return hit[1]
+        body = _JSON.dump_json(d)
+        base["json"] = (key, body)
+        return body
+
+    def _live(self, d: dict, base: dict, session_id: int) -> dict:
+        """``d`` with what lives in this process: outcome (owner alive?), state, verdict."""
+        d["outcome"] = rec.effective_outcome(base["row"], self.records)
+        job = self.moves_job(session_id)
+        p = self.alignments.pending(session_id)
+        waiting = None if p is None else ("awaiting_measurement" if p.measured is None else
+                                          "approved" if p.approved_by else "awaiting_approval")
+        d["state"] = session_state(d, job, waiting)
+        d["verdict"] = _verdict(d)
+        d["report"] = d["plan"] is not None
+        return d
+
+    def _stamp(self, session_id: int):
+        """How many links the session's hash chain has now (one more on every change).
+        Asked of the database at most every STAMP_TTL s while this process writes
+        nothing (its own commits count at once; another process's show within STAMP_TTL)."""
+        from wingalign.session.models import RecordLink
+
+        now = time.monotonic()
+        seen = self._stamps.get(session_id)
+        if seen is not None and now - seen[0] < STAMP_TTL and seen[2] == self._writes[0]:
+            return seen[1]
+        writes = self._writes[0]
+        t = RecordLink.__table__
+        with self.records.engine.connect() as conn:
+            stamp = conn.execute(select(func.max(t.c.seq)).where(t.c.chain == session_id)).scalar()
+        self._stamps[session_id] = (now, stamp, writes)
+        return stamp
+
+    def _recorded(self, session_id: int) -> dict | None:
+        """{"detail": the recorded part of :meth:`detail`, "row": the session's outcome and
+        owner}, read again only when the session's chain grew; None for no session."""
+        stamp = self._stamp(session_id)
+        with self._cache_lock:
+            hit = self._cache.get(session_id)
+            if hit is not None and stamp is not None and hit[0] == stamp:
+                self._cache.move_to_end(session_id)
+                return hit[1]
+        base = self._read_detail(session_id)
+        if base is None:
+            return None
+        base["stamp"] = stamp
+        with self._cache_lock:
+            self._cache[session_id] = (stamp, base)
+            self._cache.move_to_end(session_id)
+            while len(self._cache) > 64:
+                self._cache.popitem(last=False)
+        return base
+
+    def _read_detail(self, session_id: int) -> dict | None:
+        from types import SimpleNamespace
+
         from wingalign.session.query import is_virtual
         from wingalign.station.users import list_events
 
@@ -138,23 +240,18 @@ class Service:
             with_exec = [it for it in its if it["execution"] is not None]
             fits = [it["fit"] for it in its if it["fit"] is not None]
             d = {"id": row.id, "cell": row.cell_name, "started_at": row.started_at, "ended_at": row.ended_at,
-                 "operator": row.operator, "outcome": rec.effective_outcome(row, self.records), "stop_reason": row.stop_reason,
+                 "operator": row.operator, "outcome": row.outcome, "stop_reason": row.stop_reason,
                  "last_step": row.last_step, "target": list(row.target), "tolerance": dict(row.tolerance),
                  "controller": row.controller, "virtual": is_virtual(row), "points": names, "iterations": its,
                  "deviations": _deviation_rows(its, names), "fit": fits[-1] if fits else None,
                  "plan": with_plan[-1]["plan"] if with_plan else None,
                  "execution": with_exec[-1]["execution"] if with_exec else None}
             d["mating_name"], d["key_characteristics"] = _characteristics(row.iterations)
+            owner = SimpleNamespace(outcome=row.outcome, owner_pid=row.owner_pid, owner_host=row.owner_host,
+                                    cell_hold=row.cell_hold, cell_name=row.cell_name)
         d["events"] = list_events(self.records, session_id=session_id, limit=200)
         d["next_step"] = next((e["detail"].get("words") for e in d["events"] if e["kind"] == "next_step"), None)
-        job = self.moves_job(session_id)
-        p = self.alignments.pending(session_id)
-        waiting = None if p is None else ("awaiting_measurement" if p.measured is None else
-                                          "approved" if p.approved_by else "awaiting_approval")
-        d["state"] = session_state(d, job, waiting)
-        d["verdict"] = _verdict(d)
-        d["report"] = d["plan"] is not None
-        return d
+        return {"detail": d, "row": owner}
 
     def cell_names(self) -> list[str]:
         """The cells offered for new sessions."""

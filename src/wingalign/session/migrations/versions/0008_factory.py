@@ -10,7 +10,7 @@ referenced files may live inside the database (PostgreSQL: every station reaches
   its 20 characters, which SQLite never enforced and PostgreSQL refuses.
 
 Revision ID: 0008
-Revises: 0003
+Revises: 0005
 """
 from __future__ import annotations
 
@@ -18,7 +18,7 @@ from alembic import op
 import sqlalchemy as sa
 
 revision = '0008'
-down_revision = '0003'
+down_revision = '0005'
 branch_labels = None
 depends_on = None
 
