@@ -34,28 +34,37 @@ EXAMPLES = REPO / "examples"
 # -- the heartbeat task writes -----------------------------------------------------------
 
 def test_the_clients_heartbeat_task_writes_while_polled_and_stops_after(controller):
-    """Mutant: OpcUaLink._heartbeats never writing Heartbeat. An observer reads the
-    variable: it counts up while the client is alive (heartbeat() renewed), then stops."""
+    """Mutant: OpcUaLink._heartbeats never sending its heartbeat. The heartbeat is the
+    KeepAlive method with the token Start gave (the server counts only the starting
+    session's, opcua_server); a spy on the client's method calls counts them: they come
+    while the client is alive (heartbeat() renewed), then stop."""
     from wingalign.execute.opcua_link import OpcUaLink
 
     ctl = controller("--speed", 1)
-    a, b = OpcUaLink(ctl.endpoint), OpcUaLink(ctl.endpoint)
+    a = OpcUaLink(ctl.endpoint)
+    calls = []
     try:
-        read = lambda: int(b._call(b.v["Heartbeat"].read_value(), "read"))  # noqa: E731
-        h0 = read()
+        a._token = "0123456789abcdef" * 2  # as after Start: the task sends KeepAlive with this session's token
+        keep_alive, send = a.m["KeepAlive"], a.iface.call_method
+
+        async def spy(method, *args):
+            if method == keep_alive:
+                calls.append(time.monotonic())
+            return await send(method, *args)
+
+        a.iface.call_method = spy
         t_end = time.monotonic() + 1.0
         while time.monotonic() < t_end:
             a.heartbeat()
             time.sleep(0.05)
-        h1 = read()
-        assert (h1 - h0) % 2**32 >= 5, (h0, h1)  # 0.1 s apart over 1 s (some slack for a loaded machine)
-        time.sleep(a.heartbeat_period * 10 + 1.5)  # the liveness a heartbeat() gives is over: the task stops writing
-        h2 = read()
+        n1 = len(calls)
+        assert n1 >= 5, n1  # 0.1 s apart over 1 s (some slack for a loaded machine)
+        time.sleep(a.heartbeat_period * 10 + 1.5)  # the liveness a heartbeat() gives is over: the task stops sending
+        n2 = len(calls)
         time.sleep(0.5)
-        assert read() == h2
+        assert len(calls) == n2, (n2, len(calls))
     finally:
         a.close()
-        b.close()
 
 
 # -- run_program's own supervision and the lost link -------------------------------------

@@ -241,7 +241,7 @@ FORM = {"cell": "paper-2009-limits", "x": "0", "y": "0", "z": "0", "phi": "0", "
 
 
 @pytest.mark.parametrize("field, value", [("tolerance", "inf"), ("tolerance", "1e308"), ("tolerance", "nan"), ("phi", "nan"),
-                                          ("x", "inf"), ("psi", "1e9"), ("angle_tolerance", "inf"), ("angle_tolerance", "nan")])
+                                          ("x", "inf"), ("psi", "1e9 deg"), ("angle_tolerance", "inf deg"), ("angle_tolerance", "nan")])
 def test_station_values_bounded_by_the_same_rules(station, field, value):
     from station_kit import client, example_files, log_in
 

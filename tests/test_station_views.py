@@ -57,7 +57,11 @@ def test_the_new_session_form_reads_each_field_in_words():
     assert form is None and errors == {"z": "'abc' is not a number", "tolerance": "must be more than 0 (got -1)"}
     form, errors = read_new_session({"cell": "c", "x": "1", "y": "2", "z": "3", "phi": "0", "theta": "90", "psi": "0",
                                      "tolerance": "0.1", "angle_tolerance": "0.05", "unit": "mm"})
-    assert errors == {} and form.target_mm_deg == (1, 2, 3, 0, 90, 0) and form.angle_tolerance_deg == 0.05
+    assert form is None and set(errors) == {"theta", "angle_tolerance"}  # a bare non-zero angle: refused, both readings shown
+    assert "'90 deg' is" in errors["theta"] and "'90 rad' is" in errors["theta"], errors
+    form, errors = read_new_session({"cell": "c", "x": "1", "y": "2", "z": "3", "phi": "0", "theta": "90 deg", "psi": "0",
+                                     "tolerance": "0.1", "angle_tolerance": "0.05 deg", "unit": "mm"})
+    assert errors == {} and form.target_mm_deg == (1, 2, 3, 0, 90, 0) and abs(form.angle_tolerance_deg - 0.05) < 1e-12
 
 
 def test_exaggeration_is_a_round_factor_within_the_fraction():

@@ -61,9 +61,9 @@ def angle_field(field: str, text: str | None, *, positive: bool = False) -> floa
     try:
         v = angle_value(str(text))
     except UnitError as exc:
-        raise field_error(field, str(exc)) from None
+        raise field_error(field, f"{field} = {exc}") from None
     if positive and not v > 0:
-        raise field_error(field, f"{text!r} must be positive")
+        raise field_error(field, f"{field} = {text!r}: must be positive")
     return math.degrees(v)
 
 
