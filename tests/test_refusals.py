@@ -262,4 +262,4 @@ def test_point_file_that_is_a_fifo_and_one_in_the_wrong_unit(tmp_path):
         metres.append(ln)
     mfile = tmp_path / "metres.csv"
     mfile.write_text("\n".join(metres) + "\n")
-    refused(["measure", EX / "wing-nominal.csv", mfile], "a factor of about 1e-03", "is in m, pass --measured-unit m")
+    refused(["measure", EX / "wing-nominal.csv", mfile], "a factor of about 1e-3", "is in m, pass --measured-unit m")
