@@ -211,7 +211,7 @@ def test_create_fits_plans_checks_and_waits_for_approval(station, records):
     assert fit["rxyz"] == pytest.approx(list(matrix_to_rxyz(euler313_to_matrix(U0[3:]))), abs=1e-4)
     posture_card = page.split('id="posture"')[1].split("</section>")[0]
     assert '<th scope="row">rx</th>' in posture_card and "phi" not in posture_card and " deg" in posture_card
-    assert "<th>target</th><td>X [0.0000, 0.0000, 0.0000] mm, rx 0.00000, ry 0.00000, rz 0.00000 deg</td>" in page
+    assert '<th scope="row">target</th><td>X [0.0000, 0.0000, 0.0000] mm, rx 0.00000, ry 0.00000, rz 0.00000 deg</td>' in page
     names = [row["name"] for row in d["deviations"]]
     assert names == d["points"] and len(names) >= 3
     assert all(row["before"] > 0.2e-3 and row["after"] is None for row in d["deviations"])  # far from the target
