@@ -53,7 +53,7 @@ def test_box_matches_monte_carlo():
     z = rng.multivariate_normal(m, C, size=400_000) @ axes.T
     mc = float((np.abs(z) <= half).all(axis=1).mean())
     assert p == pytest.approx(mc, abs=4 * np.sqrt(mc * (1 - mc) / 400_000) + 1e-4)
-    assert conformity([m], [C], Box(axes, half)).probability == pytest.approx(p)
+    assert conformity([m], [C], Box(axes, half)).probability == pytest.approx(p, abs=1e-5)  # Genz's integration, within its error
 
 
 def test_the_bound_for_all_points_never_exceeds_the_joint_probability():

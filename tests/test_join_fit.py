@@ -61,10 +61,12 @@ def _minimax_slsqp(P, Mp, offset, t, R_J, X_J, R0, X0):
     u0 = np.zeros(7)
     u0[6] = np.abs(dev(np.zeros(6))).max()
     for _ in range(3):  # restarted from where it stopped, its epigraph value reset to the exact one
-        res = minimize(f, u0, constraints=cons, method="SLSQP", options={"ftol": 1e-14, "maxiter": 1000})
+        res = minimize(f, u0, constraints=cons, method="SLSQP", options={"ftol": 1e-14, "maxiter": 5000})
         # at the optimum SLSQP's line search often ends with status 8 (no descent left in
-        # double precision); what counts is the exact largest deviation of the posture it found
-        assert res.status in (0, 8), res.message
+        # double precision), and scipy 1.13's (the floor) may end a round at its iteration
+        # limit (9) and go on from there in the next: what counts is the exact largest
+        # deviation of the posture it found, compared below
+        assert res.status in (0, 8, 9), res.message
         u0 = res.x.copy()
         u0[6] = np.abs(dev(u0[:6] * scale[:6])).max()
     z = res.x * scale

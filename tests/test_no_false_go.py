@@ -31,7 +31,7 @@ def invoke(*args, env=None):
 def refused(*args, needles=(), code=2, env=None):
     r = invoke(*args, env=env)
     assert r.exit_code == code, (args, r.exit_code, r.output)
-    assert r.stdout == "" and r.stderr.startswith("error:"), r.output
+    assert r.stdout == "" and r.stderr.lstrip().startswith("error:"), r.output  # (distributed 2024.8 leaves a blank line first)
     for n in needles:
         assert n in r.stderr, (n, r.stderr)
     return r
