@@ -20,8 +20,9 @@ block-diagonal covariance. To first order
 (:func:`deviation_jacobian`; checked against finite differences in the tests), so d_k is
 Gaussian with mean the fitted d_k and covariance J_k C J_k^T. The confidence of a
 characteristic is the probability of its box zone under that Gaussian
-(:func:`zone_confidence`: Genz's algorithm of scipy's multivariate normal, abseps 1e-5;
-checked against Monte Carlo of the non-linear deviation in the tests). A join is in
+(:func:`zone_confidence`, through the one home of a box zone's probability,
+:func:`wingalign.metrology.conformity.box_probability`; checked against Monte Carlo of
+the non-linear deviation in the tests). A join is in
 tolerance when every characteristic's confidence reaches the required one (per zone).
 
 Arrays: K characteristics lead; SI (m, rad).
@@ -36,10 +37,6 @@ from wingalign.core.rotations import skew
 
 __all__ = ["characteristic_deviation", "deviation_jacobian", "deviation_covariance", "zone_confidence", "normalised",
            "Zones", "judge_zones"]
-
-#: the covariance of a deviation is floored at (this x the smallest half-width)^2 on each
-#: axis: a noiseless fit (covariance 0) then gives 1 inside its zone and 0 outside
-JITTER = 1e-9
 
 
 def characteristic_deviation(R_W, X_W, R_J, X_J, P, Mp, offset) -> np.ndarray:
@@ -74,27 +71,20 @@ def deviation_covariance(R_W, X_W, R_J, X_J, P, cov_W, cov_J) -> np.ndarray:
     return Jk @ C @ np.swapaxes(Jk, -1, -2)
 
 
-def zone_confidence(mean, cov, half_width, *, seed: int = 0) -> np.ndarray:
+def zone_confidence(mean, cov, half_width) -> np.ndarray:
     """The probability that each characteristic's true deviation lies in its box zone.
 
     mean: (K, 3) m, the estimated deviations d_k in {J}; cov: (K, 3, 3) m^2 their
     covariance; half_width: (K, 3) m, the zone's half-widths along {J}'s axes. Returns
     (K,) probabilities in [0, 1]: P(|d_k,i| <= t_k,i, i = x, y, z) for d_k ~ N(mean_k,
-    cov_k) (scipy's multivariate normal cdf over the box, Genz's algorithm, abseps 1e-5,
-    seeded). The covariance is floored at (JITTER x min t_k)^2 per axis.
+    cov_k). The one home of a box zone's probability is
+    :func:`wingalign.metrology.conformity.box_probability` (Genz's algorithm of scipy's
+    multivariate normal, seeded; a direction with no uncertainty counts at its mean): the
+    zones here are boxes along {J}'s own axes.
     """
-    from scipy.stats import multivariate_normal
+    from wingalign.metrology.conformity import box_probability
 
-    mean = np.atleast_2d(np.asarray(mean, dtype=float))
-    cov = np.asarray(cov, dtype=float).reshape(-1, 3, 3)
-    t = np.atleast_2d(np.asarray(half_width, dtype=float))
-    out = np.empty(len(mean))
-    for k in range(len(mean)):
-        w, V = np.linalg.eigh(0.5 * (cov[k] + cov[k].T))  # rounding can leave a -1e-30 eigenvalue
-        C = (V * np.clip(w, 0.0, None)) @ V.T + np.eye(3) * (JITTER * t[k].min()) ** 2
-        dist = multivariate_normal(mean=mean[k], cov=C, allow_singular=True, seed=seed)
-        out[k] = float(np.clip(dist.cdf(t[k], lower_limit=-t[k]), 0.0, 1.0))
-    return out
+    return box_probability(mean, cov, np.eye(3), half_width)
 
 
 def normalised(d, half_width) -> np.ndarray:
