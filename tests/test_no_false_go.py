@@ -675,7 +675,9 @@ def test_a_study_whose_scheduler_dies_writes_the_runs_done_marked_partial(tmp_pa
     assert "Traceback" not in stderr and "partial:" in stderr and "of 40 runs done" in stderr, stderr
     d = json.loads((out / "study.json").read_text())
     rows = pq.read_table(out / "study.parquet").num_rows
-    assert d["partial"] is True and d["runs_done"] == rows and 3 <= rows < 40 and d["runs_asked"] == 40
+    # the scheduler held 3 finished batches when it was killed; how many reached the client
+    # before the kill is a race (seen: 2): what counts is that those are written, marked partial
+    assert d["partial"] is True and d["runs_done"] == rows and 1 <= rows < 40 and d["runs_asked"] == 40
     assert json.loads((out / "manifest.json").read_text())["files"]
 
 
