@@ -1,7 +1,8 @@
 """The tamper-evident history of the records: a hash chain over every recorded row.
 
 Every row of a session (the session itself, its iterations, measurements, points,
-fits, plans, executions, commands, state changes, problems, events and file hashes)
+fits, the mating part's fits and their key characteristics (a join), plans, executions,
+commands, state changes, problems, events and file hashes)
 enters the chain of that session when it is written, and again whenever it is changed:
 a link holds the row's hash and the hash of the previous link. Rows of no session (the
 users, events and files of no session) are in chain 0. ``sessions verify`` recomputes
@@ -39,8 +40,8 @@ from sqlalchemy import Float, Integer, event, insert, select
 __all__ = ["TABLES", "GENESIS", "canonical", "row_hash", "link_hash", "install", "verify_chain", "backfill", "head"]
 
 #: the chained tables, in the order a backfill links them
-TABLES = ("sessions", "iterations", "measurements", "points", "fits", "plans", "executions", "commands",
-          "state_changes", "problems", "files", "events", "users")
+TABLES = ("sessions", "iterations", "measurements", "points", "fits", "mating_fits", "key_characteristics", "plans",
+          "executions", "commands", "state_changes", "problems", "files", "events", "users")
 GENESIS = "0" * 64
 LINKS = "record_links"
 
@@ -105,6 +106,7 @@ def _chains(conn, tables, table: str, rows: list[dict]) -> list[int]:
     up = {"measurements": ("iteration_id", "iterations"), "fits": ("iteration_id", "iterations"),
           "plans": ("iteration_id", "iterations"), "executions": ("iteration_id", "iterations"),
           "points": ("measurement_id", "measurements"), "commands": ("execution_id", "executions"),
+          "mating_fits": ("iteration_id", "iterations"), "key_characteristics": ("mating_fit_id", "mating_fits"),
           "state_changes": ("execution_id", "executions")}
     key, parent = up[table]
     ids = sorted({r[key] for r in rows})
@@ -181,13 +183,14 @@ def install(factory, metadata) -> None:
             _append(session.connection(), tables, entries)
 
 
-def backfill(conn, tables) -> int:
-    """Link every row not yet in a chain (rows written before the chain existed:
-    migration 0005), table by table in :data:`TABLES` order, by id. Returns how many."""
+def backfill(conn, tables, names=TABLES) -> int:
+    """Link every row of the tables ``names`` not yet in a chain (rows written before the
+    chain covered them: migrations 0005 and 0010, each with the frozen list of the tables
+    it was written for), table by table in that order, by id. Returns how many."""
     links = tables[LINKS]
     have = {(r[0], r[1]) for r in conn.execute(select(links.c.table_name, links.c.row_id))}
     entries = []
-    for name in TABLES:
+    for name in names:
         t = tables[name]
         entries += [(name, rid, "write", None) for (rid,) in conn.execute(select(t.c.id).order_by(t.c.id))
                     if (name, rid) not in have]
@@ -218,6 +221,8 @@ def _rows_of_chain(conn, tables, chain: int) -> dict[str, list[dict]]:
     rows("points", t["points"].c.measurement_id.in_(meas))
     for name in ("fits", "plans"):
         rows(name, t[name].c.iteration_id.in_(its))
+    mfs = rows("mating_fits", t["mating_fits"].c.iteration_id.in_(its))
+    rows("key_characteristics", t["key_characteristics"].c.mating_fit_id.in_(mfs))
     exs = rows("executions", t["executions"].c.iteration_id.in_(its))
     for name in ("commands", "state_changes"):
         rows(name, t[name].c.execution_id.in_(exs))

@@ -156,12 +156,22 @@ def upgrade(engine, revision: str = "head") -> None:
         raw = conn.connection.dbapi_connection
         saved = raw.isolation_level
         raw.isolation_level = None  # the driver's own implicit transactions off: ours only
+        # foreign keys off while migrating (outside the transaction: a no-op inside one): a
+        # migration that rebuilds a table (Alembic's batch mode: copy, DROP, rename) would
+        # otherwise cascade the DROP to every row that refers to it (0008 rebuilds
+        # iterations: their measurements, fits, plans gone); checked before the commit
+        raw.execute("PRAGMA foreign_keys=OFF")
         try:
             with conn.begin():
                 conn.exec_driver_sql("BEGIN IMMEDIATE")
                 command.upgrade(_alembic_config(conn), revision)
+                broken = conn.exec_driver_sql("PRAGMA foreign_key_check").fetchall()
+                if broken:
+                    raise RuntimeError(f"migrating to {revision} left {len(broken)} rows referring to no row "
+                                       f"(first: {broken[0][0]} row {broken[0][1]}): nothing changed")
                 conn.exec_driver_sql(f"PRAGMA application_id = {APPLICATION_ID}")
         finally:
+            raw.execute("PRAGMA foreign_keys=ON")
             raw.isolation_level = saved
 
 

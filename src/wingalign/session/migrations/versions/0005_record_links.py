@@ -15,6 +15,11 @@ down_revision = '0003'
 branch_labels = None
 depends_on = None
 
+#: the tables this migration links (frozen: the chain's list as it was when it was written;
+#: a later migration links the tables added after it, e.g. 0010 the join's)
+TABLES = ("sessions", "iterations", "measurements", "points", "fits", "plans", "executions", "commands",
+          "state_changes", "problems", "files", "events", "users")
+
 
 def upgrade() -> None:
     op.create_table('record_links',
@@ -32,7 +37,7 @@ def upgrade() -> None:
     with op.batch_alter_table('record_links', schema=None) as batch_op:
         batch_op.create_index('ix_record_links_chain_seq', ['chain', 'seq'], unique=True)
         batch_op.create_index('ix_record_links_row', ['table_name', 'row_id'], unique=False)
-    from wingalign.session.chain import LINKS, TABLES, backfill
+    from wingalign.session.chain import LINKS, backfill
 
     import warnings
 
@@ -41,7 +46,7 @@ def upgrade() -> None:
     with warnings.catch_warnings():  # users' lower(name) index: not needed to read rows
         warnings.simplefilter("ignore", sa.exc.SAWarning)
         meta.reflect(conn, only=[*TABLES, LINKS])
-    backfill(conn, meta.tables)
+    backfill(conn, meta.tables, TABLES)
 
 
 def downgrade() -> None:
