@@ -139,3 +139,24 @@ def test_an_old_database_with_records_upgrades_from_0003_through_head(db):
         assert _count(db, f"SELECT count(DISTINCT row_id) FROM record_links WHERE table_name = '{t}'") == n, t
     r, v = _verify(db)
     assert r.returncode == 0 and v["ok"]
+
+
+def test_on_postgresql_a_tampered_key_characteristic_is_named(limits_cell, pg):
+    """The same chain on a real PostgreSQL server: a join session recorded, a key
+    characteristic edited with raw SQL, verify fails naming it."""
+    from sqlalchemy import text
+
+    url = pg.new_database()
+    rec = open_records(url)
+    out, *_ = _session(limits_cell, DatabaseRecorder(rec))
+    assert out.outcome == "in_tolerance"
+    assert all(c["ok"] for c in rec.verify_chains())
+    with rec.engine.begin() as conn:
+        n = conn.execute(text("SELECT count(*) FROM record_links WHERE table_name = 'key_characteristics'")).scalar()
+        assert n == conn.execute(text("SELECT count(*) FROM key_characteristics")).scalar() > 0
+        conn.execute(text("UPDATE key_characteristics SET in_zone = true, confidence = 0.999 WHERE id = 1"))
+    rec.close()
+    r, v = _verify(url)
+    assert r.returncode == 1 and not v["ok"], r.stdout + r.stderr
+    broken = next(c for c in v["chains"] if not c["ok"])
+    assert broken["problems"][0]["table"] == "key_characteristics" and broken["problems"][0]["row_id"] == 1
