@@ -91,10 +91,12 @@ def significance(est) -> tuple[float, float, int]:
 
 
 def next_step(setup, est, dev, *, measurements: int, moves: int, max_measurements: int, max_moves: int,
-              move_uncertainty, needed: int | None = None) -> Step:
+              move_uncertainty, needed: int | None = None, inside: bool | None = None) -> Step:
     """The next step (see the module text). measurements, moves: made so far in the
     session; max_measurements, max_moves: the budgets; needed: the measurements expected
-    at the final posture (:func:`feasibility`), for the words only."""
+    at the final posture (:func:`feasibility`), for the words only; inside: the estimate
+    is inside the tolerance (None: every point within the sphere and the angle within its
+    limit; a join gives every characteristic within its zone)."""
     tol = setup.tolerance
     left = max_measurements - measurements
     if dev.in_tolerance and (dev.confidence >= tol.stop or left <= 0):
@@ -108,7 +110,8 @@ def next_step(setup, est, dev, *, measurements: int, moves: int, max_measurement
                             f"the worst point is expected {np.sqrt(after) * 1e3:.4f} mm off after the move against "
                             f"{np.sqrt(now) * 1e3:.4f} mm now", "after a move",
                     f"move: correct the estimated {dev.max * 1e3:.3f} mm, then measure")
-    inside = dev.max <= tol.position and (tol.angle is None or dev.angle <= tol.angle)
+    if inside is None:
+        inside = dev.max <= tol.position and (tol.angle is None or dev.angle <= tol.angle)
     if real and not inside and moves >= max_moves:
         return Step("stop", f"not in tolerance after {moves} correcting moves (--max-iterations {max_moves}): the estimate is "
                             f"off by more than the uncertainty explains, largest deviation {dev.max * 1e3:.4f} mm, confidence "
@@ -133,26 +136,27 @@ def next_step(setup, est, dev, *, measurements: int, moves: int, max_measurement
                 "stop: no measurement left")
 
 
-def join_step(dev, joined, *, measurements: int, moves: int, max_measurements: int, max_moves: int) -> Step:
-    """The next step of a session with a join (:mod:`wingalign.session.join`): every
-    reading is judged alone, since the target moves with the mating part (no estimate is
-    carried across moves). Done when every key characteristic is in its zone with the
-    required confidence; stop when no posture of the wing meets every zone (the fit to
-    tolerance's objective above 1: moving cannot help) or a budget is spent; else move."""
+def join_step(setup, dev, joined, *, measurements: int, moves: int, max_measurements: int, max_moves: int,
+              move_uncertainty) -> Step:
+    """The next step of a session with a join (:mod:`wingalign.session.join`): the rule of
+    :func:`next_step` (same stop level, budgets, significance and expected-deviation
+    tests) applied to the wing's estimate relative to this measurement's target (the
+    target's uncertainty from the mating part's estimate included: ``joined.relative``),
+    "inside" meaning every key characteristic within its zone, and the judgement ``dev``
+    the zones' (in tolerance when every zone reaches the required confidence). Before it:
+    stop when no posture of the wing meets every zone (the fit to tolerance's objective
+    above 1: neither moving nor measuring again can help)."""
+    from dataclasses import replace
+
     from wingalign.session.join import unreachable_zones
 
-    if dev.in_tolerance:
-        return Step("done", f"every key characteristic in its zone with probability >= {dev.confidence:.3f}", None,
-                    "done: the wing is in tolerance")
-    if joined is not None and joined.target.objective > 1:
+    tol = setup.tolerance
+    if not (dev.in_tolerance and (dev.confidence >= tol.stop or measurements >= max_measurements)) and joined.target.objective > 1:
         return Step("stop", unreachable_zones(joined), None, "stop: the zones cannot all be met")
-    if moves >= max_moves or measurements >= max_measurements:
-        budget = (f"{moves} correcting moves (--max-iterations {max_moves})" if moves >= max_moves else
-                  f"{measurements} measurements (--max-measurements {max_measurements})")
-        return Step("stop", f"not in tolerance after {budget}: largest deviation {dev.max * 1e3:.4f} mm, confidence "
-                            f"{dev.confidence:.3f}", None, "stop: no correcting move left")
-    return Step("move", "a key characteristic is outside its zone", "after a move",
-                f"move: bring the key characteristics into their zones (largest deviation {dev.max * 1e3:.3f} mm), then measure")
+    inside = bool((np.asarray(joined.zones.normalised) <= 1).all())
+    return next_step(replace(setup, target=np.asarray(joined.posture, dtype=float)), joined.relative, dev,
+                     measurements=measurements, moves=moves, max_measurements=max_measurements, max_moves=max_moves,
+                     move_uncertainty=move_uncertainty, inside=inside)
 
 
 def _point_cov(setup, cov1, n, move_uncertainty):

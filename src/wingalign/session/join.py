@@ -18,24 +18,25 @@ measured again every iteration, and how far it moved since the last is recorded)
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
-from pathlib import Path
 
 import numpy as np
 
-from wingalign.core.rotations import euler313_to_matrix, matrix_to_rotvec
+from wingalign.core.rotations import euler313_to_matrix, matrix_to_rotvec, skew
 from wingalign.metrology.fit import closest_euler313
 from wingalign.metrology.joinfit import METHODS, dof_fixed, mapped_nominal, target_posture
 from wingalign.metrology.measurement import fit_pairs
-from wingalign.metrology.pointfile import PointFileError, PointSet, pair_points, read_points, write_points
+from wingalign.metrology.stats import perturbation
+from wingalign.metrology.pointfile import PointFileError, PointSet, pair_points, read_points
 from wingalign.metrology.zones import judge_zones
 from wingalign.model.errors import InputError
 from wingalign.model.joinfile import JoinError, JoinSpec, from_dict as spec_from_dict, load_join as read_join_file
+from wingalign.session.estimate import Estimate, first, update
 from wingalign.session.steps import Measured, Setup
 from wingalign.session.tolerance import deviation
-from wingalign.session.tracker import Reading
+from wingalign.session.tracker import VirtualSource
 
 __all__ = ["Join", "Joined", "load_join", "join_from_dict", "measure_join", "combined_nominal", "VirtualJoinSource",
-           "join_source", "attach_mating", "unreachable_zones", "judge_join"]
+           "join_source", "attach_mating", "unreachable_zones", "judge_join", "relative_estimate"]
 
 
 @dataclass(frozen=True)
@@ -74,7 +75,10 @@ class Joined:
     :class:`~wingalign.metrology.joinfit.JoinTarget`; posture: (6,) the wing's target
     posture (Euler branch nearest the nominal's); zones: the
     :class:`~wingalign.metrology.zones.Zones`; moved: {"translation": m, "rotation": rad}
-    since the previous measurement of the mating part, or None."""
+    since the previous measurement of the mating part, or None; estimate: the mating
+    part's :class:`~wingalign.session.estimate.Estimate` (about its nominal posture; its
+    ``reset``: the part moved); relative: the wing's estimate as a perturbation from this
+    target, the target's uncertainty included (:func:`relative_estimate`)."""
 
     name: str
     fit: object
@@ -82,6 +86,8 @@ class Joined:
     posture: np.ndarray
     zones: object
     moved: dict | None
+    estimate: Estimate | None = None
+    relative: Estimate | None = None
 
 
 def _build(spec: JoinSpec, wing: PointSet, mating: PointSet, method: str) -> Join:
@@ -165,36 +171,23 @@ def _subset(ps: PointSet, names) -> PointSet:
                     source=ps.source, unit=ps.unit)
 
 
-class VirtualJoinSource:
+class VirtualJoinSource(VirtualSource):
     """The virtual tracker reading the wing and the mating part of a virtual cell (which
     has a :class:`~wingalign.virtual.mating.MatingPart` as ``mating``) in one file, as a
-    tracker would export it (mm, 17 digits) and read back."""
+    tracker would export it and read back (:meth:`VirtualSource.read_back`)."""
 
     def __init__(self, virtual_cell, wing: PointSet, instrument: str = "virtual laser tracker (ASME B89.4.19 MPE as 2 sigma)"):
         if getattr(virtual_cell, "mating", None) is None:
             raise InputError("the virtual cell has no mating part (attach_mating first)")
-        self.vc, self.wing, self.instrument = virtual_cell, wing, instrument
+        super().__init__(virtual_cell, instrument)
+        self.wing = wing
 
-    def describe(self) -> str:
-        return "sim"
-
-    def measure(self, nominal: PointSet, *, allow_missing: bool = False, on_refused=None) -> Reading:
-        import tempfile
-
+    def points(self, nominal: PointSet) -> PointSet:
         a = self.vc.measure(self.wing)
         b = self.vc.mating.measure(self.vc.tracker)
         sig = None if a.sigma is None or not ((a.sigma > 0).all() and (b.sigma > 0).all()) else np.concatenate([a.sigma, b.sigma])
-        ps = PointSet(names=a.names + b.names, xyz=np.concatenate([a.xyz, b.xyz]), sigma=sig, lines=(), source="virtual tracker",
-                      unit="m")
-        with tempfile.TemporaryDirectory() as tmp:
-            path = write_points(Path(tmp) / "virtual-tracker.csv", ps, "mm", comment=f"instrument: {self.instrument}")
-            raw = path.read_bytes()
-            back = read_points(path, "mm")
-        back = replace(back, source="virtual tracker")
-        pair_points(nominal, back, allow_missing=allow_missing)
-        station = getattr(getattr(self.vc.tracker, "spec", None), "station", None)
-        return Reading(points=back, source="virtual tracker", raw=raw, raw_name="virtual-tracker.csv", instrument=self.instrument,
-                       station=None if station is None else tuple(float(v) for v in station))
+        return PointSet(names=a.names + b.names, xyz=np.concatenate([a.xyz, b.xyz]), sigma=sig, lines=(), source="virtual tracker",
+                        unit="m")
 
 
 def attach_mating(vc, join: Join, error=None, drift=None):
@@ -210,8 +203,8 @@ def attach_mating(vc, join: Join, error=None, drift=None):
 def join_source(source, setup: Setup):
     """The source that reads both parts: a virtual tracker's becomes a
     :class:`VirtualJoinSource`; a tracker folder's files must hold both already."""
-    from wingalign.session.tracker import VirtualSource
-
+    if isinstance(source, VirtualJoinSource):
+        return source
     if isinstance(source, VirtualSource):
         return VirtualJoinSource(source.vc, setup.nominal, source.instrument)
     return source
@@ -226,24 +219,65 @@ def _moved(join: Join, R, X) -> dict | None:
             "vector": (X - prev[1]).tolist()}
 
 
-def judge_join(setup: Setup, wing_points: PointSet, mating_points: PointSet):
-    """(wing Fit, Deviation, Joined) of one reading split into the wing's and the mating
-    part's points."""
+def _mating_estimate(join: Join, mfit, prior: Estimate | None, label: str) -> Estimate:
+    """The mating part's estimate with the fit ``mfit`` joined (about its nominal posture):
+    readings of a part that has not moved are one estimate; a reading that disagrees with
+    it (the consistency test of :func:`~wingalign.session.estimate.update`) means the part
+    moved (drifted, settled): the estimate starts again from that reading, and says so."""
+    ref = join.spec.mating_posture
+    if prior is None:
+        return first(mfit, ref, label)
+    est = update(prior, mfit, ref, label)
+    if est.reset:
+        est = replace(est, notes=(f"{label}: the mating part {join.spec.mating_name} disagrees with its estimate carried so "
+                                  f"far (normalised innovation {est.nis:.1f} at {est.dof} degrees of freedom): it moved "
+                                  "(drifted or settled); its estimate starts again from this reading alone",))
+    return est
+
+
+def relative_estimate(est: Estimate, target, mest: Estimate, mating_posture, wing_target) -> Estimate:
+    """The wing's estimate ``est`` (about ``wing_target``) as a perturbation from the join's
+    target posture ``target`` (6,), with the target's own uncertainty from the mating
+    part's estimate ``mest`` (about ``mating_posture``) added: the target moves rigidly with
+    the mating part, so a perturbation [x, a] of the part moves it by [x - [X_t - X_J]x a,
+    a]. What :func:`wingalign.session.decide.join_step` tests the offset against."""
+    target = np.asarray(target, dtype=float)
+    Rt, Xt = euler313_to_matrix(target[3:]), target[:3]
+    R, X = est.posture(wing_target)
+    _, XJ = mest.posture(mating_posture)
+    T = np.eye(6)
+    T[:3, 3:] = -skew(Xt - XJ)
+    C = est.covariance + T @ mest.covariance @ T.T
+    return replace(est, mean=perturbation(R, X, Rt, Xt), covariance=0.5 * (C + C.T))
+
+
+def judge_join(setup: Setup, wing_points: PointSet, mating_points: PointSet, *, prior: Estimate | None = None,
+               mating_prior: Estimate | None = None, label: str = "measurement 1"):
+    """(wing Fit, Deviation, Joined, wing Estimate) of one reading split into the wing's
+    and the mating part's points, each fit joined to its estimate (``prior`` about the
+    wing's nominal target, ``mating_prior`` about the mating part's nominal posture; None:
+    start one). The target comes from the mating part's estimate, the zones are judged
+    from both estimates."""
     o, j = setup.fit, setup.join
     pairs = pair_points(setup.nominal, wing_points, allow_missing=o.allow_missing)
     fit = fit_pairs(pairs, lock=o.lock, k=o.k, reject=o.reject, max_reject=o.max_reject, reference=setup.target[3:])
     mpairs = pair_points(j.mating, mating_points, allow_missing=o.allow_missing)
     mfit = fit_pairs(mpairs, k=o.k, reject=o.reject, max_reject=o.max_reject)
+    est = first(fit, setup.target, label) if prior is None else update(prior, fit, setup.target, label)
+    mest = _mating_estimate(j, mfit, mating_prior, label)
+    RW, XW = est.posture(setup.target)
+    RJ, XJ = mest.posture(j.spec.mating_posture)
     Rn = euler313_to_matrix(j.spec.mating_posture[3:])
-    R0, X0 = mapped_nominal(mfit.R, mfit.X, Rn, j.spec.mating_posture[:3], euler313_to_matrix(setup.target[3:]), setup.target[:3])
-    jt = target_posture(j.method, mfit.R, mfit.X, j.P, j.Mp, j.offset, j.zone, R0, X0)
+    R0, X0 = mapped_nominal(RJ, XJ, Rn, j.spec.mating_posture[:3], euler313_to_matrix(setup.target[3:]), setup.target[:3])
+    jt = target_posture(j.method, RJ, XJ, j.P, j.Mp, j.offset, j.zone, R0, X0)
     U = np.concatenate([jt.X, closest_euler313(jt.R, setup.target[3:])])
-    zones = judge_zones(j.names, fit.R, fit.X, fit.covariance, mfit.R, mfit.X, mfit.covariance, j.P, j.Mp, j.offset, j.zone,
+    zones = judge_zones(j.names, RW, XW, est.covariance, RJ, XJ, mest.covariance, j.P, j.Mp, j.offset, j.zone,
                         setup.tolerance.confidence)
-    dev = deviation(setup.nominal.names, setup.nominal.xyz, fit.R, fit.X, fit.covariance, U, setup.tolerance)
+    dev = deviation(setup.nominal.names, setup.nominal.xyz, RW, XW, est.covariance, U, setup.tolerance)
     dev = replace(dev, confidence=float(zones.confidence.min()), in_tolerance=zones.in_tolerance)
-    joined = Joined(name=j.spec.mating_name, fit=mfit, target=jt, posture=U, zones=zones, moved=_moved(j, mfit.R, mfit.X))
-    return fit, dev, joined
+    joined = Joined(name=j.spec.mating_name, fit=mfit, target=jt, posture=U, zones=zones, moved=_moved(j, mfit.R, mfit.X),
+                    estimate=mest, relative=relative_estimate(est, U, mest, j.spec.mating_posture, setup.target))
+    return fit, dev, joined, est
 
 
 def unreachable_zones(joined: Joined) -> str:
@@ -255,11 +289,15 @@ def unreachable_zones(joined: Joined) -> str:
             "offsets and zones, or the mating part)" + (f"; now: {', '.join(f'{n} {q:.2f}' for n, q in zip(z.names, z.normalised))}"))
 
 
-def measure_join(setup: Setup, source, recorder=None, iteration: int | None = None, *, on_refused=None) -> Measured:
+def measure_join(setup: Setup, source, recorder=None, iteration: int | None = None, *, on_refused=None,
+                 prior: Estimate | None = None, mating_prior: Estimate | None = None, reason: str = "first",
+                 label: str = "measurement 1") -> Measured:
     """The loop's measure-and-fit step with a join (see the module text): one reading of
-    both parts, both fits, the target from the characteristics, every zone judged; all
-    recorded (the reading, the wing's fit and deviation, the mating part's fit with the
-    characteristics). ``Measured.target`` is this measurement's target."""
+    both parts, both fits joined to their estimates (``prior``, ``mating_prior``), the
+    target from the characteristics, every zone judged; all recorded (the reading, the
+    wing's fit and estimate, the mating part's fit and estimate with the characteristics).
+    ``Measured.target`` is this measurement's target, ``Measured.posture`` the wing's
+    estimated posture."""
     def refused(kind, message, path):
         if recorder is not None:
             recorder.problem(iteration, kind, message, {"file": path})
@@ -270,13 +308,16 @@ def measure_join(setup: Setup, source, recorder=None, iteration: int | None = No
     reading = join_source(source, setup).measure(both, allow_missing=setup.fit.allow_missing, on_refused=refused)
     mid = recorder.measurement(iteration, reading) if recorder is not None else None
     try:
-        fit, dev, joined = judge_join(setup, _subset(reading.points, setup.nominal.names),
-                                      _subset(reading.points, setup.join.mating.names))
+        fit, dev, joined, est = judge_join(setup, _subset(reading.points, setup.nominal.names),
+                                           _subset(reading.points, setup.join.mating.names), prior=prior,
+                                           mating_prior=mating_prior, label=label)
     except PointFileError as exc:
         raise InputError(str(exc)) from None
-    fid = recorder.fit(iteration, mid, fit, dev) if recorder is not None else None
+    info = {"reason": reason, "label": label, **est.to_dict()}
+    fid = recorder.fit(iteration, mid, fit, dev, estimate=info) if recorder is not None else None
     if recorder is not None and hasattr(recorder, "join"):
         recorder.join(iteration, mid, fid, joined)
-    U = np.concatenate([fit.X, closest_euler313(fit.R, joined.posture[3:])])
+    R, X = est.posture(setup.target)
+    U = np.concatenate([X, closest_euler313(R, joined.posture[3:])])
     return Measured(reading=reading, fit=fit, deviation=dev, posture=U, measurement_id=mid, fit_id=fid, target=joined.posture,
-                    joined=joined)
+                    joined=joined, estimate=est, reason=reason)

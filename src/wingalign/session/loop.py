@@ -126,7 +126,7 @@ def align(setup: Setup, source, link, recorder, *, approve, controller: str = ""
     out = Outcome("stopped", 1, None)
     number, moves, measurements = first_number, moves_done, measurements_done
     remeasured = 0
-    est, reason = None, "first"
+    est, mest, reason = None, None, "first"
     target = setup.target
 
     def finish(outcome, reason, code, it=None, step=None, kind="stopped"):
@@ -154,8 +154,10 @@ def align(setup: Setup, source, link, recorder, *, approve, controller: str = ""
             if setup.join is None:
                 meas = measure_and_fit(setup, source, recorder, it, prior=est, reason=reason,
                                        label=f"measurement {measurements + 1}", on_refused=refused)
-            else:  # a join: each reading judged alone (the target moves with the mating part)
-                meas = measure_join(setup, source, recorder, it, on_refused=refused)
+            else:  # a join: the wing's and the mating part's estimates carried (the target moves with the part)
+                meas = measure_join(setup, source, recorder, it, prior=est, mating_prior=mest, reason=reason,
+                                    label=f"measurement {measurements + 1}", on_refused=refused)
+                mest = meas.joined.estimate
         except MeasurementTimeout as exc:
             return finish("stopped", str(exc), 1, it, "no measurement", kind="timeout")
         except InputError as exc:
@@ -165,6 +167,8 @@ def align(setup: Setup, source, link, recorder, *, approve, controller: str = ""
         out.last = meas
         if est is not None and est.reset:
             recorder.problem(it, "inconsistent", est.notes[0], {"nis": est.nis, "dof": est.dof})
+        if mest is not None and mest.reset:  # a mating part that drifts or settles is seen
+            recorder.problem(it, "mating_moved", mest.notes[0], {"nis": mest.nis, "dof": mest.dof, "moved": meas.joined.moved})
         if setup.join is None and out.feasibility is None:  # before anything moves: can this tolerance be shown at all?
             out.feasibility = feas = feasibility(setup, meas.fit.covariance, setup.max_measurements, setup.move,
                                                  points=len(meas.fit.names))
@@ -178,8 +182,8 @@ def align(setup: Setup, source, link, recorder, *, approve, controller: str = ""
                              max_moves=setup.max_iterations, move_uncertainty=setup.move,
                              needed=getattr(out.feasibility, "needed", None))
         else:
-            step = join_step(dev, meas.joined, measurements=measurements, moves=moves,
-                             max_measurements=setup.max_measurements, max_moves=setup.max_iterations)
+            step = join_step(setup, dev, meas.joined, measurements=measurements, moves=moves,
+                             max_measurements=setup.max_measurements, max_moves=setup.max_iterations, move_uncertainty=setup.move)
         row.update(deviation_max=dev.max, angle=dev.angle, confidence=dev.confidence, in_tolerance=dev.in_tolerance,
                    next=step.words)
         recorder.event("next_step", "session", {"iteration": number, "action": step.action, "words": step.words,

@@ -266,7 +266,8 @@ class DatabaseRecorder:
                               rms=float(f.rms), target=_plain(joined.posture), method=joined.target.method,
                               objective=float(joined.target.objective), moved=_plain(joined.moved),
                               detail={**_fit_detail(f), "rounds": joined.target.rounds, "solver": joined.target.status,
-                                      "required": z.required, "in_tolerance": z.in_tolerance})
+                                      "required": z.required, "in_tolerance": z.in_tolerance,
+                                      "estimate": None if joined.estimate is None else _plain(joined.estimate.to_dict())})
             row.characteristics = [m.KeyCharacteristic(name=c["name"], deviation=c["deviation"], zone=c["zone"], sigma=c["sigma"],
                                                        normalised=c["normalised"], in_zone=c["in_zone"], confidence=c["confidence"])
                                    for c in z.to_list()]

@@ -107,7 +107,7 @@ class Measured:
     """reading (:class:`~wingalign.session.tracker.Reading`), fit
     (:class:`~wingalign.metrology.fit.Fit`) of this reading; estimate: the session's
     posture estimate with this reading joined (:mod:`wingalign.session.estimate`; this
-    reading alone when it is the first; None with a join); deviation (:class:`Deviation`): the estimate's,
+    reading alone when it is the first; with a join, the wing's, about the nominal target); deviation (:class:`Deviation`): the estimate's,
     what the decision uses; single: this reading's alone; posture (6,): the estimate's, on
     the Euler branch nearest the target's; reason: why it was taken; measurement_id,
     fit_id: the records. target: (6,) the target of this measurement when it is not the

@@ -106,12 +106,22 @@ class VirtualSource:
         return "sim"
 
     def measure(self, nominal: PointSet, *, allow_missing: bool = False, on_refused=None) -> Reading:
-        import tempfile
+        return self.read_back(self.points(nominal), nominal, allow_missing=allow_missing)
 
+    def points(self, nominal: PointSet) -> PointSet:
+        """The virtual tracker's measurement of the points ``nominal`` names (m)."""
         ps = self.vc.measure(nominal)
         if ps.sigma is not None and not (ps.sigma > 0).all():  # a noiseless tracker: no sigmas to write
             ps = PointSet(names=ps.names, xyz=ps.xyz, sigma=None, lines=ps.lines, source=ps.source, unit=ps.unit,
                           part_temperature=ps.part_temperature)
+        return ps
+
+    def read_back(self, ps: PointSet, nominal: PointSet, *, allow_missing: bool = False) -> Reading:
+        """The :class:`Reading` of the measured points ``ps``: written as the tracker's file
+        (mm, 17 digits), read back and paired with ``nominal``."""
+        import tempfile
+        from dataclasses import replace
+
         comment = f"instrument: {self.instrument}"
         if ps.part_temperature is not None:  # as a tracker's software writes its probe's reading
             spec = self.vc.tracker.spec
@@ -121,8 +131,6 @@ class VirtualSource:
             path = write_points(Path(tmp) / "virtual-tracker.csv", ps, "mm", comment=comment)
             raw = path.read_bytes()
             back = read_points(path, "mm")
-        from dataclasses import replace
-
         back = replace(back, source="virtual tracker")
         pair_points(nominal, back, allow_missing=allow_missing)
         station = getattr(getattr(self.vc.tracker, "spec", None), "station", None)
