@@ -17,6 +17,21 @@ LIMITS = REPO / "cells" / "paper-2009-limits.toml"
 START_TIMEOUT = 120.0
 
 
+def connect(endpoint: str, timeout: float = 60.0):
+    """An OpcUaLink to the controller at ``endpoint``, retried (bounded by ``timeout`` s): a
+    busy controller may accept late."""
+    from wingalign.execute.link import LinkLost
+    from wingalign.execute.opcua_link import OpcUaLink
+
+    deadline = time.monotonic() + timeout
+    while True:
+        try:
+            return OpcUaLink(endpoint)
+        except LinkLost:
+            if time.monotonic() > deadline:
+                raise
+
+
 def env() -> dict:
     e = dict(os.environ)
     e.setdefault("PYTHONUNBUFFERED", "1")

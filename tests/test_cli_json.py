@@ -82,12 +82,15 @@ def test_every_command_has_a_json_option():
 
 
 @pytest.mark.parametrize("outcome, code, label", [("in_tolerance", 0, "GO"), ("not_reached", 1, "NO-GO"), ("stopped", 1, "NO-GO"),
-                                                 ("stopped", 3, "LINK LOST")])
+                                                 ("stopped", 3, "LINK LOST"), ("stopped", 2, "REFUSED")])
 def test_session_and_execution_verdicts_keep_their_exit_codes(outcome, code, label):
-    from wingalign.check.verdict import combine, from_execution, from_session
+    from wingalign.check.verdict import combine, from_execution, session_verdict
 
-    v = combine(from_session(outcome, None if code == 0 else "why", code))
+    v = session_verdict(outcome, None if code == 0 else "why", code)
     assert (int(v.exit_code), v.label) == (code, label)
+    if code == 2:  # the refused session (a tolerance it cannot show): one verdict, its reason in it
+        assert v.reasons == ["stopped: why"] or "stopped: why" in v.reasons[0]
+        return
     rec = {"completed": code == 0, "stop_reason": None if code == 0 else "P2.z", "state": "idle",
            "link_lost_at": 1.5 if code == 3 else None, "samples": 10, "max_following_error": 1e-6}
     assert int(combine(from_execution(rec)).exit_code) == code

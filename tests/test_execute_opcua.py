@@ -14,7 +14,7 @@ import time
 
 import numpy as np
 import pytest
-from controller_proc import WINGALIGN, env, execute_cmd, run
+from controller_proc import WINGALIGN, connect, env, execute_cmd, run
 
 from wingalign.execute.opcua_link import OpcUaLink
 
@@ -116,7 +116,7 @@ def test_client_killed_mid_move_the_watchdog_stops_the_axes(controller, tmp_path
     other = None
     try:
         _wait_state(ctl.endpoint, "running", 120)
-        other = _connect(ctl.endpoint, 60)  # the observer, connected before the kill
+        other = connect(ctl.endpoint, 60)  # the observer, connected before the kill
         time.sleep(1.0)
         at_kill = other.status().state  # the move runs when its client dies (else the watchdog had nothing to stop)
         proc.send_signal(signal.SIGKILL)
@@ -143,23 +143,10 @@ def test_client_killed_mid_move_the_watchdog_stops_the_axes(controller, tmp_path
     assert t_stopped < 0.5 + 0.1 + 2 * limits_cell.servo.stop_time + 3.0
 
 
-def _connect(endpoint, timeout):
-    """An OpcUaLink to the endpoint, retried (bounded): a busy controller may accept late."""
-    from wingalign.execute.link import LinkLost
-
-    deadline = time.monotonic() + timeout
-    while True:
-        try:
-            return OpcUaLink(endpoint)
-        except LinkLost:
-            if time.monotonic() > deadline:
-                raise
-
-
 def _wait_state(endpoint, state, timeout):
     """Wait (bounded) until a second client reads ``state`` from the controller."""
     deadline = time.monotonic() + timeout
-    link = _connect(endpoint, timeout)
+    link = connect(endpoint, timeout)
     try:
         while link.status().state != state:
             if time.monotonic() > deadline:

@@ -11,6 +11,7 @@ import math
 from pathlib import Path
 
 import pytest
+from controller_proc import connect
 from typer.testing import CliRunner
 
 from wingalign.cli import app
@@ -292,21 +293,6 @@ def test_software_limits_refuse_a_program_beyond_the_stroke(limits_cell, limits_
     assert ctl.load(limits_program) == limits_program.n_samples  # the planned move is inside every limit
 
 
-def _connect(endpoint, timeout=60):
-    import time
-
-    from wingalign.execute.link import LinkLost
-    from wingalign.execute.opcua_link import OpcUaLink
-
-    deadline = time.monotonic() + timeout
-    while True:
-        try:
-            return OpcUaLink(endpoint)
-        except LinkLost:
-            if time.monotonic() > deadline:
-                raise
-
-
 def _wait(link, states, timeout):
     import time
 
@@ -320,7 +306,7 @@ def test_loadprogram_over_opc_ua_refuses_beyond_the_stroke(controller, limits_pr
     from wingalign.execute.program import ProgramError
 
     ctl = controller("--speed", 20)
-    link = _connect(ctl.endpoint)
+    link = connect(ctl.endpoint)
     try:
         far, _ = _beyond_z(limits_program.start_at(link.status().joint), 0.6)
         with pytest.raises(ProgramError, match=r"refused LoadProgram: software limit: P1\.z at sample"):
@@ -347,7 +333,7 @@ def test_another_clients_heartbeats_do_not_keep_a_dead_clients_move_alive(contro
     proc = subprocess.Popen(execute_cmd(ctl.endpoint, tmp_path / "o"), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env())
     other = None
     try:
-        other = _connect(ctl.endpoint)
+        other = connect(ctl.endpoint)
         _wait(other, ("running",), 120)
         time.sleep(0.5)
         assert other.status().state == "running"  # the move runs at the kill
@@ -387,7 +373,7 @@ def test_stop_from_any_client(controller, tmp_path):
     proc = subprocess.Popen(execute_cmd(ctl.endpoint, tmp_path / "o"), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, env=env())
     other = None
     try:
-        other = _connect(ctl.endpoint)
+        other = connect(ctl.endpoint)
         _wait(other, ("running",), 120)
         other.stop()  # not the client that started it
         _wait(other, ("stopped",), 30)

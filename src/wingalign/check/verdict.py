@@ -44,7 +44,7 @@ from enum import IntEnum
 
 from wingalign.model.errors import InputError
 
-__all__ = ["Exit", "Finding", "Verdict", "combine", "from_limits", "from_measurement", "from_servo", "from_execution", "from_session",
+__all__ = ["Exit", "Finding", "Verdict", "combine", "from_limits", "from_measurement", "from_servo", "from_execution", "from_session", "session_verdict",
            "link_lost", "refused",
            "parse_margin", "require_samples", "require_finite", "MIN_SAMPLES", "NonFiniteResult"]
 
@@ -266,6 +266,15 @@ def from_session(outcome: str, reason: str | None, exit_code: int) -> list[Findi
     ok = outcome == "in_tolerance" and int(exit_code) == Exit.GO
     return [Finding("session", ok, "the wing is in tolerance" if ok else f"{outcome}: {reason or 'the session did not reach tolerance'}",
                     {"outcome": outcome})]
+
+
+def session_verdict(outcome: str, reason: str | None, exit_code: int) -> Verdict:
+    """The one verdict of an alignment session as recorded: refused (exit 2: a tolerance
+    it cannot show, a correction it could not check) with its reason; otherwise
+    :func:`from_session`'s findings combined (go, no-go, or the link lost)."""
+    if int(exit_code) == Exit.BAD_INPUT:
+        return refused(f"{outcome}: {reason or 'a correction was refused'}")
+    return combine(from_session(outcome, reason, exit_code))
 
 
 def refused(message: str) -> Verdict:

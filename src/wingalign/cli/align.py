@@ -289,14 +289,11 @@ def _password(password_env: str, user: Optional[str]) -> Optional[str]:
 def _end(rec, sid, code: int, as_json: bool):
     """End with the one verdict line of the session as recorded (also with -q), its exit
     code ``code``; with --json, the session as recorded with its verdict instead."""
-    from wingalign.check.verdict import Exit, combine, from_session, refused
+    from wingalign.check.verdict import session_verdict
     from wingalign.session.query import show_session
 
     d = show_session(rec, sid, full=False)
-    if int(code) == Exit.BAD_INPUT:
-        verdict = refused(f"{d['outcome']}: {d['stop_reason'] or 'a correction was refused'}")
-    else:
-        verdict = combine(from_session(d["outcome"], d["stop_reason"], code))
+    verdict = session_verdict(d["outcome"], d["stop_reason"], code)
     finish(verdict, {**d, "records": str(rec.url)} if as_json else None)
 
 

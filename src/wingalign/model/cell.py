@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import dataclasses
 import hashlib
-import tomllib
 from importlib import resources
 from pathlib import Path
 
@@ -58,16 +57,10 @@ def load_cell(path: str | Path | None = None) -> Cell:
 
     Raises CellError naming the file, key and value.
     """
-    from wingalign.model.textfile import read_user_bytes
+    from wingalign.model.textfile import read_user_toml
 
     p = builtin_cell_path() if path is None else Path(path)
-    raw_bytes = read_user_bytes(p, "cell file", error=CellError, limit=4 << 20)  # no FIFO, no /dev/zero
-    try:
-        data = tomllib.loads(raw_bytes.decode("utf-8"))
-    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
-        raise CellError(f"{p}: not a valid TOML file ({exc})") from None
-    except RecursionError:
-        raise CellError(f"{p}: not a usable TOML file (nested too deep)") from None
+    data, raw_bytes = read_user_toml(p, "cell file", error=CellError)
     cell = parse_cell(data, source=str(p))
     return dataclasses.replace(cell, sha256=hashlib.sha256(raw_bytes).hexdigest())
 

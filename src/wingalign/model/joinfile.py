@@ -25,7 +25,6 @@ against the point files by :mod:`wingalign.session.join` (this layer reads no po
 """
 from __future__ import annotations
 
-import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -128,16 +127,10 @@ class JoinSpec:
 
 def load_join(path) -> JoinSpec:
     """Read and check a join file (see the module text). Raises :class:`JoinError`."""
-    from wingalign.model.textfile import read_user_bytes
+    from wingalign.model.textfile import read_user_toml
 
     p = Path(path)
-    raw = read_user_bytes(p, "join file", error=JoinError, limit=4 << 20)
-    try:
-        data = tomllib.loads(raw.decode("utf-8"))
-    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
-        raise JoinError(f"{p}: not a valid TOML file ({exc})") from None
-    except RecursionError:
-        raise JoinError(f"{p}: not a usable TOML file (nested too deep)") from None
+    data, _ = read_user_toml(p, "join file", error=JoinError)
     return parse_join(data, source=str(p), folder=p.resolve().parent)
 
 

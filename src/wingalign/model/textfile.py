@@ -50,6 +50,22 @@ def read_user_bytes(path, what: str, error=InputError, limit: int = MAX_FILE_BYT
     return data
 
 
+def read_user_toml(path, what: str, error=InputError, limit: int = 4 << 20) -> tuple[dict, bytes]:
+    """(the parsed TOML, its bytes) of the user's file ``path`` (``what``: "cell file",
+    "join file", for the messages); not TOML, not UTF-8 or nested too deep: ``error``
+    naming the file."""
+    import tomllib
+
+    p = Path(path)
+    raw = read_user_bytes(p, what, error=error, limit=limit)  # no FIFO, no /dev/zero
+    try:
+        return tomllib.loads(raw.decode("utf-8")), raw
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
+        raise error(f"{p}: not a valid TOML file ({exc})") from None
+    except RecursionError:
+        raise error(f"{p}: not a usable TOML file (nested too deep)") from None
+
+
 def plain_number(text: str) -> float | None:
     """float(text) if ``text`` is an ASCII decimal number (no '_', no other digits), else None."""
     s = text.strip()
