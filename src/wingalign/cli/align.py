@@ -150,7 +150,9 @@ class _Display:
             r = self.rows[-1]
             j = info["measured"].joined
             seen = "" if j is None else (f"; {escape(j.name)} measured too" + ("" if j.moved is None else
-                                         f", moved {j.moved['translation'] * 1e3:.4f} mm since the last measurement"))
+                                         f", moved {j.moved['translation'] * 1e3:.4f} mm since the last measurement")
+                                      + ("" if j.estimate is None else "; it moved: its estimate starts again" if j.estimate.reset
+                                         else f" (its estimate of {j.estimate.still} readings)"))
             console.print(f"iteration {r[0]} (measured {escape(r[1])}): largest deviation {r[2]} mm, confidence {r[4]}, "
                           f"in tolerance {r[5]}; next: {escape(r[6])}{seen}", highlight=False)
         elif kind == "executed":
