@@ -141,11 +141,12 @@ def test_an_old_database_with_records_upgrades_from_0003_through_head(db):
     assert r.returncode == 0 and v["ok"]
 
 
-def test_on_postgresql_a_tampered_key_characteristic_is_named(limits_cell, pg):
+def test_on_postgresql_a_tampered_key_characteristic_is_named(limits_cell, pg, tmp_path, monkeypatch):
     """The same chain on a real PostgreSQL server: a join session recorded, a key
     characteristic edited with raw SQL, verify fails naming it."""
     from sqlalchemy import text
 
+    monkeypatch.chdir(tmp_path)  # the session's files folder (wingalign-files) is made here
     url = pg.new_database()
     rec = open_records(url)
     out, *_ = _session(limits_cell, DatabaseRecorder(rec))
