@@ -31,6 +31,8 @@ covariance P of delta from the target) and its judgement (the conformity probabi
    and the estimate is significantly off and outside the tolerance (averaging would not
    bring it in).
 
+:func:`join_step`: the same rule for a session with a join, per zone (docs/join.md).
+
 :func:`floor`: the smallest tolerance the session can show, from the covariance of one
 measurement (tracker model, station, points) and the number of measurements that may
 average it: the sphere radius whose conformity probability at the required confidence is

@@ -39,10 +39,13 @@ virtual tracker's readings of the paper's eight points at k = 3, or the rms abov
 :data:`REMEASURE` times in a row, then the session stops.
 
 With a join (``setup.join``, :mod:`wingalign.session.join`) each measurement reads the
-mating part too and sets that iteration's target; in tolerance is every key
-characteristic in its zone with the required confidence; when no posture of the wing
-can bring every characteristic into its zone (the fit to tolerance's objective above 1)
-the session stops (nothing moves).
+mating part too; the wing's and the mating part's readings are carried as one estimate
+each (the mating part's kept across the wing's moves, restarted when its consistency
+test says it moved: recorded as the problem ``mating_moved``), the mating part's estimate
+sets the target; in tolerance is every key characteristic in its zone with the required
+confidence, and :func:`wingalign.session.decide.join_step` decides measure or move by
+the same rule; when no posture of the wing can bring every characteristic into its zone
+(the fit to tolerance's objective above 1) the session stops (nothing moves).
 """
 from __future__ import annotations
 
