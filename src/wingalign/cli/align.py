@@ -125,6 +125,9 @@ class _Display:
             if self.live is None:
                 console.print(escape(self.status), highlight=False, soft_wrap=True)
         elif kind == "measured":
+            ps = info["measured"].reading.points
+            if info["measured"].reading.source != "virtual tracker" and ps.description:  # how the tracker's file was read
+                err_console.print(f"read {escape(str(info['measured'].reading.source))}: {escape(ps.description)}", highlight=False, soft_wrap=True)
             d = info["measured"].deviation
             self.rows.append([info["number"], info["measured"].reason, f"{d.max * 1e3:.4f}", format_angle(d.angle, with_unit=False),
                               f"{d.confidence:.3f}", "yes" if d.in_tolerance else "no", info["step"].words, "", ""])
@@ -212,7 +215,7 @@ def align_cmd(
     sim_speed: float = typer.Option(0.0, "--sim-speed", help="Simulated seconds per wall second (0: as fast as possible)."),
     join: Optional[Path] = typer.Option(None, "--join", help="Join file (TOML, docs/join.md): align to the mating part measured each iteration, its key characteristics each in its zone (instead of --target-posture)."),
     join_fit: str = typer.Option("tolerance", "--join-fit", help="The wing's target from the characteristics: 'tolerance' (minimise the largest normalised zone deviation) or 'least-squares' (weighted by the zones)."),
-    sim_mating_error: Optional[str] = typer.Option(None, "--sim-mating-error", help="The virtual mating part's error from its nominal: 'x,y,z,rx,ry,rz' (translation, then a rotation vector; lengths in --unit, angles rad unless a unit is given)."),
+    sim_mating_error: Optional[str] = typer.Option(None, "--sim-mating-error", help="The virtual mating part's error from its nominal: 'x,y,z,rx,ry,rz' (translation, then a rotation vector; lengths in --unit, angles with their unit: '0.5 mrad')."),
     sim_mating_drift: Optional[str] = typer.Option(None, "--sim-mating-drift", help="The virtual mating part's drift per measurement, six values as --sim-mating-error."),
     margin: Optional[str] = typer.Option(None, "--margin", help="Margin every limit of a correction must keep, e.g. '10%' (as 'check --margin'; default 0 %).", show_default=False),
     max_rms: str = typer.Option("1 mm", "--max-rms", help="Largest fit rms from which a correction may be planned (plain number: --unit); above it the plan's verdict is NO-GO. 'none': no gate."),
@@ -269,6 +272,7 @@ def align_cmd(
                             fit_scale=fit_scale, sim_part_temperature=sim_part_temperature)
     if tracker == "sim" and sim is not None and setup.join is None:
         _can_show(setup, sim)  # the virtual tracker's model is known: refused before the database opens
+    err_console.print(f"read {escape(setup.nominal.source)}: {escape(setup.nominal.description)}", highlight=False, soft_wrap=True)
     link, vc = _connect(setup, controller, tracker, sim, user, password, security, as_json=as_json, db=shown)
     tracker = tracker if tracker == "sim" else str(Path(tracker).resolve())  # recorded so: --resume from anywhere
     source = _source(tracker, vc, unit, tracker_timeout)
@@ -371,7 +375,8 @@ def _new_setup(cell_arg, nominal, target_posture, tolerance, confidence, max_ite
 
 def parse_six(text: str, unit: str, option: str):
     """``"2 mm,1 mm,-1.5 mm,0.5 mrad,0.3 mrad,-0.8 mrad"`` (a translation, then a rotation
-    vector) -> (6,) m, rad; plain lengths in ``unit``, plain angles rad."""
+    vector) -> (6,) m, rad; plain lengths in ``unit``; an angle needs its unit (a bare non-zero
+    angle is refused showing both readings: model.units.angle_value)."""
     import numpy as np
 
     parts = [p.strip() for p in text.split(",")]

@@ -90,6 +90,8 @@ def calibrate_cmd(
 
     c = load_cell_arg(cell)
     nom = read_points(nominal, default=unit) if nominal is not None else None
+    if nom is not None:
+        err_console.print(f"read {escape(nom.source)}: {escape(nom.description)}", highlight=False, soft_wrap=True)
     if plan_mode:
         if measurements is not None:
             raise InputError("--plan proposes configurations: give it no --measurements")
@@ -106,6 +108,7 @@ def _identify(c, measurements, out, nom, unit, report):
     from wingalign.study.calibration import RCOND, calibrate
 
     meas = read_measurements(measurements, list(c.names), nominal=nom, unit=unit)
+    err_console.print(f"read {escape(str(measurements))}: {escape(meas.description)}", highlight=False, soft_wrap=True)
     res = calibrate(c, meas)
     unid = res.unidentified
     note = (f"calibrated by wingalign calibrate from {Path(measurements).name} ({meas.rows} points, {len(meas.configs)} configurations)\n"
@@ -129,19 +132,36 @@ def _identify(c, measurements, out, nom, unit, report):
         err_console.print("[yellow]warning:[/] the least-squares solver did not report convergence", highlight=False)
 
 
+def _shown(label: str):
+    """(format(value) -> text, its unit) of a calibration parameter: a yaw is an angle in the
+    display unit (model.display), every other parameter a length in mm."""
+    from wingalign.model.display import MM_DECIMALS, angle_unit, format_angle, format_number
+
+    if label.endswith(".yaw"):
+        return (lambda v: format_angle(v, with_unit=False)), angle_unit()
+    return (lambda v: format_number(v * 1e3, MM_DECIMALS)), "mm"
+
+
+def _units_title() -> str:
+    from wingalign.model.display import angle_unit
+
+    return f"lengths mm, yaws {angle_unit()}"
+
+
 def _print_result(res, meas):
     import numpy as np
     from rich.table import Table
 
-    t = Table(title="calibration (mm, mrad; correction = estimate - nominal)")
+    t = Table(title=f"calibration ({_units_title()}; correction = estimate - nominal)")
     for col in ("parameter", "nominal", "estimate", "correction", "1-sigma"):
         t.add_column(col, justify="left" if col == "parameter" else "right")
     for lab, n0, est, sd, ok in zip(res.labels, res.nominal, res.estimate, res.sigma, res.identified):
-        f = 1e3
+        f, u = _shown(lab)
         if ok:
-            t.add_row(escape(lab), f"{n0 * f:.4f}", f"{est * f:.4f}", f"{(est - n0) * f:+.4f}", f"{sd * f:.4f}")
+            d = f(est - n0)
+            t.add_row(escape(f"{lab} ({u})"), f(n0), f(est), d if d.startswith("-") or d == "0" else "+" + d, f(sd))
         else:
-            t.add_row(escape(lab), f"{n0 * f:.4f}", "unidentified", "-", "-")
+            t.add_row(escape(f"{lab} ({u})"), f(n0), "unidentified", "-", "-")
     console.print(t)
     r = np.concatenate([res.residual_ball, res.residual_ers])
     dist = np.linalg.norm(r, axis=1)
@@ -175,10 +195,11 @@ def _plan(c, out, nom, unit, configs, ball, sigma, span, shift, tilt, seed, repo
     if report is not None:
         _write_atomic(report, _json_text(d))
     _write_atomic(out, "\n".join(lines) + "\n")
-    t = Table(title=f"{len(p.kind)} configurations: predicted 1-sigma (mm, mrad)")
+    t = Table(title=f"{len(p.kind)} configurations: predicted 1-sigma ({_units_title()})")
     t.add_column("parameter")
     t.add_column("1-sigma", justify="right")
     for lab, s, ok in zip(p.labels, p.sigma, p.identified):
-        t.add_row(escape(lab), f"{s * 1e3:.4f}" if ok else "unidentified")
+        f, u = _shown(lab)
+        t.add_row(escape(f"{lab} ({u})"), f(s) if ok else "unidentified")
     console.print(t)
     console.print(f"wrote {escape(str(out))} ({sum(k == 'ball' for k in p.kind)} ball, {sum(k == 'wing' for k in p.kind)} wing configurations)", highlight=False)

@@ -48,7 +48,7 @@ from wingalign.metrology.fit import MAX_CONDITION, collinearity_message, conditi
 from wingalign.model.textfile import plain_number, read_user_bytes
 from wingalign.model.units import UnitError, to_si
 
-__all__ = ["PointFileError", "PointSet", "PointPairs", "JointRows", "read_points", "write_points", "pair_points", "read_joint_rows", "length_unit", "FORMAT_HELP"]
+__all__ = ["PointFileError", "PointSet", "PointPairs", "JointRows", "read_points", "read_layout", "layout_words", "file_unit", "split_name", "coordinate", "column_scale", "write_points", "pair_points", "read_joint_rows", "length_unit", "FORMAT_HELP"]
 
 FORMAT_HELP = ("expected a header line name,x,y,z (any order, units as x [mm]) with optional sigma or sx,sy,sz, "
                "or rows name x y z / Collection Group Target x y z without a header")
@@ -144,6 +144,33 @@ def _number(path, where: str, label: str, text: str, scale: float) -> float:
     return x * scale
 
 
+def coordinate(path, where: str, label: str, text: str, scale: float) -> float:
+    """A coordinate field -> m (``text`` in the unit of ``scale`` m per unit): a plain
+    number, finite and within :data:`MAX_COORDINATE`, else PointFileError naming
+    ``path``, ``where`` (line, point) and ``label = 'text'``."""
+    return _number(path, where, label, text, scale)
+
+
+def column_scale(path, table, index: int, unit: str) -> float:
+    """Metres per ``unit``, the unit of the header's column ``index`` (its own or the
+    file's); PointFileError naming the line and the column when it is not a length."""
+    try:
+        return length_unit(unit)
+    except PointFileError:
+        if table.header is None or table.header_line is None:
+            raise
+        raise _err(path, f"line {table.header_line}: column {table.header[index]!r}: {unit!r} is not a unit of length") from None
+
+
+def split_name(name: str) -> tuple[str | None, str]:
+    """SpatialAnalyzer's ``Collection::Group::Target`` -> ("Collection::Group", "Target");
+    any other name -> (None, name)."""
+    parts = name.split("::")
+    if len(parts) == 3 and all(x.strip() for x in parts):
+        return "::".join(x.strip() for x in parts[:2]), parts[2].strip()
+    return None, name
+
+
 def _text(path: Path) -> str:
     raw = read_user_bytes(path, "point file", error=PointFileError)
     nul = raw.find(b"\x00")
@@ -232,7 +259,7 @@ def _unit_word(text: str) -> str:
             "meter": "m", "metre": "m", "inches": "inch", "microns": "um", "micrometers": "um"}.get(t, t)
 
 
-def _file_unit(p: Path, table, roles: dict, unit, default: str, option: str) -> tuple[str, str]:
+def file_unit(p: Path, table, roles: dict, unit, default: str, option: str) -> tuple[str, str]:
     """The file's length unit and where it comes from: a ``Units:`` comment or the header's
     x, y, z units, else ``unit`` (the option), else ``default``. A unit stated by the file
     and an option that says otherwise is an error naming both."""
@@ -247,6 +274,9 @@ def _file_unit(p: Path, table, roles: dict, unit, default: str, option: str) -> 
                 raise _err(p, f"line {line}: {key}: {val!r} is not a unit of length (e.g. '// Units: mm')") from None
             stated = (word, f"'{key}:' comment, line {line}")
             break
+    for i, (r, u) in roles.items():  # every column's own unit is a length, named if not
+        if u and r not in ("name", "config", "point", "collection", "group"):
+            column_scale(p, table, i, u)
     head = {u for r, u in roles.values() if r in ("x", "y", "z") and u}
     if len(head) > 1:
         raise _err(p, f"line {table.header_line}: the x, y, z columns have different units ({', '.join(sorted(head))})")
@@ -287,6 +317,26 @@ def _family(table, three_part: bool) -> str:
     return "CSV" if table.delimiter == "," and table.header is not None else "point file"
 
 
+def read_layout(path) -> "Table":
+    """The split text of a point-like file (a point file, a calibration measurements
+    file, a joint file): :func:`wingalign.metrology.pointtable.read_table` on the file's
+    UTF-8 text, a line the csv module cannot split refused naming the file and line.
+    One reader for every such file: the delimiter, decimal commas, ``#``/``//`` comments,
+    a header written as a comment and the ``key: value`` comment lines are found here."""
+    from wingalign.metrology.pointtable import read_table
+
+    p = Path(path)
+    return read_table(_text(p), lambda lineno, line, **fmt: _fields(p, lineno, line, **fmt))
+
+
+def layout_words(table, family: str | None = None) -> str:
+    """How a file's text was laid out, in words: "SA ASCII export (tab-separated, no header)"."""
+    fam = family or _family(table, False)
+    how = [table.layout] if (table.delimiter, table.decimal_comma) != (",", False) else []
+    how += [] if table.header is not None else ["no header"]
+    return fam + (f" ({', '.join(how)})" if how else "")
+
+
 def read_points(path, unit: str | None = None, *, default: str = "mm", option: str = "--unit") -> PointSet:
     """Read a point file in any of the layouts of the module text. path: str or Path.
 
@@ -297,21 +347,18 @@ def read_points(path, unit: str | None = None, *, default: str = "mm", option: s
     Raises PointFileError (bad file, header, value, NaN, duplicate name, non-positive
     sigma, empty file, unit that is not a length).
     """
-    from wingalign.metrology.pointtable import read_table
-
     if unit is not None:
         length_unit(unit)
     p = Path(path)
-    table = read_table(_text(p), lambda lineno, line, **fmt: _fields(p, lineno, line, **fmt))
+    table = read_layout(p)
     if not table.rows and table.header is None:
         raise _err(p, f"empty point file (no header, no points); {FORMAT_HELP}")
     if not table.rows:
         raise _err(p, f"no points (only the header on line {table.header_line}); {FORMAT_HELP}")
     roles, ignored = _roles(p, table) if table.header is not None else _plain_layout(p, table)
-    fu, source = _file_unit(p, table, roles, unit, default, option)
-    base = length_unit(fu)
+    fu, source = file_unit(p, table, roles, unit, default, option)
     col = {r: i for i, (r, _) in roles.items()}
-    scale = {r: (length_unit(u) if u else base) for i, (r, u) in roles.items()}
+    scale = {r: column_scale(p, table, i, u or fu) for i, (r, u) in roles.items()}
     sig_cols = ["sigma"] if "sigma" in col else [c for c in ("sx", "sy", "sz") if c in col]
     width = len(table.header) if table.header is not None else None
     need = max(col.values()) + 1
@@ -322,11 +369,9 @@ def read_points(path, unit: str | None = None, *, default: str = "mm", option: s
         if width is not None and len(fields) != width or len(fields) < need:
             expect = f"the header has {width}" if width is not None else f"expected at least {need} ({table.layout})"
             raise _err(p, f"line {lineno}: {len(fields)} fields, {expect} ({fields!r})"[:300])
-        name = fields[col["name"]]
-        parts = name.split("::")
-        if len(parts) == 3 and all(x.strip() for x in parts):  # SA: Collection::Group::Target
-            groups.add("::".join(x.strip() for x in parts[:2]))
-            name = parts[2].strip()
+        group, name = split_name(fields[col["name"]])
+        if group is not None:
+            groups.add(group)
         elif "collection" in col:
             groups.add(f"{fields[col['collection']]}::{fields[col['group']]}" if "group" in col else fields[col["collection"]])
         if not name:
@@ -348,10 +393,7 @@ def read_points(path, unit: str | None = None, *, default: str = "mm", option: s
         names.append(name)
         lines.append(lineno)
     temp = part_temperature(p, table)
-    fam = _family(table, bool(groups))
-    how = [table.layout] if (table.delimiter, table.decimal_comma) != (",", False) else []
-    how += [] if table.header is not None else ["no header"]
-    desc = [fam + (f" ({', '.join(how)})" if how else ""), f"{fu} ({source})", f"{len(names)} points"]
+    desc = [layout_words(table, _family(table, bool(groups))), f"{fu} ({source})", f"{len(names)} points"]
     if ignored:
         desc.append(f"{len(ignored)} column{'s' if len(ignored) > 1 else ''} ignored ({', '.join(ignored)})")
     if sig_cols:

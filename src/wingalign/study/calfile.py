@@ -1,7 +1,10 @@
 """The calibration measurements file, and the corrected cell file.
 
-Measurements: CSV text (UTF-8), ``#`` comments and blank lines ignored, a header line,
-then one measured point per line::
+Measurements: a point-like text file, read by the one reader of every point file
+(:func:`wingalign.metrology.pointfile.read_layout`: commas, semicolons with decimal
+commas, tabs or runs of spaces; ``#`` or ``//`` comments; a header that may be written as
+the last comment line, as SpatialAnalyzer exports it), a header line, then one measured
+point per line::
 
     # calibration of cell paper-2009, tracker in {F}
     config,point,x [mm],y [mm],z [mm],sigma [mm],P1_x [mm],P1_y [mm],P1_z [mm],P2_x [mm],...
@@ -10,116 +13,124 @@ then one measured point per line::
 
 * ``config``: the joint configuration's label; every row of a configuration carries the
   same joint readings ``<positioner>_x, _y, _z`` (all N positioners, checked).
-* ``point``: a positioner's name (the tracker measured that positioner's ball centre, the
-  wing off) or the name of a wing reference point (the wing resting on the balls), whose
-  nominal coordinates in {M} come from the ``--nominal`` point file.
-* ``x, y, z``: the measured point in the cell frame {F}; optional ``sigma`` (1-sigma,
-  isotropic) or ``sx, sy, sz``. Without sigmas the fit uses unit weights and scales the
-  covariance by chi^2 / dof.
-* Units in the header: a column name may carry its unit in brackets (``x [mm]``,
-  ``P1_z [in]``); a column without one is in ``--unit`` (default mm, as the point files of
-  :mod:`wingalign.metrology.pointfile`).
+* ``point`` (or ``name``, ``target``...: the point files' name columns): a positioner's
+  name (the tracker measured that positioner's ball centre, the wing off) or the name of
+  a wing reference point (the wing resting on the balls), whose nominal coordinates in
+  {M} come from the ``--nominal`` point file. SpatialAnalyzer's ``Collection::Group::Target``
+  names the point ``Target``.
+* ``x, y, z``: the measured point in the cell frame {F}; optional ``sigma`` (or
+  ``uncertainty``, 1-sigma, isotropic) or ``sx, sy, sz``. Without sigmas the fit uses
+  unit weights and scales the covariance by chi^2 / dof.
+* Units, as in every point file: a column may carry its unit (``x [mm]``, ``P1_z (in)``);
+  a column without one is in the file's unit: a ``# Units: mm`` / ``// Units: Millimeters``
+  comment or the x, y, z columns' unit, else ``--unit`` (default mm).
+* Other columns (a time stamp, a tolerance...) are ignored and named in the file's
+  description (:attr:`Measurements.description`, printed by ``wingalign calibrate``).
 
 Every problem raises :class:`CalibrationFileError` (exit 2) naming file, line and value.
 """
 from __future__ import annotations
 
-import io
-import math
-import re
+import dataclasses
 from pathlib import Path
 
 import numpy as np
 
-from wingalign.metrology.pointfile import PointFileError, _fields, _text, length_unit
+from wingalign.metrology.pointfile import (_AXIS_COLS, _NAME_COLS, _SIGMA_COLS, PointFileError, column_scale, coordinate, file_unit,
+                                           layout_words, length_unit, read_layout, split_name)
+from wingalign.metrology.pointtable import split_header
 from wingalign.model.errors import InputError
 from wingalign.study.calibration import PARAMS, Measurements
 
 __all__ = ["CalibrationFileError", "read_measurements", "write_measurements", "corrected_cell_text", "result_dict", "FORMAT_HELP"]
 
 FORMAT_HELP = "expected a header config,point,x,y,z[,sigma | sx,sy,sz],<positioner>_x,_y,_z for every positioner (units in brackets, e.g. x [mm])"
-_HEAD = re.compile(r"^\s*([A-Za-z0-9_.\- ]*?)\s*(?:\[([^\]]*)\])?\s*$")
+#: the point-name columns of a measurements file (the point files' names, "point" first)
+_POINT_COLS = ("point",) + _NAME_COLS
 
 
 class CalibrationFileError(InputError):
     """A measurements file that cannot be used; names file, line and value."""
 
 
-def _columns(path, head_line, head, names, unit):
-    """Column name -> (index, metres per unit)."""
-    cols = {}
-    for i, raw in enumerate(_fields(path, head_line, head, CalibrationFileError)):
-        m = _HEAD.match(raw)
-        if not m:
-            raise CalibrationFileError(f"{path}: line {head_line}: cannot read column {raw!r}; {FORMAT_HELP}")
-        key, u = m.group(1).strip(), m.group(2)
-        low = key.lower()
-        if low in cols:
-            raise CalibrationFileError(f"{path}: line {head_line}: column {key!r} appears twice")
-        scale = 1.0
-        if low not in ("config", "point"):
-            try:
-                scale = length_unit(u.strip() if u else unit)
-            except PointFileError as exc:
-                raise CalibrationFileError(f"{path}: line {head_line}: column {raw.strip()!r}: {exc}") from None
-        cols[low] = (i, scale)
-    shown = ["config", "point", "x", "y", "z"] + [f"{n}_{a}" for n in names for a in "xyz"]
-    need = [c.lower() for c in shown]
-    missing = [c for c, low in zip(shown, need) if low not in cols]
+def _key(text: str) -> str:
+    """A column name as the reader compares it (pointtable.split_header: lower case, "_" as " ")."""
+    return split_header(text)[0]
+
+
+def _roles(path, line, head, names):
+    """Header fields -> ({column index: (role, unit or None)}, sigma roles, ignored names).
+    Roles: config, point, x, y, z, sigma / sx, sy, sz, and "<positioner>_<axis>"."""
+    joints = {_key(f"{n}_{a}"): f"{n}_{a}" for n in names for a in "xyz"}
+    keys = [split_header(f) for f in head]
+    point = next((k for k in _POINT_COLS if k in [h for h, _ in keys]), None)
+    roles, seen, ignored = {}, {}, []
+    for i, (k, u) in enumerate(keys):
+        role = ("config" if k == "config" else "point" if k == point else k if k in ("x", "y", "z") else
+                "sigma" if k in _SIGMA_COLS else _AXIS_COLS.get(k) or joints.get(k))
+        if role is None:
+            ignored.append(head[i] or f"column {i + 1}")
+            continue
+        if role in seen:
+            raise CalibrationFileError(f"{path}: line {line}: column {head[i]!r} appears twice (columns {seen[role] + 1} and {i + 1})")
+        seen[role] = i
+        roles[i] = (role, u)
+    shown = ["config", "point", "x", "y", "z"] + list(joints.values())
+    missing = [c for c in shown if c not in seen]
     if missing:
-        raise CalibrationFileError(f"{path}: line {head_line}: header lacks {', '.join(missing)}; {FORMAT_HELP}")
-    allowed = set(need) | {"sigma", "sx", "sy", "sz"}
-    extra = [c for c in cols if c not in allowed]
-    if extra:
-        raise CalibrationFileError(f"{path}: line {head_line}: unknown column(s) {', '.join(extra)} (cell positioners: {', '.join(names)})")
-    per = [c for c in ("sx", "sy", "sz") if c in cols]
-    if "sigma" in cols and per or per and len(per) != 3:
-        raise CalibrationFileError(f"{path}: line {head_line}: give sigma, or all of sx, sy, sz")
-    return cols, (["sigma"] if "sigma" in cols else per)
-
-
-def _num(path, lineno, label, text, scale):
-    try:
-        x = float(text)
-    except ValueError:
-        raise CalibrationFileError(f"{path}: line {lineno}: {label} = {text!r} is not a number") from None
-    if not math.isfinite(x):
-        raise CalibrationFileError(f"{path}: line {lineno}: {label} = {text!r} is not finite")
-    return x * scale
+        extra = f" (columns not used: {', '.join(ignored)}; cell positioners: {', '.join(names)})" if ignored else ""
+        raise CalibrationFileError(f"{path}: line {line}: header lacks {', '.join(missing)}{extra}; {FORMAT_HELP}")
+    per = [c for c in ("sx", "sy", "sz") if c in seen]
+    if "sigma" in seen and per or per and len(per) != 3:
+        raise CalibrationFileError(f"{path}: line {line}: give sigma, or all of sx, sy, sz")
+    return roles, (["sigma"] if "sigma" in seen else per), ignored
 
 
 def read_measurements(path, names, *, nominal=None, unit: str = "mm") -> Measurements:
     """Read a measurements file for a cell of positioners ``names``.
 
     nominal: a :class:`~wingalign.metrology.pointfile.PointSet` of the wing's reference
-    points in {M} (needed when rows name such points). Returns :class:`Measurements` (SI).
+    points in {M} (needed when rows name such points). unit: the length unit of columns
+    the file gives none for (``--unit``). Returns :class:`Measurements` (SI) whose
+    ``description`` says how the file was read.
     """
     p = Path(path)
     try:
-        text = _text(p)
+        return _read(p, list(names), nominal, unit)
+    except CalibrationFileError:
+        raise
     except PointFileError as exc:
         raise CalibrationFileError(str(exc).replace("point file", "measurements file")) from None
-    rows = [(i, ln) for i, ln in enumerate(io.StringIO(text), start=1) if ln.strip() and not ln.strip().startswith("#")]
-    if not rows:
-        raise CalibrationFileError(f"{p}: empty measurements file; {FORMAT_HELP}")
-    cols, sig_cols = _columns(p, rows[0][0], rows[0][1], names, unit)
-    width = max(i for i, _ in cols.values()) + 1
-    jcols = [f"{n}_{a}".lower() for n in names for a in "xyz"]
+
+
+def _read(p: Path, names: list, nominal, unit: str) -> Measurements:
+    length_unit(unit)
+    table = read_layout(p)
+    rows = list(table.rows)
+    if table.header is None:
+        if not rows:
+            raise CalibrationFileError(f"{p}: empty measurements file; {FORMAT_HELP}")
+        line, head = rows.pop(0)  # a header without x, y, z: named as lacking them
+        table = dataclasses.replace(table, header=head, header_line=line)
+    roles, sig_cols, ignored = _roles(p, table.header_line, table.header, names)
+    fu, source = file_unit(p, table, roles, None, unit, "--unit")
+    col = {r: i for i, (r, _) in roles.items()}
+    scale = {r: (1.0 if r in ("config", "point") else column_scale(p, table, i, u or fu)) for i, (r, u) in roles.items()}
+    width = len(table.header)
+    jcols = [f"{n}_{a}" for n in names for a in "xyz"]
     nom = {} if nominal is None else dict(zip(nominal.names, nominal.xyz))
     configs, joint, seen = [], [], {}
-    ball, ers, lines = [], [], []
-    for lineno, line in rows[1:]:
-        f = [x.strip() for x in _fields(p, lineno, line, CalibrationFileError)]
+    ball, ers, taken = [], [], set()
+    for lineno, f in rows:
         if len(f) != width:
-            raise CalibrationFileError(f"{p}: line {lineno}: {len(f)} fields, the header has {width}")
-
-        def val(c):
-            i, s = cols[c]
-            return _num(p, lineno, c, f[i], s)
-
-        cfg, name = f[cols["config"][0]], f[cols["point"][0]]
+            raise CalibrationFileError(f"{p}: line {lineno}: {len(f)} fields, the header has {width} ({table.layout})")
+        cfg, (_, name) = f[col["config"]], split_name(f[col["point"]])
         if not cfg or not name:
             raise CalibrationFileError(f"{p}: line {lineno}: empty config or point name")
+
+        def val(c):
+            return coordinate(p, f"line {lineno}, point {name!r}", c, f[col[c]], scale[c])
+
         j = np.array([val(c) for c in jcols]).reshape(-1, 3)
         if cfg not in seen:
             seen[cfg] = (len(configs), lineno)
@@ -136,8 +147,9 @@ def read_measurements(path, names, *, nominal=None, unit: str = "mm") -> Measure
             s = s * 3 if len(s) == 1 else s
         else:
             s = [1.0, 1.0, 1.0]
-        if (k, name) in {(r[0], r[1]) for r in ball + ers}:
+        if (k, name) in taken:
             raise CalibrationFileError(f"{p}: line {lineno}: point {name!r} measured twice in config {cfg!r}")
+        taken.add((k, name))
         if name in names:
             ball.append((k, name, names.index(name), xyz, s, lineno))
         elif name in nom:
@@ -153,6 +165,9 @@ def read_measurements(path, names, *, nominal=None, unit: str = "mm") -> Measure
     def arr(rs, i, shape):
         return np.array([r[i] for r in rs], dtype=float).reshape(shape)
 
+    desc = [layout_words(table), f"{fu} ({source})", f"{len(ball) + len(ers)} points in {len(configs)} configurations"]
+    if ignored:
+        desc.append(f"{len(ignored)} column{'s' if len(ignored) > 1 else ''} ignored ({', '.join(ignored)})")
     return Measurements(
         names=tuple(names), configs=tuple(configs), joint=np.array(joint),
         ball_config=np.array([r[0] for r in ball], dtype=int), ball_pos=np.array([r[2] for r in ball], dtype=int),
@@ -160,6 +175,7 @@ def read_measurements(path, names, *, nominal=None, unit: str = "mm") -> Measure
         ers_config=np.array([r[0] for r in ers], dtype=int), ers_names=tuple(r[1] for r in ers),
         ers_nominal=arr(ers, 2, (-1, 3)), ers_xyz=arr(ers, 3, (-1, 3)), ers_sigma=arr(ers, 4, (-1, 3)),
         sigma_given=bool(sig_cols), lines=tuple(r[5] for r in ball) + tuple(r[5] for r in ers), source=str(p),
+        description=", ".join(desc),
     )
 
 

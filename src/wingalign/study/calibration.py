@@ -80,6 +80,7 @@ class Measurements:
     ers_xyz, ers_sigma: (Me, 3) measured in {F}, 1-sigma, m.
     sigma_given: whether the sigmas come from the file (else ones: unit weights).
     lines: source line of each row, ball rows then ERS rows. source: file path.
+    description: how the file was read, in words (metrology.pointfile's reader).
     """
 
     names: tuple
@@ -97,6 +98,7 @@ class Measurements:
     sigma_given: bool = True
     lines: tuple = ()
     source: str = "<measurements>"
+    description: str = ""
 
     @property
     def rows(self) -> int:
