@@ -36,7 +36,6 @@ line or point, and the value.
 from __future__ import annotations
 
 import csv
-import io
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -561,12 +560,12 @@ def read_joint_rows(path, names, unit: str = "mm") -> JointRows:
     """
     scale = length_unit(unit)
     p = Path(path)
-    text = _text(p)
+    table = read_layout(p)  # the one reader: delimiters, decimal commas, comments as every point file
     N = len(names)
-    rows = [(i, ln) for i, ln in enumerate(io.StringIO(text), start=1) if ln.strip() and not ln.strip().startswith("#")]
+    rows = ([(table.header_line, table.header)] if table.header is not None else []) + list(table.rows)
     if not rows:
         raise _err(p, f"empty joint file (expected rows of {3 * N} joint values: " + ", ".join(f"{n}_{a}" for n in names for a in "xyz") + ")")
-    first = [f.strip() for f in _fields(p, rows[0][0], rows[0][1])]
+    first = rows[0][1]
     t_col = None
     if all(_is_number(f) for f in first):
         cols = list(range(3 * N))
@@ -600,8 +599,7 @@ def read_joint_rows(path, names, unit: str = "mm") -> JointRows:
     if not body:
         raise _err(p, "no joint rows (only a header)")
     J, T, lines = [], [], []
-    for lineno, line in body:
-        fields = [f.strip() for f in _fields(p, lineno, line)]
+    for lineno, fields in body:
         if len(fields) != width:
             raise _err(p, f"line {lineno}: {len(fields)} values, expected {width}" + ("" if t_col is not None or width != 3 * N else f" (3 x {N} positioners)"))
         vals = [_number(p, f"line {lineno}", lab, fields[c], k) for c, lab, k in zip(cols, labels, scales)]
