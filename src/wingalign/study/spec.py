@@ -1,6 +1,8 @@
 """The study file: what each run of a study draws from (TOML, every key optional).
 
-A plain number is SI; a string carries its unit (as in the cell file)::
+A plain number is SI; a string carries its unit (as in the cell file). An angle always
+carries its unit (``"0.1 mrad"``, ``"0.005 deg"``): a bare non-zero number is refused
+showing both readings (model.units.angle_value), here and in ``--sweep``::
 
     [study]
     max_iterations = 3          # correcting moves a run may take
@@ -72,7 +74,7 @@ from pathlib import Path
 import numpy as np
 
 from wingalign.model.errors import InputError
-from wingalign.model.units import UnitError, to_si
+from wingalign.model.units import UnitError, angle_value, to_si
 
 __all__ = ["StudySpec", "StudyFileError", "load_spec", "parse_spec", "SWEEP_KEYS", "with_value", "parse_sweep"]
 
@@ -148,7 +150,7 @@ def _si(source, key, v, kind):
             raise StudyFileError(f"{source}: {key} = {v!r}: must be a whole number >= 1")
         return v
     try:
-        x = to_si(v, kind)
+        x = angle_value(v) if kind == "angle" else to_si(v, kind)  # an angle carries its unit (both readings shown if not)
     except UnitError as exc:
         raise StudyFileError(f"{source}: {key} = {v!r}: {exc}") from None
     if not np.isfinite(x):
@@ -291,7 +293,7 @@ def parse_sweep(text: str) -> tuple[str, list[float]]:
                 raise StudyFileError(f"--sweep {key}: {item!r} is not a whole number") from None
         else:
             try:
-                value = float(item)  # a plain number is SI, as in the files
+                value = float(item) if kind != "angle" else item  # a plain number is SI, as in the files; an angle needs its unit
             except ValueError:
                 value = item
             out.append(_si("--sweep", key, value, kind))

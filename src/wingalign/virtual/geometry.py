@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from wingalign.model.errors import InputError
-from wingalign.model.units import UnitError, to_si
+from wingalign.model.units import UnitError, angle_value, to_si
 
 __all__ = ["CalibrationErrors", "parse_calibration_errors", "true_cell", "geometry_deviation"]
 
@@ -96,6 +96,6 @@ def parse_calibration_errors(text: str | None) -> CalibrationErrors:
     if len(parts) != 2:
         raise InputError(f"--errors {text!r}: expected two sigmas POSITION,ANGLE with units, e.g. 0.2mm,0.002deg")
     try:
-        return CalibrationErrors(position=to_si(parts[0], "length"), angle=to_si(parts[1], "angle"))
+        return CalibrationErrors(position=to_si(parts[0], "length"), angle=angle_value(parts[1]))  # a bare angle: both readings
     except UnitError as exc:
         raise InputError(f"--errors {text!r}: {exc}") from None
