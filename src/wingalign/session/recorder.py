@@ -229,6 +229,10 @@ class DatabaseRecorder:
             it = s.get(m.Iteration, iteration)
             it.step = "measured"
             s.flush()
+            if ps.description and reading.source != "virtual tracker":  # how the file brought in was read, for the page
+                s.add(m.Event(at=utcnow(), actor=s.get(m.Session, self.session_id).operator, kind="file_read", session_id=self.session_id,
+                              detail={"measurement": row.id, "iteration": it.number, "file": reading.raw_name or str(reading.source),
+                                      "read": ps.description}))
             self._step(s, f"iteration {it.number}: measured")
             return row.id
 

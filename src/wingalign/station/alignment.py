@@ -77,7 +77,12 @@ def sample_of(axes, s: dict) -> dict:
 
 
 def _read_upload(field: str, name: str, data: bytes, unit: str):
-    """The PointSet of an uploaded file (FieldError naming ``field`` if it is not one)."""
+    """The PointSet of an uploaded file (FieldError naming ``field`` if it is not one),
+    its source the upload's (safe) name, its ``description`` how it was read ("SA ASCII
+    export (tab-separated), mm ('units:' comment, line 2), 8 points"): the records keep it
+    (the session's nominal, a measurement's "file_read" event) and the page shows it."""
+    from dataclasses import replace
+
     from wingalign.metrology.pointfile import read_points
 
     with tempfile.TemporaryDirectory(prefix="wingalign-upload-") as tmp:
@@ -87,7 +92,7 @@ def _read_upload(field: str, name: str, data: bytes, unit: str):
             ps = read_points(path, default=unit)  # a file that states its unit is read in it
         except InputError as exc:
             raise FieldError(field, str(exc).replace(str(path), name)) from None
-    return ps
+    return replace(ps, source=name)  # not the temporary folder's path
 
 
 class Alignments:

@@ -52,6 +52,8 @@ class ActionOut(BaseModel):
     id: int
     action: str
     state: str
+    files: Optional[list[dict]] = Field(None, description="create, measure: how each point file was read "
+                                                          "([{what, file, read}], e.g. 'SA ASCII export, mm, 8 points')")
 
 
 @router.post("/login", response_model=LoginOut)
@@ -98,7 +100,7 @@ async def api_create(cell: str = Form(...), nominal: UploadFile = File(...), mea
     form = actions.NewSession(cell=cell, target_mm_deg=(x, y, z, *angles), tolerance_mm=tolerance,
                               angle_tolerance_deg=actions.angle_field("angle_tolerance", angle_tolerance, positive=True), unit=unit)
     sid = await actions.create(st, who, form, nominal, measured, api=True)
-    return ActionOut(id=sid, action="create", state=st.service.state(sid))
+    return ActionOut(id=sid, action="create", state=st.service.state(sid), files=st.service.files_read(sid))
 
 
 @router.post("/sessions/{session_id}/approve", response_model=ActionOut)
@@ -123,7 +125,7 @@ async def api_measure(session_id: int, measured: UploadFile = File(...), unit: s
     or the next correction is planned and waits for approval. 409 unless the session is
     ``awaiting_measurement``."""
     await actions.measure(st, who, session_id, measured, unit)
-    return ActionOut(id=session_id, action="measure", state=st.service.state(session_id))
+    return ActionOut(id=session_id, action="measure", state=st.service.state(session_id), files=st.service.files_read(session_id))
 
 
 @router.post("/sessions/{session_id}/stop", response_model=ActionOut)

@@ -14,6 +14,7 @@ import math
 import threading
 import time
 from collections import OrderedDict
+from pathlib import Path
 
 from typing import Any
 
@@ -103,6 +104,19 @@ def _deviation_rows(iterations: list[dict], names) -> list[dict]:
     moved = any(it["execution"] is not None for it in iterations)
     last = fits[-1]["deviations"] if fits and moved and len(fits) > 1 else {}
     return [{"name": n, "before": first.get(n), "after": last.get(n)} for n in names]
+
+
+def _files_read(nominal: dict, events: list) -> list[dict]:
+    """How each point file of a session was read: [{"what", "file", "read"}], the nominal
+    file first, then each measured file in order (the records' "file_read" events)."""
+    out = []
+    if nominal.get("read"):
+        out.append({"what": "nominal", "file": Path(str(nominal.get("source", "nominal"))).name, "read": nominal["read"]})
+    for e in sorted((e for e in events if e["kind"] == "file_read"), key=lambda e: e["id"]):
+        it = e["detail"].get("iteration")
+        out.append({"what": "measured" + (f" (iteration {it})" if it is not None else ""), "file": str(e["detail"].get("file", "")),
+                    "read": str(e["detail"].get("read", ""))})
+    return out
 
 
 class Service:
@@ -235,7 +249,8 @@ class Service:
             if row is None:
                 return None
             its = [_iteration(it) for it in row.iterations]
-            names = list((row.nominal or {}).get("names", []))
+            nominal = dict(row.nominal or {})
+            names = list(nominal.get("names", []))
             with_plan = [it for it in its if it["plan"] is not None]
             with_exec = [it for it in its if it["execution"] is not None]
             fits = [it["fit"] for it in its if it["fit"] is not None]
@@ -250,6 +265,7 @@ class Service:
             owner = SimpleNamespace(outcome=row.outcome, owner_pid=row.owner_pid, owner_host=row.owner_host,
                                     cell_hold=row.cell_hold, cell_name=row.cell_name)
         d["events"] = list_events(self.records, session_id=session_id, limit=200)
+        d["files"] = _files_read(nominal, d["events"])
         d["next_step"] = next((e["detail"].get("words") for e in d["events"] if e["kind"] == "next_step"), None)
         return {"detail": d, "row": owner}
 
@@ -276,6 +292,11 @@ class Service:
         cell = self.load_cell(self.cell_names()[0])
         U = np.asarray(cell.move.target, dtype=float)
         return {"target": [round(v, 6) for v in [*(U[:3] * 1e3), *np.degrees(U[3:])]], "tolerance": 0.1}
+
+    def files_read(self, session_id: int) -> list[dict]:
+        """How each point file of the session was read (see :func:`_files_read`)."""
+        d = self.detail(session_id)
+        return d["files"] if d else []
 
     def state(self, session_id: int) -> str:
         d = self.detail(session_id)
