@@ -39,8 +39,10 @@ def __getattr__(name: str):
 def _fmt(x, q):
     if x is None or isinstance(x, str):
         return "—" if x is None else x
+    from wingalign.model.display import format_display
+
     unit, f = _display().get(q, ("", 1.0))
-    return f"{x * f:.5g}"
+    return format_display(x * f, unit, 5)
 
 
 def print_check(res, *, limit_rows: int | None = None) -> None:

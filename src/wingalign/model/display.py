@@ -8,7 +8,10 @@ Each unit is shown to about 0.2 urad (the fit's angles are good to a few urad); 
 that rounds to zero is shown as 0, never ``-0.00000`` or ``-6.93889e-17``.
 
 Every other quantity has one display unit (:data:`DISPLAY_UNITS`, by its SI unit): the
-check's table, its verdict and the report agree (a motor speed is rpm in all three).
+check's table, its verdict, the report's tables and figures and the study's figures agree
+(a motor speed is rpm, a motor torque N mm as in the paper's Fig. 5, in all of them). A
+value below half the display unit's :data:`RESOLUTION` (what an instrument or a servo
+means by it: 0.1 um, 1 mN, ...) is shown as 0, never ``1.137e-13 N``.
 """
 from __future__ import annotations
 
@@ -18,7 +21,7 @@ import os
 from wingalign.model.units import ANGLE_UNITS, FACTORS
 
 __all__ = ["ANGLE_ENV", "angle_unit", "format_angle", "format_angles", "format_number", "format_mm", "ANGLE_DECIMALS", "MM_DECIMALS",
-           "DISPLAY_UNITS", "display_unit", "format_si"]
+           "DISPLAY_UNITS", "RESOLUTION", "display_unit", "format_display", "format_si"]
 
 ANGLE_ENV = "WINGALIGN_ANGLE_UNIT"
 #: decimals of each angle unit: about 0.2 urad
@@ -27,8 +30,10 @@ _FACTOR = {u: FACTORS["angle"][u] for u in ANGLE_UNITS}
 #: lengths people read are in mm to 0.1 um (a laser tracker's best is a few um)
 MM_DECIMALS = 4
 #: SI unit -> (display unit, factor from SI): what people read of each quantity
-DISPLAY_UNITS = {"m": ("mm", 1e3), "m/s": ("mm/s", 1e3), "m/s^2": ("mm/s²", 1e3), "N": ("N", 1.0), "N*m": ("N m", 1.0),
+DISPLAY_UNITS = {"m": ("mm", 1e3), "m/s": ("mm/s", 1e3), "m/s^2": ("mm/s²", 1e3), "N": ("N", 1.0), "N*m": ("N mm", 1e3),
                  "rad/s": ("rpm", 60 / (2 * math.pi)), "s": ("s", 1.0), "": ("", 1.0)}
+#: display unit -> the smallest step it means (below half of it a value shows as 0)
+RESOLUTION = {"mm": 1e-4, "mm/s": 1e-4, "mm/s²": 1e-3, "N": 1e-3, "N mm": 1e-3, "rpm": 1e-3, "s": 1e-4, "": 0.0}
 
 
 def angle_unit() -> str:
@@ -76,11 +81,17 @@ def display_unit(si_unit: str) -> tuple[str, float]:
     return DISPLAY_UNITS.get(si_unit, (si_unit, 1.0))
 
 
-def format_si(value: float, si_unit: str, digits: int = 5) -> str:
+def format_display(x: float, unit: str, digits: int = 5) -> str:
+    """A value already in display ``unit``, ``digits`` significant digits; "0" below half
+    the unit's :data:`RESOLUTION` (a numerical zero such as 1.1e-13 N is not a reading)."""
+    if not math.isfinite(x):
+        return f"{x}"
+    text = f"{x:.{digits}g}"
+    return "0" if float(text) == 0 or abs(x) < 0.5 * RESOLUTION.get(unit, 0.0) else text
+
+
+def format_si(value: float, si_unit: str, digits: int = 5, *, with_unit: bool = True) -> str:
     """An SI value in its display unit with ``digits`` significant digits: "3605.2 rpm"."""
     u, f = display_unit(si_unit)
-    if not math.isfinite(value):
-        return f"{value} {u}".strip()
-    x = float(value) * f
-    text = f"{x:.{digits}g}"
-    return f"{'0' if float(text) == 0 else text} {u}".strip()
+    text = format_display(float(value) * f, u, digits) if math.isfinite(value) else f"{value}"
+    return f"{text} {u}".strip() if with_unit else text

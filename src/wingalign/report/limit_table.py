@@ -9,15 +9,17 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from wingalign.model.display import DISPLAY_UNITS
+
 __all__ = ["LimitRow", "limit_rows", "LIMITED"]
 
-#: quantity -> (Run attribute, cell limit, display unit, factor SI -> display)
-LIMITED = {
-    "speed": ("velocity", "max_speed", "mm/s", 1e3),
-    "accel": ("acceleration", "max_accel", "mm/s²", 1e3),
-    "force": ("force", "max_force", "N", 1.0),
-    "torque": ("torque", "max_torque", "N mm", 1e3),
-}
+#: quantity -> (Run attribute, cell limit, display unit, factor SI -> display): model.display's units
+LIMITED = {q: (attr, lim, *DISPLAY_UNITS[si]) for q, (attr, lim, si) in {
+    "speed": ("velocity", "max_speed", "m/s"),
+    "accel": ("acceleration", "max_accel", "m/s^2"),
+    "force": ("force", "max_force", "N"),
+    "torque": ("torque", "max_torque", "N*m"),
+}.items()}
 
 
 @dataclass(frozen=True)

@@ -30,6 +30,13 @@ def _e(x) -> str:
     return html.escape(str(x), quote=True)
 
 
+def _shown(v, unit, digits) -> str:
+    """A value in display ``unit`` as the report shows it (model.display: 0 below its resolution)."""
+    from wingalign.model.display import format_display as fd
+
+    return fd(float(v), unit, digits)
+
+
 def _num(v, digits=4) -> str:
     if v is None:
         return "–"
@@ -108,7 +115,7 @@ def _limits_html(rows) -> str:
             else:
                 lim = f"{_num(r.limit)} ({r.margin:.3g} %)"
             mark = " BROKEN" if r.broken else ""
-            cells.append((f'<span {attrs}>{_num(r.value)}</span>', cls))
+            cells.append((f'<span {attrs}>{_e(_shown(r.value, r.unit, 4)) if r.value is not None else _num(None)}</span>', cls))
             cells.append((lim + mark, cls))
         out.append(cells)
     head = ["axis"]
@@ -182,6 +189,8 @@ def _check_html(check) -> str:
 
 
 def _forces_html(run, s) -> str:
+    from wingalign.model.display import format_si
+
     cell = run.cell
     rows = []
     for i, name in enumerate(cell.names):
@@ -190,7 +199,7 @@ def _forces_html(run, s) -> str:
         rows.append([_e(name), *(f"{v:.2f}" for v in f0), f"{p['peak_contact_force_N']:.2f}", f"{p['peak_contact_force_time_s']:.3f}"])
     tab = _table(["positioner", "f_x at t=0 (N)", "f_y at t=0 (N)", "f_z at t=0 (N)", "peak |f| (N)", "at t (s)"], rows, cls="contact")
     return (tab + f"<p>Peak internal force (the null-space part of the contact forces, {run.distribution} distribution): "
-            f"<b id=internal>{s['peak_internal_force_N']:.4g} N</b> at t = {s['peak_internal_force_time_s']:.3f} s. "
+            f"<b id=internal>{_e(format_si(s['peak_internal_force_N'], 'N', 4))}</b> at t = {s['peak_internal_force_time_s']:.3f} s. "
             "Contact forces: of each end-effector on the wing, in {F}.</p>")
 
 

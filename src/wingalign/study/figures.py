@@ -35,14 +35,17 @@ def histograms(table: dict, title: str, path: Path, tolerance: float | None = No
     """One panel per kept quantity, plus the largest peak torque of each axis."""
     plt = _plt()
     torque_cols = sorted(c for c in table if c.startswith("peak_torque_"))
-    panels = [p for p in _HISTS if p[0] in table] + ([("__torque__", "peak motor torque, each axis", 1.0, "N m")] if torque_cols else [])
+    from wingalign.model.display import DISPLAY_UNITS
+
+    tu, tf = DISPLAY_UNITS["N*m"]  # the motor torque's display unit (N mm, the paper's and the report's)
+    panels = [p for p in _HISTS if p[0] in table] + ([("__torque__", "peak motor torque, each axis", tf, tu)] if torque_cols else [])
     cols = 3
     rows = int(np.ceil(len(panels) / cols))
     fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.2 * rows), squeeze=False)
     for ax, (key, label, scale, unit) in zip(axes.ravel(), panels):
         if key == "__torque__":
             names = [mathtext_escape(c.removeprefix("peak_torque_").removesuffix("_Nm")) for c in torque_cols]
-            data = [np.asarray(table[c], float) for c in torque_cols]
+            data = [np.asarray(table[c], float) * scale for c in torque_cols]
             ax.boxplot([d[np.isfinite(d)] for d in data])
             ax.set_xticks(np.arange(1, len(names) + 1), names)
             ax.tick_params(axis="x", labelrotation=90, labelsize=7)
