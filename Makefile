@@ -42,6 +42,7 @@ warm:
 
 run: $(RUN_STAMP)
 	$(RUN_VENV)/bin/wingalign simulate cells/paper-2009-limits.toml --out out/paper-2009 --report --force
+	$(RUN_VENV)/bin/wingalign simulate --out out/paper-2009-fig5 --force
 
 # regenerate the lock file from a fresh runtime install of the newest versions (then run `make test`)
 lock:

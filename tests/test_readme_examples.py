@@ -45,3 +45,24 @@ def test_every_file_the_readme_examples_name_ships():
     assert "examples/calibration-measurements.csv" in named
     missing = sorted(n for n in named if not (REPO / n).exists())
     assert not missing, missing
+
+
+def test_make_run_writes_the_readmes_picture():
+    """`make run` simulates the packaged paper cell (no cell argument, no limits) into the
+    folder the README names for its picture (docs/paper-torque.png, the paper's Fig. 5)."""
+    recipe, inside = [], False
+    for line in (REPO / "Makefile").read_text().splitlines():
+        if line.startswith("run:"):
+            inside = True
+            continue
+        if inside and not line.startswith("\t"):
+            break
+        if inside:
+            recipe.append(shlex.split(line.strip())[1:])
+    paper = [a for a in recipe if a[:1] == ["simulate"] and not any(x.endswith(".toml") for x in a)]
+    assert len(paper) == 1, recipe
+    folder = _out(paper[0])
+    readme = (REPO / "README.md").read_text()
+    intro = readme[:readme.index("![Motor torques of the paper's case](docs/paper-torque.png)")]
+    assert f"`{folder}/`, whose `torque.png` is the picture" in " ".join(intro.split())
+    assert folder not in {_out(a) for a in _commands()}  # no README command refuses the folder make run wrote
