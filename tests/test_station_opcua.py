@@ -74,6 +74,10 @@ def test_a_session_over_opc_ua_moves_then_waits_for_the_new_measurement(opcua_st
     r = op.post(f"/api/sessions/{sid}/measure", headers={"X-CSRF-Token": op_csrf}, files=up, data={"unit": "mm"})
     assert r.status_code == 200, r.text
     assert r.json()["state"] == "in_tolerance"
+    read = r.json()["files"]  # how each upload was read: the nominal, the first measurement, this one
+    assert [f["what"] for f in read] == ["nominal", "measured (iteration 0)", "measured (iteration 1)"], read
+    assert read[2]["file"] == up["measured"][0] and read[2]["read"].startswith("CSV, mm") and "8 points" in read[2]["read"]
+    assert f"{read[2]['file']}</span>: {read[2]['read']}" in op.get(f"/sessions/{sid}").text
     d = op.get(f"/api/sessions/{sid}").json()
     assert d["outcome"] == "in_tolerance" and [it["number"] for it in d["iterations"]] == [0, 1]
     assert d["iterations"][1]["fit"]["deviation_max"] < 1e-6

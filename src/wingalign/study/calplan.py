@@ -101,7 +101,10 @@ def plan(cell, *, configs: int = 12, ball: bool = True, wing_points=None, sigma:
     if wing_points is not None:
         jw, uw = _wing_candidates(cell, ranges, candidates, shift, tilt, rng)
         if len(jw) == 0:
-            raise InputError(f"calibrate --plan: no posture within shift {shift} m, tilt {tilt} rad of the move target keeps every axis in its stroke")
+            from wingalign.model.display import format_angle, format_mm
+
+            raise InputError(f"calibrate --plan: no posture within shift {format_mm(shift)}, tilt {format_angle(tilt)} of the move target "
+                             "keeps every axis in its stroke")
         joints.append(jw)
         kinds += ["wing"] * len(jw)
         postures.append(uw)
