@@ -104,3 +104,24 @@ def test_a_joint_file_is_read_by_the_same_reader(tmp_path):
     ja, jb = read_joint_rows(a, ["P1", "P2"]), read_joint_rows(b, ["P1", "P2"])
     assert np.array_equal(ja.joint, jb.joint) and np.array_equal(ja.t, jb.t)
     assert ja.joint[1, 0, 0] == pytest.approx(1.25e-3) and jb.lines == (3, 4)
+
+
+def test_align_takes_a_unit_per_file(tmp_path):
+    """align's --nominal-unit (and --measured-unit, the tracker folder's files) as measure's."""
+    from wingalign.cli.align import _new_setup
+
+    nom_mm = read_points(NOMINAL)
+    metres = tmp_path / "nominal-m.csv"
+    metres.write_text("name,x,y,z\n" + "".join(f"{n},{x!r},{y!r},{z!r}\n" for n, (x, y, z) in zip(nom_mm.names, nom_mm.xyz.tolist())))
+
+    def setup(nominal_unit):
+        s, _ = _new_setup(str(REPO / "cells" / "paper-2009-limits.toml"), metres, None, "0.1 mm", 0.95, 3, None, None, "geodesic",
+                          "min-norm", "mm", None, False, 1, 3.0, False, "sim", None, 0, "0", "0", None, 0.0, nominal_unit=nominal_unit)
+        return s.nominal
+
+    nom = setup("m")
+    assert np.abs(nom.xyz - nom_mm.xyz).max() < 1e-15 and "m (--nominal-unit)" in nom.description
+    assert np.abs(setup(None).xyz - nom_mm.xyz * 1e-3).max() < 1e-15  # --unit mm: read as mm (the spread check then says so)
+    r = CliRunner().invoke(app, ["align", str(REPO / "cells" / "paper-2009-limits.toml"), "--nominal", str(metres), "--measured-unit", "kg",
+                                 "--db", str(tmp_path / "s.db")])
+    assert r.exit_code == 2 and "'kg': not a unit of length" in r.output and not (tmp_path / "s.db").exists()

@@ -233,6 +233,8 @@ def align_cmd(
     path: PathChoice = typer.Option("geodesic", "--path", help="Orientation path of a correction: geodesic or euler313."),
     distribution: DistributionChoice = typer.Option("min-norm", "--distribution", help="Force distribution checked: min-norm or optimal."),
     unit: str = _UNIT,
+    nominal_unit: Optional[str] = typer.Option(None, "--nominal-unit", help="Length unit of the nominal point file (default: the file's own '# Units:' line or header, else --unit)."),
+    measured_unit: Optional[str] = typer.Option(None, "--measured-unit", help="Length unit of the tracker folder's files (default: each file's own, else --unit)."),
     lock: Optional[str] = _LOCK,
     reject: bool = _REJECT,
     max_reject: int = _MAXREJ,
@@ -269,15 +271,20 @@ def align_cmd(
                             sim_errors, sim_noise, sim_fault, sim_speed, margin, max_rms,
                             join=(join, join_fit, sim_mating_error, sim_mating_drift), max_measurements=max_measurements,
                             move_sigma=move_sigma, stop_confidence=stop_confidence, part_temperature=part_temperature,
-                            fit_scale=fit_scale, sim_part_temperature=sim_part_temperature)
+                            fit_scale=fit_scale, sim_part_temperature=sim_part_temperature, nominal_unit=nominal_unit)
+    if measured_unit is not None:
+        from wingalign.metrology.pointfile import length_unit
+
+        length_unit(measured_unit)  # refused before anything is connected or opened
     if tracker == "sim" and sim is not None and setup.join is None:
         _can_show(setup, sim)  # the virtual tracker's model is known: refused before the database opens
     err_console.print(f"read {escape(setup.nominal.source)}: {escape(setup.nominal.description)}", highlight=False, soft_wrap=True)
     link, vc = _connect(setup, controller, tracker, sim, user, password, security, as_json=as_json, db=shown)
     tracker = tracker if tracker == "sim" else str(Path(tracker).resolve())  # recorded so: --resume from anywhere
-    source = _source(tracker, vc, unit, tracker_timeout)
+    source = _source(tracker, vc, measured_unit or unit, tracker_timeout)
     with open_records(db) as rec:
-        code, sid = _new(rec, setup, sim, link, source, tracker, tracker_timeout, controller, user, approve, operator, unit, as_json)
+        code, sid = _new(rec, setup, sim, link, source, tracker, tracker_timeout, controller, user, approve, operator, unit, as_json,
+                         measured_unit=measured_unit)
         _end(rec, sid, code, as_json)
 
 
@@ -307,7 +314,7 @@ def _end(rec, sid, code: int, as_json: bool):
 def _new_setup(cell_arg, nominal, target_posture, tolerance, confidence, max_iterations, duration, rate, path, distribution, unit,
                lock, reject, max_reject, k, allow_missing, controller, sim_start, seed, errors, noise, faults, speed, margin=None,
                max_rms="1 mm", join=(None, "tolerance", None, None), max_measurements=10, move_sigma="3 um, 3 urad, 0.2 %",
-               stop_confidence=0.99, *, part_temperature=None, fit_scale=False, sim_part_temperature=None):
+               stop_confidence=0.99, *, part_temperature=None, fit_scale=False, sim_part_temperature=None, nominal_unit=None):
     """(Setup, SimSettings or None) from the command line; InputError for anything wrong.
     join: (--join, --join-fit, --sim-mating-error, --sim-mating-drift)."""
     import numpy as np
@@ -338,7 +345,7 @@ def _new_setup(cell_arg, nominal, target_posture, tolerance, confidence, max_ite
         raise InputError(f"--rate {rate!r}: must be a positive number of samples per second")
     require_samples(int(round((c.move.duration if duration is None else duration) * (c.move.rate if rate is None else rate))) + 1,
                     "a correcting move")  # refused before the database opens (a session would record it refused)
-    nom = read_points(nominal, default=unit)
+    nom = read_points(nominal, nominal_unit, default=unit, option="--nominal-unit" if nominal_unit else "--unit")
     target = parse_posture(target_posture, unit) if target_posture else np.array(c.move.target, dtype=float)
     tol = parse_tolerance(tolerance, unit, confidence, stop_confidence)
     setup = Setup(cell=c, nominal=nom, target=target, tolerance=tol,
@@ -469,14 +476,15 @@ def _source(tracker, vc, unit, timeout):
     return make_source(tracker, vc, unit=unit, timeout=timeout)
 
 
-def _new(rec, setup, sim, link, source, tracker, tracker_timeout, controller, user, approve, operator, unit, as_json=False) -> tuple:
+def _new(rec, setup, sim, link, source, tracker, tracker_timeout, controller, user, approve, operator, unit, as_json=False, *,
+         measured_unit=None) -> tuple:
     from wingalign.session.recorder import DatabaseRecorder
     from wingalign.session.resume import session_info
 
     who = operator or getpass.getuser()
     recorder = DatabaseRecorder(rec)
     settings = {"unit": unit, "sim": None if sim is None else sim.to_dict(), "tracker_timeout": tracker_timeout,
-                "user": user, "approve": approve}
+                "user": user, "approve": approve, **({} if measured_unit is None else {"measured_unit": measured_unit})}
     sid = recorder.begin_session(session_info(setup, operator=who, tracker=tracker, controller=controller, settings=settings))
     console.print(f"session {sid} in {escape(str(rec.url))}", highlight=False)
     ask = (controller != "sim") if approve is None else approve
@@ -525,7 +533,7 @@ def _resume(rec, sid, *, approve, operator, sim_fault, user, password, tracker_t
         recorder.end_session("stopped", f"link lost: {exc}", 3)
         err_console.print(f"[bold red]link lost:[/] {escape(str(exc))}", highlight=False, soft_wrap=True)
         return 3
-    source = _source(tracker, vc, settings.get("unit", "mm"), tracker_timeout)
+    source = _source(tracker, vc, settings.get("measured_unit") or settings.get("unit", "mm"), tracker_timeout)
     console.print(f"resuming session {sid} at iteration {point['first_number']} ({point['moves_done']} moves made); measuring first",
                   highlight=False)
     ask = (controller != "sim") if approve is None else approve
