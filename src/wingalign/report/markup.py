@@ -34,6 +34,8 @@ def _shown(v, unit, digits) -> str:
     """A value in display ``unit`` as the report shows it (model.display: 0 below its resolution)."""
     from wingalign.model.display import format_display as fd
 
+    if isinstance(v, (tuple, list)):  # a joint range
+        return " … ".join(_shown(a, unit, digits) for a in v)
     return fd(float(v), unit, digits)
 
 
