@@ -66,3 +66,28 @@ def test_make_run_writes_the_readmes_picture():
     intro = readme[:readme.index("![Motor torques of the paper's case](docs/paper-torque.png)")]
     assert f"`{folder}/`, whose `torque.png` is the picture" in " ".join(intro.split())
     assert folder not in {_out(a) for a in _commands()}  # no README command refuses the folder make run wrote
+
+
+def test_the_quick_readme_examples_run_in_order_copy_pasted(tmp_path, monkeypatch):
+    """measure, fk and calibrate as the README writes them, in its order, from a fresh
+    folder holding the repository's files: each exits as the README says and writes what it names (the
+    slow commands, simulate to study, are the integrator's `make` targets' business)."""
+    from typer.testing import CliRunner
+
+    from wingalign.cli import app
+
+    for d in ("examples", "cells", "tests", "src"):
+        (tmp_path / d).symlink_to(REPO / d)
+    monkeypatch.chdir(tmp_path)
+    ran = []
+    for args in _commands():
+        if args[0] not in ("measure", "fk", "calibrate") or "CELL" in args:
+            continue
+        r = CliRunner().invoke(app, args)
+        # fk's example holds a faulty row: the README says it is flagged and the command exits 1
+        assert r.exit_code == (1 if args[0] == "fk" else 0), (args, r.output)
+        assert "Traceback" not in r.output and "internal error" not in r.output
+        out = _out(args)
+        assert out is None or (tmp_path / out).exists(), (args, out)
+        ran.append(args[0])
+    assert ran.count("calibrate") == 3 and ran.count("measure") >= 6 and "fk" in ran
