@@ -278,7 +278,6 @@ def align_cmd(
         length_unit(measured_unit)  # refused before anything is connected or opened
     if tracker == "sim" and sim is not None and setup.join is None:
         _can_show(setup, sim)  # the virtual tracker's model is known: refused before the database opens
-    err_console.print(f"read {escape(setup.nominal.source)}: {escape(setup.nominal.description)}", highlight=False, soft_wrap=True)
     link, vc = _connect(setup, controller, tracker, sim, user, password, security, as_json=as_json, db=shown)
     tracker = tracker if tracker == "sim" else str(Path(tracker).resolve())  # recorded so: --resume from anywhere
     source = _source(tracker, vc, measured_unit or unit, tracker_timeout)
@@ -487,6 +486,7 @@ def _new(rec, setup, sim, link, source, tracker, tracker_timeout, controller, us
                 "user": user, "approve": approve, **({} if measured_unit is None else {"measured_unit": measured_unit})}
     sid = recorder.begin_session(session_info(setup, operator=who, tracker=tracker, controller=controller, settings=settings))
     console.print(f"session {sid} in {escape(str(rec.url))}", highlight=False)
+    err_console.print(f"read {escape(setup.nominal.source)}: {escape(setup.nominal.description)}", highlight=False, soft_wrap=True)
     ask = (controller != "sim") if approve is None else approve
     return _run(setup, source, link, recorder, ask, who, controller, {}, as_json), sid
 

@@ -90,8 +90,6 @@ def calibrate_cmd(
 
     c = load_cell_arg(cell)
     nom = read_points(nominal, default=unit) if nominal is not None else None
-    if nom is not None:
-        err_console.print(f"read {escape(nom.source)}: {escape(nom.description)}", highlight=False, soft_wrap=True)
     if plan_mode:
         if measurements is not None:
             raise InputError("--plan proposes configurations: give it no --measurements")
@@ -108,7 +106,6 @@ def _identify(c, measurements, out, nom, unit, report):
     from wingalign.study.calibration import RCOND, calibrate
 
     meas = read_measurements(measurements, list(c.names), nominal=nom, unit=unit)
-    err_console.print(f"read {escape(str(measurements))}: {escape(meas.description)}", highlight=False, soft_wrap=True)
     res = calibrate(c, meas)
     unid = res.unidentified
     note = (f"calibrated by wingalign calibrate from {Path(measurements).name} ({meas.rows} points, {len(meas.configs)} configurations)\n"
@@ -123,6 +120,7 @@ def _identify(c, measurements, out, nom, unit, report):
     if report is not None:
         _write_atomic(report, _json_text(d))
     _write_atomic(out, text)
+    _print_read(nom, (str(measurements), meas.description))
     _print_result(res, meas)
     if unid:
         err_console.print(f"[yellow]warning:[/] the data cannot identify {len(unid)} parameter(s): {escape(', '.join(unid))}; "
@@ -146,6 +144,13 @@ def _units_title() -> str:
     from wingalign.model.display import angle_unit
 
     return f"lengths mm, yaws {angle_unit()}"
+
+
+def _print_read(nom, *more) -> None:
+    """How each file was read, on stderr, once the command has succeeded (an error is the
+    first line of a refusal)."""
+    for src, how in ([(nom.source, nom.description)] if nom is not None else []) + list(more):
+        err_console.print(f"read {escape(src)}: {escape(how)}", highlight=False, soft_wrap=True)
 
 
 def _print_result(res, meas):
@@ -195,6 +200,7 @@ def _plan(c, out, nom, unit, configs, ball, sigma, span, shift, tilt, seed, repo
     if report is not None:
         _write_atomic(report, _json_text(d))
     _write_atomic(out, "\n".join(lines) + "\n")
+    _print_read(nom)
     t = Table(title=f"{len(p.kind)} configurations: predicted 1-sigma ({_units_title()})")
     t.add_column("parameter")
     t.add_column("1-sigma", justify="right")

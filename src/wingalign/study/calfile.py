@@ -165,7 +165,7 @@ def _read(p: Path, names: list, nominal, unit: str) -> Measurements:
     def arr(rs, i, shape):
         return np.array([r[i] for r in rs], dtype=float).reshape(shape)
 
-    desc = [layout_words(table), f"{fu} ({source})", f"{len(ball) + len(ers)} points in {len(configs)} configurations"]
+    desc = [layout_words(table), f"{fu} ({source})", f"{len(ball) + len(ers)} points in {len(configs)} configuration{'s' if len(configs) > 1 else ''}"]
     if ignored:
         desc.append(f"{len(ignored)} column{'s' if len(ignored) > 1 else ''} ignored ({', '.join(ignored)})")
     return Measurements(
