@@ -125,6 +125,9 @@ class _Display:
             if self.live is None:
                 console.print(escape(self.status), highlight=False, soft_wrap=True)
         elif kind == "measured":
+            ps = info["measured"].reading.points
+            if info["measured"].reading.source != "virtual tracker" and ps.description:  # how the tracker's file was read
+                err_console.print(f"read {escape(str(info['measured'].reading.source))}: {escape(ps.description)}", highlight=False, soft_wrap=True)
             d = info["measured"].deviation
             self.rows.append([info["number"], info["measured"].reason, f"{d.max * 1e3:.4f}", format_angle(d.angle, with_unit=False),
                               f"{d.confidence:.3f}", "yes" if d.in_tolerance else "no", info["step"].words, "", ""])
@@ -214,7 +217,7 @@ def align_cmd(
     sim_speed: float = typer.Option(0.0, "--sim-speed", help="Simulated seconds per wall second (0: as fast as possible)."),
     join: Optional[Path] = typer.Option(None, "--join", help="Join file (TOML, docs/join.md): align to the mating part measured each iteration, its key characteristics each in its zone (instead of --target-posture)."),
     join_fit: str = typer.Option("tolerance", "--join-fit", help="The wing's target from the characteristics: 'tolerance' (minimise the largest normalised zone deviation) or 'least-squares' (weighted by the zones)."),
-    sim_mating_error: Optional[str] = typer.Option(None, "--sim-mating-error", help="The virtual mating part's error from its nominal: 'x,y,z,rx,ry,rz' (translation, then a rotation vector; lengths in --unit, angles rad unless a unit is given)."),
+    sim_mating_error: Optional[str] = typer.Option(None, "--sim-mating-error", help="The virtual mating part's error from its nominal: 'x,y,z,rx,ry,rz' (translation, then a rotation vector; lengths in --unit, angles with their unit: '0.5 mrad')."),
     sim_mating_drift: Optional[str] = typer.Option(None, "--sim-mating-drift", help="The virtual mating part's drift per measurement, six values as --sim-mating-error."),
     margin: Optional[str] = typer.Option(None, "--margin", help="Margin every limit of a correction must keep, e.g. '10%' (as 'check --margin'; default 0 %).", show_default=False),
     max_rms: str = typer.Option("1 mm", "--max-rms", help="Largest fit rms from which a correction may be planned (plain number: --unit); above it the plan's verdict is NO-GO. 'none': no gate."),
@@ -232,6 +235,8 @@ def align_cmd(
     path: PathChoice = typer.Option("geodesic", "--path", help="Orientation path of a correction: geodesic or euler313."),
     distribution: DistributionChoice = typer.Option("min-norm", "--distribution", help="Force distribution checked: min-norm or optimal."),
     unit: str = _UNIT,
+    nominal_unit: Optional[str] = typer.Option(None, "--nominal-unit", help="Length unit of the nominal point file (default: the file's own '# Units:' line or header, else --unit)."),
+    measured_unit: Optional[str] = typer.Option(None, "--measured-unit", help="Length unit of the tracker folder's files (default: each file's own, else --unit)."),
     lock: Optional[str] = _LOCK,
     reject: bool = _REJECT,
     max_reject: int = _MAXREJ,
@@ -268,14 +273,19 @@ def align_cmd(
                             sim_errors, sim_noise, sim_fault, sim_speed, margin, max_rms,
                             join=(join, join_fit, sim_mating_error, sim_mating_drift), max_measurements=max_measurements,
                             move_sigma=move_sigma, stop_confidence=stop_confidence, part_temperature=part_temperature,
-                            fit_scale=fit_scale, sim_part_temperature=sim_part_temperature)
+                            fit_scale=fit_scale, sim_part_temperature=sim_part_temperature, nominal_unit=nominal_unit)
+    if measured_unit is not None:
+        from wingalign.metrology.pointfile import length_unit
+
+        length_unit(measured_unit)  # refused before anything is connected or opened
     if tracker == "sim" and sim is not None and setup.join is None:
         _can_show(setup, sim)  # the virtual tracker's model is known: refused before the database opens
     link, vc = _connect(setup, controller, tracker, sim, user, password, security, as_json=as_json, db=shown)
     tracker = tracker if tracker == "sim" else str(Path(tracker).resolve())  # recorded so: --resume from anywhere
-    source = _source(tracker, vc, unit, tracker_timeout)
+    source = _source(tracker, vc, measured_unit or unit, tracker_timeout)
     with open_records(db) as rec:
-        code, sid = _new(rec, setup, sim, link, source, tracker, tracker_timeout, controller, user, approve, operator, unit, as_json)
+        code, sid = _new(rec, setup, sim, link, source, tracker, tracker_timeout, controller, user, approve, operator, unit, as_json,
+                         measured_unit=measured_unit)
         _end(rec, sid, code, as_json)
 
 
@@ -302,7 +312,7 @@ def _end(rec, sid, code: int, as_json: bool):
 def _new_setup(cell_arg, nominal, target_posture, tolerance, confidence, max_iterations, duration, rate, path, distribution, unit,
                lock, reject, max_reject, k, allow_missing, controller, sim_start, seed, errors, noise, faults, speed, margin=None,
                max_rms="1 mm", join=(None, "tolerance", None, None), max_measurements=10, move_sigma="3 um, 3 urad, 0.2 %",
-               stop_confidence=0.99, *, part_temperature=None, fit_scale=False, sim_part_temperature=None):
+               stop_confidence=0.99, *, part_temperature=None, fit_scale=False, sim_part_temperature=None, nominal_unit=None):
     """(Setup, SimSettings or None) from the command line; InputError for anything wrong.
     join: (--join, --join-fit, --sim-mating-error, --sim-mating-drift)."""
     import numpy as np
@@ -333,7 +343,7 @@ def _new_setup(cell_arg, nominal, target_posture, tolerance, confidence, max_ite
         raise InputError(f"--rate {rate!r}: must be a positive number of samples per second")
     require_samples(int(round((c.move.duration if duration is None else duration) * (c.move.rate if rate is None else rate))) + 1,
                     "a correcting move")  # refused before the database opens (a session would record it refused)
-    nom = read_points(nominal, default=unit)
+    nom = read_points(nominal, nominal_unit, default=unit, option="--nominal-unit" if nominal_unit else "--unit")
     target = parse_posture(target_posture, unit) if target_posture else np.array(c.move.target, dtype=float)
     tol = parse_tolerance(tolerance, unit, confidence, stop_confidence)
     setup = Setup(cell=c, nominal=nom, target=target, tolerance=tol,
@@ -370,7 +380,8 @@ def _new_setup(cell_arg, nominal, target_posture, tolerance, confidence, max_ite
 
 def parse_six(text: str, unit: str, option: str):
     """``"2 mm,1 mm,-1.5 mm,0.5 mrad,0.3 mrad,-0.8 mrad"`` (a translation, then a rotation
-    vector) -> (6,) m, rad; plain lengths in ``unit``, plain angles rad."""
+    vector) -> (6,) m, rad; plain lengths in ``unit``; an angle needs its unit (a bare non-zero
+    angle is refused showing both readings: model.units.angle_value)."""
     import numpy as np
 
     parts = [p.strip() for p in text.split(",")]
@@ -463,16 +474,18 @@ def _source(tracker, vc, unit, timeout):
     return make_source(tracker, vc, unit=unit, timeout=timeout)
 
 
-def _new(rec, setup, sim, link, source, tracker, tracker_timeout, controller, user, approve, operator, unit, as_json=False) -> tuple:
+def _new(rec, setup, sim, link, source, tracker, tracker_timeout, controller, user, approve, operator, unit, as_json=False, *,
+         measured_unit=None) -> tuple:
     from wingalign.session.recorder import DatabaseRecorder
     from wingalign.session.resume import session_info
 
     who = operator or getpass.getuser()
     recorder = DatabaseRecorder(rec)
     settings = {"unit": unit, "sim": None if sim is None else sim.to_dict(), "tracker_timeout": tracker_timeout,
-                "user": user, "approve": approve}
+                "user": user, "approve": approve, **({} if measured_unit is None else {"measured_unit": measured_unit})}
     sid = recorder.begin_session(session_info(setup, operator=who, tracker=tracker, controller=controller, settings=settings))
     console.print(f"session {sid} in {escape(str(rec.url))}", highlight=False)
+    err_console.print(f"read {escape(setup.nominal.source)}: {escape(setup.nominal.description)}", highlight=False, soft_wrap=True)
     ask = (controller != "sim") if approve is None else approve
     return _run(setup, source, link, recorder, ask, who, controller, {}, as_json), sid
 
@@ -519,7 +532,7 @@ def _resume(rec, sid, *, approve, operator, sim_fault, user, password, tracker_t
         recorder.end_session("stopped", f"link lost: {exc}", 3)
         err_console.print(f"[bold red]link lost:[/] {escape(str(exc))}", highlight=False, soft_wrap=True)
         return 3
-    source = _source(tracker, vc, settings.get("unit", "mm"), tracker_timeout)
+    source = _source(tracker, vc, settings.get("measured_unit") or settings.get("unit", "mm"), tracker_timeout)
     console.print(f"resuming session {sid} at iteration {point['first_number']} ({point['moves_done']} moves made); measuring first",
                   highlight=False)
     ask = (controller != "sim") if approve is None else approve
