@@ -49,17 +49,17 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from wingalign.model.errors import InputError
-from wingalign.session.join import combined_nominal, measure_join
-from wingalign.session.decide import feasibility, join_step, next_step
-from wingalign.session.estimate import predict_move
-from wingalign.session.steps import Setup, execute_plan, measure_and_fit, plan_correction
+from wingalign.session import rule
+from wingalign.session.join import combined_nominal
+from wingalign.session.rule import REMEASURE
+from wingalign.session.steps import Setup, execute_plan, plan_correction
 
-__all__ = ["Outcome", "align", "EXIT_CODES"]
+__all__ = ["Outcome", "align", "EXIT_CODES", "REMEASURE"]
 
 EXIT_CODES = {"in_tolerance": 0, "not_reached": 1, "stopped": 1, "refused": 2, "link_lost": 3}
 #: a correction whose only no-go is the measurement (an outlier not rejected, the rms above
 #: --max-rms) is not sent and the wing is measured again, at most this many times in a row
-REMEASURE = 2
+#: (:data:`wingalign.session.rule.REMEASURE`)
 
 
 @dataclass
@@ -82,24 +82,9 @@ class Outcome:
     feasibility: object = None
 
 
-def _measurement_only(decision) -> bool:
-    """True when a no-go's only failing findings are the measurement's (an outlier not
-    rejected, the rms above its gate): every limit of the correction held."""
-    bad = [f for f in decision.findings if not f.ok]
-    return bool(bad) and all(f.part == "measurement" for f in bad) and "limits" in decision.checked
-
-
 def _joints(link):
     st = link.status()
     return st.joint_dict() if hasattr(st, "joint_dict") else None
-
-
-def _delta(U, target):
-    """The posture U (6,) (m, rad Euler 313) as a perturbation (6,) of the target."""
-    from wingalign.core.rotations import euler313_to_matrix
-    from wingalign.metrology.stats import perturbation
-
-    return perturbation(euler313_to_matrix(U[3:]), U[:3], euler313_to_matrix(target[3:]), target[:3])
 
 
 def align(setup: Setup, source, link, recorder, *, approve, controller: str = "", first_number: int = 0, moves_done: int = 0,
@@ -124,10 +109,8 @@ def align(setup: Setup, source, link, recorder, *, approve, controller: str = ""
 
     tell = on_event or (lambda kind, info: None)
     out = Outcome("stopped", 1, None)
-    number, moves, measurements = first_number, moves_done, measurements_done
-    remeasured = 0
-    est, reason = None, "first"
-    target = setup.target
+    number = first_number
+    prog = rule.Progress(measurements=measurements_done, moves=moves_done)
 
     def finish(outcome, reason, code, it=None, step=None, kind="stopped"):
         if it is not None:
@@ -136,7 +119,7 @@ def align(setup: Setup, source, link, recorder, *, approve, controller: str = ""
             recorder.problem(it, kind, reason)
         recorder.end_session("stopped" if outcome == "refused" else outcome, reason, code)
         out.outcome, out.reason, out.exit_code = outcome, reason, code
-        out.moves, out.measurements = moves - moves_done, measurements - measurements_done
+        out.moves, out.measurements = prog.moves - moves_done, prog.measurements - measurements_done
         return out
 
     while True:
@@ -144,46 +127,30 @@ def align(setup: Setup, source, link, recorder, *, approve, controller: str = ""
             it = recorder.begin_iteration(number, _joints(link))
         except LinkLost as exc:
             return finish("stopped", f"link lost: {exc}", 3, kind="link_lost")
-        row = {"number": number, "measurement_reason": reason, "plan_verdict": None, "execution_completed": None}
+        row = {"number": number, "measurement_reason": prog.reason, "plan_verdict": None, "execution_completed": None}
         out.iterations.append(row)
         wait = getattr(source, "waiting_for", None)
         asked = setup.nominal if setup.join is None else combined_nominal(setup)  # a join: both parts in one reading
-        tell("measuring", {"number": number, "reason": reason, "waiting_for": wait(asked) if wait is not None else None})
+        tell("measuring", {"number": number, "reason": prog.reason, "waiting_for": wait(asked) if wait is not None else None})
         refused = lambda k, msg, p: tell("refused", {"kind": k, "message": msg})  # noqa: E731
         try:
-            if setup.join is None:
-                meas = measure_and_fit(setup, source, recorder, it, prior=est, reason=reason,
-                                       label=f"measurement {measurements + 1}", on_refused=refused)
-            else:  # a join: each reading judged alone (the target moves with the mating part)
-                meas = measure_join(setup, source, recorder, it, on_refused=refused)
+            meas = rule.measure(setup, source, recorder, it, prog, on_refused=refused)
         except MeasurementTimeout as exc:
             return finish("stopped", str(exc), 1, it, "no measurement", kind="timeout")
         except InputError as exc:
             return finish("stopped", f"measurement not usable: {exc}", 1, it, "measurement not usable", kind="measurement")
-        measurements += 1
-        est, dev = meas.estimate, meas.deviation
+        dev = meas.deviation
         out.last = meas
-        if est is not None and est.reset:
-            recorder.problem(it, "inconsistent", est.notes[0], {"nis": est.nis, "dof": est.dof})
-        if setup.join is None and out.feasibility is None:  # before anything moves: can this tolerance be shown at all?
-            out.feasibility = feas = feasibility(setup, meas.fit.covariance, setup.max_measurements, setup.move,
-                                                 points=len(meas.fit.names))
-            recorder.event("feasibility", "session", feas.to_dict())
-            tell("feasibility", {"feasibility": feas})
-            if not feas.ok and not dev.in_tolerance:
-                row.update(deviation_max=dev.max, angle=dev.angle, confidence=dev.confidence, in_tolerance=False, next="refused")
-                return finish("refused", feas.words, 2, it, "refused: floor", kind="tolerance_floor")
-        if setup.join is None:
-            step = next_step(setup, est, dev, measurements=measurements, moves=moves, max_measurements=setup.max_measurements,
-                             max_moves=setup.max_iterations, move_uncertainty=setup.move,
-                             needed=getattr(out.feasibility, "needed", None))
-        else:
-            step = join_step(dev, meas.joined, measurements=measurements, moves=moves,
-                             max_measurements=setup.max_measurements, max_moves=setup.max_iterations)
+        had_feasibility = prog.feasibility is not None
+        step = rule.decide(setup, meas, recorder, it, prog, number=number)
+        if prog.feasibility is not None and not had_feasibility:
+            out.feasibility = prog.feasibility
+            tell("feasibility", {"feasibility": prog.feasibility})
+        if step.action == "refused":
+            row.update(deviation_max=dev.max, angle=dev.angle, confidence=dev.confidence, in_tolerance=False, next="refused")
+            return finish("refused", step.reason, 2, it, "refused: floor", kind="tolerance_floor")
         row.update(deviation_max=dev.max, angle=dev.angle, confidence=dev.confidence, in_tolerance=dev.in_tolerance,
                    next=step.words)
-        recorder.event("next_step", "session", {"iteration": number, "action": step.action, "words": step.words,
-                                                "reason": step.reason})
         tell("measured", {"number": number, "measured": meas, "step": step})
         if step.action == "done":
             return finish("in_tolerance", None, 0, it, "done: in tolerance")
@@ -193,20 +160,18 @@ def align(setup: Setup, source, link, recorder, *, approve, controller: str = ""
             return finish("not_reached", step.reason, 1, it, "done: not reached")
         if step.action == "measure":
             recorder.end_iteration(it, "measure: " + step.measure.split()[-1])  # at most 20 characters
-            reason, number = step.measure, number + 1
+            number += 1
             continue
         planned = plan_correction(setup, meas, recorder, it)
         row["plan_verdict"] = planned.verdict
         tell("planned", {"number": number, "planned": planned})
+        if rule.remeasure_after_no_go(setup, planned, prog):
+            recorder.end_iteration(it, "no-go: re-measure")
+            number += 1
+            continue
         if planned.verdict != "go":  # the one verdict (wingalign.check.verdict) says no-go, or refused the check
-            if _measurement_only(planned.decision) and remeasured < REMEASURE and measurements < setup.max_measurements:
-                remeasured += 1  # what the verdict advises for an outlier: re-measure (nothing moved)
-                recorder.end_iteration(it, "no-go: re-measure")
-                reason, number = "after an outlier", number + 1
-                continue
             return finish("stopped", f"the correction was not sent: {planned.decision.headline()}", 1, it,
                           planned.verdict, kind=None)  # plan_correction recorded the problem
-        remeasured = 0
         who = approve(planned, meas)
         if not who:
             return finish("stopped", "the move was not approved", 1, it, "declined", kind="declined")
@@ -219,8 +184,8 @@ def align(setup: Setup, source, link, recorder, *, approve, controller: str = ""
             return finish("stopped", f"the controller did not take the move: {exc}", 1, it, "refused", kind="refused")
         except LinkLost as exc:
             return finish("stopped", f"link lost: {exc}", 3, it, "link lost", kind="link_lost")
-        moves += 1
-        out.moves = moves - moves_done
+        rule.moved(setup, planned, prog)  # counted, and what was known carried across it
+        out.moves = prog.moves - moves_done
         row["execution_completed"] = bool(rec.completed)
         tell("executed", {"number": number, "record": rec})
         if rec.link_lost_at is not None:
@@ -228,7 +193,5 @@ def align(setup: Setup, source, link, recorder, *, approve, controller: str = ""
                                      "itself (watchdog); re-measure before going on", 3, it, "link lost", kind="link_lost")
         if not rec.completed:
             return finish("stopped", f"the move stopped: {rec.stop_reason}", 1, it, "move stopped", kind="move_stopped")
-        if est is not None:  # what was known before the move, shifted by it and widened by its uncertainty
-            est = predict_move(est, _delta(planned.start, target), _delta(planned.target, target), setup.move, f"move {moves}")
         recorder.end_iteration(it, "executed")
-        reason, number = "after a move", number + 1
+        number += 1
