@@ -3,13 +3,21 @@
 A new session: the uploaded point files are read and fitted first (bad input is a 422
 naming the field, and nothing is recorded), then the session is begun in the records,
 measured (the upload is its first measurement, its raw file kept next to the records),
-fitted, judged, planned and checked by the session steps. A "go" plan then waits, in
-this server's memory (:class:`Pending`), for an engineer's approval
-(``DatabaseRecorder.approval``) and then for an operator to start it
-(``execute_plan`` through the link, in a background thread). After a completed move the
-wing is measured again (the virtual tracker of the virtual cell; on a real controller the
-session waits, "awaiting_measurement", for the tracker's new file to be uploaded), judged,
-and either the session ends in tolerance or the next correction is planned and waits again.
+fitted, and the next step decided by the same rule as ``wingalign align``
+(:mod:`wingalign.session.rule`): the session's posture estimate (every measurement of a
+still wing averaged, what was known carried across each move) judged by its conformity
+probability, then done, measure again, move or stop. A tolerance below what the tracker
+and points can show is refused on the form (a FieldError naming "tolerance") before
+anything is recorded. "Measure again" (to confirm, to average): on the virtual cell the
+station measures again itself (its virtual tracker); on a real cell the session waits,
+"awaiting_measurement", for another upload, and the page says the rule's words
+("measure again: 2 of 3 to average"). "Move": the correction is planned from the
+estimate and checked; a "go" plan then waits, in this server's memory (:class:`Pending`),
+for an engineer's approval (``DatabaseRecorder.approval``) and then for an operator to
+start it (``execute_plan`` through the link, in a background thread). After a completed
+move the wing is measured again (the virtual tracker, or an upload), and the rule decides
+again. The budgets (``max_measurements``: every tracker use counts; ``max_iterations``
+correcting moves) end the session "not reached" with the reason in words.
 
 A session waiting in a server that stopped shows as "interrupted" (its owner process is
 gone): it cannot be approved or started from another process; ``wingalign align
@@ -63,6 +71,8 @@ class Pending:
     virtual_cell: object
     controller: str
     approved_by: str | None = None
+    progress: object = None  # wingalign.session.rule.Progress: tracker uses, moves, the estimate carried
+    step: object = None  # the rule's step after the last measurement (wingalign.session.decide.Step)
 
 
 def sample_of(axes, s: dict) -> dict:
@@ -74,6 +84,17 @@ def sample_of(axes, s: dict) -> dict:
     f = float(s.get("internal_force", float("nan")))
     return {"t": float(s.get("t", 0.0)), "joint": by_axis("act_pos"), "following_error": by_axis("following_error"),
             "internal_force": f if math.isfinite(f) else None, "state": str(s.get("state", ""))}
+
+
+def _refuse_floor(setup, fit, dev) -> None:
+    """FieldError "tolerance" when the tolerance cannot be shown with this tracker, these
+    points and ``max_measurements`` (:func:`wingalign.session.rule.floor_check`): said in
+    words, what can be shown and what would help, before anything is recorded."""
+    from wingalign.session.rule import floor_check
+
+    feas, refused = floor_check(setup, fit, dev)
+    if refused:
+        raise FieldError("tolerance", feas.words)
 
 
 def _read_upload(field: str, name: str, data: bytes, unit: str):
@@ -123,7 +144,8 @@ class Alignments:
         from wingalign.session.connect import make_link
         from wingalign.session.recorder import DatabaseRecorder
         from wingalign.session.resume import session_info
-        from wingalign.session.steps import fit_and_judge, measure_and_fit, plan_correction
+        from wingalign.session.rule import Progress, measure
+        from wingalign.session.steps import fit_and_judge
 
         try:
             length_unit(form.unit)
@@ -133,51 +155,88 @@ class Alignments:
         measured = _read_upload("measured", *files["measured"], form.unit)
         setup = self._setup(cell, nominal, form)
         try:
-            fit, _ = fit_and_judge(setup, measured)  # refuse unusable files before anything is recorded
+            fit, dev = fit_and_judge(setup, measured)  # refuse unusable files before anything is recorded
         except InputError as exc:
             raise FieldError("measured", str(exc)) from None
+        _refuse_floor(setup, fit, dev)
         controller = "sim" if self.settings.controller == "virtual" else self.settings.controller
         sim = self._sim(np.concatenate([fit.X, fit.euler313]))
         rec = DatabaseRecorder(self.records, hold_cell=False)  # step by step: its moves are serialised by the station's lock
         sid = rec.begin_session(session_info(setup, operator=actor, tracker="sim" if controller == "sim" else "upload",
                                              controller=controller, settings={"station": True, "sim": sim.to_dict()}))
         it = rec.begin_iteration(0, None)
-        meas = measure_and_fit(setup, UploadSource(measured, files["measured"][0], files["measured"][1]), rec, it)
+        progress = Progress()
+        meas = measure(setup, UploadSource(measured, files["measured"][0], files["measured"][1]), rec, it, progress)
         link, vc = make_link(controller, cell, sim, user=self.settings.controller_user,
                              password=self.settings.controller_password)
-        self._judge_and_plan(Pending(setup, rec, it, 0, meas, None, link, vc, controller), sid)
+        self._follow(sid, Pending(setup, rec, it, 0, meas, None, link, vc, controller, progress=progress))
         return sid
 
-    def _judge_and_plan(self, p: Pending, sid: int) -> None:
-        """In tolerance: end. Else plan and check: go -> wait for approval; no-go -> end."""
+    def _follow(self, sid: int, p: Pending) -> Pending:
+        """Decide after ``p``'s measurement; on the virtual cell, measure again as long as
+        the rule says so (its virtual tracker). The session's last :class:`Pending`."""
+        from wingalign.session.rule import measure
+        from wingalign.session.tracker import VirtualSource
+
+        nxt = self._judge_and_plan(p, sid)
+        while nxt is not None and p.virtual_cell is not None:  # measure again: the station's own tracker
+            p = nxt
+            p.measured = measure(p.setup, VirtualSource(p.virtual_cell), p.recorder, p.iteration, p.progress)
+            nxt = self._judge_and_plan(p, sid)
+        return p
+
+    def _judge_and_plan(self, p: Pending, sid: int) -> Pending | None:
+        """The rule's next step (:func:`wingalign.session.rule.decide`, recorded): done,
+        stop, refused -> end; measure again -> the next iteration, waiting for its
+        measurement (returned); move -> plan and check from the estimate: go -> wait for
+        approval; a measurement-only no-go -> measure again; another no-go -> end."""
+        from wingalign.session.rule import decide, remeasure_after_no_go
         from wingalign.session.steps import plan_correction
 
-        from wingalign.session.decide import step_after
-
-        dev = p.measured.deviation
-        step = step_after(p.setup, p.measured, measurements=p.number + 1, moves=p.number)  # the next step, in words
-        p.recorder.event("next_step", "station", {"iteration": p.number, "action": step.action, "words": step.words})
-        if dev.in_tolerance:
-            p.recorder.end_iteration(p.iteration, "done: in tolerance")
-            p.recorder.end_session("in_tolerance", None, 0)
-            self._drop(sid, p)
-            return
-        if p.number >= p.setup.max_iterations:
-            reason = f"not in tolerance after {p.number} correcting moves: largest deviation {dev.max * 1e3:.4f} mm"
-            p.recorder.end_iteration(p.iteration, "done: not reached")
-            p.recorder.end_session("not_reached", reason, 1)
-            self._drop(sid, p)
-            return
+        p.step = step = decide(p.setup, p.measured, p.recorder, p.iteration, p.progress, number=p.number, actor="station")
+        if step.action in ("done", "stop", "refused"):
+            self._conclude(sid, p, step)
+            return None
+        if step.action == "measure":
+            return self._again(sid, p, "measure: " + step.measure.split()[-1])
         p.planned = plan_correction(p.setup, p.measured, p.recorder, p.iteration)
         p.approved_by = None
+        if remeasure_after_no_go(p.setup, p.planned, p.progress):
+            return self._again(sid, p, "no-go: re-measure")
         if p.planned.verdict != "go":
             reason = f"the correction is {p.planned.verdict} and was not sent: {p.planned.describe_violations()}"
             p.recorder.end_iteration(p.iteration, "no-go")
             p.recorder.end_session("stopped", reason, 1)
             self._drop(sid, p)
-            return
+            return None
         with self._lock:
             self._pending[sid] = p
+        return None
+
+    def _conclude(self, sid: int, p: Pending, step) -> None:
+        """End the session as the rule's step says: in tolerance, not reached (a budget
+        spent, the reason in words) or refused (the tolerance cannot be shown)."""
+        if step.action == "done":
+            p.recorder.end_iteration(p.iteration, "done: in tolerance")
+            p.recorder.end_session("in_tolerance", None, 0)
+        elif step.action == "stop":
+            p.recorder.end_iteration(p.iteration, "done: not reached")
+            p.recorder.end_session("not_reached", step.reason, 1)
+        else:
+            p.recorder.end_iteration(p.iteration, "refused: floor")
+            p.recorder.problem(p.iteration, "tolerance_floor", step.reason)
+            p.recorder.end_session("stopped", step.reason, 2)
+        self._drop(sid, p)
+
+    def _again(self, sid: int, p: Pending, end_step: str) -> Pending:
+        """The wing to be measured again (nothing moved): this iteration ends, the next
+        begins and waits for its measurement (an upload on a real cell); returned."""
+        p.recorder.end_iteration(p.iteration, end_step)
+        nxt = Pending(p.setup, p.recorder, p.recorder.begin_iteration(p.number + 1, None), p.number + 1, None, None, p.link,
+                      p.virtual_cell, p.controller, progress=p.progress, step=p.step)
+        with self._lock:
+            self._pending[sid] = nxt
+        return nxt
 
     def _drop(self, sid: int, p: Pending) -> None:
         with self._lock:
@@ -231,26 +290,35 @@ class Alignments:
         except LinkLost as exc:
             return self._end(sid, p, "stopped", f"the move completed, then the link was lost reading the axes: {exc}", 3,
                              "link lost")
+        self._moved(p)
         p.recorder.end_iteration(p.iteration, "executed")
         nxt = Pending(p.setup, p.recorder, p.recorder.begin_iteration(p.number + 1, joints), p.number + 1, None, None, p.link,
-                      p.virtual_cell, p.controller)
+                      p.virtual_cell, p.controller, progress=p.progress, step=p.step)
         with self._lock:
             self._pending[sid] = nxt  # a real cell: awaiting the tracker's next file (see measure)
         if p.virtual_cell is None:
             return {"completed": True, "in_tolerance": None}
         return self._measured(sid, nxt, VirtualSource(p.virtual_cell))
 
-    def _measured(self, sid: int, p: Pending, source) -> dict:
-        from wingalign.session.steps import measure_and_fit
+    @staticmethod
+    def _moved(p: Pending) -> None:
+        """A completed move: counted, the estimate carried across it (the rule's)."""
+        from wingalign.session.rule import moved
 
-        p.measured = measure_and_fit(p.setup, source, p.recorder, p.iteration)
-        self._judge_and_plan(p, sid)
-        return {"completed": True, "in_tolerance": bool(p.measured.deviation.in_tolerance)}
+        moved(p.setup, p.planned, p.progress)
+
+    def _measured(self, sid: int, p: Pending, source) -> dict:
+        from wingalign.session.rule import measure
+
+        p.measured = measure(p.setup, source, p.recorder, p.iteration, p.progress)
+        last = self._follow(sid, p)
+        return {"completed": True, "in_tolerance": bool(last.measured is not None and last.step.action == "done")}
 
     def measure(self, actor: str, session_id: int, files: dict, unit: str) -> None:
-        """The wing measured again after a move on a real cell: ``files["measured"]`` (safe
-        name, bytes) is read (FieldError naming the field), recorded, fitted and judged; then
-        the session ends in tolerance, or the next correction is planned and waits."""
+        """The wing measured again on a real cell (after a move, or because the rule asked
+        to measure again): ``files["measured"]`` (safe name, bytes) is read (FieldError
+        naming the field), recorded, joined to the estimate and judged; then the rule's next
+        step (the session ends, waits for another upload, or the next correction waits)."""
         p = self.pending(session_id)
         if p is None or p.measured is not None:
             raise Conflict(f"session {session_id} is not waiting for a measurement")

@@ -3,15 +3,17 @@ move ends to the sentences an operator reads, and the answer at the top of a ses
 page (in tolerance or not, by how much, with what confidence, the next step).
 
 Every page and figure of the station takes its words from here (no template spells a
-state itself). :func:`next_step` is the station's own reading of a session's state; the
-session decisions (issue 20) will give one sentence function in ``wingalign.session``
-that this one is to defer to.
+state itself). :func:`next_step` is the station's reading of a session's state; while
+the session waits for a measurement it defers to the measure-or-move rule's own words
+(the "next_step" event of :func:`wingalign.session.rule.decide`: "measure again: 2 of 3
+to average"), the same sentence ``wingalign align`` prints.
 """
 from __future__ import annotations
 
 import re
 
-__all__ = ["STATE_WORDS", "CONTROLLER_WORDS", "state_words", "move_words", "verdict_words", "answer", "next_step", "kind_of", "stop_reason"]
+__all__ = ["STATE_WORDS", "CONTROLLER_WORDS", "state_words", "move_words", "verdict_words", "answer", "next_step", "rule_words",
+           "kind_of", "stop_reason"]
 
 #: a session's state (station.state) or outcome (the records) -> words
 STATE_WORDS = {
@@ -23,7 +25,7 @@ STATE_WORDS = {
     "in_tolerance": "In tolerance",
     "done": "Moved",
     "stopped": "Stopped",
-    "not_reached": "Not in tolerance after the last correction",
+    "not_reached": "Not shown in tolerance within the allowed moves and measurements",
     "interrupted": "Interrupted: the station that held it stopped",
     "running": "In progress",
 }
@@ -96,15 +98,21 @@ def answer(d: dict) -> dict:
     {"headline": "In tolerance" | "Not in tolerance" | "Not measured yet" | a stop,
      "kind": ok | attention | bad, "by": "largest deviation 0.041 mm, 0.059 mm inside the
      0.100 mm tolerance" (or None), "confidence": "99.2 % confidence that every point is
-     within (95 % required)" (or None), "next": the next step in words}.
+     within (95 % required)" (or None), "next": the next step in words, "rule": the
+     measure-or-move rule's step after the last measurement (:func:`rule_words`, or None)}.
+    A session still running whose estimate is within the confidence but is measured again
+    to confirm reads "In tolerance, to be confirmed" (the session is not done yet).
     """
     fit, tol, state = d.get("fit"), d.get("tolerance") or {}, d.get("state")
-    out = {"headline": "Not measured yet", "kind": "attention", "by": None, "confidence": None, "next": next_step(d)}
+    out = {"headline": "Not measured yet", "kind": "attention", "by": None, "confidence": None, "next": next_step(d),
+           "rule": rule_words(d)}
     if fit is not None:
         limit, dev = float(tol.get("position") or 0.0), float(fit["deviation_max"])
         ok = bool(fit["in_tolerance"])
         out["headline"] = "In tolerance" if ok else "Not in tolerance"
         out["kind"] = "ok" if ok else "bad"
+        if ok and _rule_action(d) == "measure" and state == "awaiting_measurement":
+            out["headline"], out["kind"] = "In tolerance, to be confirmed", "attention"
         if dev <= limit:
             out["by"] = f"largest deviation {_mm(dev)}, {_mm(limit - dev)} inside the {_mm(limit)} tolerance"
         else:
@@ -124,16 +132,33 @@ def stop_reason(d: dict) -> str | None:
     return ex.get("stop_reason") or d.get("stop_reason")
 
 
+def _rule_action(d: dict) -> str | None:
+    return (d.get("rule") or {}).get("action")
+
+
+def rule_words(d: dict) -> str | None:
+    """The measure-or-move rule's step after the last measurement, as the operator reads
+    it ("Measure again: 2 of 3 to average (8 measurements left)"); None when there is none,
+    or while a measurement after a move is awaited (the step was that move, done)."""
+    words = (d.get("rule") or {}).get("words")
+    if not words or (d.get("state") == "awaiting_measurement" and _rule_action(d) != "measure"):
+        return None
+    return words[:1].upper() + words[1:]
+
+
 def next_step(d: dict) -> str:
     """The next step of a session, in one sentence, from its state (one place)."""
     state = d.get("state")
     plan = d.get("plan") or {}
+    if state == "awaiting_measurement" and _rule_action(d) == "measure":
+        return (f"Next: {rule_words(d)}. Measure the wing again with the tracker (nothing has moved) and upload the file "
+                "below.")
     if state == "awaiting_approval":
         return "Next: an engineer reviews the correction (checked: go) and approves it."
     if state == "approved":
         return f"Next: an operator starts the move (approved by {plan.get('approved_by') or 'an engineer'})."
     if state == "awaiting_measurement":
-        return "Next: measure the wing with the tracker and upload the file below."
+        return "Next: measure the wing with the tracker after the move and upload the file below."
     if state == "moving":
         return "The cell is moving: watch the live view; press STOP at any sign of trouble."
     if state == "in_tolerance":
@@ -141,7 +166,9 @@ def next_step(d: dict) -> str:
     if state == "no_go":
         return "Nothing was sent: the correction breaks a limit (see the plan). An engineer must look at the cell or the target."
     if state == "not_reached":
-        return "Not reached in the allowed corrections: an engineer must look at the cell before a new session."
+        why = d.get("stop_reason")  # the rule's reason: which budget (moves or measurements) was spent, and what was reached
+        return (f"Not reached: {why}. " if why else "Not reached in the allowed corrections and measurements: ") + \
+            "An engineer must look at the cell before a new session."
     if state == "stopped":
         return "The session ended stopped: check the cell before anything moves again; an engineer may resume it or start a new session."
     if state == "interrupted":

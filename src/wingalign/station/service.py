@@ -250,7 +250,8 @@ class Service:
             owner = SimpleNamespace(outcome=row.outcome, owner_pid=row.owner_pid, owner_host=row.owner_host,
                                     cell_hold=row.cell_hold, cell_name=row.cell_name)
         d["events"] = list_events(self.records, session_id=session_id, limit=200)
-        d["next_step"] = next((e["detail"].get("words") for e in d["events"] if e["kind"] == "next_step"), None)
+        d["rule"] = next((dict(e["detail"]) for e in d["events"] if e["kind"] == "next_step"), None)  # the rule's last step
+        d["next_step"] = None if d["rule"] is None else d["rule"].get("words")
         return {"detail": d, "row": owner}
 
     def cell_names(self) -> list[str]:
