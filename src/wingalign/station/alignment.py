@@ -136,7 +136,8 @@ class Alignments:
         t = form.target_mm_deg
         target = np.array([t[0] * 1e-3, t[1] * 1e-3, t[2] * 1e-3, *np.radians(t[3:])], dtype=float)
         angle = None if form.angle_tolerance_deg is None else math.radians(form.angle_tolerance_deg)
-        return Setup(cell=cell, nominal=nominal, target=target, tolerance=Tolerance(position=form.tolerance_mm * 1e-3, angle=angle))
+        return Setup(cell=cell, nominal=nominal, target=target, tolerance=Tolerance(position=form.tolerance_mm * 1e-3, angle=angle),
+                     max_measurements=self.settings.max_measurements, max_iterations=self.settings.max_iterations)
 
     def create(self, actor: str, cell, form, files: dict) -> int:
         """Begin, measure, fit, judge, plan and check a session; its id."""

@@ -166,7 +166,10 @@ def next_step(d: dict) -> str:
     if state == "no_go":
         return "Nothing was sent: the correction breaks a limit (see the plan). An engineer must look at the cell or the target."
     if state == "not_reached":
+        from wingalign.station.forms import web_message
+
         why = d.get("stop_reason")  # the rule's reason: which budget (moves or measurements) was spent, and what was reached
+        why = web_message(why) if why else why
         return (f"Not reached: {why}. " if why else "Not reached in the allowed corrections and measurements: ") + \
             "An engineer must look at the cell before a new session."
     if state == "stopped":

@@ -29,6 +29,10 @@ class StationSettings:
     load_rate / load_burst / load_inflight / load_streams: what one log-in may load
       (requests per second, the burst above it, requests at once, live streams open);
       429 beyond it. Stops are never limited.
+    max_measurements / max_iterations: a session's budgets, as ``wingalign align``'s
+      ``--max-measurements`` (every tracker use counts) and ``--max-iterations``
+      (correcting moves); the measure-or-move rule ends the session "not reached" when one
+      is spent, saying which.
     """
 
     cells: dict[str, Path] = field(default_factory=dict)
@@ -50,3 +54,5 @@ class StationSettings:
     load_burst: float = 100.0
     load_inflight: int = 6
     load_streams: int = 4
+    max_measurements: int = 10
+    max_iterations: int = 5
