@@ -53,6 +53,32 @@ def example_files():
             "measured": ("wing-measured.csv", (EXAMPLES / "wing-measured.csv").read_bytes())}
 
 
+#: the wing 25 um off the target along x: with 25 um (1 sigma) points, m^T P^-1 m = 8.0 from
+#: one measurement (below the chi-square 0.95 quantile 12.6 at 6 dof: within the noise), and
+#: outside a 0.02 mm tolerance (shown at 0.95 from 6 measurements at best: floor 0.0153 mm)
+OFF = (25e-6, 0.0, 0.0, 0.0, 0.0, 0.0)
+
+
+def points_at(posture, sigma_mm: float = 0.025, name: str = "tracker.csv") -> tuple[str, bytes]:
+    """The example wing's points at ``posture`` (x, y, z m, Euler 313 rad), exactly, in
+    {F} mm, each with the stated 1-sigma ``sigma_mm`` (the tracker's uncertainty)."""
+    import numpy as np
+
+    from wingalign.core.rotations import euler313_to_matrix
+    from wingalign.metrology.pointfile import read_points
+
+    nom = read_points(EXAMPLES / "wing-nominal.csv", "mm")
+    xyz = nom.xyz @ euler313_to_matrix(np.asarray(posture[3:])).T + np.asarray(posture[:3])
+    rows = ["name,x,y,z,sigma"] + [f"{n},{x * 1e3:.6f},{y * 1e3:.6f},{z * 1e3:.6f},{sigma_mm:g}"
+                                   for n, (x, y, z) in zip(nom.names, xyz)]
+    return name, ("\n".join(rows) + "\n").encode()
+
+
+def files_at(posture, sigma_mm: float = 0.025) -> dict:
+    return {"nominal": ("wing-nominal.csv", (EXAMPLES / "wing-nominal.csv").read_bytes()),
+            "measured": points_at(posture, sigma_mm)}
+
+
 def free_port() -> int:
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))

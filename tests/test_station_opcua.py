@@ -99,3 +99,52 @@ def test_a_second_measurement_off_target_plans_the_next_correction(opcua_station
     d = op.get(f"/api/sessions/{sid}").json()
     assert d["state"] == "awaiting_approval" and [it["number"] for it in d["iterations"]] == [0, 1]
     assert d["iterations"][1]["fit"]["deviation_max"] > 1e-3 and d["iterations"][1]["plan"]["verdict"] == "go"
+
+
+def test_a_real_cell_asks_for_another_upload_when_the_rule_says_measure_again(opcua_station):
+    """The measure-or-move rule on a real cell (issue 20): nothing moves and the station
+    waits for another upload, the page saying the rule's words; the next correction is
+    planned from the averaged estimate; a wing shown at 0.95 but not yet 0.99 is confirmed
+    by another measurement before the session ends in tolerance."""
+    import html
+
+    from station_kit import OFF, files_at, points_at
+
+    app, _ = opcua_station
+    eng, op = client(app), client(app)
+    eng_csrf, op_csrf = log_in(eng, "engineer"), log_in(op, "operator")
+    form = {**FORM, "tolerance": "0.02"}
+    r = eng.post("/api/sessions", headers={"X-CSRF-Token": eng_csrf}, data=form, files=files_at(OFF))
+    assert r.status_code == 201, r.text
+    sid = r.json()["id"]
+    assert r.json()["state"] == "awaiting_measurement"
+    d = op.get(f"/api/sessions/{sid}").json()
+    assert d["execution"] is None and d["plan"] is None and [it["number"] for it in d["iterations"]] == [0, 1]
+    page = html.unescape(op.get(f"/sessions/{sid}").text)
+    words = "Measure again: 2 of 6 to average (9 measurements left)"
+    assert f'id="next-step">Next: {words}.' in page and words in page.split('id="rule-step"')[1].split("</p>")[0]
+    assert 'id="measure-form"' in page
+    r = op.post(f"/api/sessions/{sid}/measure", headers={"X-CSRF-Token": op_csrf}, files={"measured": points_at(OFF)},
+                data={"unit": "mm"})
+    assert r.status_code == 200, r.text
+    d = op.get(f"/api/sessions/{sid}").json()
+    assert d["state"] == "awaiting_approval" and [it["number"] for it in d["iterations"]] == [0, 1]
+    assert d["iterations"][0]["step"] == "measure: average" and d["iterations"][0]["plan"] is None
+    plan = d["iterations"][1]["plan"]
+    assert plan["verdict"] == "go" and plan["start"][:3] == pytest.approx(list(OFF[:3]), abs=1e-9)
+    assert 'id="rule-step"' in op.get(f"/sessions/{sid}").text  # "Move: ...", while it waits for approval
+
+    # 0.05 mm, the wing on target: shown at 0.966 by one measurement (>= 0.95, < the stop level 0.99): confirm first
+    r = eng.post("/api/sessions", headers={"X-CSRF-Token": eng_csrf}, data={**FORM, "tolerance": "0.05"},
+                 files=files_at(np.zeros(6)))
+    assert r.status_code == 201, r.text
+    sid = r.json()["id"]
+    assert r.json()["state"] == "awaiting_measurement"
+    page = html.unescape(op.get(f"/sessions/{sid}").text)
+    assert 'id="answer-headline">In tolerance, to be confirmed' in page
+    assert "Next: Measure again: 2 of 2 to confirm (9 measurements left)." in page
+    r = op.post(f"/api/sessions/{sid}/measure", headers={"X-CSRF-Token": op_csrf}, files={"measured": points_at(np.zeros(6))},
+                data={"unit": "mm"})
+    assert r.status_code == 200 and r.json()["state"] == "in_tolerance", r.text
+    d = op.get(f"/api/sessions/{sid}").json()
+    assert d["outcome"] == "in_tolerance" and d["iterations"][-1]["fit"]["confidence"] >= 0.99
