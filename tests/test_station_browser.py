@@ -477,3 +477,24 @@ def test_a_dead_browser_stops_the_move(tabs, station):
     assert d["outcome"] == "stopped" and "no live view watched the move" in ex["stop_reason"], ex
     stops = [e for e in d["events"] if e["kind"] == "stop"]
     assert stops and all(e["actor"] == "station" for e in stops), stops  # the dead-man, not who started it
+
+
+def test_a_tolerance_the_tracker_cannot_show_is_refused_beside_the_field(tabs):
+    """The tolerance floor (issue 20): 0.01 mm with the example's 25 um points cannot be
+    shown at 0.95 confidence within 10 measurements; the form comes back with the words
+    beside the tolerance field (what can be shown, what would help), nothing recorded."""
+    eng = tabs()
+    eng.log_in("engineer")
+    eng.go("/sessions/new")
+    eng.page.select_option("#cell", "paper-2009-limits")
+    eng.page.fill("#tolerance", "0.01")
+    eng.page.set_input_files("#nominal", str(EXAMPLES / "wing-nominal.csv"))
+    eng.page.set_input_files("#measured", str(EXAMPLES / "wing-measured.csv"))
+    eng.page.click("#create")
+    eng.ready()
+    assert eng.page.url.endswith("/sessions/new")
+    msg = eng.page.text_content("#error-tolerance")
+    assert "a tolerance of 0.01 mm cannot be shown at 0.95 confidence" in msg and "at best 0.015" in msg, msg
+    assert "more or more widely spread points" in msg and "--" not in msg and "the max measurements setting 40" in msg
+    assert eng.page.get_attribute("#tolerance", "aria-invalid") == "true" and eng.page.input_value("#tolerance") == "0.01"
+    assert eng.page.evaluate("async () => (await (await fetch('/api/sessions')).json()).length") == 0  # nothing recorded
