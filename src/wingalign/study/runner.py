@@ -19,6 +19,10 @@ process achieves, not what an operator decides), and keep one row:
 ``final_deviation_m``      the largest distance of a reference point from its
                            target at the end, from the wing's *true* posture
 ``measured_deviation_m``   the same, as the last measurement judged it
+``tolerance_floor_m``      the smallest tolerance the session could show at its
+                           confidence with ``max_measurements`` (its floor test
+                           after the first measurement; NaN with a join): a run
+                           whose tolerance is below it is ``refused``
 ``peak_internal_force_N``  over every move (the controller's estimate)
 ``min_cup_margin``         the least cup margin over every move (NaN: unchecked)
 ``max_following_error_m``  over every move
@@ -76,7 +80,7 @@ def columns(cell) -> list[str]:
     """The table's columns, in order."""
     axes = [f"{n}.{a}" for n in cell.names for a in "xyz"]
     return (["index", "seed", "cell_seed", "outcome", "in_tolerance", "true_in_tolerance", "iterations", "measurements",
-             "final_deviation_m", "measured_deviation_m",
+             "final_deviation_m", "measured_deviation_m", "tolerance_floor_m",
              "peak_internal_force_N", "min_cup_margin", "max_following_error_m"] + [f"peak_torque_{a}_Nm" for a in axes]
             + ["stopped", "stop_reason", "error", "calibration_rank"] + list(START_COLUMNS) + list(FINAL_COLUMNS)
             + ["final_zone_fraction"] + list(MATING_COLUMNS))
@@ -112,7 +116,7 @@ def run_one(cell, spec, seed: int, index: int, *, true=None, model=None) -> dict
     row.update(index=int(index), seed=int(seed), cell_seed=d.cell_seed, stopped=False, stop_reason="", error="", measurements=0,
                true_in_tolerance=False,
                **{c: float(v) for c, v in zip(START_COLUMNS, d.start)}, **dict.fromkeys(FINAL_COLUMNS, math.nan),
-               final_zone_fraction=math.nan,
+               final_zone_fraction=math.nan, tolerance_floor_m=math.nan,
                **dict(zip(MATING_COLUMNS, [math.nan] * 6 if d.mating_error is None else map(float, d.mating_error))))
     records = []
     try:
@@ -188,7 +192,8 @@ def _session(cell, spec, d, row, records, *, true=None, model=None) -> None:
                measurements=int(out.measurements),
                stopped=out.outcome in ("stopped", "refused"),
                stop_reason=(out.reason or "") if out.outcome in ("stopped", "refused") else "",
-               measured_deviation_m=float(out.last.deviation.max) if out.last is not None else math.nan)
+               measured_deviation_m=float(out.last.deviation.max) if out.last is not None else math.nan,
+               tolerance_floor_m=float(out.feasibility.floor) if out.feasibility is not None else math.nan)
 
 
 def _true_join(vc, join, nominal_target):

@@ -12,7 +12,7 @@ __all__ = ["wilson", "summarize", "decisions", "headline", "QUANTILES", "KEPT"]
 
 QUANTILES = (0.0, 0.05, 0.25, 0.5, 0.75, 0.95, 0.99, 1.0)
 #: the numeric columns whose quantiles are reported (plus every peak_torque_* column)
-KEPT = ("iterations", "measurements", "final_deviation_m", "measured_deviation_m", "peak_internal_force_N", "min_cup_margin", "max_following_error_m")
+KEPT = ("iterations", "measurements", "final_deviation_m", "measured_deviation_m", "tolerance_floor_m", "peak_internal_force_N", "min_cup_margin", "max_following_error_m")
 
 
 def wilson(k: int, n: int, confidence: float = 0.95) -> tuple[float, float]:
@@ -46,13 +46,18 @@ def decisions(table: dict, confidence: float = 0.95) -> dict:
     shown: runs that ended shown in tolerance (``in_tolerance``); truly: runs whose wing is
     truly within the tolerance at the end (``true_in_tolerance``); false_accepts: shown in
     but truly out, as a fraction of all runs and of the runs shown in; false_rejects: truly
-    in but not shown, of all runs and of the truly-in runs. moves_per_run,
-    measurements_per_run: means (tracker uses: every measurement of the session)."""
+    in but not shown, of all runs and of the truly-in runs; refused: runs the session
+    refused because the tolerance cannot be shown (``outcome`` "refused": the tolerance
+    below the run's ``tolerance_floor_m``), and tolerance_floor_m: the median floor (m;
+    None without the column). moves_per_run, measurements_per_run: means (tracker uses:
+    every measurement of the session)."""
     n = len(table["index"])
     shown = np.asarray(table["in_tolerance"], bool)
     truly = np.asarray(table.get("true_in_tolerance", [False] * n), bool)
     fa, fr = int((shown & ~truly).sum()), int((~shown & truly).sum())
     meas = np.asarray(table.get("measurements", [0] * n), float)
+    refused = int(sum(1 for o in table.get("outcome", [""] * n) if o == "refused"))
+    floors = np.asarray(table.get("tolerance_floor_m", [math.nan] * n), float)
     return {
         "shown_in_tolerance": _rate(int(shown.sum()), n, confidence),
         "truly_in_tolerance": _rate(int(truly.sum()), n, confidence),
@@ -62,6 +67,8 @@ def decisions(table: dict, confidence: float = 0.95) -> dict:
         "false_rejects_of_truly_in": _rate(fr, int(truly.sum()), confidence),
         "moves_per_run": float(np.mean(np.asarray(table["iterations"], float))) if n else math.nan,
         "measurements_per_run": float(np.mean(meas)) if n else math.nan,
+        "refused": _rate(refused, n, confidence),
+        "tolerance_floor_m": float(np.nanmedian(floors)) if np.isfinite(floors).any() else None,
     }
 
 
@@ -70,10 +77,15 @@ def headline(d: dict) -> str:
     def pct(r):
         return f"{100 * r['probability']:.1f} % [{100 * r['ci_low']:.1f}, {100 * r['ci_high']:.1f}]"
 
-    return (f"shown in tolerance {pct(d['shown_in_tolerance'])}; truly in tolerance {pct(d['truly_in_tolerance'])}; "
+    line = (f"shown in tolerance {pct(d['shown_in_tolerance'])}; truly in tolerance {pct(d['truly_in_tolerance'])}; "
             f"false accepts {d['false_accepts']['runs']} ({pct(d['false_accepts'])}); false rejects "
             f"{d['false_rejects']['runs']} ({pct(d['false_rejects'])}); per run {d['moves_per_run']:.2f} moves, "
             f"{d['measurements_per_run']:.2f} tracker uses")
+    ref, fl = d.get("refused"), d.get("tolerance_floor_m")
+    if ref and ref["runs"]:
+        at = f" (floor {fl * 1e3:.4f} mm)" if fl is not None else ""
+        line += f"; refused {ref['runs']} of {ref['of']}: the tolerance cannot be shown{at}"
+    return line
 
 
 def summarize(table: dict, *, max_iterations: int, worst: int = 10, confidence: float = 0.95) -> dict:
