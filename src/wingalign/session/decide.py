@@ -46,7 +46,7 @@ import numpy as np
 
 from wingalign.metrology.conformity import point_jacobians, propagate, smallest_radius
 
-__all__ = ["Step", "next_step", "step_after", "floor", "Feasibility", "feasibility", "expected_covariance", "MEASURE_REASONS", "SIGNIFICANCE"]
+__all__ = ["Step", "next_step", "floor", "Feasibility", "feasibility", "expected_covariance", "MEASURE_REASONS", "SIGNIFICANCE"]
 
 #: why a measurement is taken (recorded with it)
 MEASURE_REASONS = ("first", "after a move", "to confirm", "to average", "after an outlier")
@@ -240,13 +240,3 @@ def expected_covariance(setup, sigma) -> np.ndarray:
     s = np.asarray(sigma, dtype=float)
     W = np.einsum("k,ij->kij", 1.0 / s**2, np.eye(3))
     return posture_covariance(setup.nominal.xyz, _target_rotation(target), target[:3], W, lock=setup.fit.lock or None)
-
-
-def step_after(setup, measured, *, measurements: int, moves: int, needed: int | None = None) -> Step:
-    """The next step after the measurement ``measured`` (a
-    :class:`~wingalign.session.steps.Measured`, its estimate and judgement) with the
-    setup's budgets (``max_measurements``, ``max_iterations``) and move uncertainty; its
-    ``words`` are the sentence the operator reads ("measure again: 2 of 3 to average")."""
-    return next_step(setup, measured.estimate, measured.deviation, measurements=measurements, moves=moves,
-                     max_measurements=setup.max_measurements, max_moves=setup.max_iterations, move_uncertainty=setup.move,
-                     needed=needed)

@@ -182,7 +182,11 @@ class Alignments:
         nxt = self._judge_and_plan(p, sid)
         while nxt is not None and p.virtual_cell is not None:  # measure again: the station's own tracker
             p = nxt
-            p.measured = measure(p.setup, VirtualSource(p.virtual_cell), p.recorder, p.iteration, p.progress)
+            try:
+                p.measured = measure(p.setup, VirtualSource(p.virtual_cell), p.recorder, p.iteration, p.progress)
+            except InputError as exc:  # too few points seen (dropouts): as the loop, the session stops (nothing moves)
+                self._end(sid, p, "stopped", f"measurement not usable: {exc}", 1, "measurement not usable")
+                return p
             nxt = self._judge_and_plan(p, sid)
         return p
 
