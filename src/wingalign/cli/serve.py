@@ -41,6 +41,8 @@ def serve_cmd(db: str = typer.Option(..., "--db", help="The records database: a 
                                                                 "Default: the built-in paper-2009 case."),
               controller: str = typer.Option("virtual", help="'virtual' (the virtual cell) or an OPC UA endpoint opc.tcp://..."),
               seed: int = typer.Option(0, help="Seed of the virtual cell (its calibration errors and tracker noise)."),
+              max_measurements: int = typer.Option(10, "--max-measurements", min=1, help="Most tracker uses a session may make (as wingalign align's)."),
+              max_iterations: int = typer.Option(5, "--max-iterations", min=0, help="Most correcting moves a session may make (as wingalign align's)."),
               ssl_certfile: Optional[Path] = typer.Option(None, "--ssl-certfile", help="TLS certificate (PEM), passed to uvicorn."),
               ssl_keyfile: Optional[Path] = typer.Option(None, "--ssl-keyfile", help="TLS private key (PEM), passed to uvicorn."),
               forwarded_allow_ips: Optional[str] = typer.Option(None, "--forwarded-allow-ips", help="Proxies (IP addresses or networks, comma-separated) whose X-Forwarded-For / -Proto headers are trusted. Default: none, not even loopback."),
@@ -65,6 +67,7 @@ def serve_cmd(db: str = typer.Option(..., "--db", help="The records database: a 
 
         check_endpoint(controller, option="--controller")
     settings = StationSettings(cells=parse_cells(cell), controller=controller, virtual_seed=seed,
+                               max_measurements=max_measurements, max_iterations=max_iterations,
                                secure_cookies=ssl_certfile is not None)
     check_can_listen(host, port)  # a port in use is bad input (exit 2), said before the records open
     records = open_records(db)
