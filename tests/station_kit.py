@@ -18,6 +18,19 @@ EXAMPLES = REPO / "examples"
 #: the cells the test stations offer: the paper case with limits (a cell without limits
 #: is never sent: the session steps make its plans no-go)
 CELLS = {"paper-2009-limits": REPO / "cells" / "paper-2009-limits.toml", "paper-2009": REPO / "cells" / "paper-2009.toml"}
+
+
+def more_cells(folder, *names) -> dict:
+    """CELLS and the paper's cell with limits under each of ``names`` (written in
+    ``folder``): a cell runs one session at a time (session.hold), so a test holding several
+    sessions open at once gives each its own cell."""
+    out = dict(CELLS)
+    text = CELLS["paper-2009-limits"].read_text()
+    for name in names:
+        p = folder / f"{name}.toml"
+        p.write_text(text.replace('name = "paper-2009-limits"', f'name = "{name}"', 1))
+        out[name] = p
+    return out
 CHROMIUM = "/usr/bin/chromium"
 FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-background-networking",
          "--disable-component-update", "--disable-sync", "--disable-quic", "--disable-dev-shm-usage"]

@@ -106,6 +106,21 @@ def _wait_for_iteration(db, timeout=120.0):
     raise AssertionError(f"{db}: no iteration began within {timeout} s")
 
 
+def _wait_for_sql(db, sql, timeout=120.0):
+    """Until ``sql`` (a count) is non-zero in the SQLite file ``db``."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if db.exists():
+            try:
+                with sqlite3.connect(db, timeout=5) as conn:
+                    if conn.execute(sql).fetchone()[0]:
+                        return
+            except sqlite3.OperationalError:  # the tables are being made
+                pass
+        time.sleep(0.05)
+    raise AssertionError(f"{db}: {sql} never true within {timeout} s")
+
+
 def test_tracker_folder_refuses_bad_old_and_foreign_files_and_nothing_moves(tmp_path):
     db, folder = tmp_path / "w.db", tmp_path / "tracker"
     folder.mkdir()
@@ -154,7 +169,12 @@ def test_one_cell_runs_one_session_at_a_time(tmp_path):
     p = subprocess.Popen([*EXE, "align", CELL, "--nominal", NOM, "--target-posture", "0,0,0,0,0,0", "--db", db, *SIM,
                           "--sim-speed", "1"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
-        _wait_for_iteration(db)
+        _wait_for_sql(db, "SELECT count(*) FROM executions WHERE ended_at IS NULL")  # session 1 is in its move
+        # frozen there (alive, its session running) for as long as the second one takes to
+        # start, however loaded the machine: no race with session 1's end
+        p.send_signal(signal.SIGSTOP)
+        with sqlite3.connect(db, timeout=30) as conn:
+            assert conn.execute("SELECT outcome FROM sessions WHERE id = 1").fetchone()[0] == "running"
         r = align(db, "--sim-seed", "4")
         assert r.returncode == 2 and "session 1 is running" in r.stderr and "Traceback" not in r.stderr, r.stderr
         p.send_signal(signal.SIGKILL)  # its process gone, the cell is free again: the killed session is closed as interrupted

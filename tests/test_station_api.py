@@ -12,7 +12,7 @@ import time
 
 import pytest
 
-from station_kit import CELLS, EXAMPLES as EXAMPLES_DIR, ROLES, client, example_files, log_in, make_records
+from station_kit import CELLS, EXAMPLES as EXAMPLES_DIR, ROLES, client, example_files, log_in, make_records, more_cells
 from wingalign.station.app import create_app
 from wingalign.station.settings import StationSettings
 
@@ -33,8 +33,8 @@ def _settings(**kw):
 
 
 @pytest.fixture
-def station(records):
-    app = create_app(records, _settings())
+def station(records, tmp_path):
+    app = create_app(records, _settings(cells=more_cells(tmp_path, *TABLE_CELLS.values())))
     yield app
     app.state.station.moves.shutdown()
 
@@ -118,15 +118,19 @@ TABLE = [
 ]
 
 
+#: the cells of the sessions the table test keeps open at once ({s} on FORM's cell)
+TABLE_CELLS = {"w": "cell-w", "a": "cell-a", "api": "cell-api", "form": "cell-form"}
+
+
 def _request(c, csrf, method, path, kind, who):
     if method == "GET":
         return c.get(path, follow_redirects=False)
     if kind == "api":
         return c.post(path, headers={"X-CSRF-Token": csrf}, follow_redirects=False)
     if kind == "api-files":
-        return _create(c, csrf)
+        return _create(c, csrf, cell=TABLE_CELLS["api"])
     if kind == "form-files":
-        return c.post(path, data={**FORM, "csrf": csrf}, files=example_files(), follow_redirects=False)
+        return c.post(path, data={**FORM, "cell": TABLE_CELLS["form"], "csrf": csrf}, files=example_files(), follow_redirects=False)
     if kind in ("api-measure", "form-measure"):
         files = {"measured": example_files()["measured"]}
         headers = {"X-CSRF-Token": csrf} if kind == "api-measure" else {}
@@ -141,9 +145,9 @@ def _request(c, csrf, method, path, kind, who):
 def test_route_role_table_in_full(station):
     clients = _clients(station)
     eng, eng_csrf = clients["engineer"]
-    s = _create(eng, eng_csrf).json()["id"]
-    w = _create(eng, eng_csrf).json()["id"]
-    a = _create(eng, eng_csrf).json()["id"]
+    s = _create(eng, eng_csrf).json()["id"]  # each on its own cell: a cell runs one session at a time
+    w = _create(eng, eng_csrf, cell=TABLE_CELLS["w"]).json()["id"]
+    a = _create(eng, eng_csrf, cell=TABLE_CELLS["a"]).json()["id"]
     assert eng.post(f"/api/sessions/{a}/approve", headers={"X-CSRF-Token": eng_csrf}).status_code == 200
     ids = {"s": s, "w": w, "a": a, "n": 999}
     got, want = {}, {}
@@ -327,3 +331,44 @@ def test_file_names_never_reach_the_disk_as_paths(station, records, tmp_path):
     assert safe_filename("..\\..\\boot.ini", "d") == "boot.ini"
     assert safe_filename("....", "d") == "d" and safe_filename("", "d") == "d"
     assert safe_filename("a b<c>.csv", "d") == "a_b_c_.csv"
+
+
+def test_one_cell_one_session_refused_by_name_until_it_ends(station, records, tmp_path):
+    """A station session holds its cell from begin to end (session.hold): a second one of
+    the cell (the API, the form, `wingalign align` on the same records) is refused naming
+    the running session; once the session ends the cell is free again."""
+    import subprocess
+    import sys
+
+    from paths import REPO
+
+    c, csrf = _eng(station)
+    op = client(station)
+    op_csrf = log_in(op, "operator")
+    sid = _create(c, csrf).json()["id"]
+    r = _create(c, csrf)
+    assert r.status_code == 409 and f"cell 'paper-2009-limits': session {sid} is running" in r.json()["detail"], r.text
+    r = c.post("/sessions/new", data={**FORM, "csrf": csrf}, files=example_files(), follow_redirects=False)
+    assert r.status_code == 409 and 'id="error-cell"' in r.text and html.escape(f"session {sid} is running") in r.text
+    other = _create(c, csrf, cell="paper-2009")  # another cell runs beside it
+    assert other.status_code in (201, 422), other.text
+    r = subprocess.run([sys.executable, "-c", "from wingalign.cli import main; main()", "align", str(CELLS["paper-2009-limits"]),
+                        "--nominal", str(REPO / "examples" / "wing-nominal.csv"), "--target-posture", "0,0,0,0,0,0",
+                        "--db", str(records.path), "--duration", "2"], capture_output=True, text=True, timeout=300,
+                       cwd=tmp_path)
+    assert r.returncode == 2 and f"session {sid} is running" in r.stderr and "Traceback" not in r.stderr, r.stderr
+    for _ in range(6):  # approve, execute, re-measure until the session ends
+        state = c.get(f"/api/sessions/{sid}").json()["state"]
+        if state != "awaiting_approval":
+            break
+        assert c.post(f"/api/sessions/{sid}/approve", headers={"X-CSRF-Token": csrf}).status_code == 200
+        assert op.post(f"/api/sessions/{sid}/execute", headers={"X-CSRF-Token": op_csrf}).status_code == 202
+        _wait_idle(station)
+    d = c.get(f"/api/sessions/{sid}").json()
+    assert d["outcome"] == "in_tolerance", d["outcome"]
+    with records.session() as s:
+        from wingalign.session.models import Session
+
+        assert s.get(Session, sid).cell_hold is None  # released
+    r = _create(c, csrf)
+    assert r.status_code == 201, r.text

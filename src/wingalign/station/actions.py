@@ -145,7 +145,8 @@ def check_form(form: NewSession) -> NewSession:
 
 
 async def create(st: Station, who: LoginSession, form: NewSession, nominal, measured, *, api: bool) -> int:
-    """Fit, plan and check a new session from the uploaded files; its id (422 naming the field on bad input)."""
+    """Fit, plan and check a new session from the uploaded files; its id (422 naming the
+    field on bad input; 409 naming the session when the cell runs one already)."""
     check_form(form)
     files = {"nominal": await _read_upload(st, "nominal", nominal), "measured": await _read_upload(st, "measured", measured)}
     try:
@@ -154,6 +155,8 @@ async def create(st: Station, who: LoginSession, form: NewSession, nominal, meas
         sid = await run_in_threadpool(st.service.create, who.user, form, files)
     except FieldError as exc:
         raise field_error(exc.field, exc.message) from None
+    except Conflict as exc:  # the cell runs a session already (session.hold): 409 naming the cell and the session
+        raise _conflict(exc) from None
     _audit(st, who.user, "session_created", sid, cell=form.cell, files={k: v[0] for k, v in files.items()})
     return sid
 

@@ -17,6 +17,7 @@ gone): it cannot be approved or started from another process; ``wingalign align
 """
 from __future__ import annotations
 
+import contextlib
 import math
 import tempfile
 import threading
@@ -121,6 +122,7 @@ class Alignments:
         """Begin, measure, fit, judge, plan and check a session; its id."""
         from wingalign.metrology.pointfile import length_unit
         from wingalign.session.connect import make_link
+        from wingalign.session.hold import CellBusy
         from wingalign.session.recorder import DatabaseRecorder
         from wingalign.session.resume import session_info
         from wingalign.session.steps import fit_and_judge, measure_and_fit, plan_correction
@@ -138,14 +140,29 @@ class Alignments:
             raise FieldError("measured", str(exc)) from None
         controller = "sim" if self.settings.controller == "virtual" else self.settings.controller
         sim = self._sim(np.concatenate([fit.X, fit.euler313]))
-        rec = DatabaseRecorder(self.records, hold_cell=False)  # step by step: its moves are serialised by the station's lock
-        sid = rec.begin_session(session_info(setup, operator=actor, tracker="sim" if controller == "sim" else "upload",
-                                             controller=controller, settings={"station": True, "sim": sim.to_dict()}))
-        it = rec.begin_iteration(0, None)
-        meas = measure_and_fit(setup, UploadSource(measured, files["measured"][0], files["measured"][1]), rec, it)
-        link, vc = make_link(controller, cell, sim, user=self.settings.controller_user,
-                             password=self.settings.controller_password)
-        self._judge_and_plan(Pending(setup, rec, it, 0, meas, None, link, vc, controller), sid)
+        # the session holds its cell in the database from begin to end (session.hold), as align
+        # does: a second session of the cell, from this station, another or align, is refused
+        rec = DatabaseRecorder(self.records)
+        try:
+            sid = rec.begin_session(session_info(setup, operator=actor, tracker="sim" if controller == "sim" else "upload",
+                                                 controller=controller, settings={"station": True, "sim": sim.to_dict()}))
+        except CellBusy as exc:
+            raise Conflict(str(exc)) from None
+        link = None
+        try:
+            it = rec.begin_iteration(0, None)
+            meas = measure_and_fit(setup, UploadSource(measured, files["measured"][0], files["measured"][1]), rec, it)
+            link, vc = make_link(controller, cell, sim, user=self.settings.controller_user,
+                                 password=self.settings.controller_password)
+            self._judge_and_plan(Pending(setup, rec, it, 0, meas, None, link, vc, controller), sid)
+        except BaseException as exc:  # the session could not be begun in full: ended, its cell released
+            with self._lock:
+                self._pending.pop(sid, None)
+            with contextlib.suppress(Exception):
+                if rec.hold is not None:
+                    rec.end_session("stopped", f"the station could not begin the session: {exc}", 1)
+            self._drop(sid, Pending(setup, rec, 0, 0, None, None, link, None, controller))
+            raise
         return sid
 
     def _judge_and_plan(self, p: Pending, sid: int) -> None:
@@ -180,12 +197,18 @@ class Alignments:
             self._pending[sid] = p
 
     def _drop(self, sid: int, p: Pending) -> None:
+        """The session ended (or could not go on): forgotten here, its link closed and its
+        hold on the cell released (end_session released it already unless it failed)."""
         with self._lock:
             self._pending.pop(sid, None)
         try:
-            p.link.close()
+            if p.link is not None:
+                p.link.close()
         except Exception:  # noqa: BLE001 - closing an idle link; nothing moves
             pass
+        hold, p.recorder.hold = p.recorder.hold, None
+        if hold is not None:
+            hold.release()
 
     def approve(self, actor: str, session_id: int) -> int:
         """Approve the waiting plan (recorded with who and when); its plan id."""
@@ -269,10 +292,12 @@ class Alignments:
         self._measured(session_id, p, UploadSource(measured, *files["measured"]))
 
     def _end(self, sid, p, outcome, reason, code, step) -> dict:
-        p.recorder.end_iteration(p.iteration, step)
-        p.recorder.problem(p.iteration, "stopped" if code != 3 else "link_lost", reason)
-        p.recorder.end_session(outcome, reason, code)
-        self._drop(sid, p)
+        try:
+            p.recorder.end_iteration(p.iteration, step)
+            p.recorder.problem(p.iteration, "stopped" if code != 3 else "link_lost", reason)
+            p.recorder.end_session(outcome, reason, code)
+        finally:  # the records away (HoldLost): the cell released all the same
+            self._drop(sid, p)
         return {"completed": False, "reason": reason}
 
     def stop_all(self) -> None:

@@ -112,17 +112,20 @@ async def new_post(request: Request, nominal: Optional[UploadFile] = File(None),
     values = {"cell": cell, "unit": unit, "x": x, "y": y, "z": z, "phi": phi, "theta": theta, "psi": psi,
               "tolerance": tolerance, "angle_tolerance": angle_tolerance}
     form, errors = forms.read_new_session(values)
+    status = 422
     if form is not None:
         try:
             sid = await actions.create(st, who, form, nominal, measured, api=False)
         except HTTPException as exc:
-            if exc.status_code not in (413, 422):
+            if exc.status_code not in (409, 413, 422):
                 raise
             errors = forms.errors_of(exc.detail) if exc.status_code == 422 else {
+                "cell": forms.web_message(str(exc.detail))} if exc.status_code == 409 else {
                 "measured" if "measured" in str(exc.detail) else "nominal": forms.web_message(str(exc.detail))}
+            status = exc.status_code if exc.status_code == 409 else 422  # the cell runs a session already: beside the cell
         else:
             return _back(f"/sessions/{sid}")
-    return _new_form(st, request, who, values, errors, 422)
+    return _new_form(st, request, who, values, errors, status)
 
 
 def _session_view(st: Station, request: Request, who, session_id: int, status: int = 200, **extra):
