@@ -166,15 +166,12 @@ def test_two_sessions_write_one_database_at_once(tmp_path):
 
 def test_one_cell_runs_one_session_at_a_time(tmp_path):
     db = tmp_path / "w.db"
-    p = subprocess.Popen([*EXE, "align", CELL, "--nominal", NOM, "--target-posture", "0,0,0,0,0,0", "--db", db, *SIM,
+    # session 1's move takes 120 s of wall time (the kill below ends it): the second session
+    # starts while it runs however loaded the machine, once the move is seen to have begun
+    p = subprocess.Popen([*EXE, "align", CELL, "--nominal", NOM, "--target-posture", "0,0,0,0,0,0", "--db", db, *SIM[:-1], "120",
                           "--sim-speed", "1"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
         _wait_for_sql(db, "SELECT count(*) FROM executions WHERE ended_at IS NULL")  # session 1 is in its move
-        # frozen there (alive, its session running) for as long as the second one takes to
-        # start, however loaded the machine: no race with session 1's end
-        p.send_signal(signal.SIGSTOP)
-        with sqlite3.connect(db, timeout=30) as conn:
-            assert conn.execute("SELECT outcome FROM sessions WHERE id = 1").fetchone()[0] == "running"
         r = align(db, "--sim-seed", "4")
         assert r.returncode == 2 and "session 1 is running" in r.stderr and "Traceback" not in r.stderr, r.stderr
         p.send_signal(signal.SIGKILL)  # its process gone, the cell is free again: the killed session is closed as interrupted

@@ -270,3 +270,144 @@ def test_bad_or_unreachable_db_on_the_command_line_exits_2_naming_it(pg, tmp_pat
     r = subprocess.run(align_args(CELL, "mysql://u@h/db"), capture_output=True, text=True, timeout=300, cwd=tmp_path)
     assert r.returncode == 2 and "'mysql' is not supported" in r.stderr and "Traceback" not in r.stderr, r.stderr
     assert list(tmp_path.iterdir()) == []  # nothing written
+
+
+# ---------------------------------------------------------------------------
+# two stations on one PostgreSQL server
+# ---------------------------------------------------------------------------
+
+def _station(url, cells, seed):
+    """A station app on its own records connection to ``url`` (as a second station host
+    would open it), offering ``cells``; the virtual cell fast and watched generously."""
+    from wingalign.station.app import create_app
+    from wingalign.station.settings import StationSettings
+
+    records = open_records(url)
+    return records, create_app(records, StationSettings(cells=cells, speed=50.0, deadman=60.0, start_grace=60.0,
+                                                        virtual_seed=seed))
+
+
+def _logged_in(base, role):
+    import httpx
+    from station_kit import PASSWORD
+
+    c = httpx.Client(base_url=base, timeout=120)
+    r = c.post("/api/login", json={"user": role, "password": PASSWORD[role]})
+    assert r.status_code == 200, r.text
+    return c, {"X-CSRF-Token": r.json()["csrf"]}
+
+
+def _new(c, h, cell):
+    from station_kit import example_files
+
+    form = {"cell": cell, "x": "0", "y": "0", "z": "0", "phi": "0", "theta": "0", "psi": "0", "tolerance": "0.2"}
+    return c.post("/api/sessions", headers=h, data=form, files=example_files())
+
+
+def _add_users(url):
+    from station_kit import PASSWORD, ROLES
+
+    from wingalign.station import users as us
+
+    with open_records(url) as rec:
+        for role in ROLES:
+            us.add_user(rec, role, role, PASSWORD[role], actor="test")
+
+
+def test_two_station_servers_run_sessions_at_once_one_cell_one_session(pg, tmp_path):
+    """Two stations (each its app on its own port, its own connections) on one PostgreSQL
+    database: a session on each cell at once, moves running side by side; a second session
+    of a cell held by the other station is refused naming it; both end in tolerance, the
+    holds released; `sessions verify` passes on the server."""
+    import threading
+
+    from station_kit import serving
+
+    db = pg.new_database()
+    _add_users(db)
+    left, right = other_cell(tmp_path, "left-wing"), other_cell(tmp_path, "right-wing")
+    rec1, app1 = _station(db, {"left-wing": left}, 1)
+    rec2, app2 = _station(db, {"right-wing": right, "left-wing": left}, 2)
+    try:
+        with serving(app1) as base1, serving(app2) as base2:
+            (e1, h1), (e2, h2) = _logged_in(base1, "engineer"), _logged_in(base2, "engineer")
+            (o1, g1), (o2, g2) = _logged_in(base1, "operator"), _logged_in(base2, "operator")
+            r = _new(e1, h1, "left-wing")
+            assert r.status_code == 201, r.text
+            s1 = r.json()["id"]
+            r = _new(e2, h2, "left-wing")  # station 2, the cell station 1 runs: refused by the database
+            assert r.status_code == 409 and f"cell 'left-wing': session {s1} is running" in r.json()["detail"], r.text
+            r = _new(e2, h2, "right-wing")
+            assert r.status_code == 201, r.text
+            s2 = r.json()["id"]
+            _, lst = sessions(db, "list", "--json")
+            assert {(s["id"], s["outcome"]) for s in lst["sessions"]} == {(s1, "running"), (s2, "running")}
+
+            def drive(e, h, o, g, sid, out):
+                for _ in range(6):  # approve, execute (watched live to its end), until the session ends
+                    if e.get(f"/api/sessions/{sid}").json()["state"] != "awaiting_approval":
+                        break
+                    assert e.post(f"/api/sessions/{sid}/approve", headers=h).status_code == 200
+                    assert o.post(f"/api/sessions/{sid}/execute", headers=g).status_code == 202
+                    with o.stream("GET", f"/api/sessions/{sid}/live") as live:
+                        for line in live.iter_lines():
+                            if line.startswith("event: done"):
+                                break
+                    deadline = time.monotonic() + 120
+                    while e.get(f"/api/sessions/{sid}").json()["state"] in ("moving", "approved"):
+                        assert time.monotonic() < deadline, "the move did not end"
+                        time.sleep(0.1)
+                out[sid] = e.get(f"/api/sessions/{sid}").json()["outcome"]
+
+            done: dict = {}
+            threads = [threading.Thread(target=drive, args=(e1, h1, o1, g1, s1, done)),
+                       threading.Thread(target=drive, args=(e2, h2, o2, g2, s2, done))]
+            for t in threads:
+                t.start()
+            for t in threads:
+                t.join(timeout=600)
+            assert done == {s1: "in_tolerance", s2: "in_tolerance"}, done
+            with rec1.session() as s:
+                from wingalign.session.models import Session
+
+                assert [r.cell_hold for r in s.query(Session)] == [None, None]  # released at their ends
+            r = _new(e2, h2, "left-wing")  # the cell is free again, for any station
+            assert r.status_code == 201, r.text
+    finally:
+        for app in (app1, app2):
+            app.state.station.moves.shutdown()
+        rec1.close()
+        rec2.close()
+    r, v = sessions(db, "verify", "--json")
+    assert r.returncode == 0 and v["ok"], v
+
+
+def test_a_station_killed_with_its_session_waiting_leaves_it_to_resume(pg, tmp_path):
+    """`wingalign serve` on PostgreSQL, a session waiting for approval, the station killed
+    with kill -9: the database let its hold go with its connection, the session shows as
+    interrupted, `align --resume` takes the cell and continues it to its end."""
+    db = pg.new_database()
+    _add_users(db)
+    left = other_cell(tmp_path, "left-wing")
+    p = subprocess.Popen([*EXE, "serve", "--db", db, "--port", "0", "--json", "--cell", f"left-wing={left}", "--seed", "1"],
+                         stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True, cwd=tmp_path)
+    try:
+        base = json.loads(p.stdout.readline())["url"]
+        e, h = _logged_in(base, "engineer")
+        r = _new(e, h, "left-wing")
+        assert r.status_code == 201, r.text
+        sid = r.json()["id"]
+        r = subprocess.run(align_args(left, db, "--sim-seed", "3"), capture_output=True, text=True, timeout=300, cwd=tmp_path)
+        assert r.returncode == 2 and f"cell 'left-wing': session {sid} is running" in r.stderr, r.stderr  # the station holds it
+        p.send_signal(signal.SIGKILL)
+        p.wait(timeout=30)
+    finally:
+        p.kill()
+    _, lst = sessions(db, "list", "--json")
+    assert [(s["id"], s["outcome"]) for s in lst["sessions"]] == [(sid, "interrupted")]
+    r = subprocess.run([*EXE, "align", "--db", db, "--resume", str(sid)], capture_output=True, text=True, timeout=300, cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    _, d = sessions(db, "show", str(sid), "--json")
+    assert d["outcome"] == "in_tolerance" and d["resumed"] == 1
+    r, v = sessions(db, "verify", "--json")
+    assert r.returncode == 0 and v["ok"], v

@@ -3,12 +3,12 @@
 Two things hold it, both in the records database (no lock file on a station's disk):
 
 - **The constraint.** ``sessions.cell_hold`` is the cell's name while the session's
-  process holds the cell (``wingalign align`` from its start to its end), null otherwise,
-  under a unique index (migration 0008): a second session holding a cell cannot be
-  committed, by any process on any station. It survives every crash, so a killed
-  process's row keeps the cell until someone takes it again (and closes that row as
-  interrupted). The station's step-by-step sessions (waiting for a person between steps)
-  do not hold their cell: its own move lock serialises their moves.
+  process holds the cell (``wingalign align`` from its start to its end, and a station's
+  session from its creation to its end, waiting for approval or a measurement included),
+  null otherwise, under a unique index (migration 0008): a second session holding a cell
+  cannot be committed, by any process on any station. It survives every crash, so a
+  killed process's row keeps the cell until someone takes it again (and closes that row as
+  interrupted).
 - **The hold: who is alive.** Deciding that a running row's process is gone (to close it
   as interrupted and start or resume the cell) is what the hold answers:
 

@@ -92,7 +92,7 @@ class DatabaseRecorder:
 
     def __init__(self, records, *, hold_cell: bool = True):
         self.records = records
-        #: take the cell for the whole session (align); the station's step-by-step sessions do not
+        #: take the cell for the whole session (align and the station's sessions alike; False: tests of the records only)
         self.hold_cell = hold_cell
         self.session_id: int | None = None
         self.hold = None  # wingalign.session.hold.Hold while the session runs
