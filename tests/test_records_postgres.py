@@ -340,7 +340,7 @@ def test_two_station_servers_run_sessions_at_once_one_cell_one_session(pg, tmp_p
             r = _new(e2, h2, "right-wing")
             assert r.status_code == 201, r.text
             s2 = r.json()["id"]
-            _, lst = sessions(db, "list", "--json")
+            _, lst = sessions(db, "list", "--virtual", "--json")
             assert {(s["id"], s["outcome"]) for s in lst["sessions"]} == {(s1, "running"), (s2, "running")}
 
             def drive(e, h, o, g, sid, out):
@@ -403,7 +403,10 @@ def test_a_station_killed_with_its_session_waiting_leaves_it_to_resume(pg, tmp_p
         p.wait(timeout=30)
     finally:
         p.kill()
-    _, lst = sessions(db, "list", "--json")
+    # the server ends the dead station's connections as it reads their end of file: its hold goes with them
+    _wait_for(db, "SELECT count(*) = 0 FROM pg_locks WHERE locktype = 'advisory' AND database = "
+              "(SELECT oid FROM pg_database WHERE datname = current_database())", timeout=60)
+    _, lst = sessions(db, "list", "--virtual", "--json")
     assert [(s["id"], s["outcome"]) for s in lst["sessions"]] == [(sid, "interrupted")]
     r = subprocess.run([*EXE, "align", "--db", db, "--resume", str(sid)], capture_output=True, text=True, timeout=300, cwd=tmp_path)
     assert r.returncode == 0, r.stderr
