@@ -140,6 +140,26 @@ def test_one_cell_one_running_session_held_by_the_live_connection(pg):
         DatabaseRecorder(a).resume_session(sid, "ann")
 
 
+def test_a_hold_belongs_to_its_database(pg):
+    """Two databases on one server (two plants, or tests) each have their own cells: the
+    same cell name held in one neither blocks nor keeps alive a session in the other."""
+    from wingalign.session.models import Session
+    from wingalign.session.records import owner_alive
+    from wingalign.session.recorder import DatabaseRecorder
+
+    with open_records(pg.new_database()) as a, open_records(pg.new_database()) as b:
+        ra, rb = DatabaseRecorder(a), DatabaseRecorder(b)
+        sid = ra.begin_session(_info("left-wing"))
+        sidb = rb.begin_session(_info("left-wing"))  # another database: not refused
+        ra.hold.release()  # a's owner gone (its lock with it), b's holder of the same key alive
+        ra.hold = None
+        with a.session() as s:
+            assert not owner_alive(a, s.get(Session, sid))
+        with b.session() as s:
+            assert owner_alive(b, s.get(Session, sidb))
+        rb.end_session("stopped", "test", 1)
+
+
 def _info(cell):
     return dict(cell_name=cell, cell_source=None, cell_text="", cell_sha256="0" * 64, software_version="t", operator="ann",
                 target=[0] * 6, tolerance={}, max_iterations=3, nominal={}, tracker="sim", controller="sim", settings={})

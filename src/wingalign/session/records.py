@@ -100,8 +100,12 @@ def owner_alive(records, row) -> bool:
     if records.engine.dialect.name != "postgresql" or row.cell_hold is None:  # a session not holding its cell: its pid
         return is_alive(row.owner_pid, row.owner_host)
     with records.engine.connect() as conn:
+        # an advisory lock belongs to its database: another database of the server (another
+        # plant's records, a test's) may hold the same cell name's key
         n = conn.execute(text("SELECT COUNT(*) FROM pg_locks WHERE locktype = 'advisory' AND granted "
-                              "AND objid = :lo AND classid = :hi"), lock_ids(cell_key(row.cell_name))).scalar()
+                              "AND objid = :lo AND classid = :hi "
+                              "AND database = (SELECT oid FROM pg_database WHERE datname = current_database())"),
+                         lock_ids(cell_key(row.cell_name))).scalar()
     return bool(n)
 
 
