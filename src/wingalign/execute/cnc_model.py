@@ -23,6 +23,7 @@ from __future__ import annotations
 import functools
 import xml.etree.ElementTree as ET
 from importlib import resources
+from pathlib import Path
 
 __all__ = ["CNC_URI", "NODESET", "TYPES", "UNECE", "UNITS_URI", "nodeset_xml", "unit_id", "eu_information", "eu_range",
            "load", "describe", "per_si"]
@@ -123,12 +124,31 @@ def nodeset_xml() -> str:
     return ET.tostring(root, encoding="unicode")
 
 
-async def load(srv) -> int:
+@functools.lru_cache(maxsize=1)
+def _source() -> str:
+    """What the NodeSet as loaded is made of: the bundled file and this module (its
+    filter): the kept import's key, without filtering the XML again."""
+    nodeset = (resources.files("wingalign") / "data" / "nodesets" / NODESET).read_text(encoding="utf-8")
+    return nodeset + "\0" + Path(__file__).read_text(encoding="utf-8")
+
+
+async def load(srv, *, cache: bool = True) -> int:
     """Load the NodeSet into asyncua server ``srv``; the CNC namespace's index. Raises
-    RuntimeError if a type we instantiate is missing after the load."""
+    RuntimeError if a type we instantiate is missing after the load.
+
+    asyncua's ``import_xml`` takes 1 to 2 s (its address-space bookkeeping, node by node,
+    not the XML): its result is kept (:mod:`wingalign.execute.nodeset_cache`, in this
+    process and in the user's cache folder) and put in place again at the next start of a
+    server in the same state, in milliseconds. cache=False: ``import_xml`` always."""
     from asyncua import ua
 
-    await srv.import_xml(xmlstring=nodeset_xml())
+    from wingalign.execute import nodeset_cache
+
+    if not (cache and await nodeset_cache.replay(srv, _source())):
+        mark = nodeset_cache.mark(srv) if cache else None
+        await srv.import_xml(xmlstring=nodeset_xml())
+        if mark is not None:
+            await nodeset_cache.remember(srv, _source(), mark)
     cnc = await srv.get_namespace_index(CNC_URI)
     for name, i in TYPES.items():
         bn = await srv.get_node(ua.NodeId(i, cnc)).read_browse_name()
