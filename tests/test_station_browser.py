@@ -14,7 +14,7 @@ from urllib.parse import urlparse
 import pytest
 
 from history_kit import add_session
-from station_kit import CELLS, EXAMPLES, PASSWORD, axe_source, axe_violations, browser, make_records, serving
+from station_kit import CELLS, EXAMPLES, PASSWORD, axe_source, axe_violations, browser, make_records, more_cells, serving
 from wingalign.station.app import create_app
 from wingalign.station.settings import StationSettings
 
@@ -34,7 +34,7 @@ def chromium():
 @pytest.fixture
 def station(tmp_path):
     records = make_records(tmp_path)
-    app = create_app(records, StationSettings(cells=CELLS, speed=SPEED, deadman=3.0, start_grace=10.0))
+    app = create_app(records, StationSettings(cells=more_cells(tmp_path, "second-cell"), speed=SPEED, deadman=3.0, start_grace=10.0))
     with serving(app) as base:
         yield base, app, records
     records.close()
@@ -131,10 +131,10 @@ def test_login_page_and_stop_button_everywhere_offline(tabs):
     assert t.errors == []
 
 
-def _create_session(t: Tab, tolerance: str = "1.0") -> int:
+def _create_session(t: Tab, tolerance: str = "1.0", cell: str = "paper-2009-limits") -> int:
     """As the engineer on ``t``: the new-session form with the example files; the session id."""
     t.go("/sessions/new")
-    t.page.select_option("#cell", "paper-2009-limits")
+    t.page.select_option("#cell", cell)
     t.page.set_input_files("#nominal", str(EXAMPLES / "wing-nominal.csv"))
     t.page.set_input_files("#measured", str(EXAMPLES / "wing-measured.csv"))
     t.page.fill("#tolerance", tolerance)
@@ -380,7 +380,7 @@ def test_viewer_sees_no_controls_and_a_forged_request_is_403(tabs, station):
     eng = tabs()
     eng.log_in("engineer")
     waiting = _create_session(eng)
-    approved = _create_session(eng)
+    approved = _create_session(eng, cell="second-cell")  # a cell runs one session at a time
     _approve(eng, approved)
     v = tabs()
     v.log_in("viewer")
