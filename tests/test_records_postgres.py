@@ -223,13 +223,18 @@ def test_two_stations_at_once_a_killed_one_resumes_and_verify_passes(pg, tmp_pat
                           stderr=subprocess.PIPE, text=True, cwd=tmp_path)
     try:
         _wait_for(db, "SELECT count(*) FROM sessions")
+        # station 1 frozen while the refusal is checked (its connection, and with it its hold,
+        # alive; PostgreSQL's readers never wait for a writer): no race with its session's end
+        p1.send_signal(signal.SIGSTOP)
         p2 = subprocess.Popen(align_args(right, db, "--sim-seed", "2"), stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                               text=True, cwd=tmp_path)
         # the left wing's cell is taken: a second session of it is refused, by the database
         r = subprocess.run(align_args(left, db, "--sim-seed", "3"), capture_output=True, text=True, timeout=300, cwd=tmp_path)
-        assert r.returncode == 2 and "is running" in r.stderr and "Traceback" not in r.stderr, r.stderr
+        assert r.returncode == 2 and "session 1 is running" in r.stderr and "Traceback" not in r.stderr, r.stderr
+        p1.send_signal(signal.SIGCONT)
         # kill -9 station 1 in the middle of its move
-        _wait_for(db, "SELECT count(*) FROM executions WHERE ended_at IS NULL")
+        _wait_for(db, "SELECT count(*) FROM executions e JOIN iterations i ON i.id = e.iteration_id "
+                      "JOIN sessions s ON s.id = i.session_id WHERE e.ended_at IS NULL AND s.cell_name = 'left-wing'")
         p1.send_signal(signal.SIGKILL)
         p1.wait(timeout=30)
         out2, err2 = p2.communicate(timeout=300)
