@@ -372,3 +372,26 @@ def test_one_cell_one_session_refused_by_name_until_it_ends(station, records, tm
         assert s.get(Session, sid).cell_hold is None  # released
     r = _create(c, csrf)
     assert r.status_code == 201, r.text
+
+
+def test_a_session_that_cannot_reach_its_controller_ends_and_releases_its_cell(records, tmp_path):
+    """The files read and recorded, then the controller unreachable: 409 naming it, the
+    session ended as stopped with the reason, its cell free for the next session (which
+    meets the same controller, not the first session's hold)."""
+    from station_kit import free_port
+
+    from wingalign.session.models import Session
+
+    app = create_app(records, _settings(controller=f"opc.tcp://127.0.0.1:{free_port()}"))
+    try:
+        c, csrf = _eng(app)
+        for _ in range(2):
+            r = _create(c, csrf)
+            assert r.status_code == 409 and "cannot reach the controller" in r.json()["detail"], r.text
+            assert "is running" not in r.json()["detail"]
+        with records.session() as s:
+            rows = [(x.outcome, x.cell_hold, x.stop_reason) for x in s.query(Session).order_by(Session.id)]
+        assert [(o, h) for o, h, _ in rows] == [("stopped", None), ("stopped", None)]
+        assert all("cannot reach the controller" in why for *_, why in rows)
+    finally:
+        app.state.station.moves.shutdown()

@@ -120,6 +120,7 @@ class Alignments:
 
     def create(self, actor: str, cell, form, files: dict) -> int:
         """Begin, measure, fit, judge, plan and check a session; its id."""
+        from wingalign.execute.link import LinkLost
         from wingalign.metrology.pointfile import length_unit
         from wingalign.session.connect import make_link
         from wingalign.session.hold import CellBusy
@@ -162,6 +163,8 @@ class Alignments:
                 if rec.hold is not None:
                     rec.end_session("stopped", f"the station could not begin the session: {exc}", 1)
             self._drop(sid, Pending(setup, rec, 0, 0, None, None, link, None, controller))
+            if isinstance(exc, (LinkLost, InputError)):  # the controller unreachable, refusing or unlike the cell
+                raise Conflict(f"session {sid} stopped before its plan: {exc}") from None
             raise
         return sid
 
