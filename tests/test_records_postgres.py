@@ -339,7 +339,7 @@ def _add_users(url):
             us.add_user(rec, role, role, PASSWORD[role], actor="test")
 
 
-def test_two_station_servers_run_sessions_at_once_one_cell_one_session(pg, tmp_path):
+def test_two_station_servers_run_sessions_at_once_one_cell_one_session(pg, tmp_path, monkeypatch):
     """Two stations (each its app on its own port, its own connections) on one PostgreSQL
     database: a session on each cell at once, moves running side by side; a second session
     of a cell held by the other station is refused naming it; both end in tolerance, the
@@ -348,6 +348,7 @@ def test_two_station_servers_run_sessions_at_once_one_cell_one_session(pg, tmp_p
 
     from station_kit import serving
 
+    monkeypatch.chdir(tmp_path)  # the stations' journals of moves in progress: ./wingalign-files
     db = pg.new_database()
     _add_users(db)
     left, right = other_cell(tmp_path, "left-wing"), other_cell(tmp_path, "right-wing")
