@@ -88,6 +88,29 @@ def test_internal_force_estimate_follows_the_plant(cell, program):
     assert rec.completed and abs(max(rec.shift.values(), key=abs)) > 1e-5  # the program was shifted to the encoders
 
 
+def test_cup_margin_estimate_follows_the_plant(cell, program):
+    """Each sample's least cup margin, estimated from the torques (the station's reading),
+    against the plant's own: the cup conditions on its true contact forces, at the
+    sample's tick (servo.supervisor.cup_margins), and the controller's least of the move."""
+    from wingalign.servo.supervisor import cup_margins
+
+    vc = VirtualCell(cell, errors=CalibrationErrors(2e-4, np.deg2rad(0.002)), seed=0)
+    link = SimLink(vc)
+    rec = link.execute(program)
+    truth = link.controller.stepper.run_view()
+    fb = rec.feedback
+    idx = np.rint(fb["t"] / cell.servo.period).astype(int)
+    true = np.nanmin(np.stack(cup_margins(vc.true_cell, truth.contact_force_wing[idx]), axis=-1).reshape(len(idx), -1), axis=1)
+    est = fb["cup_margin"]
+    assert np.isfinite(est).all() and est.shape == (len(fb["t"]),)
+    assert np.ptp(true) > 50.0  # the margin moves during the move: the comparison can fail
+    assert np.abs(est - true).max() < 0.05 * np.abs(true).max() + 15.0
+    assert abs(est.min() - rec.min_cup_margin) < 0.05 * abs(rec.min_cup_margin) + 15.0
+    # the record keeps it: a column of execution.csv
+    cols, data, _ = rec.table()
+    assert cols[-2] == "cup_margin_est" and np.allclose(data[:, -1], est)
+
+
 def test_stall_is_stopped_and_named(cell, program):
     link = SimLink(VirtualCell(cell, faults=["P2.z:stall@5s"]))
     rec = link.execute(program)

@@ -11,6 +11,8 @@ share, written against a small :class:`Port` (load, start, stop, heartbeat, poll
 3. until the controller is idle, stopped or in fault: heartbeat, poll the new feedback
    samples, estimate the internal force from the torques, run the station's own
    supervision (:class:`~wingalign.execute.supervision.Supervision`; a trip sends stop),
+   each sample given the estimated internal force and least cup margin (``internal_force``,
+   ``cup_margin``, N),
    call ``on_feedback(sample)``, and send stop when ``should_stop()`` says so (True, or the reason as a string, which is recorded);
 4. a port that fails (:class:`LinkLost`), or no new feedback for longer than
    ``link_timeout`` of wall time while moving, ends it with ``link_lost_at`` set.
@@ -196,9 +198,9 @@ def _follow(port, rec, cell, sup, on_feedback, should_stop, link_timeout, poll_p
         now = clock()
         if samples:
             last_new = now
-        forces = sup.internal_forces(samples)
-        for s, fi in zip(samples, forces):
-            s = dict(s, internal_force=float(fi))
+        forces, cups = sup.estimates(samples)
+        for s, fi, cm in zip(samples, forces, cups):
+            s = dict(s, internal_force=float(fi), cup_margin=float(cm))
             rec.add_feedback(s)
             rec.state_change(s["state"], s["t"], reason if s["state"] != "running" else None)
             trip = sup.check(s) if (not stop_sent and s["state"] == "running") else None

@@ -23,17 +23,18 @@ from wingalign.io.jsonplain import to_plain
 
 __all__ = ["ExecutionRecord", "FEEDBACK_FIELDS", "feedback_columns"]
 
-#: per-sample feedback fields (arrays (K, 3N) but t, state, internal_force (K,))
-FEEDBACK_FIELDS = ("t", "act_pos", "cmd_pos", "following_error", "act_torque", "state", "internal_force")
+#: per-sample feedback fields (arrays (K, 3N) but t, state, internal_force, cup_margin (K,))
+FEEDBACK_FIELDS = ("t", "act_pos", "cmd_pos", "following_error", "act_torque", "state", "internal_force", "cup_margin")
 
 
 def feedback_columns(axes) -> list[str]:
     """Columns of execution.csv: t, per axis ActPos, CmdPos, FollowingError, ActTorque, then
-    internal_force_est and State."""
+    internal_force_est, cup_margin_est (the least cup margin estimated from the torques, N;
+    empty where the cell sets no cup limit) and State."""
     cols = ["t"]
     for a in axes:
         cols += [f"{a}.ActPos", f"{a}.CmdPos", f"{a}.FollowingError", f"{a}.ActTorque"]
-    return cols + ["internal_force_est", "State"]
+    return cols + ["internal_force_est", "cup_margin_est", "State"]
 
 
 @dataclass
@@ -119,7 +120,7 @@ class ExecutionRecord:
 
     def add_feedback(self, sample: dict) -> None:
         """Append one feedback sample (t, act_pos (3N,), cmd_pos, following_error,
-        act_torque, state, internal_force) and update the peaks and the final joints."""
+        act_torque, state, internal_force, cup_margin) and update the peaks and the final joints."""
         self._rows.append(sample)
         fe = np.abs(np.asarray(sample["following_error"], dtype=float))
         j = int(np.argmax(fe))
@@ -137,11 +138,13 @@ class ExecutionRecord:
 
     @property
     def feedback(self) -> dict:
-        """The samples as arrays: t (K,), act_pos/cmd_pos/following_error/act_torque (K, 3N), state (K,) str, internal_force (K,)."""
+        """The samples as arrays: t (K,), act_pos/cmd_pos/following_error/act_torque (K, 3N), state (K,) str,
+        internal_force (K,) N, cup_margin (K,) N (NaN: not estimated or no cup limit)."""
         n = len(self.axes)
         rows = self._rows
         out = {"t": np.array([r["t"] for r in rows], dtype=float), "state": np.array([r["state"] for r in rows], dtype=object),
-               "internal_force": np.array([r.get("internal_force", np.nan) for r in rows], dtype=float)}
+               "internal_force": np.array([r.get("internal_force", np.nan) for r in rows], dtype=float),
+               "cup_margin": np.array([np.nan if r.get("cup_margin") is None else r["cup_margin"] for r in rows], dtype=float)}
         for k in ("act_pos", "cmd_pos", "following_error", "act_torque"):
             out[k] = np.array([r[k] for r in rows], dtype=float).reshape(len(rows), n)
         return out
@@ -163,7 +166,7 @@ class ExecutionRecord:
         fb = self.feedback
         K = len(fb["t"])
         per = np.stack([fb["act_pos"], fb["cmd_pos"], fb["following_error"], fb["act_torque"]], axis=-1).reshape(K, 4 * len(self.axes))
-        data = np.concatenate([fb["t"][:, None], per, fb["internal_force"][:, None]], axis=1)
+        data = np.concatenate([fb["t"][:, None], per, fb["internal_force"][:, None], fb["cup_margin"][:, None]], axis=1)
         return feedback_columns(self.axes), data, fb["state"]
 
     def write(self, folder) -> None:

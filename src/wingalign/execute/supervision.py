@@ -13,6 +13,14 @@ tanh(v / v_s) of the measured speed); inertia is neglected (the alignment moves
 accelerate at mm/s^2: a few N). The forces are taken into {M} with the rotation of the
 wing fitted to the joint readings (forward kinematics) and the internal part is the
 null-space part |B^T F_M| of :mod:`wingalign.core.distribution`.
+
+The least cup margin of a sample (:func:`least_cup_margin`, N) is computed from the same
+estimated forces with the cup conditions of the servo supervisor and the check
+(:func:`wingalign.servo.supervisor.cup_margins`: hold, press, slip, each >= 0 holds): the
+smallest over every cup and condition the cell sets. It is the station's reading of the
+measured state (joints, torques, speeds), not the controller's: a real controller has no
+force sensor at the cups, and the plant's own least margin (``min_cup_margin``, which the
+virtual controller reports) comes only at the end of the move.
 """
 from __future__ import annotations
 
@@ -24,7 +32,7 @@ from wingalign.core import distribution, dynamics, kinematics
 from wingalign.core.actuators import screw_ratio
 from wingalign.core.rotations import rz
 
-__all__ = ["Supervision", "contact_forces_from_torques", "internal_force_from_feedback"]
+__all__ = ["Supervision", "contact_forces_from_torques", "wing_forces_from_feedback", "internal_force_from_feedback", "least_cup_margin"]
 
 
 def contact_forces_from_torques(cell, torque, speed, *, friction_speed: float = 1e-4) -> np.ndarray:
@@ -52,16 +60,37 @@ def contact_forces_from_torques(cell, torque, speed, *, friction_speed: float = 
     return h
 
 
+def wing_forces_from_feedback(cell, joint, torque, speed) -> np.ndarray:
+    """Estimated forces of the end-effectors on the wing in {M}, (..., N, 3) N, from feedback
+    samples: joint (..., N, 3) m, torque (..., N, 3) N m, speed (..., N, 3) m/s (see the
+    module docstring)."""
+    h = contact_forces_from_torques(cell, torque, speed)
+    h_F = np.einsum("nij,...nj->...ni", rz(cell.base_yaw), h)
+    R = kinematics.forward_kinematics(cell, np.asarray(joint, dtype=float)).R
+    return np.einsum("...ji,...nj->...ni", R, h_F)
+
+
 def internal_force_from_feedback(cell, joint, torque, speed, *, B=None) -> np.ndarray:
     """Internal force (N) estimated from feedback samples: joint (..., N, 3) m, torque
     (..., N, 3) N m, speed (..., N, 3) m/s (see the module docstring); B: the null-space
     basis of the cell's W (computed if not given). Returns (...,) N."""
-    h = contact_forces_from_torques(cell, torque, speed)
-    h_F = np.einsum("nij,...nj->...ni", rz(cell.base_yaw), h)
-    R = kinematics.forward_kinematics(cell, np.asarray(joint, dtype=float)).R
-    F_M = np.einsum("...ji,...nj->...ni", R, h_F)
+    F_M = wing_forces_from_feedback(cell, joint, torque, speed)
     B = distribution.null_space(dynamics.wrench_matrix(cell)) if B is None else B
     return np.linalg.norm(F_M.reshape(F_M.shape[:-2] + (-1,)) @ B, axis=-1)
+
+
+def least_cup_margin(cell, F_wing) -> np.ndarray:
+    """The least cup margin, N, of contact forces F_wing (..., N, 3) on the wing in {M}: the
+    smallest over the cups and the conditions (hold, press, slip) of
+    :func:`wingalign.servo.supervisor.cup_margins`; (...,), NaN where the cell sets no cup limit."""
+    from wingalign.servo.supervisor import cup_margins
+
+    m = np.stack(cup_margins(cell, F_wing), axis=-1)  # (..., N, 3)
+    flat = m.reshape(m.shape[:-2] + (-1,))
+    out = np.full(flat.shape[:-1], np.nan)
+    ok = np.isfinite(flat).any(axis=-1)
+    out[ok] = np.nanmin(flat[ok], axis=-1)
+    return out
 
 
 @dataclass
@@ -87,13 +116,20 @@ class Supervision:
     def internal_forces(self, samples) -> np.ndarray:
         """Internal force estimated for each of ``samples`` (dicts with act_pos, act_torque,
         act_speed (3N,)): (K,) N."""
+        return self.estimates(samples)[0]
+
+    def estimates(self, samples) -> tuple[np.ndarray, np.ndarray]:
+        """(internal force (K,) N, least cup margin (K,) N, NaN where the cell sets no cup
+        limit) estimated for each of ``samples`` (dicts with act_pos, act_torque, act_speed (3N,))."""
         if not samples:
-            return np.zeros(0)
+            return np.zeros(0), np.zeros(0)
         N = self.cell.n
         if self._B is None:
             self._B = distribution.null_space(dynamics.wrench_matrix(self.cell))
         get = lambda k: np.array([np.zeros(3 * N) if s.get(k) is None else s[k] for s in samples], dtype=float).reshape(-1, N, 3)  # noqa: E731
-        return internal_force_from_feedback(self.cell, get("act_pos"), get("act_torque"), get("act_speed"), B=self._B)
+        F_M = wing_forces_from_feedback(self.cell, get("act_pos"), get("act_torque"), get("act_speed"))
+        internal = np.linalg.norm(F_M.reshape(len(samples), -1) @ self._B, axis=-1)
+        return internal, least_cup_margin(self.cell, F_M)
 
     def check(self, sample: dict) -> str | None:
         """"following_error: P1.x" or "internal_force" if a limit is broken, else None."""

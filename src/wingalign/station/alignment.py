@@ -66,14 +66,20 @@ class Pending:
 
 
 def sample_of(axes, s: dict) -> dict:
-    """A feedback sample of the link as the live stream sends it (SI, by axis name)."""
+    """A feedback sample of the link as the live stream sends it (SI, by axis name): t s,
+    joint and following_error {axis: m}, internal_force N and cup_margin N (the least cup
+    margin, both estimated from the sample's torques by the link's supervision; None where
+    not known), state."""
     def by_axis(key):
         v = np.ravel(np.asarray(s.get(key, ()), dtype=float))
         return {a: (float(x) if math.isfinite(x) else None) for a, x in zip(axes, v)}
 
-    f = float(s.get("internal_force", float("nan")))
+    def scalar(key):
+        v = s.get(key)
+        return None if v is None or not math.isfinite(float(v)) else float(v)
+
     return {"t": float(s.get("t", 0.0)), "joint": by_axis("act_pos"), "following_error": by_axis("following_error"),
-            "internal_force": f if math.isfinite(f) else None, "state": str(s.get("state", ""))}
+            "internal_force": scalar("internal_force"), "cup_margin": scalar("cup_margin"), "state": str(s.get("state", ""))}
 
 
 def _read_upload(field: str, name: str, data: bytes, unit: str):
