@@ -121,15 +121,69 @@ def test_the_live_panel_carries_the_cells_limits():
     lo, hi = np.asarray(cell.limits.stroke)[0, 0]
     assert p["limits"]["stroke_mm"]["P1.x"] == pytest.approx([(lo - 0.5) * 1e3, (hi - 0.5) * 1e3])
     shapes = p["layout_safety"]["shapes"]
-    assert [s["y0"] for s in shapes] == pytest.approx([p["limits"]["following_error_um"], p["limits"]["internal_force_n"]])
+    assert [s["y0"] for s in shapes] == pytest.approx([p["limits"]["following_error_um"], p["limits"]["internal_force_n"], 0.0])
     assert "µm" in p["layout_safety"]["yaxis"]["title"]["text"] and "(N)" in p["layout_safety"]["yaxis2"]["title"]["text"]
+    assert "least cup margin (N)" == p["layout_safety"]["yaxis3"]["title"]["text"]
+    assert "cup margin" in p["traces_safety"][2]["name"] and p["limits"]["cup_margin_n"] == 0.0
     assert all(p["layout_axes"][f"yaxis{k}"].get("matches") is None for k in ["", *map(str, range(2, 10))])  # own scales
+    # the stroke limits as dashed lines, displacement from the start, on each axis's own y axis
+    strokes = [(sh["yref"], sh["y0"]) for sh in p["layout_axes"]["shapes"]]
+    assert ("y", pytest.approx((lo - 0.5) * 1e3)) in strokes and ("y", pytest.approx((hi - 0.5) * 1e3)) in strokes
+    assert len(strokes) == 2 * len(p["axes"]) and p["layout_axes"]["showlegend"]
+    # no planned move: the limits hundreds of mm away are off the scale and said at the edge, not squashing the plot
+    r = p["ranges_mm"]["P1.x"]
+    assert r[1] - r[0] < 5.0
+    notes = [a["text"] for a in p["layout_axes"]["annotations"] if "off the scale" in a["text"]]
+    assert len(notes) == 2 * len(p["axes"]) and any(f"{(hi - 0.5) * 1e3:+.0f} mm" in t for t in notes)
+    # a planned 7 mm move: its own scale (not the stroke's), the limits still off it and said so
+    end = dict(start, **{"P1.x": 0.507})
+    q = panel(cell, start, end)
+    r = q["ranges_mm"]["P1.x"]
+    assert r[0] < 0.0 and 7.0 < r[1] < 10.0
+    near = panel(cell, {**start, "P1.x": hi - 0.004}, {**start, "P1.x": hi - 0.001})  # 1 mm from the upper end: drawn in view
+    r = near["ranges_mm"]["P1.x"]
+    assert -1.0 < r[0] < 0.0 and r[1] > 4.0  # the planned +3 mm and the upper limit at +4 mm in view
+    edge = [a["text"] for a in near["layout_axes"]["annotations"] if a["yref"] == "y domain" and "off the scale" in a["text"]]
+    assert len(edge) == 1 and "lower stroke limit" in edge[0]  # only the far (lower) end is off the scale
     axes = p["axes"]
     samples = [{"t": t, "joint": {a: 0.5 + 0.001 * t for a in axes}, "following_error": {a: 2e-6 for a in axes},
-                "internal_force": 10.0 * t} for t in (0.0, 1.0, 2.0)]
+                "internal_force": 10.0 * t, "cup_margin": 400.0 - 5 * t} for t in (0.0, 1.0, 2.0)]
     h = backlog(samples, axes)
     assert h["disp_mm"][0] == pytest.approx([0.0, 1.0, 2.0]) and h["ferr_um"] == pytest.approx([2.0] * 3)
-    assert h["force_n"] == [0.0, 10.0, 20.0]
+    assert h["force_n"] == [0.0, 10.0, 20.0] and h["cup_n"] == [400.0, 395.0, 390.0]
+
+
+def test_a_thinned_cup_margin_keeps_the_least():
+    from wingalign.station.livefig import MAX_POINTS, backlog
+
+    axes = ["P1.x"]
+    n = 5 * MAX_POINTS
+    cup = np.full(n, 300.0)
+    cup[1234] = -12.0  # one sample breaks it: thinning must not hide it
+    samples = [{"t": 0.01 * k, "joint": {"P1.x": 0.0}, "following_error": {"P1.x": 0.0}, "internal_force": 0.0,
+                "cup_margin": float(cup[k])} for k in range(n)]
+    h = backlog(samples, axes)
+    assert len(h["cup_n"]) <= MAX_POINTS and min(h["cup_n"]) == -12.0
+
+
+def test_the_plans_plots_on_their_own_scale_with_the_limits():
+    from wingalign.core.simulate import simulate
+    from wingalign.model.cell import load_cell
+    from wingalign.report.figures import axis_figure
+    from paths import REPO
+
+    cell = load_cell(REPO / "cells" / "paper-2009-limits.toml")
+    u = np.asarray(cell.move.start, float)
+    run = simulate(cell.with_move(target=u + np.array([0.007, 0, 0, 0, 0, 0])))  # a 7 mm correction
+    f = axis_figure(run, "displacement", scale="data")
+    r = f["layout"]["yaxis"]["range"]
+    moved = np.ptp(run.displacement[:, 0, 0]) * 1e3
+    assert 6.0 < moved < 8.0 and r[1] - r[0] < 3 * moved  # readable: not the stroke's span
+    limits = [d for d in f["data"] if d["name"] == "limit" and d.get("yaxis", "y") == "y"]
+    assert len(limits) == 2  # both stroke limits still drawn (lines), and said at the edge since off the scale
+    assert sum("off the scale" in a["text"] and a["yref"] == "y domain" for a in f["layout"]["annotations"]) == 2
+    old = axis_figure(run, "displacement")
+    assert "range" not in old["layout"]["yaxis"]  # the report's default is unchanged
 
 
 def test_the_trend_figure_marks_the_rules_and_draws_the_limits():

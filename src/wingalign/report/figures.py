@@ -19,6 +19,7 @@ from __future__ import annotations
 from wingalign.report.escape import plotly as _P
 
 import base64
+import math
 import re
 
 import numpy as np
@@ -391,11 +392,18 @@ def axis_limits(run, quantity: str) -> np.ndarray:
     return np.stack([-m, m], -1) * factor
 
 
-def axis_figure(run, quantity: str, *, violations=(), max_points: int = 4000) -> dict:
+#: the least half-height of a per-axis plot on its data's scale, in the display unit
+_FLOOR = {"displacement": 0.5, "speed": 0.05, "force": 1.0, "torque": 10.0}
+
+
+def axis_figure(run, quantity: str, *, violations=(), max_points: int = 4000, scale: str = "limits") -> dict:
     """Per-axis time series of one quantity as a plotly.js figure dict.
 
     quantity: a key of :data:`QUANTITIES`. violations: dicts {positioner, axis, time,
-    worst} (SI) of broken limits of this quantity, marked with a red cross.
+    worst} (SI) of broken limits of this quantity, marked with a red cross. scale:
+    "limits" (each plot's range takes in its limit lines) or "data" (each plot on its own
+    data's scale, a limit drawn where it is near and written at the edge when it is off the
+    scale: :func:`wingalign.report.ranges.readable_range`; the station's plan plots).
     """
     attr, title, unit, factor, _ = QUANTITIES[quantity]
     cell, t = run.cell, run.t
@@ -422,6 +430,8 @@ def axis_figure(run, quantity: str, *, violations=(), max_points: int = 4000) ->
                                  "x": [float(t[0]), float(t[-1])], "y": [float(b), float(b)], "line": {"color": "#d62728", "dash": "dash", "width": 1.2},
                                  "hovertemplate": f"limit %{{y:.4g}} {unit}<extra></extra>", **ref})
                     shown.add("limit")
+    if scale == "data":
+        _data_scale(layout, vals, lims, quantity, unit)
     for v in violations:
         try:
             i, k = cell.names.index(v["positioner"]), "xyz".index(v["axis"])
@@ -436,6 +446,29 @@ def axis_figure(run, quantity: str, *, violations=(), max_points: int = 4000) ->
                      "xaxis": "x" if n == 1 else f"x{n}", "yaxis": "y" if n == 1 else f"y{n}"})
         shown.add("broken")
     return {"data": data, "layout": layout}
+
+
+def _data_scale(layout: dict, vals, lims, quantity: str, unit: str) -> None:
+    """Each subplot of an axis figure on its own data's scale (see :func:`axis_figure`)."""
+    from wingalign.report.ranges import off_scale_note, readable_range
+
+    N = vals.shape[1]
+    what = {"displacement": "stroke limit"}.get(quantity, "limit")
+    for i in range(N):
+        for k in range(3):
+            n = i * 3 + k + 1
+            sfx = "" if n == 1 else str(n)
+            v = vals[:, i, k]
+            fin = v[np.isfinite(v)]
+            rng, off = readable_range(float(fin.min()) if fin.size else math.nan, float(fin.max()) if fin.size else math.nan,
+                                      lims[i, k], floor=_FLOOR.get(quantity, 1.0))
+            layout[f"yaxis{sfx}"]["range"] = rng
+            for b in off:
+                up = b > rng[1]
+                layout["annotations"].append({"text": off_scale_note(b, rng, ("upper " if up else "lower ") + what, unit),
+                                              "xref": f"x{sfx} domain", "yref": f"y{sfx} domain", "x": 1, "y": 1 if up else 0,
+                                              "xanchor": "right", "yanchor": "top" if up else "bottom", "showarrow": False,
+                                              "font": {"size": 10, "color": "#d62728"}})
 
 
 def servo_figure(table: dict, *, names=(), events=None, max_points: int = 3000) -> dict:

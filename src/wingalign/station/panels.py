@@ -70,16 +70,18 @@ def live_of(records, session_id: int, job) -> dict | None:
         cup = None if ex is None else ex.min_cup_margin
         plans = [pl for pl in it.plans] or [pl for i2 in row.iterations for pl in i2.plans]
         plan_start = list(plans[-1].start) if plans else None
+        plan_target = list(plans[-1].target) if plans else None
     try:
         cell = cell_of(text, source)
     except Exception:  # noqa: BLE001 - a recorded cell this version cannot read: no panel layout, said so
         return {"error": "the recorded cell file cannot be read by this version: no live panel"}
     axes = livefig.axis_names(cell)
-    planned = None
-    if plan_start is not None:  # before the first sample: where the plan starts the axes
+    planned = planned_end = None
+    if plan_start is not None:  # before the first sample: where the plan starts the axes (and ends them: the scale)
         from wingalign.core.kinematics import joint_positions
 
-        planned = dict(zip(axes, (float(v) for v in np.ravel(joint_positions(cell, np.asarray(plan_start, float))))))
+        joints = lambda u: dict(zip(axes, (float(v) for v in np.ravel(joint_positions(cell, np.asarray(u, float))))))  # noqa: E731
+        planned, planned_end = joints(plan_start), joints(plan_target)
     if running:
         samples = [e[1] for e in job.since(0)]
         start = start or (samples[0]["joint"] if samples else planned)
@@ -94,5 +96,7 @@ def live_of(records, session_id: int, job) -> dict | None:
         source_text = "the recorded feedback of the last move"
     else:
         history, source_text = livefig.backlog([], axes), "no feedback was recorded"
-    return {"panel": livefig.panel(cell, start), "history": history, "running": running, "source": source_text,
+    if planned_end is not None and planned is not None and start is not None:  # the plan's displacement, from where the move started
+        planned_end = {a: start[a] + planned_end[a] - planned[a] if start.get(a) is not None else None for a in axes}
+    return {"panel": livefig.panel(cell, start, planned_end), "history": history, "running": running, "source": source_text,
             "cup_margin": cup}

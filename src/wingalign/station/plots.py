@@ -48,8 +48,9 @@ def _rebuild(plan: dict, cell_text: str, source: str):
 
 
 def figures_of(run) -> dict:
-    """{name: plotly figure dict}: the 3D view of the cell and the per-axis plots."""
+    """{name: plotly figure dict}: the 3D view of the cell and the per-axis plots, each axis on
+    its own data's scale with its limits drawn (or written at the edge when off the scale)."""
     from wingalign.report import figures as rf
 
-    return {"scene": rf.scene_figure(run, frames=40), "displacement": rf.axis_figure(run, "displacement", max_points=600),
-            "force": rf.axis_figure(run, "force", max_points=600), "torque": rf.axis_figure(run, "torque", max_points=600)}
+    return {"scene": rf.scene_figure(run, frames=40),
+            **{q: rf.axis_figure(run, q, max_points=600, scale="data") for q in ("displacement", "force", "torque")}}
