@@ -44,7 +44,7 @@ def test_align_records_a_session_that_lists_shows_exports_and_verifies(tmp_path)
     db = tmp_path / "w.db"
     r = align(db, "--sim-seed", "5", "--operator", "Ann <b>[bold]x[/]")
     assert r.returncode == 0, r.stderr
-    assert "in_tolerance" in r.stdout and "Traceback" not in r.stderr
+    assert "session result: In tolerance" in r.stdout and "in_tolerance" not in r.stdout and "Traceback" not in r.stderr
     _, lst = sessions(db, "list", "--virtual", "--json")
     assert [(s["id"], s["outcome"], s["cell"]) for s in lst["sessions"]] == [(1, "in_tolerance", "paper-2009-limits")]
     _, d = sessions(db, "show", "1", "--json")

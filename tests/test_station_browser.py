@@ -11,6 +11,7 @@ import re
 import time
 from urllib.parse import urlparse
 
+import numpy as np
 import pytest
 
 from history_kit import add_session
@@ -218,7 +219,9 @@ def test_engineer_prepares_operator_executes_and_sees_the_verdict(tabs, station)
     # the page says so in the verdict's own words, with the recorded numbers
     fit, tol = d["fit"], d["tolerance"]["position"]
     assert fit["in_tolerance"] is True and d["outcome"] == "in_tolerance", (fit, d["outcome"])
-    assert verdict == f"in tolerance: largest deviation {fit['deviation_max'] * 1e3:.3f} mm <= {tol * 1e3:.3f} mm", verdict
+    dev = fit["deviation_max"]
+    assert verdict == (f"In tolerance after the move: largest deviation {dev * 1e3:.3f} mm, {(tol - dev) * 1e3:.3f} mm inside "
+                       f"the {tol * 1e3:.3f} mm tolerance."), verdict
     assert d["execution"]["completed"] is True and d["execution"]["commands"] >= 2
     assert [it["number"] for it in d["iterations"]][:2] == [0, 1]
     assert all(row["after"] is not None for row in d["deviations"])
@@ -268,17 +271,36 @@ def _sees_the_live_panel(t: Tab):
                            "Object.keys(d.layout).filter(k => k.startsWith('yaxis')).map(k => [d.layout[k].title.text, d.layout[k].matches || null])]; }")
     assert axes[0] == 9 and len(axes[1]) == 9 and all(title == "mm" and m is None for title, m in axes[1])
     notes = t.page.evaluate("() => document.getElementById('live-axes').layout.annotations.map(a => a.text)")
-    assert all("displacement from start" in n for n in notes) and "to the lower stroke limit" in notes[0]
+    titles = [n for n in notes if "displacement from start" in n]
+    assert len(titles) == 9 and "to the lower stroke limit" in titles[0]
+    # the stroke limits as dashed lines on each axis's own y axis (displacement from the start), in the legend;
+    # those off the axis's scale written at its edge with their value
+    ax = t.page.evaluate("() => { const d = document.getElementById('live-axes'); return {shapes: d.layout.shapes.map(s => [s.yref, s.y0]), "
+                         "names: d.data.map(x => x.name), legend: d.layout.showlegend, "
+                         "ranges: Object.keys(d.layout).filter(k => k.startsWith('yaxis')).map(k => d.layout[k].range)}; }")
+    stroke = np.asarray(cell.limits.stroke).reshape(-1, 2)
+    assert len(ax["shapes"]) == 2 * 9 and ax["legend"] and "stroke limit (dashed)" in ax["names"]
+    assert {r for r, _ in ax["shapes"]} == {"y", *(f"y{k}" for k in range(2, 10))}
+    spans = [lo_hi[1] - lo_hi[0] for lo_hi in ax["ranges"]]
+    assert max(spans) < 0.5 * (stroke[:, 1] - stroke[:, 0]).min() * 1e3  # each axis on the move's scale, not the stroke's
+    for (ref, y), (lo, hi) in zip(ax["shapes"], ax["ranges"][:1] * 2):
+        if not lo <= y <= hi:
+            assert any(f"{y:+.0f} mm (off the scale)" in n for n in notes), (y, notes)
     safety = t.page.evaluate("() => { const d = document.getElementById('live-safety'); return {names: d.data.map(x => x.name), "
-                             "legend: d.layout.showlegend !== false, y: [d.layout.yaxis.title.text, d.layout.yaxis2.title.text], "
-                             "limits: d.layout.shapes.map(s => s.y0), ranges: [d.layout.yaxis.range, d.layout.yaxis2.range]}; }")
-    assert safety["names"] == ["largest following error (µm)", "internal force (N)", "limit (dashed)"] and safety["legend"]
-    assert safety["y"] == ["largest following error (µm)", "internal force (N)"]
-    want = [cell.servo.max_following_error * 1e6, internal_force_limit(cell)]
+                             "legend: d.layout.showlegend !== false, y: [d.layout.yaxis.title.text, d.layout.yaxis2.title.text, "
+                             "d.layout.yaxis3.title.text], limits: d.layout.shapes.map(s => s.y0), "
+                             "ranges: [d.layout.yaxis.range, d.layout.yaxis2.range, d.layout.yaxis3.range], cup: d.data[2].y.length}; }")
+    assert safety["names"] == ["largest following error (µm)", "internal force (N)", "least cup margin (N)", "limit (dashed)"] and safety["legend"]
+    assert safety["y"] == ["largest following error (µm)", "internal force (N)", "least cup margin (N)"]
+    want = [cell.servo.max_following_error * 1e6, internal_force_limit(cell), 0.0]
     assert safety["limits"] == pytest.approx(want)
-    assert all(r[1] >= lim for r, lim in zip(safety["ranges"], want))  # the limit lines are in view
+    assert all(r[0] <= lim <= r[1] for r, lim in zip(safety["ranges"], want))  # the limit lines are in view
+    assert safety["cup"] > 0  # the cup margin is drawn (live, or from the records after a reload)
     line = t.page.text_content("#live")
     assert f"(limit {want[0]:.0f} µm)" in line and f"(limit {want[1]:.0f} N)" in line and "least cup margin" in line
+    assert "(limit 0 N: a cup lets go below it)" in line
+    cup_now = t.page.text_content("#live-cup-now")
+    assert cup_now.endswith(" N") and float(cup_now.split()[0]) > 0, cup_now
 
 
 def test_a_bad_upload_comes_back_beside_the_field_with_the_inputs_kept(tabs, tmp_path):

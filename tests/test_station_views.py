@@ -23,6 +23,28 @@ def test_states_in_words_from_one_mapping():
     assert aw.move_words({"ended_at": None}) == "Running"
     for state in aw.STATE_WORDS:  # every state has words and no internal name shows through
         assert "_" not in aw.state_words(state)
+    for step in (*aw.STEP_WORDS, "in_tolerance", "not_reached", "measure: tracker"):  # an iteration's step
+        assert "_" not in aw.step_words(step) and aw.step_words(step)[0].isupper()
+    assert aw.step_words("in_tolerance") == "In tolerance" and aw.step_words(None) == "-"
+    assert aw.reason_words("following_error: P2.z") == "the following error of P2.z"
+    assert aw.reason_words("client: internal_force") == "the station's supervision: the internal force"
+    assert aw.state_words("stopped", "watchdog") == "Stopped: the controller's watchdog (no heartbeat)"
+    assert aw.move_words({"ended_at": 1, "completed": False, "stop_reason": "vacuum_lost: P1"}) == "Stopped: the lost vacuum of P1"
+
+
+def test_the_verdict_after_the_move_in_words():
+    ex = {"ended_at": 1, "completed": True}
+    fit = {"deviation_max": 4.1e-5, "in_tolerance": True, "confidence": 0.99}
+    d = {"execution": ex, "fit": fit, "tolerance": {"position": 1e-4}, "outcome": "in_tolerance", "iterations": [{"fit": fit}]}
+    assert aw.move_verdict(d) == {"kind": "ok", "text": "In tolerance after the move: largest deviation 0.041 mm, 0.059 mm inside "
+                                                          "the 0.100 mm tolerance."}
+    far = dict(fit, deviation_max=3.5e-4, in_tolerance=False)
+    v = aw.move_verdict(dict(d, fit=far, outcome=None, iterations=[{"fit": far}]))
+    assert v["kind"] == "bad" and v["text"].startswith("Not in tolerance after the move: largest deviation 0.350 mm, 0.250 mm beyond")
+    stopped = aw.move_verdict(dict(d, outcome="stopped", fit=None, execution={"ended_at": 1, "completed": False,
+                                                                              "stop_reason": "the move stopped: stop pressed by otto"}))
+    assert stopped == {"kind": "bad", "text": "Stopped by the operator (otto)."}
+    assert aw.move_verdict(dict(d, execution={"ended_at": None})) is None
 
 
 def _detail(dev, conf, ok, state, tol=1e-4):

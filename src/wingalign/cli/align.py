@@ -575,12 +575,16 @@ def _run(setup, source, link, recorder, ask, who, controller, point, as_json=Fal
         link.close()
     _final_table(out, setup)
     if out.exit_code:
-        err_console.print(f"[bold red]{escape(out.outcome)}:[/] {escape(out.reason or '')}", highlight=False, soft_wrap=True)
+        from wingalign.station.answer import state_words
+
+        err_console.print(f"[bold red]{escape(state_words(out.outcome))}:[/] {escape(out.reason or '')}", highlight=False, soft_wrap=True)
     return out.exit_code
 
 
 def _final_table(out, setup) -> None:
-    t = Table(title=f"session result: {out.outcome} ({out.moves} correcting moves, {out.measurements} measurements)")
+    from wingalign.station.answer import state_words
+
+    t = Table(title=f"session result: {escape(state_words(out.outcome))} ({out.moves} correcting moves, {out.measurements} measurements)")
     from wingalign.model.display import angle_unit, format_angle
 
     for c in ("iteration", "why measured", "largest deviation (mm)", f"angle ({angle_unit()})", "confidence", "in tolerance", "next",

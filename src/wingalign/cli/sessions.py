@@ -63,9 +63,11 @@ def list_cmd(db: str = _DB, cell: Optional[str] = _CELL, since: Optional[dt.date
     t = Table(title=f"sessions in {escape(rec.url)}")
     for c in ("id", "cell", "operator", "started", "outcome", "iterations", "last step", "kind"):
         t.add_column(c)
+    from wingalign.station.answer import state_words
+
     for r in rows:
-        t.add_row(*(escape(str(r[k])) for k in ("id", "cell", "operator", "started", "outcome", "iterations", "last_step")),
-                  "virtual" if r["virtual"] else "real")
+        t.add_row(*(escape(str(r[k])) for k in ("id", "cell", "operator", "started")), escape(state_words(r["outcome"] or "running")),
+                  *(escape(str(r[k])) for k in ("iterations", "last_step")), "virtual" if r["virtual"] else "real")
     console.print(t)
 
 
@@ -79,6 +81,7 @@ def trend_cmd(cell: str = typer.Argument(..., help="The cell (its [cell] name in
     individuals chart (centre line, limits mean +- 2.66 MR-bar, Western Electric rules flagged)."""
     from wingalign.metrology.spc import RULE_TEXT
     from wingalign.session.query import trend
+    from wingalign.station.answer import state_words
 
     with _open(db) as rec:
         d = trend(rec, cell, since=_day(since), until=_day(until), virtual=virtual)
@@ -91,7 +94,7 @@ def trend_cmd(cell: str = typer.Argument(..., help="The cell (its [cell] name in
         t.add_column(c)
     for r in d["sessions"]:
         t.add_row(str(r["id"]) + (" (virtual)" if r["virtual"] else ""), escape(str(r["ended"])), _mm(r["deviation_after"]),
-                  str(r["moves"]), str(r["measurements"]), escape(r["outcome"]), "; ".join(RULE_TEXT[k] for k in r["rules"]) or "-")
+                  str(r["moves"]), str(r["measurements"]), escape(state_words(r["outcome"])), "; ".join(RULE_TEXT[k] for k in r["rules"]) or "-")
     console.print(t)
     console.print(f"centre line {_mm(lim['center'])} mm, control limits {_mm(lim['lcl'])} .. {_mm(lim['ucl'])} mm "
                   "(mean +- 2.66 x average moving range)" if lim["ucl"] is not None else
@@ -109,8 +112,11 @@ def show_cmd(session: int = typer.Argument(..., help="Session id."), db: str = _
     if json_mode(as_json):
         emit_json(d)
         return
+    from wingalign.station.answer import state_words
+
     console.print(f"session {d['id']}: cell {escape(d['cell'])}, operator {escape(d['operator'])}, {d['started']} - "
-                  f"{d['ended'] or '...'}: [bold]{escape(d['outcome'])}[/]" + (f" ({escape(d['stop_reason'])})" if d["stop_reason"] else ""),
+                  f"{d['ended'] or '...'}: [bold]{escape(state_words(d['outcome'] or 'running', d['stop_reason']))}[/]"
+                  + (f" ({escape(d['stop_reason'])})" if d["stop_reason"] and d["outcome"] != "stopped" else ""),
                   highlight=False, soft_wrap=True)
     t = Table(title="iterations")
     for c in ("iteration", "largest deviation (mm)", "confidence", "in tolerance", "plan", "executed", "step"):

@@ -11,7 +11,8 @@ from __future__ import annotations
 
 import re
 
-__all__ = ["STATE_WORDS", "CONTROLLER_WORDS", "state_words", "move_words", "verdict_words", "answer", "next_step", "kind_of", "stop_reason"]
+__all__ = ["STATE_WORDS", "CONTROLLER_WORDS", "state_words", "controller_words", "step_words", "reason_words", "move_words", "verdict_words", "move_verdict", "answer",
+           "next_step", "kind_of", "stop_reason"]
 
 #: a session's state (station.state) or outcome (the records) -> words
 STATE_WORDS = {
@@ -40,6 +41,27 @@ _KIND = {"in_tolerance": "ok", "awaiting_approval": "attention", "approved": "at
 _PRESSED = re.compile(r"stop pressed by (\S+)")
 
 
+#: why a controller or the station's supervision stopped (the records' reason codes) -> words
+_REASONS = {"stop_command": "the stop command", "following_error": "the following error", "internal_force": "the internal force",
+            "vacuum_lost": "the lost vacuum", "cup_margin": "the cup margin", "estop": "the emergency stop",
+            "watchdog": "the controller's watchdog (no heartbeat)", "diverged": "the simulation diverged"}
+
+
+def reason_words(reason: str | None) -> str:
+    """A stop reason in words: "following_error: P2.z" -> "the following error of P2.z",
+    "client: internal_force" -> "the station's supervision: the internal force"."""
+    if not reason:
+        return "-"
+    r = str(reason)
+    head = ""
+    if r.startswith("client: "):
+        head, r = "the station's supervision: ", r[len("client: "):]
+    code, _, target = r.partition(": ")
+    if code in _REASONS:
+        return head + _REASONS[code] + (f" of {target}" if target else "")
+    return head + r
+
+
 def _stop_words(reason: str | None) -> str:
     """Why a move or session stopped, in words."""
     if not reason:
@@ -51,7 +73,7 @@ def _stop_words(reason: str | None) -> str:
         return "Stopped: nobody was watching the move (" + reason + ")"
     if "the station shut down" in reason:
         return "Stopped: the station shut down"
-    return "Stopped: " + reason
+    return "Stopped: " + reason_words(reason)
 
 
 def state_words(state: str | None, stop_reason: str | None = None) -> str:
@@ -59,6 +81,26 @@ def state_words(state: str | None, stop_reason: str | None = None) -> str:
     if state in ("stopped",):
         return _stop_words(stop_reason)
     return STATE_WORDS.get(state or "", (state or "Unknown").replace("_", " ").capitalize())
+
+
+#: an iteration's last step as the records keep it -> words
+STEP_WORDS = {"executed": "Moved", "no-go": "Not sent: the plan breaks a limit", "done: in tolerance": "Done: in tolerance",
+              "done: not reached": "Done: not in tolerance after the last correction", "refused": "Refused by the controller",
+              "link lost": "Stopped: the link to the controller was lost", "move stopped": "The move stopped"}
+
+
+def step_words(step: str | None) -> str:
+    """An iteration's step in words (a bare state name, as an older loop wrote it, through :func:`state_words`)."""
+    if not step:
+        return "-"
+    if step in STATE_WORDS or "_" in step:
+        return state_words(step)
+    return STEP_WORDS.get(step, step[0].upper() + step[1:])
+
+
+def controller_words(state: str | None) -> str:
+    """The words of a controller's state (the live panel, the execution record, the CLI)."""
+    return CONTROLLER_WORDS.get(state or "", (state or "Unknown").replace("_", " ").capitalize())
 
 
 def kind_of(state: str | None) -> str:
@@ -90,6 +132,31 @@ def _mm(v: float) -> str:
     return f"{v * 1e3:.3f} mm"
 
 
+def _by(dev: float, limit: float) -> str:
+    """"largest deviation 0.041 mm, 0.059 mm inside the 0.100 mm tolerance" (or "beyond")."""
+    if dev <= limit:
+        return f"largest deviation {_mm(dev)}, {_mm(limit - dev)} inside the {_mm(limit)} tolerance"
+    return f"largest deviation {_mm(dev)}, {_mm(dev - limit)} beyond the {_mm(limit)} tolerance"
+
+
+def move_verdict(d: dict) -> dict | None:
+    """The verdict after a session's last move, in words: {kind: ok|bad, text}, or None
+    before any move and while one runs (an execution not ended has no verdict yet)."""
+    ex = d.get("execution")
+    if ex is None or ex.get("ended_at") is None:
+        return None
+    fit, tol = d.get("fit"), d.get("tolerance") or {}
+    limit = float(tol.get("position") or 0.0)
+    last_fit = (d.get("iterations") or [{}])[-1].get("fit")
+    if d.get("outcome") == "in_tolerance" or (fit and fit["in_tolerance"] and last_fit is fit):
+        return {"kind": "ok", "text": f"In tolerance after the move: {_by(float(fit['deviation_max']), limit)}."}
+    if not ex.get("completed"):
+        return {"kind": "bad", "text": move_words(ex) + "."}
+    if fit is not None:
+        return {"kind": "bad", "text": f"Not in tolerance after the move: {_by(float(fit['deviation_max']), limit)}."}
+    return {"kind": "bad", "text": "The move completed; the wing has not been measured since."}
+
+
 def answer(d: dict) -> dict:
     """The answer to the operator, from a session's detail (station.service.Service.detail).
 
@@ -105,10 +172,7 @@ def answer(d: dict) -> dict:
         ok = bool(fit["in_tolerance"])
         out["headline"] = "In tolerance" if ok else "Not in tolerance"
         out["kind"] = "ok" if ok else "bad"
-        if dev <= limit:
-            out["by"] = f"largest deviation {_mm(dev)}, {_mm(limit - dev)} inside the {_mm(limit)} tolerance"
-        else:
-            out["by"] = f"largest deviation {_mm(dev)}, {_mm(dev - limit)} beyond the {_mm(limit)} tolerance"
+        out["by"] = _by(dev, limit)
         out["confidence"] = (f"{100 * fit['confidence']:.1f} % confidence that every point is within "
                              f"({100 * float(tol.get('confidence') or 0.95):.0f} % required)")
     if state == "moving":

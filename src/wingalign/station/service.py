@@ -344,18 +344,7 @@ class Service:
 
 
 def _verdict(d: dict) -> dict | None:
-    """The verdict after the last move: {kind: ok|bad, text}, or None before any move and
-    while one runs (an execution not ended has no verdict yet)."""
-    if d["execution"] is None or d["execution"]["ended_at"] is None:
-        return None
-    fit, tol = d["fit"], d["tolerance"]
-    if d["outcome"] == "in_tolerance" or (fit and fit["in_tolerance"] and d["iterations"][-1]["fit"] is fit):
-        return {"kind": "ok", "text": f"in tolerance: largest deviation {fit['deviation_max'] * 1e3:.3f} mm "
-                                      f"<= {tol['position'] * 1e3:.3f} mm"}
-    ex = d["execution"]
-    if not ex["completed"]:
-        return {"kind": "bad", "text": f"move stopped: {ex['stop_reason'] or ex['state'] or 'unknown reason'}"}
-    if fit is not None:
-        return {"kind": "bad", "text": f"not in tolerance: largest deviation {fit['deviation_max'] * 1e3:.3f} mm "
-                                       f"> {tol['position'] * 1e3:.3f} mm"}
-    return {"kind": "bad", "text": "not measured after the move"}
+    """The verdict after the last move, in words (:func:`wingalign.station.answer.move_verdict`)."""
+    from wingalign.station.answer import move_verdict
+
+    return move_verdict(d)
