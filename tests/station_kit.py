@@ -133,3 +133,44 @@ def browser():
             yield b
         finally:
             b.close()
+
+
+def record_join_session(records, tmp_path, *, rename: dict | None = None) -> int:
+    """A session with a join (issue 25) recorded in ``records``: the virtual cell with its
+    mating part 2 mm and 1 mrad off its nominal, aligned to it by the session loop (every
+    measurement's key characteristics on record); ``rename``: {old: new} characteristic
+    names (a user's names, e.g. with markup). Its id."""
+    import numpy as np
+
+    from wingalign.metrology.pointfile import read_points
+    from wingalign.model.cell import load_cell
+    from wingalign.session.connect import SimSettings, make_link, make_source
+    from wingalign.session.join import attach_mating, load_join
+    from wingalign.session.loop import align
+    from wingalign.session.recorder import DatabaseRecorder
+    from wingalign.session.resume import session_info
+    from wingalign.session.steps import PlanOptions, Setup
+    from wingalign.session.tolerance import Tolerance
+
+    join_file = EXAMPLES / "join.toml"
+    if rename:
+        text = join_file.read_text()
+        for old, new in rename.items():
+            text = text.replace(f'name = "{old}"', f"name = {new!r}".replace("'", '"'))
+        (tmp_path / "mating-nominal.csv").write_bytes((EXAMPLES / "mating-nominal.csv").read_bytes())
+        join_file = tmp_path / "join.toml"
+        join_file.write_text(text)
+    cell = load_cell(CELLS["paper-2009-limits"])
+    nominal = read_points(EXAMPLES / "wing-nominal.csv")
+    join = load_join(join_file, nominal)
+    setup = Setup(cell=cell, nominal=nominal, target=np.zeros(6), tolerance=Tolerance(1e-4), plan=PlanOptions(duration=3.0),
+                  max_iterations=4, join=join)
+    sim = SimSettings(seed=3, start_posture=(3e-3, -2e-3, 2.5e-3, 0.0035, -0.0026, 0.0017),
+                      mating_error=(2e-3, 1e-3, -1.5e-3, 0.5e-3, 0.3e-3, -0.8e-3))
+    link, vc = make_link("sim", cell, sim)
+    attach_mating(vc, join, sim.mating_error, sim.mating_drift)
+    rec = DatabaseRecorder(records)
+    sid = rec.begin_session(session_info(setup, operator="tester", tracker="sim", controller="sim", settings={"sim": sim.to_dict()}))
+    align(setup, make_source("sim", vc), link, rec, approve=lambda p, mm: "tester", controller="sim")
+    link.close()
+    return sid

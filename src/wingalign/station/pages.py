@@ -133,6 +133,7 @@ def _session_view(st: Station, request: Request, who, session_id: int, status: i
     live = panels.live_of(st.records, session_id, job)
     return _page(st, request, "session.html", who, status, s=d, job=job, figures=st.service.figures(session_id),
                  answer=answer.answer(d), words=answer, deviation=panels.deviation_of(st.records, session_id), live=live,
+                 zones=panels.zones_of(d),
                  controller_words=answer.CONTROLLER_WORDS, **extra)
 
 

@@ -12,7 +12,7 @@ import numpy as np
 
 from wingalign.session import models as m
 
-__all__ = ["deviation_of", "live_of", "cell_of"]
+__all__ = ["deviation_of", "zones_of", "live_of", "cell_of"]
 
 
 @functools.lru_cache(maxsize=8)
@@ -47,6 +47,14 @@ def deviation_of(records, session_id: int) -> dict:
     if not names or xyz is None:
         return {}
     return deviation_figures(names, xyz, target, tol, before, after)
+
+
+def zones_of(detail: dict) -> dict:
+    """The picture of the key characteristics in their zones (a session with a join; {} otherwise),
+    from every measurement on record (:mod:`wingalign.station.zonefig`)."""
+    from wingalign.station.zonefig import zone_figure
+
+    return zone_figure([(z["iteration"], z["characteristics"]) for z in detail.get("zones") or []])
 
 
 def live_of(records, session_id: int, job) -> dict | None:

@@ -96,6 +96,20 @@ def _characteristics(rows) -> tuple:
                       "confidence": c.confidence} for c in mf.characteristics]
 
 
+def _zone_history(rows) -> list[dict]:
+    """Every measurement's key characteristics of a session with a join, in order: [{"iteration"
+    (0: before the first move), "characteristics": [{"name", "deviation" (3,) m in {J}, "zone"
+    (3,) m, "in_zone", "confidence"}]}] (the last mating fit of each iteration); [] without a join."""
+    out = []
+    for it in rows:
+        if it.mating_fits:
+            mf = it.mating_fits[-1]
+            out.append({"iteration": it.number, "characteristics": [
+                {"name": c.name, "deviation": list(c.deviation), "zone": list(c.zone), "in_zone": c.in_zone,
+                 "confidence": c.confidence} for c in mf.characteristics]})
+    return out
+
+
 def _deviation_rows(iterations: list[dict], names) -> list[dict]:
     """Per target point: the deviation measured first (before any move) and last (after)."""
     fits = [it["fit"] for it in iterations if it["fit"] is not None]
@@ -247,6 +261,7 @@ class Service:
                  "plan": with_plan[-1]["plan"] if with_plan else None,
                  "execution": with_exec[-1]["execution"] if with_exec else None}
             d["mating_name"], d["key_characteristics"] = _characteristics(row.iterations)
+            d["zones"] = _zone_history(row.iterations)
             owner = SimpleNamespace(outcome=row.outcome, owner_pid=row.owner_pid, owner_host=row.owner_host,
                                     cell_hold=row.cell_hold, cell_name=row.cell_name)
         d["events"] = list_events(self.records, session_id=session_id, limit=200)
