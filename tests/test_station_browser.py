@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from history_kit import add_session
-from station_kit import CELLS, EXAMPLES, PASSWORD, axe_source, axe_violations, browser, make_records, serving
+from station_kit import CELLS, EXAMPLES, PASSWORD, axe_source, axe_violations, browser, make_records, record_join_session, serving
 from wingalign.station.app import create_app
 from wingalign.station.settings import StationSettings
 
@@ -269,7 +269,7 @@ def _sees_the_live_panel(t: Tab):
     cell = load_cell(CELLS["paper-2009-limits"])
     axes = t.page.evaluate("() => { const d = document.getElementById('live-axes'); return [d.data.length, "
                            "Object.keys(d.layout).filter(k => k.startsWith('yaxis')).map(k => [d.layout[k].title.text, d.layout[k].matches || null])]; }")
-    assert axes[0] == 9 and len(axes[1]) == 9 and all(title == "mm" and m is None for title, m in axes[1])
+    assert axes[0] == 9 + 1 and len(axes[1]) == 9 and all(title == "mm" and m is None for title, m in axes[1])  # + the stroke legend
     notes = t.page.evaluate("() => document.getElementById('live-axes').layout.annotations.map(a => a.text)")
     titles = [n for n in notes if "displacement from start" in n]
     assert len(titles) == 9 and "to the lower stroke limit" in titles[0]
@@ -282,10 +282,11 @@ def _sees_the_live_panel(t: Tab):
     assert len(ax["shapes"]) == 2 * 9 and ax["legend"] and "stroke limit (dashed)" in ax["names"]
     assert {r for r, _ in ax["shapes"]} == {"y", *(f"y{k}" for k in range(2, 10))}
     spans = [lo_hi[1] - lo_hi[0] for lo_hi in ax["ranges"]]
-    assert max(spans) < 0.5 * (stroke[:, 1] - stroke[:, 0]).min() * 1e3  # each axis on the move's scale, not the stroke's
-    for (ref, y), (lo, hi) in zip(ax["shapes"], ax["ranges"][:1] * 2):
-        if not lo <= y <= hi:
-            assert any(f"{y:+.0f} mm (off the scale)" in n for n in notes), (y, notes)
+    assert all(sp < (hi - lo) * 1e3 for sp, (lo, hi) in zip(spans, stroke))  # each axis on the move's scale, not its stroke's
+    for j, (lo_hi, rng) in enumerate(zip(stroke, ax["ranges"])):  # a limit off the scale is written at the edge
+        for y in ax["shapes"][2 * j : 2 * j + 2]:
+            if not rng[0] <= y[1] <= rng[1]:
+                assert any(f"{y[1]:+.0f} mm (off the scale)" in n for n in notes), (y, notes)
     safety = t.page.evaluate("() => { const d = document.getElementById('live-safety'); return {names: d.data.map(x => x.name), "
                              "legend: d.layout.showlegend !== false, y: [d.layout.yaxis.title.text, d.layout.yaxis2.title.text, "
                              "d.layout.yaxis3.title.text], limits: d.layout.shapes.map(s => s.y0), "
@@ -343,8 +344,9 @@ def test_a_bad_upload_comes_back_beside_the_field_with_the_inputs_kept(tabs, tmp
     assert eng.errors == ["Failed to load resource: the server responded with a status of 422 (Unprocessable Entity)"] * 3
 
 
-def test_every_page_passes_axe_fits_a_tablet_and_stop_is_one_key_away(tabs, station):
+def test_every_page_passes_axe_fits_a_tablet_and_stop_is_one_key_away(tabs, station, tmp_path):
     _, app, records = station
+    jid = record_join_session(records, tmp_path, rename={"KC1": "KC<b>1</b>"})  # a join: the picture per zone
     for day, v in enumerate([0.05, 0.06, 0.05, 0.07, 0.3]):  # a cell's history: the last one breaks rule 1
         add_session(records, "paper-2009-limits", day, [0.5, v])
     add_session(records, "paper-2009-limits", 6, [0.9, 0.8], virtual=True)
@@ -358,7 +360,7 @@ def test_every_page_passes_axe_fits_a_tablet_and_stop_is_one_key_away(tabs, stat
     adm.log_in("admin")
     pages = [(eng, "/sessions"), (eng, "/sessions/new"), (eng, f"/sessions/{sid}"), (eng, "/cells"),
              (eng, "/cells/paper-2009-limits"), (eng, "/cells/paper-2009-limits?virtual=true"), (eng, "/docs"),
-             (eng, "/sessions/999999"), (adm, "/users")]
+             (eng, "/sessions/999999"), (adm, "/users"), (eng, f"/sessions/{jid}")]
     for t, path in pages:
         t.go(path)
         assert axe_violations(t.page, src) == [], path
@@ -367,6 +369,15 @@ def test_every_page_passes_axe_fits_a_tablet_and_stop_is_one_key_away(tabs, stat
         t.page.evaluate("() => { document.activeElement && document.activeElement.blur(); window.scrollTo(0, 0); }")
         t.page.keyboard.press("Tab")
         assert t.page.evaluate("() => document.activeElement.id") == "stop-button", path
+    # the join session: each characteristic in its zone, before and after each move, its name shown as typed (escaped)
+    eng.go(f"/sessions/{jid}")
+    eng.wait("document.getElementById('fig-zones').data")
+    z = eng.page.evaluate("() => { const d = document.getElementById('fig-zones'); return {n: d.data.filter(t => t.mode === 'markers').length, "
+                          "labels: d.layout.meta.labels, ticks: Array.from(d.querySelectorAll('.ytick text')).map(e => e.textContent), "
+                          "bold: d.querySelectorAll('.ytick text b, .ytick text tspan[style*=bold]').length}; }")
+    assert z["n"] == 3 * len(z["labels"]) and z["labels"][0] == "before the first move" and z["labels"][-1].startswith("after move")
+    assert "KC<b>1</b>" in z["ticks"] and z["bold"] == 0, z
+    assert "grey before, dark for the last measurement" in eng.page.text_content("#zones-note")
     # the cell's page: the chart with its limits, the broken rule marked, the virtual session kept out
     eng.go("/cells/paper-2009-limits")
     assert "5 real sessions" in eng.page.text_content("#trend-answer")
@@ -378,8 +389,8 @@ def test_every_page_passes_axe_fits_a_tablet_and_stop_is_one_key_away(tabs, stat
     assert "one point beyond 3 sigma" in eng.page.text_content("#trend")
     eng.page.click("#toggle-virtual")
     eng.ready()
-    assert "6 virtual and real sessions" in eng.page.text_content("#trend-answer")
-    assert eng.page.locator("#trend .tag").count() == 1
+    assert "7 virtual and real sessions" in eng.page.text_content("#trend-answer")  # + the join session (virtual)
+    assert eng.page.locator("#trend .tag").count() == 2
     # the floor: every cell and what it is doing, in words
     eng.go("/cells")
     assert "Waiting for approval" in eng.page.text_content("#cells")
