@@ -5,7 +5,7 @@ docs/performance.md: run as its own process (as a room of viewers would be).
 
 Each reader logs in (its own log-in), holds the session's live stream open and reads
 the session 5 times a second. Prints "ready" once every reader has logged in and
-opened its stream, then, after SECONDS, one JSON line: reads (count, p50, p99 s), the
+opened its stream (the caller starts them once the move feeds samples), then, after SECONDS from then, one JSON line: reads (count, p50, p99 s), the
 statuses seen, the samples the streams received.
 """
 from __future__ import annotations

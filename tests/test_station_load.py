@@ -75,6 +75,10 @@ def _stop_under_load(records, monkeypatch, readers: int, seconds: float = 8.0):
     app = create_app(records, StationSettings(cells=CELLS, speed=0.05, deadman=300.0, start_grace=300.0))
     with serving(app) as base:
         op, csrf, sid = _moving_session(base)
+        # the readers' clock starts only once the controller is moving (its first samples) and
+        # every reader is connected: on a busy machine the move's preparation, or 100 argon2
+        # log-ins, once outlasted the readers' window, and no stream had a sample to count
+        _wait_sampling(app, sid)
         proc = None
         if readers:
             proc = subprocess.Popen([sys.executable, str(REPO / "tests" / "load_readers.py"), base, str(sid), str(readers),
@@ -92,12 +96,18 @@ def _stop_under_load(records, monkeypatch, readers: int, seconds: float = 8.0):
                 proc.kill()
 
 
-def _press_stop(app, op, csrf, sid, stops, proc, readers):
+def _wait_sampling(app, sid):
+    """Wait until the session's move feeds samples (the controller moving, not the move being prepared)."""
     job = app.state.station.moves.get(sid)
     t_end = time.monotonic() + 120
-    while job.seq == 0 and job.running:  # the controller moving (its first samples), not the move being prepared
+    while job.seq == 0 and job.running:
         assert time.monotonic() < t_end, "the move did not start"
         time.sleep(0.02)
+    return job
+
+
+def _press_stop(app, op, csrf, sid, stops, proc, readers):
+    job = _wait_sampling(app, sid)
     assert job is not None and job.running and stops.first is None, "the move was not running when STOP was pressed"
     t0 = time.monotonic()
     r = op.post(f"/api/sessions/{sid}/stop", headers={"X-CSRF-Token": csrf})
