@@ -3,7 +3,9 @@ over a new records file, driven in Debian's headless chromium (playwright's driv
 tablet's 1024 px: a session made from examples/ against the virtual cell (the answer and
 the deviation picture), its move (the live panel, mid-move), the page after it, the form
 coming back with an error beside the field, the floor's cells and one cell's trend (over
-sessions written with tests/history_kit.py, a made-up history of known numbers).
+sessions written with tests/history_kit.py, a made-up history of known numbers), and a
+join session's key characteristics in their zones (tests/station_kit.py's
+record_join_session: the virtual cell with its mating part 2 mm and 1 mrad off).
 
 Run from the repository root: .venv/bin/python docs/station_screenshots.py
 """
@@ -18,7 +20,7 @@ sys.path.insert(0, str(ROOT / "tests"))
 from playwright.sync_api import sync_playwright  # noqa: E402
 
 from history_kit import add_session  # noqa: E402
-from station_kit import CELLS, CHROMIUM, EXAMPLES, FLAGS, PASSWORD, make_records, serving  # noqa: E402
+from station_kit import CELLS, CHROMIUM, EXAMPLES, FLAGS, PASSWORD, make_records, record_join_session, serving  # noqa: E402
 from wingalign.station.app import create_app  # noqa: E402
 from wingalign.station.settings import StationSettings  # noqa: E402
 
@@ -61,6 +63,7 @@ def main():
     for day, v in enumerate([0.052, 0.061, 0.048, 0.057, 0.05, 0.066, 0.054, 0.049, 0.058, 0.12, 0.055]):
         add_session(records, "paper-2009-limits", day, [0.6, 0.2, v] if day % 3 == 0 else [0.5, v])
     add_session(records, "paper-2009-limits", 12, [0.9, 0.4], virtual=True)
+    jid = record_join_session(records, tmp)
     app = create_app(records, StationSettings(cells=CELLS, speed=1.0, deadman=5.0, start_grace=15.0))
     with serving(app) as base, sync_playwright() as pw:
         browser = pw.chromium.launch(executable_path=CHROMIUM, headless=True, args=FLAGS)
@@ -103,6 +106,10 @@ def main():
         shoot(opage, "after")
         opage.locator("#picture").scroll_into_view_if_needed()
         shoot(opage, "picture", "#picture")
+        opage.goto(f"{base}/sessions/{jid}")
+        ready(opage)
+        opage.locator("#key-characteristics").scroll_into_view_if_needed()
+        shoot(opage, "zones", "#key-characteristics")
         opage.goto(base + "/cells")
         ready(opage)
         shoot(opage, "cells")
