@@ -372,7 +372,7 @@ def test_every_page_passes_axe_fits_a_tablet_and_stop_is_one_key_away(tabs, stat
     # the join session: each characteristic in its zone, before and after each move, its name shown as typed (escaped)
     eng.go(f"/sessions/{jid}")
     eng.wait("document.getElementById('fig-zones').data")
-    z = eng.page.evaluate("() => { const d = document.getElementById('fig-zones'); return {n: d.data.filter(t => t.mode === 'markers').length, "
+    z = eng.page.evaluate("() => { const d = document.getElementById('fig-zones'); return {n: d.data.filter(t => t.mode === 'markers+text').length, "
                           "labels: d.layout.meta.labels, ticks: Array.from(d.querySelectorAll('.ytick text')).map(e => e.textContent), "
                           "bold: d.querySelectorAll('.ytick text b, .ytick text tspan[style*=bold]').length}; }")
     assert z["n"] == 3 * len(z["labels"]) and z["labels"][0] == "before the first move" and z["labels"][-1].startswith("after move")

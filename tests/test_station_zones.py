@@ -32,8 +32,10 @@ def test_the_zone_figure_normalises_by_the_half_width_and_marks_what_is_out():
     for s, kcs in enumerate((before, after)):
         want = [[c["deviation"][a] / c["zone"][a] for a in range(3)] for c in kcs]
         assert np.array(meta["normalised"][s]) == pytest.approx(np.array(want))
-    markers = [d for d in f["data"] if d["mode"] == "markers"]
+    markers = [d for d in f["data"] if d["mode"] == "markers+text"]
     assert len(markers) == 2 * 3  # a trace per measurement per axis of {J}
+    legend = [d["name"] for d in f["data"] if d.get("showlegend", True)]
+    assert legend == ["before the first move", "after move 1", "out of the zone", "zone (± half-width)"]
     for tr in markers:
         out = [abs(x) > 1 for x in tr["x"]]
         assert tr["marker"]["symbol"] == ["x" if o else "circle" for o in out]  # never colour alone
@@ -46,6 +48,13 @@ def test_the_zone_figure_normalises_by_the_half_width_and_marks_what_is_out():
     assert f["layout"]["yaxis"]["ticktext"] == ["KC1", "&lt;b&gt;KC2&lt;/b&gt; ✖ out of zone"]
     assert "<b>KC2</b>" not in json.dumps(f)
     assert zone_figure([]) == {} and zone_figure([(0, [])]) == {}
+    # 30 half-widths out (a mating part 2 mm off, a 0.1 mm zone): at the edge, pointing out, its value written
+    far = zone_figure([(0, [_kc("KC1", [-3.0, 0.0, 0.0], [0.1, 0.2, 0.1])]), (1, [_kc("KC1", [0.05, 0.0, 0.0], [0.1, 0.2, 0.1])])])
+    tr = [d for d in far["data"] if d["mode"] == "markers+text"][0]
+    r = far["layout"]["xaxis"]["range"]
+    assert tr["marker"]["symbol"] == ["triangle-left"] and tr["text"] == ["30×"] and r[0] <= tr["x"][0] < -3.0
+    assert r[1] - r[0] < 10  # the zone stays readable
+    assert far["layout"]["meta"]["normalised"][0][0][0] == pytest.approx(-30.0)  # the true value kept
 
 
 @pytest.fixture(scope="module")
