@@ -79,7 +79,7 @@ def zone_figure(sets: list) -> dict:
                     widest = max(widest, min(abs(u), SHOWN * 1.05))
             norm_set.append([None if c["zone"][axis] <= 0 else float(c["deviation"][axis]) / float(c["zone"][axis]) for c in kcs])
             ax = "" if axis == 0 else str(axis + 1)
-            data.append({"type": "scatter", "mode": "markers+text", "name": label, "legendgroup": label, "showlegend": False,
+            data.append({"type": "scatter", "mode": "markers+text", "name": label, "showlegend": False,
                          "x": xs, "y": ys, "xaxis": "x" + ax, "yaxis": "y" + ax, "text": texts,
                          "textposition": ["middle left" if t and x > 0 else "middle right" for t, x in zip(texts, xs)],
                          "textfont": {"color": RED, "size": 11},
@@ -95,7 +95,7 @@ def zone_figure(sets: list) -> dict:
         layout["xaxis" + ax] = {"title": {"text": f"deviation along {'xyz'[axis]} of {{J}} / half-width"}, "anchor": "y" + ax,
                                 "range": [-lim, lim], "zeroline": True,
                                 "tickvals": [v for v in (-3, -2, -1, 0, 1, 2, 3) if abs(v) <= lim]}
-        layout["yaxis" + ax] = {"anchor": "x" + ax, "tickvals": list(range(len(names))),
+        layout["yaxis" + ax] = {"anchor": "x" + ax, "tickvals": list(range(len(names))), "zeroline": False,
                                 "ticktext": [t + ("" if last_in.get(n, True) else " ✖ out of zone") for t, n in zip(shown, names)]
                                 if axis == 0 else [""] * len(names), "range": [len(names) - 0.5, -0.5]}
     for name, marker in ((measurement_label(sets[0][0]), {"color": GREY, "symbol": "circle"}),
@@ -109,8 +109,8 @@ def zone_figure(sets: list) -> dict:
     layout.update({"title": {"text": "Key characteristics in their zones (deviation / half-width, along the axes of {J})",
                              "font": {"size": 14}},
                    "grid": {"rows": 1, "columns": 3, "pattern": "independent", "xgap": 0.06},
-                   "height": 220 + 60 * len(names), "shapes": shapes, "annotations": annotations,
-                   "legend": {"orientation": "h", "x": 0, "y": 0, "yanchor": "top", "yref": "container"},
-                   "margin": {"l": 130, "r": 10, "t": 50, "b": 110}, "paper_bgcolor": "#ffffff", "plot_bgcolor": "#ffffff",
+                   "height": 200 + 60 * len(names), "shapes": shapes, "annotations": annotations,
+                   "legend": {"orientation": "h", "x": 0, "y": 1.02, "yanchor": "bottom", "traceorder": "normal"},
+                   "margin": {"l": 130, "r": 10, "t": 90, "b": 60}, "paper_bgcolor": "#ffffff", "plot_bgcolor": "#ffffff",
                    "meta": {"labels": labels, "names": shown, "normalised": normalised}})
     return {"data": data, "layout": layout}
