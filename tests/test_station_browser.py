@@ -468,7 +468,7 @@ def test_the_stop_button_stops_a_running_move(tabs, station):
     ex = d["execution"]
     assert ex["completed"] is False and ex["stopped_at"] is not None and ex["stopped_at"] < 19.0, ex
     assert ex["stop_reason"] == "stop pressed by viewer", ex
-    assert d["outcome"] == "stopped" and "stopped" in op.page.text_content("#verdict")
+    assert d["outcome"] == "stopped" and op.page.text_content("#verdict").strip() == "Stopped by the operator (viewer)."
     # in words: the state, the answer, how the move ended
     assert op.page.text_content("#state") == "Stopped by the operator (viewer)"
     assert op.page.get_attribute("#answer", "data-kind") == "bad"
