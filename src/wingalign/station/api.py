@@ -136,7 +136,7 @@ async def api_stop(session_id: int, who: LoginSession = Depends(may("stop")), st
             responses={200: {"content": {"text/event-stream": {}}, "description": "server-sent events"}})
 async def api_live(session_id: int, request: Request, who: LoginSession = Depends(login), st: Station = Depends(station)):
     """Server-sent events of the running move: ``sample`` (t s, joint positions m,
-    following errors m, internal force N, state), then ``done`` with the verdict."""
+    following errors m, internal force N, least cup margin N, state), then ``done`` with the verdict."""
     if await run_in_threadpool(st.service.detail_json, session_id) is None:  # the kept copy, off the event loop
         raise HTTPException(404, f"no session {session_id}")
     return live_stream(st, session_id, request)

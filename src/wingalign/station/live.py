@@ -1,6 +1,6 @@
 """The live stream of a move: server-sent events from the move's feed, one broadcast.
 
-Events: ``sample`` (JSON: t s, ``joint`` {axis: m}, ``following_error`` {axis: m},
+Events: ``sample`` (JSON: t s, ``joint`` {axis: m}, ``following_error`` {axis: m}, ``cup_margin`` N,
 ``internal_force`` N, ``state``), at most ``RATE`` per second; ``done`` (JSON: completed,
 stop_reason, verdict) at the end of the move, and the stream ends. With no move of the
 session the stream sends one ``idle`` and ends (a browser's EventSource reconnects after
