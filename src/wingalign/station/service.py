@@ -97,6 +97,20 @@ def _characteristics(rows) -> tuple:
                       "confidence": c.confidence} for c in mf.characteristics]
 
 
+def _zone_history(rows) -> list[dict]:
+    """Every measurement's key characteristics of a session with a join, in order: [{"iteration"
+    (0: before the first move), "characteristics": [{"name", "deviation" (3,) m in {J}, "zone"
+    (3,) m, "in_zone", "confidence"}]}] (the last mating fit of each iteration); [] without a join."""
+    out = []
+    for it in rows:
+        if it.mating_fits:
+            mf = it.mating_fits[-1]
+            out.append({"iteration": it.number, "characteristics": [
+                {"name": c.name, "deviation": list(c.deviation), "zone": list(c.zone), "in_zone": c.in_zone,
+                 "confidence": c.confidence} for c in mf.characteristics]})
+    return out
+
+
 def _deviation_rows(iterations: list[dict], names) -> list[dict]:
     """Per target point: the deviation measured first (before any move) and last (after)."""
     fits = [it["fit"] for it in iterations if it["fit"] is not None]
@@ -262,6 +276,7 @@ class Service:
                  "plan": with_plan[-1]["plan"] if with_plan else None,
                  "execution": with_exec[-1]["execution"] if with_exec else None}
             d["mating_name"], d["key_characteristics"] = _characteristics(row.iterations)
+            d["zones"] = _zone_history(row.iterations)
             owner = SimpleNamespace(outcome=row.outcome, owner_pid=row.owner_pid, owner_host=row.owner_host,
                                     cell_hold=row.cell_hold, cell_name=row.cell_name)
         d["events"] = list_events(self.records, session_id=session_id, limit=200)
@@ -366,18 +381,7 @@ class Service:
 
 
 def _verdict(d: dict) -> dict | None:
-    """The verdict after the last move: {kind: ok|bad, text}, or None before any move and
-    while one runs (an execution not ended has no verdict yet)."""
-    if d["execution"] is None or d["execution"]["ended_at"] is None:
-        return None
-    fit, tol = d["fit"], d["tolerance"]
-    if d["outcome"] == "in_tolerance" or (fit and fit["in_tolerance"] and d["iterations"][-1]["fit"] is fit):
-        return {"kind": "ok", "text": f"in tolerance: largest deviation {fit['deviation_max'] * 1e3:.3f} mm "
-                                      f"<= {tol['position'] * 1e3:.3f} mm"}
-    ex = d["execution"]
-    if not ex["completed"]:
-        return {"kind": "bad", "text": f"move stopped: {ex['stop_reason'] or ex['state'] or 'unknown reason'}"}
-    if fit is not None:
-        return {"kind": "bad", "text": f"not in tolerance: largest deviation {fit['deviation_max'] * 1e3:.3f} mm "
-                                       f"> {tol['position'] * 1e3:.3f} mm"}
-    return {"kind": "bad", "text": "not measured after the move"}
+    """The verdict after the last move, in words (:func:`wingalign.station.answer.move_verdict`)."""
+    from wingalign.station.answer import move_verdict
+
+    return move_verdict(d)
