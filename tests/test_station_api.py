@@ -65,7 +65,7 @@ def _wait_idle(app, timeout=120.0):
 # ---------------------------------------------------------------------------
 
 # (method, path, kind, {who: status}); the kind says what the request carries. Paths use
-# {s} and {w} (sessions awaiting approval), {a} (an approved session), {n} (a session
+# {s}, {w} and {e} (sessions awaiting approval; {e} is ended), {a} (an approved session), {n} (a session
 # that does not exist). Rows run in this order: state changes only by the allowed roles, after
 # every forbidden role has been refused.
 R = dict(zip(WHO, (401,) * 5))
@@ -105,6 +105,10 @@ TABLE = [
     row("POST", "/api/sessions/{n}/execute", "api", 401, 403, 404, 403, 403),
     row("POST", "/api/sessions/{a}/execute", "api", 401, 403, 202, 403, 403),
     row("POST", "/sessions/{s}/execute", "form", 401, 403, 409, 403, 403),  # a move is running (row above)
+    row("POST", "/api/sessions/{a}/end", "api", 401, 403, 403, 409, 403),  # its move runs: STOP, not end
+    row("POST", "/api/sessions/{n}/end", "api", 401, 403, 403, 404, 403),
+    row("POST", "/api/sessions/{e}/end", "api", 401, 403, 403, 200, 403),
+    row("POST", "/sessions/{e}/end", "form", 401, 403, 403, 409, 403),  # ended already (row above)
     row("POST", "/api/sessions/{a}/stop", "api", 401, 200, 200, 200, 200),
     row("POST", "/sessions/{a}/stop", "form", 401, 303, 303, 303, 303),
     row("POST", "/api/stop", "api", 401, 200, 200, 200, 200),
@@ -119,7 +123,7 @@ TABLE = [
 
 
 #: the cells of the sessions the table test keeps open at once ({s} on FORM's cell)
-TABLE_CELLS = {"w": "cell-w", "a": "cell-a", "api": "cell-api", "form": "cell-form"}
+TABLE_CELLS = {"w": "cell-w", "a": "cell-a", "e": "cell-e", "api": "cell-api", "form": "cell-form"}
 
 
 def _request(c, csrf, method, path, kind, who):
@@ -148,8 +152,9 @@ def test_route_role_table_in_full(station):
     s = _create(eng, eng_csrf).json()["id"]  # each on its own cell: a cell runs one session at a time
     w = _create(eng, eng_csrf, cell=TABLE_CELLS["w"]).json()["id"]
     a = _create(eng, eng_csrf, cell=TABLE_CELLS["a"]).json()["id"]
+    e = _create(eng, eng_csrf, cell=TABLE_CELLS["e"]).json()["id"]
     assert eng.post(f"/api/sessions/{a}/approve", headers={"X-CSRF-Token": eng_csrf}).status_code == 200
-    ids = {"s": s, "w": w, "a": a, "n": 999}
+    ids = {"s": s, "w": w, "a": a, "e": e, "n": 999}
     got, want = {}, {}
     for method, path, kind, expected in TABLE:
         p = path.format(**ids)
@@ -165,7 +170,7 @@ def test_route_role_table_in_full(station):
     wrong = {k: (got[k], want[k]) for k in want if got[k] != want[k]}
     assert wrong == {}, "\n".join(f"{m} {p} as {w}: got {g}, want {e}" for (m, p, w), (g, e) in wrong.items())
     # every route of the app is in the table (nothing unlisted slips through)
-    listed = {(m, re.sub(r"\{[sawn]\}", "{session_id}", p.split("?")[0])) for m, p, _, _ in TABLE}
+    listed = {(m, re.sub(r"\{[sawne]\}", "{session_id}", p.split("?")[0])) for m, p, _, _ in TABLE}
     listed.add(("GET", "/cells/{cell_name}"))  # the rows /cells/paper-2009-limits and /cells/no-such-cell
     # the included routers' own routes: FastAPI 0.110 lists them in app.routes, newer releases
     # keep them inside an included-router object there
@@ -371,6 +376,36 @@ def test_one_cell_one_session_refused_by_name_until_it_ends(station, records, tm
 
         assert s.get(Session, sid).cell_hold is None  # released
     r = _create(c, csrf)
+    assert r.status_code == 201, r.text
+
+
+def test_an_engineer_ends_a_waiting_session_and_its_cell_is_free(station, records):
+    """A session waiting for approval that nobody wants is ended by an engineer (the form
+    and the API): recorded as stopped with who ended it and while waiting for what, its
+    cell released (the next session of the cell is accepted); an operator may not end it;
+    a session ended cannot be approved or executed afterwards."""
+    from wingalign.session.models import Session
+
+    c, csrf = _eng(station)
+    op = client(station)
+    op_csrf = log_in(op, "operator")
+    sid = _create(c, csrf).json()["id"]
+    assert _create(c, csrf).status_code == 409  # the cell is held
+    page = c.get(f"/sessions/{sid}").text
+    assert 'id="end-session"' in page and f'action="/sessions/{sid}/end"' in page
+    assert 'id="end-session"' not in op.get(f"/sessions/{sid}").text  # not the operator's to end
+    assert op.post(f"/api/sessions/{sid}/end", headers={"X-CSRF-Token": op_csrf}).status_code == 403
+    r = c.post(f"/sessions/{sid}/end", data={"csrf": csrf}, follow_redirects=False)
+    assert r.status_code == 303, r.text
+    d = c.get(f"/api/sessions/{sid}").json()
+    assert d["outcome"] == "stopped" and d["state"] == "stopped"
+    with records.session() as s:
+        row = s.get(Session, sid)
+        assert row.cell_hold is None and row.stop_reason == "ended by engineer while waiting for approval"
+    assert c.post(f"/api/sessions/{sid}/approve", headers={"X-CSRF-Token": csrf}).status_code == 409
+    assert c.post(f"/api/sessions/{sid}/end", headers={"X-CSRF-Token": csrf}).status_code == 409
+    assert "ended by engineer" in c.get(f"/sessions/{sid}").text
+    r = _create(c, csrf)  # the cell is free again
     assert r.status_code == 201, r.text
 
 

@@ -137,6 +137,7 @@ def test_a_real_cell_asks_for_another_upload_when_the_rule_says_measure_again(op
     plan = d["iterations"][1]["plan"]
     assert plan["verdict"] == "go" and plan["start"][:3] == pytest.approx(list(OFF[:3]), abs=1e-9)
     assert 'id="rule-step"' in op.get(f"/sessions/{sid}").text  # "Move: ...", while it waits for approval
+    assert eng.post(f"/api/sessions/{sid}/end", headers={"X-CSRF-Token": eng_csrf}).status_code == 200  # the cell freed
 
     # 0.05 mm, the wing on target: shown at 0.966 by one measurement (>= 0.95, < the stop level 0.99): confirm first
     r = eng.post("/api/sessions", headers={"X-CSRF-Token": eng_csrf}, data={**FORM, "tolerance": "0.05"},

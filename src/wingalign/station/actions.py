@@ -16,7 +16,7 @@ from wingalign.session.records import safe_file_name as safe_filename  # the one
 from wingalign.station.moves import MoveBusy
 from wingalign.station.security import LoginSession
 
-__all__ = ["NewSession", "FieldError", "Conflict", "log_in", "set_cookie", "log_out", "detail_or_404", "create", "approve", "measure",
+__all__ = ["NewSession", "FieldError", "Conflict", "log_in", "set_cookie", "log_out", "detail_or_404", "create", "approve", "end", "measure",
            "execute", "stop", "safe_filename", "field_error", "check_form", "angle_field"]
 
 
@@ -171,6 +171,17 @@ def approve(st: Station, who: LoginSession, session_id: int) -> None:
         st.service.approve(who.user, session_id)  # the recorder writes the "approve" event (who, when, plan hash)
     except Conflict as exc:
         raise _conflict(exc) from None
+
+
+def end(st: Station, who: LoginSession, session_id: int) -> None:
+    """End a waiting session (409 if it is not waiting here or its move runs): recorded,
+    its cell released."""
+    detail_or_404(st, session_id)
+    try:
+        st.service.end(who.user, session_id)
+    except Conflict as exc:
+        raise _conflict(exc) from None
+    _audit(st, who.user, "session_ended", session_id)
 
 
 def execute(st: Station, who: LoginSession, session_id: int) -> None:

@@ -74,6 +74,8 @@ class Pending:
     approved_by: str | None = None
     progress: object = None  # wingalign.session.rule.Progress: tracker uses, moves, the estimate carried
     step: object = None  # the rule's step after the last measurement (wingalign.session.decide.Step)
+    running: bool = False  # its move was handed to the station's move thread
+    ended: bool = False  # ended by an engineer while waiting (Alignments.end)
 
 
 def sample_of(axes, s: dict) -> dict:
@@ -299,14 +301,34 @@ class Alignments:
         p.approved_by = actor
         return p.planned.plan_id
 
+    def end(self, actor: str, session_id: int) -> None:
+        """End a session that waits (for approval, for its move to be started, for a
+        measurement) without going on: recorded as stopped, ended by ``actor``, and its
+        cell released for the next session. Conflict when it is not waiting here (a move
+        running is stopped with STOP, not ended)."""
+        with self._lock:
+            p = self._pending.get(session_id)
+            if p is None:
+                raise Conflict(f"session {session_id} is not waiting at this station: nothing to end")
+            if p.running:
+                raise Conflict(f"session {session_id}: its move is running; press STOP to stop it")
+            p.ended = True  # execution() refuses it from now on
+        waiting = ("a measurement" if p.measured is None else "its move to be started" if p.approved_by
+                   else "approval")
+        self._end(session_id, p, "stopped", f"ended by {actor} while waiting for {waiting}", 1, "ended")
+
     def execution(self, actor: str, session_id: int):
         """(run(on_feedback, should_stop), on_stop, plan id) of the approved plan's move."""
         p = self.pending(session_id)
-        if p is None or p.planned is None or p.approved_by is None:
+        if p is None or p.planned is None or p.approved_by is None or p.ended:
             raise Conflict(f"session {session_id} has no approved plan to execute")
         axes = p.planned.program.axes
 
         def run(on_feedback, should_stop):
+            with self._lock:
+                if p.ended:  # ended by an engineer between the request and the move's start: nothing is sent
+                    return {"completed": False, "reason": f"session {session_id} was ended before its move started"}
+                p.running = True  # end() refuses it from now on
             return self._run(session_id, p, actor, lambda s: on_feedback(sample_of(axes, s)), should_stop)
 
         return run, p.link.stop, p.planned.plan_id

@@ -109,6 +109,15 @@ def api_approve(session_id: int, who: LoginSession = Depends(may("approve")), st
     return ActionOut(id=session_id, action="approve", state=st.service.state(session_id))
 
 
+@router.post("/sessions/{session_id}/end", response_model=ActionOut)
+def api_end(session_id: int, who: LoginSession = Depends(may("end")), st: Station = Depends(station)):
+    """End a session that waits (for approval, the move's start or a measurement) without
+    going on: recorded as stopped by this engineer, the cell released for the next
+    session. 409 when it is not waiting at this station or its move runs (STOP stops a move)."""
+    actions.end(st, who, session_id)
+    return ActionOut(id=session_id, action="end", state=st.service.state(session_id))
+
+
 @router.post("/sessions/{session_id}/execute", response_model=ActionOut, status_code=202)
 def api_execute(session_id: int, who: LoginSession = Depends(may("execute")), st: Station = Depends(station)):
     """Start the approved move in the background. Watch it on ``/api/sessions/{id}/live``:

@@ -161,6 +161,12 @@ def approve_post(session_id: int, who: LoginSession = Depends(may("approve")), s
     return _back(f"/sessions/{session_id}")
 
 
+@router.post("/sessions/{session_id}/end")
+def end_post(session_id: int, who: LoginSession = Depends(may("end")), st: Station = Depends(station)):
+    actions.end(st, who, session_id)
+    return _back(f"/sessions/{session_id}")
+
+
 @router.post("/sessions/{session_id}/execute")
 def execute_post(session_id: int, who: LoginSession = Depends(may("execute")), st: Station = Depends(station)):
     actions.execute(st, who, session_id)

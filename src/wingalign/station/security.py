@@ -34,6 +34,7 @@ PERMISSIONS: dict[str, frozenset[str]] = {
     "execute": frozenset({"operator"}),
     "create": frozenset({"engineer"}),
     "approve": frozenset({"engineer"}),
+    "end": frozenset({"engineer"}),  # end a waiting session (nothing moving): its cell released
     "measure": frozenset({"operator", "engineer"}),  # the wing's new file after a move on a real cell
     "users": frozenset({"admin"}),
 }

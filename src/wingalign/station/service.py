@@ -368,6 +368,9 @@ class Service:
     def approve(self, actor: str, session_id: int) -> int:
         return self.alignments.approve(actor, session_id)
 
+    def end(self, actor: str, session_id: int) -> None:
+        self.alignments.end(actor, session_id)
+
     def execution(self, actor: str, session_id: int):
         return self.alignments.execution(actor, session_id)
 
