@@ -91,3 +91,52 @@ def test_the_quick_readme_examples_run_in_order_copy_pasted(tmp_path, monkeypatc
         assert out is None or (tmp_path / out).exists(), (args, out)
         ran.append(args[0])
     assert ran.count("calibrate") == 3 and ran.count("measure") >= 6 and "fk" in ran
+
+
+#: the exit code each README command run below gives, by its results folder (or its first
+#: words): 1 where the README says it is a no-go (the paper's cell checks nothing, the tight
+#: cell's limits break, a fault stops the servo run), 2 where it refuses (the session ended)
+EXITS = {"out/simulate": 1, "out/optimal": 1, "check cells/paper-2009-tight.toml": 1, "out/servo-stall": 1,
+         "out/servo-estop": 1, "out/report-paper": 1, "out/mesh": 1, "align --db out/wingalign.db --resume 1": 2}
+#: not run here: servers (controller, serve), a controller to talk to (execute), the quick ones
+#: above, placeholders (CELL, /mnt/tracker, HOST), the long Monte Carlo runs (study, servo
+#: --monte-carlo: their own tests run them small), users (a password prompt)
+NOT_RUN = {"measure", "fk", "calibrate", "controller", "serve", "execute", "study", "users"}
+
+
+def _expected(args) -> int:
+    line = " ".join(args)
+    out = _out(args)
+    for key, code in EXITS.items():
+        if key == out or line.startswith(key):
+            return code
+    return 0
+
+
+def test_the_other_readme_examples_run_in_order_copy_pasted(tmp_path, monkeypatch):
+    """plan, check, report, simulate, servo, align, sessions and export as the README
+    writes them, in its order, in one fresh folder (so a later command meets the folders
+    and the records of the earlier ones, as a reader's does): each exits as the README
+    says, prints no traceback and writes the folder it names."""
+    from typer.testing import CliRunner
+
+    from wingalign.cli import app
+
+    for d in ("examples", "cells", "tests", "src"):
+        (tmp_path / d).symlink_to(REPO / d)
+    monkeypatch.chdir(tmp_path)
+    ran = []
+    for args in _commands():
+        line = " ".join(args)
+        if args[0] in NOT_RUN or "CELL" in args or "--monte-carlo" in args or "/mnt/" in line or "HOST" in line:
+            continue
+        r = CliRunner().invoke(app, args)
+        assert r.exit_code == _expected(args), (line, r.exit_code, r.output[-2000:])
+        assert "Traceback" not in r.output and "internal error" not in r.output, (line, r.output[-2000:])
+        out = _out(args)
+        if out is not None and r.exit_code != 2:
+            assert (tmp_path / out).is_dir(), (line, out)
+        ran.append(args[0])
+    for cmd, n in (("plan", 3), ("check", 4), ("report", 3), ("simulate", 3), ("servo", 3), ("align", 2), ("sessions", 5),
+                   ("export", 2)):
+        assert ran.count(cmd) == n, (cmd, ran)
