@@ -19,7 +19,7 @@ is the point file's own (metrology.pointfile) and compensates the fit (metrology
 """
 from __future__ import annotations
 
-import io
+import re
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -62,35 +62,53 @@ class RefusedFile(Exception):
         self.kind = kind
 
 
-def conditions(text: str, unit: str) -> dict:
-    """The ``# key: value`` comment lines of a point file -> instrument, station (m),
-    temperature (deg C), pressure (Pa). Unknown keys are ignored."""
-    from wingalign.metrology.pointfile import _is_number
+def conditions(path, unit: str) -> dict:
+    """The ``# key: value`` (or ``// key: value``) lines of a tracker's point file ->
+    instrument, station (m, three coordinates in the file's length unit ``unit``),
+    temperature (the air's, deg C; a bare number is deg C, as trackers write it) and
+    pressure (Pa; a bare number is Pa), read from the one point-file reader's metadata
+    (:func:`wingalign.metrology.pointfile.read_layout`: the same comment marks, decimal
+    commas and delimiters as the points). Unknown keys are ignored; a known key whose value
+    cannot be read is a :class:`RefusedFile` naming the file, the line and the value (the
+    record would otherwise hold nothing where the file said something)."""
+    from wingalign.metrology.pointfile import read_layout
     from wingalign.model.units import registry
 
-    out: dict = {}
-    for line in io.StringIO(text):
-        s = line.strip()
-        mark = "#" if s.startswith("#") else "//" if s.startswith("//") else None
-        if mark is None or ":" not in s:
-            continue
-        key, _, val = s[len(mark):].partition(":")
-        key, val = key.strip().lower(), val.strip()
+    table = read_layout(path)
+    comma = bool(table.decimal_comma)
+
+    def number(text: str) -> float:
+        return float(text.replace(",", ".") if comma else text)
+
+    def read(key, convert):
+        if key not in table.meta:
+            return None
+        val, line = table.meta[key]
         try:
-            if key == "instrument":
-                out["instrument"] = val
-            elif key == "station":
-                xyz = [float(v) * length_unit(unit) for v in val.replace(";", ",").split(",")]
-                if len(xyz) == 3:
-                    out["station"] = tuple(xyz)
-            elif key == "temperature":
-                num, _, u = val.partition(" ")
-                out["temperature"] = float(num) if not u.strip() else float(registry().Quantity(float(num), u.strip()).to("degC").magnitude)
-            elif key == "pressure":
-                out["pressure"] = float(val) if _is_number(val) else float(registry()(val).to("Pa").magnitude)
-        except Exception:  # a malformed condition line is not a reason to refuse the points
-            continue
-    return out
+            return convert(val.strip())
+        except Exception as exc:  # noqa: BLE001 - float, the unit registry (pint raises its own kinds)
+            raise RefusedFile("malformed", f"{path}: line {line}: {key}: {val!r} cannot be read ({exc}); "
+                                           "file not used") from None
+
+    def station(val):
+        parts = [v for v in re.split(r"[;\s]+" if comma else r"[,;\s]+", val) if v]
+        if len(parts) != 3:
+            raise ValueError(f"{len(parts)} coordinates, not 3 (x, y, z in {unit})")
+        return tuple(number(v) * length_unit(unit) for v in parts)
+
+    def temperature(val):
+        num, _, u = val.partition(" ")
+        t = number(num)
+        return t if not u.strip() else float(registry().Quantity(t, u.strip()).to("degC").magnitude)
+
+    def pressure(val):
+        num, _, u = val.partition(" ")
+        p = number(num)
+        return p if not u.strip() else float(registry().Quantity(p, u.strip()).to("Pa").magnitude)
+
+    out = {"instrument": read("instrument", str), "station": read("station", station),
+           "temperature": read("temperature", temperature), "pressure": read("pressure", pressure)}
+    return {k: v for k, v in out.items() if v is not None}
 
 
 class VirtualSource:
@@ -224,5 +242,5 @@ class FolderSource:
             pair_points(nominal, ps, allow_missing=allow_missing)
         except PointFileError as exc:
             raise RefusedFile("other_points", f"{exc}; file not used") from None
-        cond = conditions(raw.decode("utf-8-sig", errors="replace"), self.unit)
+        cond = conditions(path, self.unit)
         return Reading(points=ps, source=str(path), raw=raw, raw_name=path.name, **cond)
