@@ -61,6 +61,11 @@ def test_a_virtual_session_within_the_noise_measures_again_and_moves_from_the_av
     assert fits[0][1] == "measure: average" and fits[0][3]["reason"] == "first"
     assert fits[1][3]["reason"] == "to average"
     assert [it["number"] for it in d["iterations"]] == list(range(len(fits)))
+    with records.session() as s:  # a measurement again begins where the axes are, read from the controller
+        from wingalign.session import models as m
+
+        befores = [it.joint_before for it in sorted(s.get(m.Session, sid).iterations, key=lambda it: it.number)]
+    assert befores[0] is None and all(b is not None and len(b) == 9 for b in befores[1:]), befores
     assert d["state"] == "awaiting_approval", (d["state"], d["stop_reason"])
     # the move is planned from the estimate of every measurement before it, not from the last reading
     n, _, single, est = fits[-1]

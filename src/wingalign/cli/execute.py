@@ -177,6 +177,8 @@ def _report(rec, out: Path) -> None:
         console.print(f"completed: peak following error {rec.max_following_error * 1e6:.3f} µm ({rec.max_following_error_axis}), "
                       f"peak internal force {rec.peak_internal_force:.4g} N (estimated from the torques)", highlight=False)
     else:
-        err_console.print(f"[bold red]stopped[/]: {escape(str(rec.stop_reason))} (state {rec.state}"
+        from wingalign.station.answer import controller_words
+
+        err_console.print(f"[bold red]stopped[/]: {escape(str(rec.stop_reason))} (controller: {escape(controller_words(rec.state))}"
                           + (f", at standstill at t = {rec.stopped_at:.3f} s" if rec.stopped_at is not None else "") + ")", highlight=False)
     console.print(f"record: {escape(str(out))}/execution.json", highlight=False)

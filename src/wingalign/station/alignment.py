@@ -269,8 +269,14 @@ class Alignments:
     def _again(self, sid: int, p: Pending, end_step: str) -> Pending:
         """The wing to be measured again (nothing moved): this iteration ends, the next
         begins and waits for its measurement (an upload on a real cell); returned."""
+        from wingalign.execute.link import LinkLost
+
         p.recorder.end_iteration(p.iteration, end_step)
-        nxt = Pending(p.setup, p.recorder, p.recorder.begin_iteration(p.number + 1, None), p.number + 1, None, None, p.link,
+        try:
+            joints = p.link.status().joint_dict()  # where the axes are (nothing moved), as the loop records it
+        except LinkLost:
+            joints = None  # the next move's own status read will say the link is lost
+        nxt = Pending(p.setup, p.recorder, p.recorder.begin_iteration(p.number + 1, joints), p.number + 1, None, None, p.link,
                       p.virtual_cell, p.controller, progress=p.progress, step=p.step)
         with self._lock:
             self._pending[sid] = nxt
