@@ -66,10 +66,18 @@ def _dynamic(cls) -> bool:
     return getattr(mod, cls.__qualname__, None) is not cls
 
 
+def _made_by_asyncua(cls) -> bool:
+    """A class asyncua made from a DataTypeDefinition: in its module (asyncua 2), or, as
+    asyncua 1.1 makes them (their ``__module__`` "builtins"), registered in ``asyncua.ua``."""
+    from asyncua import ua
+
+    return cls.__module__.startswith("asyncua") or getattr(ua, cls.__name__, None) is cls
+
+
 class _Pickler(pickle.Pickler):
     def reducer_override(self, obj):
         cls = type(obj)
-        if cls.__module__.startswith("asyncua") and isinstance(obj, object) and not isinstance(obj, type) and _dynamic(cls):
+        if not isinstance(obj, type) and _dynamic(cls) and _made_by_asyncua(cls):
             if dataclasses.is_dataclass(obj):
                 return Later, (cls.__name__, {f.name: getattr(obj, f.name) for f in dataclasses.fields(obj)})
             if isinstance(obj, enum.Enum):
