@@ -86,3 +86,19 @@ def test_the_folder_source_records_the_conditions_and_refuses_an_unreadable_one(
     assert [k for k, _ in refused] == ["malformed"] and "temperature: 'warm'" in refused[0][1], refused
     assert reading.raw_name == "m2.txt" and reading.temperature == pytest.approx(20.5)
     assert reading.station == pytest.approx((0.5e-3, -6.00025, 1.5)) and reading.instrument == "AT960 #1234"
+
+
+def test_a_file_written_between_the_request_and_the_first_look_is_new(tmp_path):
+    """The loop arms the folder before it records the iteration that asks for a
+    measurement; a file that arrives after that (a quick tracker, a script watching the
+    records) is the measurement, not an old file."""
+    nominal_file = tmp_path / "nominal.csv"
+    nominal_file.write_text("name,x,y,z\nP1,1000,0,0\nP2,0,1000,0\nP3,0,0,1000\n")
+    folder = tmp_path / "tracker"
+    folder.mkdir()
+    (folder / "old.csv").write_text(POINTS_COMMA)  # there before: never taken
+    src = FolderSource(folder, timeout=3.0, poll=0.05, settle=0.1)
+    src.arm()
+    (folder / "quick.csv").write_text(POINTS_COMMA)  # before measure() first looks
+    reading = src.measure(read_points(nominal_file))
+    assert reading.raw_name == "quick.csv"

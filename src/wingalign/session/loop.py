@@ -126,6 +126,8 @@ def align(setup: Setup, source, link, recorder, *, approve, controller: str = ""
         return out
 
     while True:
+        if hasattr(source, "arm"):  # a tracker folder: the measurement is asked from the iteration's record on
+            source.arm()
         try:
             it = recorder.begin_iteration(number, _joints(link))
         except LinkLost as exc:

@@ -172,9 +172,16 @@ class FolderSource:
             raise InputError(f"--tracker {folder}: not a folder (give 'sim' or the folder the tracker writes its files into)")
         self.unit, self.timeout, self.poll, self.settle, self.slack = unit, float(timeout), float(poll), float(settle), float(slack)
         self.seen: set = set()
+        self._armed = None
 
     def describe(self) -> str:
         return str(self.folder)
+
+    def arm(self) -> None:
+        """The next measurement is asked from now: the loop calls this before it records the
+        iteration that asks for it, so a file that appears from then on is new (one that
+        came between the record and :meth:`measure`'s first look is not taken for an old one)."""
+        self._armed = (time.time(), self._listing())
 
     def waiting_for(self, nominal: PointSet) -> str:
         """What :meth:`measure` waits for, in words (the session prints it)."""
@@ -196,8 +203,8 @@ class FolderSource:
     def measure(self, nominal: PointSet, *, allow_missing: bool = False, on_refused=None) -> Reading:
         """Wait for the next usable file. on_refused(kind, message, path) is called for each
         refused file (then the wait goes on). Raises :class:`MeasurementTimeout`."""
-        asked = time.time()
-        before = self._listing()
+        armed, self._armed = self._armed, None
+        asked, before = armed if armed is not None else (time.time(), self._listing())
         self.seen |= {(n, st) for n, st in before.items()}
         deadline = time.monotonic() + self.timeout
         pending: dict = {}
