@@ -78,7 +78,7 @@ def measure(setup, source, recorder, iteration, progress: Progress, *, on_refuse
     progress.estimate = est = meas.estimate
     if est is not None and est.reset:
         recorder.problem(iteration, "inconsistent", est.notes[0], {"nis": est.nis, "dof": est.dof})
-    mest = progress.mating if setup.join is not None else None
+    mest = progress.mating  # set by a join's measurement only
     if mest is not None and mest.reset:  # a mating part that drifts or settles is seen
         recorder.problem(iteration, "mating_moved", mest.notes[0], {"nis": mest.nis, "dof": mest.dof, "moved": meas.joined.moved})
     return meas
